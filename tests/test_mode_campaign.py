@@ -63,7 +63,7 @@ def test_same_seeds_give_byte_identical_csvs(tmp_path: Path):
         assert (tmp_path / "a" / name).read_bytes() == (tmp_path / "b" / name).read_bytes()
     lines = (tmp_path / "a" / "modes.csv").read_text().splitlines()
     assert lines[0] == ("terrain,slope_deg,mode,rep,speed_mps,current_a,charge_as,distance_m,"
-                        "as_per_m,stuck")
+                        "as_per_m,stuck,wheel_slip")
     assert len(lines) == 1 + 2 * 2 * 2
     for fig in ("fig09_current_a", "fig10_speed_mps", "fig11_as_per_m", "fig12_blm_map"):
         assert (tmp_path / "a" / f"{fig}.png").stat().st_size > 5_000

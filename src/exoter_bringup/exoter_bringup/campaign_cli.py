@@ -152,7 +152,8 @@ def _mode_task_over_ros(config, task):
 
     run = run_graph(config, task.terrain, task.slope_deg, config.locomotion.planned_body_speed,
                     task.duration_s, task.physics_rate_hz, task.rep, None, task.mode)
-    return mode_result(task, run.t, run.position[:, 0], run.total_current, run.charge)
+    return mode_result(task, run.t, run.position, run.total_current, run.charge,
+                       run.wheel_angles, config.rover.wheel_radius)
 
 
 def _fmt(value) -> str:
@@ -199,13 +200,14 @@ def cmd_campaign_modes(args: argparse.Namespace) -> int:
     out.mkdir(parents=True, exist_ok=True)
     rows = [r.row() for r in ok]
     _write_csv(out / "modes.csv", ["terrain", "slope_deg", "mode", "rep", "speed_mps",
-                                   "current_a", "charge_as", "distance_m", "as_per_m", "stuck"],
-               rows)
+                                   "current_a", "charge_as", "distance_m", "as_per_m", "stuck",
+                                   "wheel_slip"], rows)
     cells = [{"terrain": c.terrain, "slope_deg": c.slope_deg, "av_nd": c.av_nd,
-              "av_ww": c.av_ww, "blm_as_per_m": c.blm, "best_mode": c.best_mode}
+              "av_ww": c.av_ww, "blm_as_per_m": c.blm, "best_mode": c.best_mode,
+              "nd_slip": c.nd_slip, "speed_nd_mps": c.speed_nd, "speed_ww_mps": c.speed_ww,
+              "current_nd_a": c.current_nd, "current_ww_a": c.current_ww}
              for c in blm_table(ok)]
-    _write_csv(out / "blm.csv", ["terrain", "slope_deg", "av_nd", "av_ww", "blm_as_per_m",
-                                 "best_mode"], cells)
+    _write_csv(out / "blm.csv", list(cells[0]) if cells else ["terrain"], cells)
     protocol = {"terrains": terrains, "slopes_deg": args.slopes, "reps": args.reps,
                 "duration_s": args.duration, "physics_rate_hz": args.physics_rate,
                 "transport": args.transport, "stuck_speed_mps": _stuck_speed()}

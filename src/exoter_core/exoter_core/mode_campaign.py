@@ -7,10 +7,14 @@ executor runs them: a local process pool, or a Dask cluster (exoter_bringup).
 
 Per run: mean speed = signed advance along the course (x) / duration; mean current and
 charge from the drive model (I = |tau| / (G e k)); A s/m = charge / advance. A run that
-advances slower than ``stuck_speed`` (or slides back) is stuck. Per cell (terrain,
+advances slower than ``stuck_speed`` (or slides back) is stuck. A normal-driving run also
+gives its wheel slip (Eq. 1 over the steady part, from ``STEADY_FROM_S`` on, as Table 4 was
+measured): the value the slip estimator reads on that terrain and slope, which is how the
+mode selector finds its place in the table. Per cell (terrain,
 slope): AV = mean A s/m over the repetitions of a mode; BLM = AV_WW - AV_ND (Eq. 23, A s/m;
 positive: normal driving is better); a mode whose repetitions are stuck (any of them)
-cannot be the best mode; if both are stuck the cell is stuck.
+cannot be the best mode; if both are stuck the cell is stuck. A cell also keeps each mode's
+mean speed and current and the normal-driving slip (:class:`BlmCell`).
 """
 
 from __future__ import annotations
@@ -30,6 +34,7 @@ PAPER_SLOPES = MODE_SLOPES_DEG
 PAPER_REPS = MODE_REPS
 PAPER_DURATION_S = MODE_RUN_S
 MODES = (NORMAL_DRIVING, WHEEL_WALKING)
+STEADY_FROM_S = 5.0  # s: the wheel slip of a run is measured from here on (Table 4's protocol)
 
 
 @dataclass(frozen=True)
@@ -54,21 +59,42 @@ class ModeResult:
     distance_m: float
     as_per_m: float
     stuck: bool
+    wheel_slip: float = math.nan  # ND: Eq. 1 over t >= STEADY_FROM_S; WW: NaN (legs move too)
 
     def row(self) -> dict:
         return asdict(self)
 
 
-def mode_result(task: ModeTask, t: np.ndarray, x: np.ndarray, total_current: np.ndarray,
-                charge: np.ndarray) -> ModeResult:
-    """The figures of one run from its samples (in-process or from the node graph)."""
+def steady_wheel_slip(t: np.ndarray, position: np.ndarray, wheel_angles: np.ndarray,
+                      wheel_radius: float) -> float:
+    """Eq. 1 from ``STEADY_FROM_S`` on: 1 - planar body distance / (r x mean wheel angle
+    travelled); NaN if the run is shorter or the wheels did not turn."""
+    m = t >= STEADY_FROM_S - 1e-9
+    if np.count_nonzero(m) < 2:
+        return math.nan
+    p, w = position[m], wheel_angles[m]
+    rolled = wheel_radius * float(np.mean(w[-1] - w[0]))
+    if rolled <= 0.0:
+        return math.nan
+    return 1.0 - float(np.hypot(*(p[-1, :2] - p[0, :2]))) / rolled
+
+
+def mode_result(task: ModeTask, t: np.ndarray, position: np.ndarray, total_current: np.ndarray,
+                charge: np.ndarray, wheel_angles: np.ndarray | None = None,
+                wheel_radius: float = math.nan) -> ModeResult:
+    """The figures of one run from its samples (in-process or from the node graph);
+    ``position`` (T, 2 or 3) in the ground's frame, ``wheel_angles`` (T, 6) for the ND slip."""
     duration = float(t[-1] - t[0])
+    x = position[:, 0]
     advance = float(x[-1] - x[0])  # along the course (the ground's x, uphill), forward > 0
     used = float(charge[-1] - charge[0])
     speed = advance / duration
+    slip = (steady_wheel_slip(t, position, wheel_angles, wheel_radius)
+            if task.mode == NORMAL_DRIVING and wheel_angles is not None else math.nan)
     return ModeResult(task.terrain, task.slope_deg, task.mode, task.rep, speed,
                       float(np.mean(total_current)), used, advance,
-                      used / advance if advance > 0 else math.inf, speed < STUCK_SPEED_MPS)
+                      used / advance if advance > 0 else math.inf, speed < STUCK_SPEED_MPS,
+                      slip)
 
 
 def sim_settings(task: ModeTask) -> SimSettings:
@@ -81,7 +107,8 @@ def run_mode_task(config: ProjectConfig, task: ModeTask) -> ModeResult:
     run = run_planned(config, task.terrain, task.slope_deg, task.mode, task.duration_s,
                       sim_settings(task))
     s = run.samples
-    return mode_result(task, s.t, s.base_position[:, 0], s.total_current, s.charge)
+    return mode_result(task, s.t, s.base_position, s.total_current, s.charge,
+                       s.wheel_position, config.rover.wheel_radius)
 
 
 @dataclass(frozen=True)
@@ -92,6 +119,11 @@ class BlmCell:
     av_ww: float
     blm: float
     best_mode: str
+    nd_slip: float = math.nan  # mean ND wheel slip (Eq. 1) over the repetitions
+    speed_nd: float = math.nan  # m/s, mean over the repetitions
+    speed_ww: float = math.nan
+    current_nd: float = math.nan  # A, mean total drive current
+    current_ww: float = math.nan
 
 
 def blm_table(results: list[ModeResult]) -> list[BlmCell]:
@@ -99,10 +131,15 @@ def blm_table(results: list[ModeResult]) -> list[BlmCell]:
     cells = sorted({(r.terrain, r.slope_deg) for r in results})
     out = []
     for terrain, slope in cells:
-        av, stuck = {}, {}
+        av, stuck, speed, current = {}, {}, {}, {}
+        nd_slip = math.nan
         for mode in MODES:
             runs = [r for r in results if (r.terrain, r.slope_deg, r.mode) == (terrain, slope,
                                                                                   mode)]
+            speed[mode] = float(np.mean([r.speed_mps for r in runs])) if runs else math.nan
+            current[mode] = float(np.mean([r.current_a for r in runs])) if runs else math.nan
+            if mode == NORMAL_DRIVING and runs:
+                nd_slip = float(np.mean([r.wheel_slip for r in runs]))
             stuck[mode] = not runs or any(r.stuck for r in runs)
             av[mode] = (float(np.mean([r.as_per_m for r in runs]))
                         if runs and not stuck[mode] else math.inf)
@@ -115,7 +152,9 @@ def blm_table(results: list[ModeResult]) -> list[BlmCell]:
             best = WHEEL_WALKING
         else:
             best = NORMAL_DRIVING if blm > 0 else WHEEL_WALKING
-        out.append(BlmCell(terrain, slope, av[NORMAL_DRIVING], av[WHEEL_WALKING], blm, best))
+        out.append(BlmCell(terrain, slope, av[NORMAL_DRIVING], av[WHEEL_WALKING], blm, best,
+                           nd_slip, speed[NORMAL_DRIVING], speed[WHEEL_WALKING],
+                           current[NORMAL_DRIVING], current[WHEEL_WALKING]))
     return out
 
 
