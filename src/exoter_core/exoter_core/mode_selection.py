@@ -1,0 +1,246 @@
+"""The online mode selector: the best locomotion mode from proprioceptive estimates.
+
+The selector never sees the terrain: it takes the slip estimator's estimates (slip and
+slope), the planner's active mode and the rover's odometry, and the BLM table
+(:mod:`exoter_core.blm_table`). For each valid estimate of the mode the rover is in, it
+looks the estimate up in the table and compares the two modes by Eq. 23 (AV_WW - AV_ND,
+A s/m). It switches when
+
+* the other mode is cheaper by more than ``hysteresis`` (a fraction of the current mode's
+  AV), or the current mode makes no progress in the table and the other does;
+* and this has held for ``confirm_s`` over at least two estimates (one noisy estimate or a
+  rover straddling a boundary does not switch);
+* and ``min_dwell_s`` has passed since the last switch.
+
+In a cell where neither mode makes progress it commands ``stop`` and says why. The table
+cannot tell loose terrains apart once the wheels slip fully (the lookup takes the most
+favourable one), so the selector also watches its own progress on odometry: a mode that
+advances less than the table's stuck speed over ``progress_window_s`` is vetoed until the
+rover has moved ``veto_distance_m`` away; the selector then tries the other mode, and stops
+when both are vetoed at the same place.
+
+While wheel walking, estimates come only from accelerated steps: with none valid since
+entering the mode, or none for ``stale_after_s``, the selector asks for one (the node calls
+the planner's service), at most every ``request_interval_s``.
+
+Every call returns a :class:`Decision` (or None when there is nothing new) with the reason
+in words, so the node can publish why it did what it did.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass, field
+
+from .blm_table import BlmTable, TableLookup
+from .gait import MODES, NORMAL_DRIVING, STOP, WHEEL_WALKING
+
+SHORT = {NORMAL_DRIVING: "ND", WHEEL_WALKING: "WW", STOP: "stop"}
+MIN_CONFIRM_ESTIMATES = 2
+
+
+class SelectorSettingsError(ValueError):
+    """A selector setting out of range (the message names it)."""
+
+
+@dataclass(frozen=True)
+class SelectorSettings:
+    hysteresis: float = 0.2  # the other mode must be cheaper by this fraction of AV_current
+    confirm_s: float = 1.0  # s the switch condition must hold (and >= 2 estimates)
+    min_dwell_s: float = 8.0  # s after a switch before the next one
+    stale_after_s: float = 6.0  # s without a valid WW step estimate: request an accelerated step
+    request_interval_s: float = 4.0  # s between two requests at most once
+    progress_window_s: float = 15.0  # s over which odometry progress is checked
+    veto_distance_m: float = 0.3  # a mode vetoed for no progress stays so within this distance
+    initial_mode: str = NORMAL_DRIVING
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.hysteresis < 1.0:
+            raise SelectorSettingsError(f"hysteresis = {self.hysteresis} must be in [0, 1)")
+        for name in ("confirm_s", "min_dwell_s", "stale_after_s", "request_interval_s",
+                     "veto_distance_m"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0.0):
+                raise SelectorSettingsError(f"{name} = {value} must be finite and >= 0")
+        if not (math.isfinite(self.progress_window_s) and self.progress_window_s > 0.0):
+            raise SelectorSettingsError(
+                f"progress_window_s = {self.progress_window_s} must be finite and > 0")
+        if self.initial_mode not in (NORMAL_DRIVING, WHEEL_WALKING):
+            raise SelectorSettingsError(f"initial_mode = {self.initial_mode!r} must be "
+                                        f"{NORMAL_DRIVING} or {WHEEL_WALKING}")
+
+
+@dataclass(frozen=True)
+class ModeEstimate:
+    """What the selector takes from one slip estimate."""
+
+    t: float  # s, the estimate's time
+    mode: str  # the locomotion mode it was measured in
+    valid: bool
+    sigma: float
+    slope_deg: float
+    reason: str = ""  # why it is invalid
+
+
+@dataclass(frozen=True)
+class Decision:
+    t: float
+    mode: str  # the commanded mode after this decision
+    switched: bool  # the commanded mode changed now
+    reason: str
+    active_mode: str  # the planner's, as last reported
+    lookup: TableLookup | None = None
+    request_step: bool = False  # ask the planner for an accelerated step now
+
+    @property
+    def blm(self) -> float:
+        return self.lookup.blm if self.lookup is not None else math.nan
+
+
+@dataclass
+class _Pending:
+    mode: str
+    since: float
+    count: int = 1
+
+
+@dataclass
+class ModeSelector:
+    table: BlmTable
+    settings: SelectorSettings = field(default_factory=SelectorSettings)
+    mode: str = field(init=False)
+    active_mode: str = field(init=False, default="")
+    _active_since: float = field(init=False, default=-math.inf)
+    _switched_at: float = field(init=False, default=-math.inf)
+    _pending: _Pending | None = field(init=False, default=None)
+    _last_valid_t: float = field(init=False, default=-math.inf)
+    _last_request_t: float = field(init=False, default=-math.inf)
+    _poses: deque = field(init=False, default_factory=deque)  # (t, x, y)
+    _vetoes: dict[str, tuple[float, float, float]] = field(init=False, default_factory=dict)
+
+    def __post_init__(self) -> None:
+        self.mode = self.settings.initial_mode
+
+    # -- inputs ----------------------------------------------------------------------------
+    def on_active_mode(self, t: float, active_mode: str) -> None:
+        """The planner's active mode (it lags the command while a transition runs)."""
+        if active_mode not in MODES:
+            raise ValueError(f"unknown active mode {active_mode!r}; known: {list(MODES)}")
+        if active_mode != self.active_mode:
+            self.active_mode, self._active_since = active_mode, t
+            self._pending = None
+
+    def on_estimate(self, est: ModeEstimate) -> Decision | None:
+        """Eq. 23 on the table at a valid estimate of the current mode; None if it does not
+        apply (another mode's, from before the mode became active, invalid, stopped)."""
+        if (self.mode == STOP or est.mode != self.mode or self.active_mode != self.mode
+                or est.t < self._active_since or not est.valid
+                or not (math.isfinite(est.sigma) and math.isfinite(est.slope_deg))):
+            return None
+        self._last_valid_t = est.t
+        look = self.table.lookup(est.sigma, est.slope_deg)
+        candidate, why = self._preferred(look)
+        where = look.describe(self.table.terrain_ids)
+        costs = (f"sigma {est.sigma:.3f}, slope {est.slope_deg:.1f} deg -> {where}: "
+                 f"AV_ND {_av(look.av_nd)}, AV_WW {_av(look.av_ww)} A s/m")
+        if candidate == self.mode:
+            self._pending = None
+            return self._decision(est.t, False, f"stay in {SHORT[self.mode]} ({why}); {costs}",
+                                  look)
+        return self._consider(est.t, candidate, f"{why}; {costs}", look)
+
+    def on_pose(self, t: float, x: float, y: float) -> Decision | None:
+        """Odometry: a mode that makes no progress over the window is vetoed here."""
+        s = self.settings
+        self._poses.append((t, x, y))
+        while self._poses and self._poses[0][0] < t - s.progress_window_s - 1e-9:
+            self._poses.popleft()
+        for mode, (_, vx, vy) in list(self._vetoes.items()):
+            if math.hypot(x - vx, y - vy) > s.veto_distance_m:
+                del self._vetoes[mode]
+        mode = self.mode
+        if (mode == STOP or self.active_mode != mode
+                or t - self._active_since < s.progress_window_s or mode in self._vetoes):
+            return None
+        t0, x0, y0 = self._poses[0]
+        if t - t0 < s.progress_window_s - 1e-6:
+            return None
+        advanced = math.hypot(x - x0, y - y0)
+        if advanced >= self.table.stuck_speed * (t - t0):
+            return None
+        self._vetoes[mode] = (t, x, y)
+        other = WHEEL_WALKING if mode == NORMAL_DRIVING else NORMAL_DRIVING
+        seen = f"{SHORT[mode]} advanced {advanced:.3f} m in {t - t0:.1f} s"
+        if other in self._vetoes:
+            return self._switch(t, STOP, f"neither mode makes progress here ({seen}; "
+                                f"{SHORT[other]} made none here either): stopping", None)
+        return self._switch(t, other, f"no progress in {SHORT[mode]} ({seen}): trying "
+                            f"{SHORT[other]}", None)
+
+    def tick(self, t: float) -> Decision | None:
+        """Time passing: ask for an accelerated step when the WW estimate is stale."""
+        s = self.settings
+        if self.mode != WHEEL_WALKING or self.active_mode != WHEEL_WALKING:
+            return None
+        if t - self._last_request_t < s.request_interval_s:
+            return None
+        fresh_since = max(self._last_valid_t, self._active_since)
+        if self._last_valid_t >= self._active_since and t - fresh_since < s.stale_after_s:
+            return None
+        self._last_request_t = t
+        what = ("no step estimate yet in WW" if self._last_valid_t < self._active_since else
+                f"the last valid step estimate is {t - self._last_valid_t:.1f} s old")
+        return self._decision(t, False, f"{what}: requesting an accelerated step", None,
+                              request_step=True)
+
+    # -- the rules -------------------------------------------------------------------------
+    def _preferred(self, look: TableLookup) -> tuple[str, str]:
+        cur, h = self.mode, self.settings.hysteresis
+        other = WHEEL_WALKING if cur == NORMAL_DRIVING else NORMAL_DRIVING
+        av = {NORMAL_DRIVING: look.av_nd, WHEEL_WALKING: look.av_ww}
+        usable = {m: not math.isinf(av[m]) and m not in self._vetoes for m in av}
+        if not usable[cur] and not usable[other]:
+            return STOP, "neither mode makes progress in this cell"
+        if not usable[cur]:
+            return other, (f"{SHORT[cur]} makes no progress here" if math.isinf(av[cur]) else
+                           f"{SHORT[cur]} made no progress here (odometry)")
+        if not usable[other]:
+            return cur, f"{SHORT[other]} makes no progress here"
+        margin = av[WHEEL_WALKING] - av[NORMAL_DRIVING]
+        if av[other] < av[cur] * (1.0 - h):
+            return other, (f"{SHORT[other]} cheaper by {abs(margin):.1f} A s/m "
+                           f"(BLM {margin:+.1f}, hysteresis {h:.0%})")
+        return cur, f"BLM {margin:+.1f} A s/m"
+
+    def _consider(self, t: float, candidate: str, why: str, look: TableLookup) -> Decision:
+        s = self.settings
+        p = self._pending
+        if p is None or p.mode != candidate:
+            p = self._pending = _Pending(candidate, t)
+        else:
+            p.count += 1
+        target = SHORT[candidate]
+        if t - p.since < s.confirm_s - 1e-9 or p.count < MIN_CONFIRM_ESTIMATES:
+            return self._decision(t, False, f"{target} preferred, confirming ({t - p.since:.1f}"
+                                  f" of {s.confirm_s:.1f} s, {p.count} estimate(s)): {why}",
+                                  look)
+        dwell_left = self._switched_at + s.min_dwell_s - t
+        if dwell_left > 1e-9:
+            return self._decision(t, False, f"{target} preferred, holding {SHORT[self.mode]} "
+                                  f"for the minimum dwell ({dwell_left:.1f} s left): {why}",
+                                  look)
+        verb = "stopping" if candidate == STOP else f"switch to {target}"
+        return self._switch(t, candidate, f"{verb}: {why}", look)
+
+    def _switch(self, t: float, mode: str, reason: str, look: TableLookup | None) -> Decision:
+        self.mode, self._switched_at, self._pending = mode, t, None
+        return self._decision(t, True, reason, look)
+
+    def _decision(self, t: float, switched: bool, reason: str, look: TableLookup | None,
+                  request_step: bool = False) -> Decision:
+        return Decision(t, self.mode, switched, reason, self.active_mode, look, request_step)
+
+
+def _av(value: float) -> str:
+    return "inf (no progress)" if math.isinf(value) else f"{value:.1f}"
