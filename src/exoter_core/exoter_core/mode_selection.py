@@ -9,7 +9,9 @@ A s/m). It switches when
 * the other mode is cheaper by more than ``hysteresis`` (a fraction of the current mode's
   AV), or the current mode makes no progress in the table and the other does;
 * and this has held for ``confirm_s`` over at least two estimates (one noisy estimate or a
-  rover straddling a boundary does not switch);
+  rover straddling a boundary does not switch): an estimate for which the current mode is
+  the cheaper one cancels a pending switch, one inside the hysteresis band neither confirms
+  nor cancels it;
 * and ``min_dwell_s`` has passed since the last switch.
 
 In a cell where neither mode makes progress it commands ``stop`` and says why. The table
@@ -145,6 +147,10 @@ class ModeSelector:
         costs = (f"sigma {est.sigma:.3f}, slope {est.slope_deg:.1f} deg -> {where}: "
                  f"AV_ND {_av(look.av_nd)}, AV_WW {_av(look.av_ww)} A s/m")
         if candidate == self.mode:
+            if self._pending is not None and why.startswith("within"):
+                # inside the band: neither a reason to switch nor evidence against it
+                return self._decision(est.t, False, f"stay in {SHORT[self.mode]} ({why}, "
+                                      f"{SHORT[self._pending.mode]} pending); {costs}", look)
             self._pending = None
             return self._decision(est.t, False, f"stay in {SHORT[self.mode]} ({why}); {costs}",
                                   look)
@@ -202,15 +208,20 @@ class ModeSelector:
         usable = {m: not math.isinf(av[m]) and m not in self._vetoes for m in av}
         if not usable[cur] and not usable[other]:
             return STOP, "neither mode makes progress in this cell"
+        def stuck(m: str) -> str:
+            return (f"{SHORT[m]} makes no progress here" if math.isinf(av[m]) else
+                    f"{SHORT[m]} made no progress here (odometry)")
+
         if not usable[cur]:
-            return other, (f"{SHORT[cur]} makes no progress here" if math.isinf(av[cur]) else
-                           f"{SHORT[cur]} made no progress here (odometry)")
+            return other, stuck(cur)
         if not usable[other]:
-            return cur, f"{SHORT[other]} makes no progress here"
+            return cur, stuck(other)
         margin = av[WHEEL_WALKING] - av[NORMAL_DRIVING]
         if av[other] < av[cur] * (1.0 - h):
             return other, (f"{SHORT[other]} cheaper by {abs(margin):.1f} A s/m "
                            f"(BLM {margin:+.1f}, hysteresis {h:.0%})")
+        if av[other] < av[cur]:
+            return cur, f"within the hysteresis: BLM {margin:+.1f} A s/m"
         return cur, f"BLM {margin:+.1f} A s/m"
 
     def _consider(self, t: float, candidate: str, why: str, look: TableLookup) -> Decision:
