@@ -1,0 +1,150 @@
+"""A course traverse in one process: the same cores as the node graph, no DDS.
+
+Per control tick (the planner's rate): the simulation's state goes to the planner core, its
+gait state and the sensor readings to the slip estimator's pipeline (exactly the node's
+:class:`~exoter_slip_estimator.pipeline.EstimatorPipeline`), the estimates, the active mode
+and the odometry pose to the mode selector core; a switch becomes the planner's requested
+mode, a request for an accelerated step goes to the planner. ``mode`` fixed (normal driving
+or wheel walking) runs the same loop without the selector: the fixed-mode baselines.
+
+This is what the tests and a quick look at a course use; ``make demo`` runs the node graph
+(``exoter run config/scenarios/demo.yaml``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from exoter_core.blm_table import BlmTable
+from exoter_core.config import ProjectConfig
+from exoter_core.course import Course
+from exoter_core.gait import NORMAL_DRIVING, STOP, WHEEL_WALKING, GaitPlanner
+from exoter_core.mode_selection import Decision, ModeEstimate, ModeSelector, SelectorSettings
+from exoter_core.protocols import STUCK_SPEED_MPS
+from exoter_core.sim import ExoterSim, SimSettings
+from exoter_core.slip_correction import SlipCorrection
+from exoter_core.slip_estimation import Pose2D, yaw_of
+from exoter_planner.conversions import gait_state_values
+from exoter_slip_estimator.pipeline import (
+    SOURCE_ND,
+    EstimatorPipeline,
+    SlipEstimate,
+    TickInput,
+    gait_sample,
+    joint_sample,
+)
+
+ADAPTIVE = "adaptive"
+
+
+@dataclass
+class TraverseResult:
+    mode: str  # ADAPTIVE or the fixed mode
+    ended_by: str  # "course_end" | "no_progress" | "duration" | "stopped"
+    t: np.ndarray  # s, per control tick
+    x: np.ndarray  # m, base_link
+    total_current: np.ndarray  # A
+    charge: np.ndarray  # A s, cumulative
+    active_mode: list[str]
+    estimates: list[SlipEstimate] = field(default_factory=list)
+    decisions: list[Decision] = field(default_factory=list)
+
+    @property
+    def completed(self) -> bool:
+        return self.ended_by == "course_end"
+
+    @property
+    def distance_m(self) -> float:
+        return float(self.x[-1] - self.x[0])
+
+    @property
+    def duration_s(self) -> float:
+        return float(self.t[-1] - self.t[0])
+
+    @property
+    def charge_as(self) -> float:
+        return float(self.charge[-1] - self.charge[0])
+
+    @property
+    def as_per_m(self) -> float:
+        d = self.distance_m
+        return self.charge_as / d if d > 0 else math.inf
+
+    @property
+    def switches(self) -> list[Decision]:
+        return [d for d in self.decisions if d.switched]
+
+
+def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTable,
+                 correction: SlipCorrection | None, max_duration_s: float,
+                 selector_settings: SelectorSettings | None = None,
+                 no_progress_s: float = 30.0, seed: int = 0,
+                 accelerated_step_factor: float = 1.0) -> TraverseResult:
+    """Drive ``course`` until the base passes its end, makes no progress for
+    ``no_progress_s``, the selector stops it, or ``max_duration_s`` passes."""
+    if mode not in (ADAPTIVE, NORMAL_DRIVING, WHEEL_WALKING):
+        raise ValueError(f"mode must be {ADAPTIVE}, {NORMAL_DRIVING} or {WHEEL_WALKING}, "
+                         f"got {mode!r}")
+    from exoter_core.slip_campaign import with_accelerated_steps
+
+    cfg = with_accelerated_steps(config, accelerated_step_factor, 0)
+    planner = GaitPlanner(cfg)
+    pipeline = EstimatorPipeline(cfg.rover, correction=correction)
+    selector = (ModeSelector(table, selector_settings or SelectorSettings())
+                if mode == ADAPTIVE else None)
+    planner.request_mode(selector.mode if selector else mode)
+    period = 1.0 / cfg.locomotion.planner.control_rate
+    ts, xs, cur, charge, active = [], [], [], [], []
+    estimates: list[SlipEstimate] = []
+    decisions: list[Decision] = []
+    ended_by = "duration"
+    window = int(round(no_progress_s / period))
+    with ExoterSim(cfg, settings=SimSettings(seed=seed), ground=course.ground()) as sim:
+        for _ in range(int(round(max_duration_s / period)) + 1):
+            s = sim.state()
+            joints = dict(zip(s.joint_names, s.position.tolist(), strict=True))
+            out = planner.update(s.t, joints)
+            pose = Pose2D(float(s.base_position[0]), float(s.base_position[1]),
+                          yaw_of(tuple(s.base_orientation_xyzw)))
+            ts.append(s.t)
+            xs.append(pose.x)
+            cur.append(float(np.sum(s.drive_current)))
+            charge.append(float(np.sum(s.drive_charge)))
+            active.append(out.state.active_mode)
+            tick = TickInput(s.t, gait_sample(gait_state_values(out.state)),
+                             joint_sample(s.joint_names, s.position.tolist(),
+                                          s.effort.tolist()),
+                             pose, tuple(float(a) for a in s.imu_linear_acceleration))
+            new = pipeline.update(tick)
+            estimates.extend(new)
+            if selector is not None:
+                selector.on_active_mode(s.t, out.state.active_mode)
+                made = [selector.on_estimate(_mode_estimate(e)) for e in new]
+                made += [selector.on_pose(s.t, pose.x, pose.y), selector.tick(s.t)]
+                for d in (d for d in made if d is not None):
+                    decisions.append(d)
+                    if d.switched:
+                        planner.request_mode(d.mode)
+                    if d.request_step:
+                        planner.request_accelerated_step()
+                if selector.mode == STOP and out.state.active_mode == STOP:
+                    ended_by = "stopped"
+                    break
+            if pose.x >= course.end_x:
+                ended_by = "course_end"
+                break
+            if len(xs) > window and xs[-1] - xs[-1 - window] < STUCK_SPEED_MPS * no_progress_s:
+                ended_by = "no_progress"
+                break
+            sim.set_velocity_targets(out.targets)
+            sim.advance(period)
+    return TraverseResult(mode, ended_by, np.array(ts), np.array(xs), np.array(cur),
+                          np.array(charge), active, estimates, decisions)
+
+
+def _mode_estimate(est: SlipEstimate) -> ModeEstimate:
+    mode = NORMAL_DRIVING if est.source == SOURCE_ND else WHEEL_WALKING
+    return ModeEstimate(est.t, mode, est.valid, est.sigma, est.slope_deg, est.reason)

@@ -1,0 +1,59 @@
+"""The closed loop in one process (sim, planner, estimator pipeline, selector cores)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from exoter_bringup.traverse import ADAPTIVE, run_traverse
+from exoter_core.blm_table import load_blm_table
+from exoter_core.config import load_project_config
+from exoter_core.course import load_course
+from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
+
+# hard flat ground, then loose soil (terrain 5) at 6 deg: in the BLM table normal driving
+# stalls there and wheel walking climbs
+TWO_SEGMENTS = """name: hard_then_loose_slope
+start_x_m: -1.0
+segments:
+  - {length_m: 1.5, terrain: 1, slope_deg: 0.0}
+  - {length_m: 3.0, terrain: 5, slope_deg: 6.0}
+"""
+
+
+@pytest.fixture(scope="module")
+def setup(tmp_path_factory):
+    config = load_project_config()
+    path = Path(tmp_path_factory.mktemp("course")) / "two.yaml"
+    path.write_text(TWO_SEGMENTS)
+    return (config, load_course(path, config),
+            load_blm_table(config.config_dir / "blm_table.yaml"),
+            SlipCorrection.load(config.config_dir / CORRECTION_FILE))
+
+
+def test_adaptive_run_switches_once_to_wheel_walking_on_the_loose_slope(setup):
+    config, course, table, correction = setup
+    run = run_traverse(config, course, ADAPTIVE, table, correction, max_duration_s=25.0)
+    assert [d.mode for d in run.switches] == ["wheel_walking"]
+    (switch,) = run.switches
+    x_at_switch = run.x[int(round(switch.t * 50))]
+    assert x_at_switch > 0.5  # on the slope (it starts at x = 0.5)
+    assert "terrain 5" in switch.reason or "terrains 4 and 5" in switch.reason
+    assert run.active_mode[-1] == "wheel_walking"
+    assert any(d.request_step for d in run.decisions)  # it asked for accelerated steps
+    assert run.ended_by == "duration" and run.x[-1] > x_at_switch + 0.2  # and climbs
+
+
+def test_fixed_normal_driving_stalls_on_the_loose_slope(setup):
+    config, course, table, correction = setup
+    run = run_traverse(config, course, "normal_driving", table, correction,
+                       max_duration_s=60.0, no_progress_s=10.0)
+    assert run.ended_by == "no_progress" and not run.decisions
+    assert 0.5 < run.x[-1] < 1.0
+
+
+def test_unknown_mode_is_refused(setup):
+    config, course, table, correction = setup
+    with pytest.raises(ValueError, match="adaptive"):
+        run_traverse(config, course, "crawl", table, correction, 1.0)
