@@ -1,0 +1,155 @@
+"""The mode selector node's ROS parameters: declaration (with descriptors) and validation.
+
+All parameters are read once at start-up (read-only). Values come from defaults, a
+``--params-file`` (config/exoter_mode_selector.yaml) or ``-p name:=value`` overrides. The
+selector's settings are checked by :class:`~exoter_core.mode_selection.SelectorSettings`
+(:class:`~exoter_core.mode_selection.SelectorSettingsError` names the parameter). From the
+config folder the node reads only the BLM table: never the terrains or the soil parameters.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from rclpy.node import Node
+
+from exoter_core.blm_table import BLM_TABLE_FILE, BlmTable, load_blm_table
+from exoter_core.config import ConfigError, default_config_dir
+from exoter_core.mode_selection import SelectorSettings
+from exoter_ros_common.parameters import DOUBLE, STRING, declare
+
+_DEFAULTS = SelectorSettings()
+
+# name: (default, type, description, (lo, hi) for doubles or None)
+PARAMETERS: dict[str, tuple[Any, int, str, tuple[float, float] | None]] = {
+    "table_file": (
+        "",
+        STRING,
+        f"the BLM table (written by `exoter campaign modes`); '' = <config_dir>/{BLM_TABLE_FILE}",
+        None,
+    ),
+    "config_dir": (
+        "",
+        STRING,
+        f"project config folder (only {BLM_TABLE_FILE} is read from it); '' = the default "
+        "(EXOTER_CONFIG_DIR, source tree or share)",
+        None,
+    ),
+    "initial_mode": (
+        _DEFAULTS.initial_mode,
+        STRING,
+        "the mode commanded on /locomotion_mode at start: normal_driving | wheel_walking",
+        None,
+    ),
+    "hysteresis": (
+        _DEFAULTS.hysteresis,
+        DOUBLE,
+        "switch only when the other mode is cheaper by this fraction of the current mode's AV "
+        "(A s/m); in [0, 1)",
+        None,
+    ),
+    "confirm_s": (
+        _DEFAULTS.confirm_s,
+        DOUBLE,
+        "the switch condition must hold for this long (s, estimate time) and over at least "
+        "two estimates; >= 0",
+        None,
+    ),
+    "min_dwell_s": (
+        _DEFAULTS.min_dwell_s,
+        DOUBLE,
+        "minimum time between two switches (s); >= 0",
+        None,
+    ),
+    "stale_after_s": (
+        _DEFAULTS.stale_after_s,
+        DOUBLE,
+        "wheel walking: without a valid step estimate for this long (s) the selector asks "
+        "the planner for an accelerated step; >= 0",
+        None,
+    ),
+    "request_interval_s": (
+        _DEFAULTS.request_interval_s,
+        DOUBLE,
+        "at most one accelerated-step request per this many seconds; >= 0",
+        None,
+    ),
+    "progress_window_s": (
+        _DEFAULTS.progress_window_s,
+        DOUBLE,
+        "odometry window (s) over which a mode must advance at least the table's stuck speed, "
+        "else it is vetoed; > 0",
+        None,
+    ),
+    "veto_distance_m": (
+        _DEFAULTS.veto_distance_m,
+        DOUBLE,
+        "a mode vetoed for no progress stays vetoed until the rover is this far (m) from "
+        "where it was vetoed; >= 0",
+        None,
+    ),
+    "tick_rate_hz": (
+        2.0,
+        DOUBLE,
+        "rate of the timer (node clock: simulation time with use_sim_time) that checks for a "
+        "stale wheel-walking estimate (Hz)",
+        (0.1, 100.0),
+    ),
+}
+
+
+@dataclass(frozen=True)
+class SelectorNodeSettings:
+    table_file: str
+    config_dir: str
+    tick_rate_hz: float
+    selector: SelectorSettings
+
+
+def declare_and_read(node: Node) -> SelectorNodeSettings:
+    """Declare every parameter on ``node`` and return the validated settings.
+
+    Raises :class:`ConfigError` (a bad type or range) or
+    :class:`~exoter_core.mode_selection.SelectorSettingsError` with a one-line message naming
+    the parameter.
+    """
+    values: dict[str, Any] = {}
+    for name, (default, ptype, description, value_range) in PARAMETERS.items():
+        values[name] = declare(node, name, default, ptype, description, value_range)
+    return settings_of(values)
+
+
+def settings_of(values: dict[str, Any]) -> SelectorNodeSettings:
+    """The node settings from parameter values by name (SelectorSettingsError if one of the
+    selector's is out of range)."""
+    selector = SelectorSettings(
+        hysteresis=values["hysteresis"],
+        confirm_s=values["confirm_s"],
+        min_dwell_s=values["min_dwell_s"],
+        stale_after_s=values["stale_after_s"],
+        request_interval_s=values["request_interval_s"],
+        progress_window_s=values["progress_window_s"],
+        veto_distance_m=values["veto_distance_m"],
+        initial_mode=values["initial_mode"],
+    )
+    return SelectorNodeSettings(values["table_file"], values["config_dir"],
+                                values["tick_rate_hz"], selector)
+
+
+def table_path(settings: SelectorNodeSettings) -> Path:
+    """``table_file``, or ``blm_table.yaml`` in ``config_dir`` (or the default config folder)."""
+    if settings.table_file:
+        return Path(settings.table_file).expanduser()
+    cdir = Path(settings.config_dir).expanduser() if settings.config_dir else default_config_dir()
+    if not cdir.is_dir():
+        raise ConfigError(f"config folder not found: {cdir}")
+    return cdir / BLM_TABLE_FILE
+
+
+def load_table(settings: SelectorNodeSettings) -> tuple[BlmTable, Path]:
+    """The BLM table and where it was read from; BlmTableError (a ConfigError) names the file
+    and the problem."""
+    path = table_path(settings)
+    return load_blm_table(path), path

@@ -1,0 +1,227 @@
+"""exoter_mode_selector: the rclpy shell around exoter_core's mode selector.
+
+Subscribes:
+  /slip_estimator/estimate  diagnostic_msgs/DiagnosticArray  the slip estimator's estimates
+                            (RELIABLE, KEEP_LAST 100, VOLATILE); the time of an estimate is its
+                            header stamp
+  /planner/active_mode      std_msgs/String  the mode the planner executes (RELIABLE,
+                            TRANSIENT_LOCAL, depth 1); taken at the node clock's time
+  /odom                     nav_msgs/Odometry  the body pose, for the progress check (RELIABLE,
+                            KEEP_LAST 50, VOLATILE); the time of a pose is its header stamp
+Publishes:
+  /locomotion_mode          std_msgs/String  the commanded mode: normal_driving |
+                            wheel_walking | stop (RELIABLE, TRANSIENT_LOCAL, depth 1): the
+                            initial mode at start, then on every switch
+  /mode_selector/decision   diagnostic_msgs/DiagnosticArray  every decision with its reason
+                            (RELIABLE, KEEP_LAST 100, VOLATILE); one at start ("initial mode")
+Calls:
+  /planner/request_accelerated_step  std_srvs/Trigger  asynchronously, when the selector wants
+                            a wheel-walking step estimate (none valid since walking began, or
+                            none for ``stale_after_s``), at most every ``request_interval_s``;
+                            not available: a (throttled) warning, never a block
+Parameters (read-only, config/exoter_mode_selector.yaml; :mod:`.parameters`):
+  table_file          the BLM table; '' = <config_dir>/blm_table.yaml
+  config_dir          '' = the default config folder (exoter_core.config.default_config_dir)
+  initial_mode        normal_driving | wheel_walking (default normal_driving)
+  hysteresis          0.2: the other mode must be cheaper by this fraction of AV_current
+  confirm_s           1.0 s (and >= 2 estimates) before a switch
+  min_dwell_s         8.0 s between two switches
+  stale_after_s       6.0 s without a valid step estimate in WW: request an accelerated step
+  request_interval_s  4.0 s between two requests at least
+  progress_window_s   15.0 s odometry window of the no-progress veto
+  veto_distance_m     0.3 m the rover must move before a vetoed mode is allowed again
+  tick_rate_hz        2.0 Hz timer on the node clock (simulation time with use_sim_time)
+
+Selection (:mod:`exoter_core.mode_selection` over :mod:`exoter_core.blm_table`): each valid
+estimate of the mode the rover is in (and has been in since before the estimate) is looked up
+in the BLM table, and the two modes are compared by Eq. 23 with hysteresis, confirmation and
+a minimum dwell; a mode that makes no progress on /odom is vetoed; ``stop`` when neither mode
+can move. A bad table or an out-of-range parameter is a start-up error: one line on stderr,
+exit code 2. Malformed input messages and an unknown active mode are logged (throttled) and
+ignored. The node never reads the simulation's terrain or soil parameters: only the table.
+
+/mode_selector/decision: a DiagnosticArray (header.stamp = the decision's time: the estimate's
+or pose's stamp, or the node clock's time for a timer decision) with one DiagnosticStatus,
+name ``exoter_mode_selector``, hardware_id ``exoter``, level OK (WARN when the commanded mode
+is ``stop``), message = the reason, and these KeyValue pairs (strings; numbers as Python float
+text, "inf" for a mode that makes no progress; "" for the table keys of a decision without a
+table lookup: a timer request, a no-progress veto, the initial decision):
+
+  mode               the commanded mode after the decision
+  switched           true | false: the commanded mode changed now (then /locomotion_mode too)
+  active_mode        the planner's active mode as last reported ("" before the first)
+  request_step       true | false: an accelerated step is requested now
+  sigma              the slip looked up
+  slope_deg          the slope used (clamped to the table's range)
+  terrain_coord      u: the estimate's place along the table's terrains (0 = the first)
+  saturated          true | false: the slip is at or above the table's largest at the slope
+  nearest_terrain    terrain id of the nearest grid cell
+  nearest_slope_deg  slope of the nearest grid cell
+  av_nd, av_ww       each mode's interpolated AV (A s/m)
+  blm_as_per_m       Eq. 23, AV_WW - AV_ND (A s/m; nan when neither mode makes progress)
+  reason             why (the status message, repeated)
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from typing import Any
+
+from diagnostic_msgs.msg import DiagnosticArray
+from nav_msgs.msg import Odometry
+from rclpy.node import Node
+from rclpy.task import Future
+from std_msgs.msg import String
+from std_srvs.srv import Trigger
+
+from exoter_core.config import ConfigError
+from exoter_core.mode_selection import Decision, ModeSelector, SelectorSettingsError
+from exoter_ros_common.node_main import run_node
+from exoter_ros_common.qos import LATCHED_QOS, reliable
+from exoter_ros_common.stamps import stamp_seconds
+
+from . import conversions
+from .parameters import SelectorNodeSettings, declare_and_read, load_table
+
+NODE_NAME = "exoter_mode_selector"
+LOG_THROTTLE_S = 2.0  # wall seconds between repeated warnings of one kind
+# An estimate stamped this far from the node clock while use_sim_time is false: the stamps are
+# simulation time and the node runs on wall time (the selector would ignore every estimate).
+CLOCK_MISMATCH_S = 3600.0
+ESTIMATE_TOPIC = "/slip_estimator/estimate"
+ACTIVE_MODE_TOPIC = "/planner/active_mode"
+ODOM_TOPIC = "/odom"
+MODE_TOPIC = "/locomotion_mode"
+DECISION_TOPIC = "/mode_selector/decision"
+STEP_SERVICE = "/planner/request_accelerated_step"
+ESTIMATE_QOS = reliable(100)
+ODOM_QOS = reliable(50)
+DECISION_QOS = reliable(100)
+
+
+class ModeSelectorNode(Node):
+    """Feeds the selector its inputs and publishes (and acts on) its decisions."""
+
+    def __init__(self) -> None:
+        super().__init__(NODE_NAME)
+        self.settings: SelectorNodeSettings = declare_and_read(self)
+        s = self.settings
+        table, path = load_table(s)
+        self.selector = ModeSelector(table, s.selector)
+        self._clock_checked = False
+        self._mode_pub = self.create_publisher(String, MODE_TOPIC, LATCHED_QOS)
+        self._decision_pub = self.create_publisher(DiagnosticArray, DECISION_TOPIC,
+                                                   DECISION_QOS)
+        self._step_client = self.create_client(Trigger, STEP_SERVICE)
+        self.create_subscription(DiagnosticArray, ESTIMATE_TOPIC, self._on_estimate,
+                                 ESTIMATE_QOS)
+        self.create_subscription(String, ACTIVE_MODE_TOPIC, self._on_active_mode, LATCHED_QOS)
+        self.create_subscription(Odometry, ODOM_TOPIC, self._on_odom, ODOM_QOS)
+        # The node clock: simulation time when use_sim_time is set (the timer then runs with
+        # /clock), wall time otherwise.
+        self.create_timer(1.0 / s.tick_rate_hz, self._on_tick)
+        sel = s.selector
+        self.get_logger().info(
+            f"BLM table {path}: terrains {list(table.terrain_ids)}, slopes "
+            f"{list(table.slopes_deg)} deg; hysteresis {sel.hysteresis}, confirm "
+            f"{sel.confirm_s} s, dwell {sel.min_dwell_s} s, stale after {sel.stale_after_s} s")
+        self._start()
+
+    # -- start -----------------------------------------------------------------------------
+    def _start(self) -> None:
+        mode = self.selector.mode
+        self._mode_pub.publish(String(data=mode))
+        decision = Decision(self._now(), mode, False,
+                            f"initial mode {mode} (parameter initial_mode)",
+                            self.selector.active_mode)
+        self._decision_pub.publish(conversions.decision_msg(decision))
+        self.get_logger().info(f"initial mode {mode} on {MODE_TOPIC}")
+
+    def _now(self) -> float:
+        """The node clock's time in seconds, read like a stamp (sec + nanosec / 1e9)."""
+        return stamp_seconds(self.get_clock().now().to_msg())
+
+    # -- inputs ----------------------------------------------------------------------------
+    def _on_estimate(self, msg: DiagnosticArray) -> None:
+        try:
+            est = conversions.mode_estimate_of(msg)
+        except conversions.EstimateMessageError as exc:
+            self.get_logger().warning(f"ignored a malformed {ESTIMATE_TOPIC} message: {exc}",
+                                      throttle_duration_sec=LOG_THROTTLE_S)
+            return
+        if not self._clock_checked:
+            self._clock_checked = True
+            self._check_clock(est.t)
+        self._handle(self.selector.on_estimate(est))
+
+    def _check_clock(self, t: float) -> None:
+        now = self._now()
+        if (abs(now - t) > CLOCK_MISMATCH_S
+                and not self.get_parameter("use_sim_time").value):
+            self.get_logger().warning(
+                f"{ESTIMATE_TOPIC} is stamped t = {t:.3f} s but the node clock reads "
+                f"{now:.3f} s: estimates older than the planner's active mode are ignored; "
+                "run with use_sim_time:=true in a simulation")
+
+    def _on_active_mode(self, msg: String) -> None:
+        previous = self.selector.active_mode
+        try:
+            self.selector.on_active_mode(self._now(), msg.data)
+        except ValueError as exc:
+            self.get_logger().warning(f"ignored {ACTIVE_MODE_TOPIC}: {exc}",
+                                      throttle_duration_sec=LOG_THROTTLE_S)
+            return
+        if self.selector.active_mode != previous:
+            self.get_logger().info(f"planner active mode {msg.data}")
+
+    def _on_odom(self, msg: Odometry) -> None:
+        t, x, y = conversions.pose_of(msg)
+        if not (math.isfinite(x) and math.isfinite(y)):
+            self.get_logger().warning(f"ignored {ODOM_TOPIC} with a non-finite position",
+                                      throttle_duration_sec=LOG_THROTTLE_S)
+            return
+        self._handle(self.selector.on_pose(t, x, y))
+
+    def _on_tick(self) -> None:
+        self._handle(self.selector.tick(self._now()))
+
+    # -- outputs ---------------------------------------------------------------------------
+    def _handle(self, decision: Decision | None) -> None:
+        if decision is None:
+            return
+        self._decision_pub.publish(conversions.decision_msg(decision))
+        if decision.switched:
+            self._mode_pub.publish(String(data=decision.mode))
+            self.get_logger().info(f"t = {decision.t:.3f} s: {decision.mode}: "
+                                   f"{decision.reason}")
+        if decision.request_step:
+            self._request_step(decision)
+
+    def _request_step(self, decision: Decision) -> None:
+        if not self._step_client.service_is_ready():
+            self.get_logger().warning(
+                f"{STEP_SERVICE} is not available: no accelerated step requested "
+                f"(t = {decision.t:.3f} s)", throttle_duration_sec=LOG_THROTTLE_S)
+            return
+        future = self._step_client.call_async(Trigger.Request())
+        future.add_done_callback(lambda f, t=decision.t: self._on_step_response(f, t))
+        self.get_logger().info(f"t = {decision.t:.3f} s: {decision.reason}")
+
+    def _on_step_response(self, future: Future, t: float) -> None:
+        exc = future.exception()
+        result: Any = None if exc is not None else future.result()
+        if result is None or not result.success:
+            why = exc if exc is not None else (result.message if result else "no response")
+            self.get_logger().warning(f"{STEP_SERVICE} (requested at t = {t:.3f} s) refused: "
+                                      f"{why}", throttle_duration_sec=LOG_THROTTLE_S)
+
+
+def main(args: list[str] | None = None) -> int:
+    """Run until SIGINT or SIGTERM; 0 on a normal stop, 2 on a bad parameter or table."""
+    return run_node(NODE_NAME, ModeSelectorNode, args,
+                    startup_errors=(ConfigError, SelectorSettingsError))
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,231 @@
+"""exoter_mode_selector over DDS, alone on its own domain: the test plays the slip estimator,
+the planner (its active mode and its accelerated-step service) and the simulation's /clock.
+
+The node is started as `ros2 run exoter_mode_selector exoter_mode_selector` would start it
+(`start_ros2_run`), with use_sim_time, so its timer runs on the test's /clock.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Iterator
+from pathlib import Path
+
+import pytest
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from ros_helpers import REPO_ROOT, NodeProcess, ParamValue, TestNode, start_ros2_run
+from rosgraph_msgs.msg import Clock
+from std_msgs.msg import String
+from std_srvs.srv import Trigger
+
+from exoter_core.blm_table import BlmTable, TableLookup, load_blm_table
+from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING
+from exoter_core.mode_selection import ModeEstimate, ModeSelector
+from exoter_mode_selector.conversions import LOOKUP_KEYS, decision_values, parse_decision
+from exoter_ros_common.qos import LATCHED_QOS, reliable
+from exoter_ros_common.stamps import ns_to_stamp, stamp_ns, stamp_seconds
+from exoter_slip_estimator.conversions import estimate_msg
+from exoter_slip_estimator.pipeline import SOURCE_ND, SlipEstimate
+
+pytestmark = [pytest.mark.graph, pytest.mark.timeout(90)]
+
+PACKAGE = "exoter_mode_selector"
+PARAMS_FILE = REPO_ROOT / "config" / "exoter_mode_selector.yaml"
+TABLE_FILE = REPO_ROOT / "config" / "blm_table.yaml"
+T0_NS = 100_000_000_000  # simulation-like time: the run is at 100 s
+PERIOD_NS = 100_000_000  # one estimate (and one /clock) per 0.1 s of simulation time
+DISCOVERY_S = 20.0
+
+
+def nd_stuck_point(table: BlmTable) -> tuple[float, float, TableLookup]:
+    """A slip and slope where the table says normal driving is stuck and walking moves."""
+    for sigma, slope in [(0.999, 6.0), *((0.999, s) for s in table.slopes_deg)]:
+        look = table.lookup(sigma, slope)
+        if look.nd_stuck and not look.ww_stuck:
+            return sigma, slope, look
+    pytest.fail(f"{TABLE_FILE} has no cell where ND is stuck and WW moves")
+
+
+class Planner:
+    """The test side: /clock, estimates, the planner's active mode and step service; the
+    selector's /locomotion_mode and decisions."""
+
+    def __init__(self, node: TestNode) -> None:
+        self.node = node
+        n = node.node
+        self.t_ns = T0_NS
+        self.modes: list[str] = []
+        self.decisions: list[tuple[int, dict[str, str]]] = []
+        self.step_requests: list[float] = []  # the /clock time of each request
+        self.clock_pub = n.create_publisher(Clock, "/clock", reliable(10))
+        self.active_pub = n.create_publisher(String, "/planner/active_mode", LATCHED_QOS)
+        self.estimate_pub = n.create_publisher(DiagnosticArray, "/slip_estimator/estimate",
+                                               reliable(100))
+        n.create_subscription(String, "/locomotion_mode", lambda m: self.modes.append(m.data),
+                              LATCHED_QOS)
+        self.decision_sub = n.create_subscription(
+            DiagnosticArray, "/mode_selector/decision",
+            lambda m: self.decisions.append((stamp_ns(m.header.stamp), parse_decision(m))),
+            reliable(1000))
+        n.create_service(Trigger, "/planner/request_accelerated_step", self._on_step)
+
+    def _on_step(self, request: Trigger.Request, response: Trigger.Response
+                 ) -> Trigger.Response:
+        self.step_requests.append(self.t)
+        response.success, response.message = True, "the next full step is accelerated"
+        return response
+
+    @property
+    def t(self) -> float:
+        return stamp_seconds(ns_to_stamp(self.t_ns))  # as the node reads a stamp
+
+    def advance(self) -> None:
+        """Simulation time moves on by one period (/clock)."""
+        self.t_ns += PERIOD_NS
+        self.clock_pub.publish(Clock(clock=ns_to_stamp(self.t_ns)))
+
+    def publish_estimate(self, sigma: float, slope_deg: float) -> None:
+        est = SlipEstimate(self.t, SOURCE_ND, True, "", sigma, rho=0.25, slope_deg=slope_deg)
+        self.estimate_pub.publish(estimate_msg(ns_to_stamp(self.t_ns), est))
+
+    def spin_until(self, predicate: Callable[[], object], timeout: float, what: str) -> object:
+        return self.node.spin_until(predicate, timeout, what)
+
+
+@pytest.fixture
+def planner(ros_domain_id: int) -> Iterator[Planner]:
+    with TestNode("mode_selector_test", ros_domain_id) as node:
+        yield Planner(node)
+
+
+@pytest.fixture
+def start_selector(tmp_path: Path, ros_domain_id: int) -> Iterator[Callable[..., NodeProcess]]:
+    started: list[NodeProcess] = []
+
+    def start(params: dict[str, ParamValue]) -> NodeProcess:
+        log = tmp_path / f"{PACKAGE}_{len(started)}.log"
+        proc = start_ros2_run(PACKAGE, PACKAGE, params, ros_domain_id, log, PARAMS_FILE)
+        started.append(proc)
+        return proc
+
+    yield start
+    for proc in started:
+        proc.stop()
+
+
+def test_stuck_normal_driving_switches_to_walking_and_requests_a_step(
+    start_selector, planner: Planner
+) -> None:
+    table = load_blm_table(TABLE_FILE)
+    sigma, slope, look = nd_stuck_point(table)
+    selector = start_selector({"use_sim_time": True})
+    n = planner.node.node
+    for pub in (planner.clock_pub, planner.active_pub, planner.estimate_pub):
+        planner.spin_until(lambda pub=pub: pub.get_subscription_count() > 0, DISCOVERY_S,
+                           f"the selector on {pub.topic_name}")
+    planner.spin_until(lambda: planner.decision_sub.get_publisher_count() > 0, DISCOVERY_S,
+                       "the selector's decision publisher")
+    planner.spin_until(lambda: planner.modes, DISCOVERY_S, "the latched initial mode")
+    assert planner.modes == [NORMAL_DRIVING]
+
+    # A malformed estimate is ignored with a warning; then steady ND estimates in a cell
+    # where ND is stuck, until the selector switches.
+    planner.advance()
+    planner.estimate_pub.publish(DiagnosticArray(status=[DiagnosticStatus(
+        name="exoter_slip_estimator", values=[KeyValue(key="source", value="flying")])]))
+    planner.active_pub.publish(String(data=NORMAL_DRIVING))
+    sent: list[int] = []
+
+    def estimate_until_switched() -> bool:
+        if any(v["switched"] == "true" for _, v in planner.decisions):
+            return True
+        planner.advance()
+        planner.publish_estimate(sigma, slope)
+        sent.append(planner.t_ns)
+        return False
+
+    planner.spin_until(estimate_until_switched, DISCOVERY_S, "a switch")
+    planner.spin_until(lambda: planner.modes[-1] == WHEEL_WALKING, 10.0,
+                       "wheel_walking on /locomotion_mode")
+    assert planner.modes == [NORMAL_DRIVING, WHEEL_WALKING]
+    decisions = [(t, v) for t, v in planner.decisions if not v["reason"].startswith("initial")]
+    t_sw, sw = next((t, v) for t, v in decisions if v["switched"] == "true")
+    assert (sw["mode"], sw["active_mode"], sw["request_step"]) == (
+        WHEEL_WALKING, NORMAL_DRIVING, "false")
+    assert sw["reason"].startswith("switch to WW: ND makes no progress here")
+    assert look.describe(table.terrain_ids) in sw["reason"], sw["reason"]  # the cell
+    assert (sw["sigma"], sw["slope_deg"], sw["av_nd"], sw["nearest_terrain"]) == (
+        repr(sigma), repr(look.slope_deg), "inf", str(look.nearest_cell[0]))
+    assert float(sw["av_ww"]) == look.av_ww
+    # Before it: one "confirming" decision per estimate, over confirm_s (1 s) of estimates.
+    before = [(t, v) for t, v in decisions if t < t_sw]
+    assert before and all(v["reason"].startswith("WW preferred, confirming")
+                          and v["switched"] == "false" for _, v in before)
+    assert t_sw - before[0][0] == 1_000_000_000
+    # The same estimates in-process (the selector saw the active mode before the first one
+    # it answered) give the same decisions, key for key.
+    core = ModeSelector(table)
+    core.on_active_mode(0.0, NORMAL_DRIVING)
+    in_process = []
+    for t_ns in (t for t in sent if before[0][0] <= t <= t_sw):
+        t = stamp_seconds(ns_to_stamp(t_ns))
+        d = core.on_estimate(ModeEstimate(t, NORMAL_DRIVING, True, sigma, slope))
+        in_process.append((t_ns, decision_values(d)))
+    assert [(t, v) for t, v in decisions if t <= t_sw] == in_process
+
+    # The planner walks: with no step estimate yet, the timer (on /clock) asks for one.
+    planner.spin_until(lambda: n.count_clients("/planner/request_accelerated_step") > 0,
+                       DISCOVERY_S, "the selector's step client")
+    for _ in range(10):
+        planner.advance()
+        planner.node.spin_once(0.02)
+    walking_since = planner.t
+    planner.active_pub.publish(String(data=WHEEL_WALKING))
+
+    def requested() -> bool:
+        if planner.step_requests and any(v["request_step"] == "true"
+                                         for _, v in planner.decisions):
+            return True
+        planner.advance()
+        return False
+
+    planner.spin_until(requested, DISCOVERY_S, "an accelerated-step request")
+    t_req, req = next((t, v) for t, v in planner.decisions if v["request_step"] == "true")
+    assert (req["mode"], req["active_mode"], req["switched"]) == (
+        WHEEL_WALKING, WHEEL_WALKING, "false")
+    assert req["reason"].endswith(": requesting an accelerated step"), req["reason"]
+    assert all(req[k] == "" for k in LOOKUP_KEYS)
+    # a timer decision on simulation time, between the walking report and the service call
+    assert walking_since - 0.5 <= t_req / 1e9 <= planner.step_requests[0] + 1e-9
+    assert planner.modes[-1] == WHEEL_WALKING
+
+    out = selector.output()
+    assert "ignored a malformed /slip_estimator/estimate message: estimate source = " \
+           "'flying'" in out, out
+    assert "switch to WW" in out and "requesting an accelerated step" in out
+    assert "Traceback" not in out and selector.poll() is None
+    assert selector.stop() == 0, out
+
+
+@pytest.mark.parametrize(
+    ("params", "message"),
+    [
+        ({}, r"error: {table}: missing key 'cells'"),
+        ({"hysteresis": 1.5}, r"error: hysteresis = 1.5 must be in \[0, 1\)"),
+        ({"initial_mode": "stop"}, r"error: initial_mode = 'stop' must be normal_driving or "),
+        ({"tick_rate_hz": 0.0}, r"error: parameter 'tick_rate_hz' = 0.0 is outside"),
+    ],
+    ids=["table", "hysteresis", "initial-mode", "tick-rate"],
+)
+def test_bad_table_or_parameter_exits_2_with_one_line(start_selector, tmp_path: Path, params,
+                                                       message) -> None:
+    bad = tmp_path / "blm_table.yaml"
+    bad.write_text("terrains:\n- id: 1\n- id: 2\nslopes_deg: [0.0, 3.0]\n")
+    if not params:  # the bad table
+        params = {"table_file": str(bad)}
+    selector = start_selector(params)
+    rc = selector.wait(20.0)
+    out = selector.output()
+    assert rc == 2, out
+    selector.wait_for_output(message.format(table=re.escape(str(bad))), 1.0)
+    assert "Traceback" not in out and len(out.strip().splitlines()) == 1, out
