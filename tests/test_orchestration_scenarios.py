@@ -53,6 +53,17 @@ def _with(**changes: Any) -> dict[str, Any]:
     return data
 
 
+def _selector(**changes: Any) -> dict[str, Any]:
+    """A valid scenario with the mode selector (and what it needs), no events."""
+    data = _with(events=None, nodes=_nodes(exoter_slip_estimator={}, exoter_mode_selector={}))
+    data.update(changes)
+    return data
+
+
+def _course_scenario(**stop_when: Any) -> dict[str, Any]:
+    return _with(nodes=_nodes(sim={"course": "demo"}), stop_when=stop_when)
+
+
 def _nodes(sim: Any = None, planner: Any = "keep", **extra: Any) -> dict[str, Any]:
     nodes: dict[str, Any] = {"exoter_sim_node": sim if sim is not None else {}}
     if planner != "keep":
@@ -111,6 +122,57 @@ BAD_CASES = [
     ("lockstep without planner", _with(nodes=_nodes(planner=None)),
      "nodes: exoter_sim_node runs in lockstep (the default) and waits for /joint_commands"),
     ("not a mapping", "- duration_s: 3\n", "top level: must be a mapping"),
+    # the mode selector
+    ("mode event with the selector",
+     _selector(events=[{"at_s": 0.0, "mode": "wheel_walking"}]),
+     "events[0].mode: exoter_mode_selector commands /locomotion_mode in this scenario: a mode "
+     "event would be a second commander"),
+    ("selector without the estimator",
+     _with(events=None, nodes=_nodes(exoter_mode_selector={})),
+     "nodes: exoter_mode_selector needs exoter_planner (which it commands) and "
+     "exoter_slip_estimator (whose estimates it takes): add exoter_slip_estimator"),
+    ("selector without the planner",
+     _with(events=None, nodes=_nodes(sim={"lockstep": False}, planner=None,
+                                     exoter_mode_selector={})),
+     "add exoter_planner and exoter_slip_estimator"),
+    ("selector and planner in different initial modes",
+     _selector(nodes=_nodes(planner={"initial_mode": "wheel_walking"},
+                            exoter_slip_estimator={}, exoter_mode_selector={})),
+     "nodes.exoter_mode_selector.initial_mode: 'normal_driving' differs from the "
+     "exoter_planner initial_mode 'wheel_walking'"),
+    # stop_when
+    ("stop_when not a mapping", _with(stop_when=["course_end"]),
+     "stop_when: must be a mapping like {course_end: true, no_progress_s: 10.0}, got a list"),
+    ("mistyped stop_when key", _with(stop_when={"course_ends": True}),
+     "stop_when.course_ends: unknown key (did you mean 'course_end'?)"),
+    ("course_end not a boolean", _course_scenario(course_end="yes"),
+     "stop_when.course_end: must be true or false, got a string 'yes'"),
+    ("course_end without a course", _with(stop_when={"course_end": True}),
+     "stop_when.course_end: needs a course: set nodes.exoter_sim_node.course"),
+    ("unknown course", _with(nodes=_nodes(sim={"course": "nowhere"})),
+     "nodes.exoter_sim_node.course: not a valid course: "),
+    ("no_progress_s zero", _with(stop_when={"no_progress_s": 0}),
+     "stop_when.no_progress_s: must be > 0, got 0.0"),
+    ("no_progress_s negative", _with(stop_when={"no_progress_s": -2.0}),
+     "stop_when.no_progress_s: must be > 0"),
+    ("no_progress_s not a number", _with(stop_when={"no_progress_s": "10 s"}),
+     "stop_when.no_progress_s: must be a number, got a string '10 s'"),
+    ("no_progress_s not shorter than the run", _with(stop_when={"no_progress_s": 3.0}),
+     "stop_when.no_progress_s: 3.0 s is not shorter than the run (duration_s 3.0)"),
+    # baselines
+    ("baselines without the selector", _with(baselines=["normal_driving"]),
+     "baselines: need exoter_mode_selector in the nodes"),
+    ("baselines not a list", _selector(baselines="normal_driving"),
+     "baselines: must be a list of modes like ['normal_driving', 'wheel_walking'], "
+     "got a string"),
+    ("stop as a baseline", _selector(baselines=["normal_driving", "stop"]),
+     "baselines[1]: 'stop' is no baseline"),
+    ("unknown baseline mode", _selector(baselines=["wheel_walkin"]),
+     "baselines[0]: unknown locomotion mode 'wheel_walkin' (did you mean 'wheel_walking'?)"),
+    ("baseline twice", _selector(baselines=["wheel_walking", "wheel_walking"]),
+     "baselines[1]: 'wheel_walking' is listed twice"),
+    ("baseline not a string", _selector(baselines=[1]),
+     "baselines[0]: must be a string, got an integer 1"),
     ("YAML syntax", "duration_s: [3\nnodes: {}\n", "not valid YAML"),
 ]
 

@@ -22,7 +22,11 @@ def add_commands(sub: Any) -> None:
         help="run a scenario: every node as its own process over DDS, recorded into a bag",
         description="Run a scenario (config/scenarios/*.yaml): the recorder and every node "
         "as separate processes on their own ROS_DOMAIN_ID, for duration_s of simulated time, "
-        "with the scenario's events; leaves DIR/bag, DIR/logs/<node>.log, DIR/summary.json.",
+        "with the scenario's events, until a stop_when condition if any; leaves DIR/bag, "
+        "DIR/logs/<node>.log, DIR/summary.json, and with baselines DIR/baseline_<mode>/ (the "
+        "same scenario in one fixed mode, without the mode selector). Exit code 1 if the run "
+        "fails (a baseline that fails or does not complete the course is reported, not a "
+        "failure).",
     )
     p.add_argument("scenario", help="scenario file (YAML)")
     p.add_argument("--out", default=None,
@@ -42,9 +46,15 @@ def cmd_run(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario)
     out = Path(args.out) if args.out else (
         DEFAULT_OUT_ROOT / f"{scenario.name}-{time.strftime('%Y%m%d-%H%M%S')}")
+    stops = [c for c, on in (("course end", scenario.stop_when.course_end),
+                             (f"no progress over {scenario.stop_when.no_progress_s} s",
+                              scenario.stop_when.no_progress_s is not None)) if on]
     print(f"scenario {scenario.name} ({scenario.source}): {scenario.duration_s} s of "
-          f"simulated time, nodes {', '.join(scenario.nodes)}"
-          f"{', recorded' if scenario.record else ''}; out {out}", flush=True)
+          f"simulated time{' at most, until ' + ' or '.join(stops) if stops else ''}, "
+          f"nodes {', '.join(scenario.nodes)}"
+          f"{', recorded' if scenario.record else ''}"
+          f"{'; baselines ' + ', '.join(scenario.baselines) if scenario.baselines else ''}; "
+          f"out {out}", flush=True)
     previous = signal.signal(signal.SIGTERM, _interrupt_on_sigterm)  # stop the nodes cleanly
     try:
         result = run_scenario(scenario, out, args.domain_id,
@@ -70,7 +80,33 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(f"distance {result.distance_m:.3f} m; final pose x {pose.position[0]:.3f} "
               f"y {pose.position[1]:.3f} z {pose.position[2]:.3f} m")
     print(f"mode: {result.initial_mode}; switches: {switches}")
+    completed = "" if result.completed is None else (
+        ", course completed" if result.completed else ", course not completed")
+    print(f"ended by {result.ended_by}{completed}; charge {_num(result.charge_as, 2)} A s, "
+          f"{_num(result.as_per_m, 2)} A s/m")
     if result.bag_dir is not None:
         print(f"bag {result.bag_dir}")
+    if result.baselines:
+        print(baseline_table(result))
     print(f"wrote {result.summary_path}")
     return 0
+
+
+def baseline_table(result: Any) -> str:
+    """The run (``adaptive``) and its baselines, one line each."""
+    rows = [("adaptive", result)] + list(result.baselines.items())
+    lines = [f"{'mode':<16}{'completed':>10}{'distance m':>12}{'duration s':>12}"
+             f"{'charge A s':>12}{'A s/m':>10}"]
+    for mode, run in rows:
+        done = {None: "-", True: "yes", False: "no"}[run.completed]
+        line = (f"{mode:<16}{done:>10}{_num(run.distance_m, 3):>12}"
+                f"{_num(run.simulated_s, 2):>12}{_num(run.charge_as, 2):>12}"
+                f"{_num(run.as_per_m, 2):>10}")
+        if not run.ok:
+            line += f"  failed: {run.error} (see {run.summary_path})"
+        lines.append(line)
+    return "\n".join(lines)
+
+
+def _num(value: float | None, digits: int) -> str:
+    return "?" if value is None else f"{value:.{digits}f}"

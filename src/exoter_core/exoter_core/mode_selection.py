@@ -132,6 +132,7 @@ class ModeSelector:
         if active_mode != self.active_mode:
             self.active_mode, self._active_since = active_mode, t
             self._pending = None
+            self._last_valid_t = -math.inf  # estimates of the previous mode do not count
 
     def on_estimate(self, est: ModeEstimate) -> Decision | None:
         """Eq. 23 on the table at a valid estimate of the current mode; None if it does not

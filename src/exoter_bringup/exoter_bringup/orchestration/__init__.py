@@ -3,23 +3,45 @@
 * :mod:`.scenario`: scenario files (``config/scenarios/*.yaml``), loaded and validated.
 * :mod:`.registry`: the nodes a scenario can start (package, executable, parameter file,
   what shows that a node is up) and the recorder.
-* :mod:`.runner`: :func:`run_scenario` starts, follows and stops a run.
-* :mod:`.observer`: the orchestrating process's rclpy node (follows /odom, sends events).
+* :mod:`.runner`: :func:`run_scenario` starts, follows and stops a run (and its baselines).
+* :mod:`.observer`: the orchestrating process's rclpy node (follows /odom, /motor_currents,
+  the estimates and the selector's decisions; sends events).
 * :mod:`.summary`: :class:`RunResult` and ``summary.json``.
 * :mod:`.support`: an empty ROS domain, the out folder, stopping and freezing processes.
+
+After a run, for plots, a :class:`RunResult` holds ``poses`` (:class:`Pose`), ``currents``
+(:class:`CurrentSample`), ``estimates`` and ``decisions`` (:class:`StatusSample`),
+``selector_switches`` (:class:`SelectorSwitch`), ``mode_switches`` (:class:`ModeSwitch`),
+``mode_timeline`` ((t_s, mode) pairs) and ``baselines`` (mode -> :class:`RunResult`).
 """
 
+from .observer import CurrentSample, Pose, SelectorSwitch, StatusSample
 from .runner import run_scenario
-from .scenario import Event, Scenario, ScenarioError, load_scenario, parse_scenario
-from .summary import RunResult
+from .scenario import (
+    Event,
+    Scenario,
+    ScenarioError,
+    StopWhen,
+    baseline_scenario,
+    load_scenario,
+    parse_scenario,
+)
+from .summary import ModeSwitch, RunResult
 from .support import OrchestrationError
 
 __all__ = [
+    "CurrentSample",
     "Event",
+    "ModeSwitch",
     "OrchestrationError",
+    "Pose",
     "RunResult",
     "Scenario",
     "ScenarioError",
+    "SelectorSwitch",
+    "StatusSample",
+    "StopWhen",
+    "baseline_scenario",
     "load_scenario",
     "parse_scenario",
     "run_scenario",

@@ -2,8 +2,11 @@
 
 Subscribes to /odom (the simulation time and the rover's pose), /planner/active_mode (the
 mode switches) and /planner/gait_state (the simulation time of each switch: the planner
-publishes both in the same control step, the gait state stamped with that step's time).
-Publishes /locomotion_mode (latched, as the planner subscribes) and /cmd_vel.
+publishes both in the same control step, the gait state stamped with that step's time);
+for the figures and plots, /motor_currents (the ``total`` current and charge),
+/slip_estimator/estimate and /mode_selector/decision (their key/value pairs; empty when the
+node is not in the graph). Publishes /locomotion_mode (latched, as the planner subscribes)
+and /cmd_vel.
 """
 
 from __future__ import annotations
@@ -17,6 +20,9 @@ from .registry import NodeSpec
 from .scenario import Event
 
 ODOM_DEPTH = 200  # the observer must not lose /odom while busy (it shares the CPU)
+MOTOR_CURRENT_TOTAL = "total"  # the JointState name of the sum over the drives
+SLIP_ESTIMATOR_STATUS = "exoter_slip_estimator"
+MODE_SELECTOR_STATUS = "exoter_mode_selector"
 
 
 @dataclass(frozen=True)
@@ -24,6 +30,33 @@ class Pose:
     t_ns: int
     position: tuple[float, float, float]
     orientation_xyzw: tuple[float, float, float, float]
+
+
+@dataclass(frozen=True)
+class CurrentSample:
+    """The ``total`` entry of one /motor_currents message."""
+
+    t_ns: int
+    current_a: float  # total motor current (effort)
+    charge_as: float  # charge integrated since the simulation started (position)
+
+
+@dataclass(frozen=True)
+class StatusSample:
+    """The key/value pairs of one estimate or decision (DiagnosticArray), by its stamp."""
+
+    t_ns: int
+    values: dict[str, str]
+
+
+@dataclass(frozen=True)
+class SelectorSwitch:
+    """A /mode_selector/decision with ``switched`` "true"."""
+
+    t_ns: int
+    mode: str
+    reason: str
+    values: dict[str, str]
 
 
 class Observer:
@@ -34,6 +67,10 @@ class Observer:
         self.poses: list[Pose] = []
         self.active_modes: list[str] = []  # /planner/active_mode messages, in order
         self.gait_switches: list[tuple[int, str]] = []  # (stamp, mode) where gait_state changed
+        self.currents: list[CurrentSample] = []  # /motor_currents, increasing stamps
+        self.estimates: list[StatusSample] = []  # /slip_estimator/estimate, in arrival order
+        self.decisions: list[StatusSample] = []  # /mode_selector/decision, in arrival order
+        self.selector_switches: list[SelectorSwitch] = []  # the decisions that switched
         self._gait_mode: str | None = None
 
     @property
@@ -48,7 +85,10 @@ class Observer:
         from nav_msgs.msg import Odometry
         from rclpy.executors import SingleThreadedExecutor
         from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+        from sensor_msgs.msg import JointState
         from std_msgs.msg import String
+
+        from exoter_ros_common.diagnostics import status_values
 
         os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
 
@@ -59,7 +99,7 @@ class Observer:
         latched = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
                              reliability=ReliabilityPolicy.RELIABLE,
                              durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        self._string, self._twist = String, Twist
+        self._string, self._twist, self._status_values = String, Twist, status_values
         self.context = rclpy.Context()
         rclpy.init(context=self.context, domain_id=self.domain_id)
         self.node = rclpy.create_node(self.name, context=self.context)
@@ -71,6 +111,12 @@ class Observer:
         self._cmd_vel_pub = n.create_publisher(Twist, "/cmd_vel", reliable(10))
         n.create_subscription(String, "/planner/active_mode", self._on_active_mode, latched)
         n.create_subscription(DiagnosticArray, "/planner/gait_state", self._on_gait,
+                              reliable(ODOM_DEPTH))
+        n.create_subscription(JointState, "/motor_currents", self._on_currents,
+                              reliable(ODOM_DEPTH))
+        n.create_subscription(DiagnosticArray, "/slip_estimator/estimate", self._on_estimate,
+                              reliable(ODOM_DEPTH))
+        n.create_subscription(DiagnosticArray, "/mode_selector/decision", self._on_decision,
                               reliable(ODOM_DEPTH))
         return self
 
@@ -140,3 +186,37 @@ class Observer:
             t_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
             self.gait_switches.append((t_ns, mode))
             self._gait_mode = mode
+
+    def _on_currents(self, msg: Any) -> None:  # sensor_msgs/JointState
+        t_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        if self.currents and t_ns <= self.currents[-1].t_ns:
+            return  # the lockstep sim republishes while it waits
+        try:
+            i = list(msg.name).index(MOTOR_CURRENT_TOTAL)
+            current, charge = float(msg.effort[i]), float(msg.position[i])
+        except (ValueError, IndexError):
+            return  # no total in it
+        self.currents.append(CurrentSample(t_ns, current, charge))
+
+    def _status(self, msg: Any, name: str) -> StatusSample | None:
+        try:
+            values = self._status_values(msg, name)
+        except KeyError:
+            return None
+        return StatusSample(msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec,
+                            values)
+
+    def _on_estimate(self, msg: Any) -> None:  # diagnostic_msgs/DiagnosticArray
+        sample = self._status(msg, SLIP_ESTIMATOR_STATUS)
+        if sample is not None:
+            self.estimates.append(sample)
+
+    def _on_decision(self, msg: Any) -> None:  # diagnostic_msgs/DiagnosticArray
+        sample = self._status(msg, MODE_SELECTOR_STATUS)
+        if sample is None:
+            return
+        self.decisions.append(sample)
+        if sample.values.get("switched") == "true":
+            self.selector_switches.append(SelectorSwitch(
+                sample.t_ns, sample.values.get("mode", ""), sample.values.get("reason", ""),
+                sample.values))

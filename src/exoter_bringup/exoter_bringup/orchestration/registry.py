@@ -29,6 +29,7 @@ from ..processes import ParamValue
 SIM_NODE = "exoter_sim_node"
 PLANNER_NODE = "exoter_planner"
 SLIP_ESTIMATOR_NODE = "exoter_slip_estimator"
+MODE_SELECTOR_NODE = "exoter_mode_selector"
 BUILTIN_PARAMETERS: dict[str, ParamValue] = {"use_sim_time": False}
 
 
@@ -63,6 +64,14 @@ NODES: dict[str, NodeSpec] = {
             SLIP_ESTIMATOR_NODE, "exoter_slip_estimator", "exoter_slip_estimator",
             "exoter_slip_estimator.yaml",
             up_topics=("/slip_estimator/estimate", "/slip_estimator/last_valid"),
+            defaults={"use_sim_time": True},
+        ),
+        # a listener (it commands /locomotion_mode, latched): up before the sim, so it hears
+        # the run from t = 0 and the planner gets its mode when it starts
+        NodeSpec(
+            MODE_SELECTOR_NODE, "exoter_mode_selector", "exoter_mode_selector",
+            "exoter_mode_selector.yaml",
+            up_topics=("/locomotion_mode", "/mode_selector/decision"),
             defaults={"use_sim_time": True},
         ),
         NodeSpec(

@@ -7,8 +7,12 @@ hearing /odom), the sim is frozen (SIGSTOP) while the drivers start and meet eve
 idle graph (DDS discovery takes up to seconds on a loaded machine, longer into a busy
 graph); then the sim continues and the drivers' first answer starts the run, so every
 process has the run from t = 0. Events at 0 s are the drivers' start-up values. The run
-lasts ``duration_s`` of simulated time (the /odom stamps); the other events are sent when
-this process sees the simulation time reach them. Stop: the drivers and listeners first
+lasts ``duration_s`` of simulated time (the /odom stamps), or less when a ``stop_when``
+condition holds on a pose of /odom first (the run then ends at that pose's stamp: the
+figures stop there); the other events are sent when this process sees the simulation time
+reach them. A scenario with ``baselines`` is then run once per baseline mode, without the
+selector, into ``OUT/baseline_<mode>/``, one after the other, each on its own domain like
+the main run. Stop: the drivers and listeners first
 (reverse start order), the sim next, the recorder last, so the bag gets every message; each
 with its registry ``stop_signal`` (SIGTERM for the nodes, SIGINT for the recorder, which
 finalizes the bag on it), then SIGINT, SIGTERM, SIGKILL. If a node dies the rest are stopped
@@ -18,17 +22,27 @@ the same way and the run reports the node, its exit code and its last log lines.
 from __future__ import annotations
 
 import contextlib
+import math
 import time
 from collections import deque
 from collections.abc import Callable
 from pathlib import Path
 
+from exoter_core.protocols import STUCK_SPEED_MPS
+
 from ..bag.launch import matched_topics
 from ..processes import NodeProcess, ParamValue, executable_path, start_ros2_run
-from .observer import Observer
+from .observer import Observer, Pose
 from .registry import NODES, PLANNER_NODE, RECORDER, SIM_NODE, NodeSpec
-from .scenario import Event, Scenario, load_scenario
-from .summary import NodeRecord, RunResult, SentEvent, describe_exit, mode_switches
+from .scenario import Event, Scenario, StopWhen, baseline_scenario, load_scenario
+from .summary import (
+    NodeRecord,
+    RunResult,
+    SentEvent,
+    annotate_switches,
+    describe_exit,
+    mode_switches,
+)
 from .support import (
     OrchestrationError,
     frozen,
@@ -58,17 +72,75 @@ class RunFailure(Exception):
         self.node = node
 
 
+def baseline_dir(mode: str) -> str:
+    """The subfolder of a run's out folder that holds its baseline in ``mode``."""
+    return f"baseline_{mode}"
+
+
 def run_scenario(scenario: str | Path | Scenario, out_dir: str | Path,
-                 domain_id: int | None = None, log: Log | None = None) -> RunResult:
+                 domain_id: int | None = None, log: Log | None = None,
+                 baselines: bool = True) -> RunResult:
     """Run ``scenario`` (a file or a :class:`Scenario`); results in ``out_dir``.
 
     ``out_dir`` gets ``bag/`` (if the scenario records), ``logs/<node>.log`` and
     ``summary.json``. A failed run returns a result with ``ok`` false (it raises only for
     mistakes found before anything starts: :class:`ScenarioError`, :class:`OrchestrationError`;
     and KeyboardInterrupt, after stopping everything and writing the summary).
+
+    Then, if the run is ok and ``baselines`` is true, the scenario's baselines, each into
+    ``out_dir/baseline_<mode>/`` (a run of its own, on its own domain unless ``domain_id``
+    is given), in ``result.baselines``; the main ``summary.json`` is written again with
+    their figures. A baseline that fails is recorded as such (``ok`` false), not raised.
     """
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario)
+    log = log or (lambda _msg: None)
+    out = Path(out_dir)
+    result = _run_one(scenario, out, domain_id, log,
+                      also_free=[out / baseline_dir(m) for m in scenario.baselines]
+                      if baselines else [])
+    if baselines and scenario.baselines:
+        _run_baselines(result, domain_id, log)
+    return result
+
+
+def _run_baselines(result: RunResult, domain_id: int | None, log: Log) -> None:
+    scenario = result.scenario
+    try:
+        if not result.ok:
+            log(f"not running the baselines ({', '.join(scenario.baselines)}): the run failed")
+            return
+        for mode in scenario.baselines:
+            base = baseline_scenario(scenario, mode)
+            out = result.out_dir / baseline_dir(mode)
+            log(f"baseline {mode}: {', '.join(base.nodes)}; out {out}")
+            try:
+                base_result = _run_one(base, out, domain_id,
+                                       lambda msg, m=mode: log(f"[baseline {m}] {msg}"))
+            except OrchestrationError as exc:  # e.g. no free domain: recorded, not raised
+                base_result = RunResult(base, out, domain_id, error=str(exc))
+                (out / "logs").mkdir(parents=True, exist_ok=True)
+                base_result.write()
+            result.baselines[mode] = base_result
+            log(f"baseline {mode}: {_figures(base_result)}")
+    finally:
+        result.write()
+
+
+def _figures(result: RunResult) -> str:
+    if not result.ok:
+        return f"failed: {result.error}"
+    distance = "?" if result.distance_m is None else f"{result.distance_m:.3f} m"
+    charge = "?" if result.charge_as is None else f"{result.charge_as:.2f} A s"
+    per_m = "?" if result.as_per_m is None else f"{result.as_per_m:.2f} A s/m"
+    return (f"ended by {result.ended_by} at {result.simulated_s:.2f} s, {distance}, "
+            f"{charge}, {per_m}")
+
+
+def _run_one(scenario: Scenario, out_dir: Path, domain_id: int | None, log: Log,
+             also_free: list[Path] | None = None) -> RunResult:
+    """One run of ``scenario`` into ``out_dir`` (``also_free``: folders that must not hold a
+    run either, checked before anything starts)."""
     specs = [NODES[name] for name in scenario.nodes] + ([RECORDER] if scenario.record else [])
     for spec in specs:
         try:
@@ -79,15 +151,64 @@ def run_scenario(scenario: str | Path | Scenario, out_dir: str | Path,
                 f"{spec.name} is not installed (executable {spec.executable} of package "
                 f"{spec.package}): run 'make setup'{hint}") from None
     out = prepare_out_dir(Path(out_dir), create=False)
+    for folder in also_free or []:
+        prepare_out_dir(folder, create=False)
     with contextlib.ExitStack() as stack:
         obs, domain_id = join_empty_domain(stack, domain_id)
         prepare_out_dir(out)
-        run = _Run(scenario, out, domain_id, log or (lambda _msg: None))
+        run = _Run(scenario, out, domain_id, log)
         try:
             run.execute(obs)
         finally:
             run.result.write()
     return run.result
+
+
+class StopCheck:
+    """The ``stop_when`` conditions over the /odom poses, each pose looked at once.
+
+    ``scan`` returns (ended_by, t_ns, what happened) for the first pose at or before
+    ``end_ns`` that ends the run: base_link x at or beyond the course's end
+    (``course_end``), or, from ``no_progress_s`` on, a planar displacement over the last
+    ``no_progress_s`` below STUCK_SPEED_MPS times that (``no_progress``); None until then.
+    """
+
+    def __init__(self, stop_when: StopWhen) -> None:
+        self.end_x = stop_when.course_end_x if stop_when.course_end else None
+        self.window_s = stop_when.no_progress_s
+        self.window_ns = None if self.window_s is None else int(round(self.window_s * 1e9))
+        self.min_move_m = STUCK_SPEED_MPS * (self.window_s or 0.0)
+        self._next = 0  # the next pose to look at
+        self._back = 0  # the latest pose at least window_ns before it
+
+    @property
+    def active(self) -> bool:
+        return self.end_x is not None or self.window_ns is not None
+
+    def scan(self, poses: list[Pose], end_ns: int) -> tuple[str, int, str] | None:
+        while self._next < len(poses):
+            pose = poses[self._next]
+            if pose.t_ns > end_ns:
+                return None
+            x, y, _ = pose.position
+            if self.end_x is not None and x >= self.end_x:
+                return ("course_end", pose.t_ns,
+                        f"base_link x {x:.3f} m reached the end of the course "
+                        f"(x = {self.end_x:.3f} m)")
+            if self.window_ns is not None and pose.t_ns >= self.window_ns:
+                since = pose.t_ns - self.window_ns
+                while (self._back + 1 < self._next
+                       and poses[self._back + 1].t_ns <= since):
+                    self._back += 1
+                ref = poses[self._back]
+                if ref.t_ns <= since:
+                    moved = math.hypot(x - ref.position[0], y - ref.position[1])
+                    if moved < self.min_move_m:
+                        return ("no_progress", pose.t_ns,
+                                f"no progress: moved {moved:.4f} m in the last "
+                                f"{self.window_s} s (less than {self.min_move_m:.4f} m)")
+            self._next += 1
+        return None
 
 
 class _Run:
@@ -164,8 +285,11 @@ class _Run:
             while drivers and time.monotonic() < settle_until:
                 obs.spin_once(0.05)
         self.run_start_wall = time.monotonic()
+        stops = [c for c, on in (("the end of the course", sc.stop_when.course_end),
+                                 (f"no progress over {sc.stop_when.no_progress_s} s",
+                                  sc.stop_when.no_progress_s is not None)) if on]
         self.log(f"all {len(self.procs)} processes up; running {sc.duration_s} s of "
-                 "simulated time")
+                 "simulated time" + (f" at most, until {' or '.join(stops)}" if stops else ""))
 
     def _wait_for_recorder(self, obs: Observer, specs: list[NodeSpec]) -> None:
         """Until the recorder says it is matched with the publishers of ``specs``' topics
@@ -223,6 +347,8 @@ class _Run:
         pending = deque(e for e in self.scenario.events if e.at_s > 0.0)
         last_ns, last_progress = obs.sim_ns, time.monotonic()
         next_intruder_check = time.monotonic()
+        stop = StopCheck(self.scenario.stop_when)
+        stopped: tuple[str, int, str] | None = None
         while obs.sim_ns < self.end_ns:
             obs.spin_once(0.02)
             self._check_alive(obs)
@@ -232,6 +358,9 @@ class _Run:
                     raise RunFailure(f"another process publishes /odom on ROS_DOMAIN_ID "
                                      f"{self.domain_id}: the run's figures would mix two "
                                      "simulations")
+            if stop.active and (stopped := stop.scan(obs.poses, self.end_ns)) is not None:
+                self.end_ns = stopped[1]  # the run ends at that pose: figures up to it
+                break
             now_ns = obs.sim_ns
             while pending and now_ns >= int(round(pending[0].at_s * 1e9)):
                 self._send(obs, pending.popleft(), wait_for_listener=False)
@@ -241,10 +370,15 @@ class _Run:
                 raise RunFailure(f"the graph stalled: no new /odom for {STALL_TIMEOUT_S:.0f} s "
                                  f"at simulation time {max(now_ns, 0) * 1e-9:.3f} s")
         self.sim_end_wall = time.monotonic()
+        self.result.ended_by = "duration" if stopped is None else stopped[0]
         drain_until = time.monotonic() + DRAIN_S
         while time.monotonic() < drain_until:
             obs.spin_once(0.01)
-        self.log(f"reached {self.scenario.duration_s} s of simulated time")
+        if stopped is None:
+            self.log(f"reached {self.scenario.duration_s} s of simulated time")
+        else:
+            self.log(f"t = {stopped[1] * 1e-9:.3f} s: {stopped[2]}; ending the run "
+                     f"({stopped[0]})")
 
     def _send(self, obs: Observer, event: Event, wait_for_listener: bool) -> None:
         if wait_for_listener:  # before the sim starts: make sure the message gets there
@@ -294,8 +428,15 @@ class _Run:
             if self.run_start_wall is not None and self.sim_end_wall is not None:
                 wall = self.sim_end_wall - self.run_start_wall
                 res.real_time_factor = res.simulated_s / wall if wall > 0 else None
-        res.initial_mode, res.mode_switches = mode_switches(
+        res.poses = poses
+        res.currents = [c for c in obs.currents if c.t_ns <= self.end_ns]
+        res.estimates = [e for e in obs.estimates if e.t_ns <= self.end_ns]
+        res.decisions = [d for d in obs.decisions if d.t_ns <= self.end_ns]
+        res.selector_switches = [d for d in obs.selector_switches if d.t_ns <= self.end_ns]
+        res.initial_mode, switches = mode_switches(
             obs.active_modes, obs.gait_switches, self.end_ns)
+        res.mode_switches = annotate_switches(
+            switches, poses, res.selector_switches if self.scenario.has_selector else None)
         if res.bag_dir is not None and not res.bag_dir.is_dir() and res.error is None:
             res.error = f"the recorder left no bag in {res.bag_dir}"
             res.failed_node = RECORDER.name

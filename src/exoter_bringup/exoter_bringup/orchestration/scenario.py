@@ -4,7 +4,7 @@ Schema (every scenario file repeats it in its header comment)::
 
     name: nd_then_ww          # optional, default the file name; letters, digits, . _ -
     description: text         # optional
-    duration_s: 16.0          # simulated seconds the run lasts, > 0 (required)
+    duration_s: 16.0          # simulated seconds the run lasts at most, > 0 (required)
     record: true              # record every topic into DIR/bag (default true)
     nodes:                    # required; node name -> parameter overrides (or nothing)
       exoter_sim_node: {terrain: 4}     # required: the simulation is the clock
@@ -12,9 +12,23 @@ Schema (every scenario file repeats it in its header comment)::
     events:                   # optional, sent when the simulation time reaches at_s
       - {at_s: 8.0, mode: wheel_walking}   # /locomotion_mode (latched)
       - {at_s: 4.0, speed_mps: 0.05}       # /cmd_vel linear.x
+    stop_when:                # optional: end the run before duration_s
+      course_end: true        # when base_link x on /odom reaches the end of the sim's
+                              # course (needs nodes.exoter_sim_node.course); default false
+      no_progress_s: 10.0     # "stuck": the rover moved less than STUCK_SPEED_MPS * S over
+                              # the last S simulated seconds (checked from S s on);
+                              # 0 < S < duration_s
+    baselines: [normal_driving, wheel_walking]   # optional, needs exoter_mode_selector:
+                              # after the run, the same scenario once per mode without the
+                              # selector (exoter_planner's initial_mode = that mode), in
+                              # DIR/baseline_<mode>/
 
 The parameters a node takes are those of its file ``config/<node>.yaml``; a value must have
-the type of the value there (an integer is fine for a float). Every mistake is a
+the type of the value there (an integer is fine for a float). With ``exoter_mode_selector``
+in the nodes the selector commands /locomotion_mode: ``mode`` events are refused, and
+``exoter_planner`` and ``exoter_slip_estimator`` are required. A course of the sim given as a
+file path relative to the current folder is made absolute (the nodes run in the repository
+folder); a course is checked when the scenario is loaded. Every mistake is a
 :class:`ScenarioError` whose one-line message names the file and the key.
 """
 
@@ -24,20 +38,31 @@ import difflib
 import math
 import re
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, NoReturn
 
 import yaml
 
 from exoter_core.config import ConfigError, default_config_dir, load_project_config
-from exoter_core.gait import MODES
+from exoter_core.course import load_course
+from exoter_core.gait import MODES, STOP
 
 from ..processes import ParamValue
-from .registry import NODES, PLANNER_NODE, SIM_NODE, known_parameters
+from .registry import (
+    MODE_SELECTOR_NODE,
+    NODES,
+    PLANNER_NODE,
+    SIM_NODE,
+    SLIP_ESTIMATOR_NODE,
+    known_parameters,
+)
 
-TOP_KEYS = ("name", "description", "duration_s", "record", "nodes", "events")
+TOP_KEYS = ("name", "description", "duration_s", "record", "nodes", "events", "stop_when",
+            "baselines")
 EVENT_KINDS = ("mode", "speed_mps")  # exactly one per event, besides at_s
+STOP_WHEN_KEYS = ("course_end", "no_progress_s")
+BASELINE_MODES = tuple(m for m in MODES if m != STOP)
 _NAME_RE = re.compile(r"^[A-Za-z0-9_.-]+$")
 
 
@@ -63,6 +88,23 @@ class Event:
 
 
 @dataclass(frozen=True)
+class StopWhen:
+    """Conditions that end a run before ``duration_s``."""
+
+    course_end: bool = False  # base_link x on /odom reached course_end_x
+    course_end_x: float | None = None  # end of the sim's course (m), set with course_end
+    no_progress_s: float | None = None  # window of the "stuck" check (simulated s)
+
+    @property
+    def any(self) -> bool:
+        return self.course_end or self.no_progress_s is not None
+
+    def as_json(self) -> dict[str, Any]:
+        return {"course_end": self.course_end, "course_end_x_m": self.course_end_x,
+                "no_progress_s": self.no_progress_s}
+
+
+@dataclass(frozen=True)
 class Scenario:
     """A validated scenario: what to start, for how long, and what to send when."""
 
@@ -74,6 +116,30 @@ class Scenario:
     description: str = ""
     source: str = "<scenario>"  # the file it came from
     config_dir: Path = field(default_factory=default_config_dir)
+    stop_when: StopWhen = field(default_factory=StopWhen)
+    baselines: tuple[str, ...] = ()  # modes to run without the selector after the run
+    baseline_of: str | None = None  # the mode, when this is a baseline of another scenario
+
+    @property
+    def has_selector(self) -> bool:
+        return MODE_SELECTOR_NODE in self.nodes
+
+
+def baseline_scenario(scenario: Scenario, mode: str) -> Scenario:
+    """``scenario`` in one fixed mode: without the selector, exoter_planner's initial_mode
+    ``mode``, no baselines of its own (the stop conditions and the other events stay)."""
+    if mode not in BASELINE_MODES:
+        raise ScenarioError(f"{scenario.source}: baselines: {mode!r} is not one of "
+                            f"{list(BASELINE_MODES)}")
+    nodes = {name: dict(params) for name, params in scenario.nodes.items()
+             if name != MODE_SELECTOR_NODE}
+    nodes.setdefault(PLANNER_NODE, {})["initial_mode"] = mode
+    nodes = {name: nodes[name] for name in NODES if name in nodes}  # registry order
+    events = tuple(e for e in scenario.events if e.kind != "mode")
+    return replace(scenario, name=f"{scenario.name}-baseline_{mode}", nodes=nodes,
+                   events=events, baselines=(), baseline_of=mode,
+                   description=f"baseline {mode} of {scenario.name}"
+                   + (f": {scenario.description}" if scenario.description else ""))
 
 
 def load_scenario(path: str | Path, config_dir: str | Path | None = None) -> Scenario:
@@ -113,9 +179,15 @@ def parse_scenario(data: Any, source: str = "<scenario>", default_name: str = "s
         v.fail("duration_s", f"must be > 0, got {duration}")
     record = v.boolean(data.get("record", True), "record")
     nodes = _parse_nodes(v, data.get("nodes"), cdir)
-    events = _parse_events(v, data.get("events"), duration, cdir)
+    _check_selector(v, nodes, cdir)
+    events = _parse_events(v, data.get("events"), duration, cdir,
+                           selector=MODE_SELECTOR_NODE in nodes)
+    course_end_x = _check_course(v, nodes, cdir)
+    stop_when = _parse_stop_when(v, data.get("stop_when"), duration, course_end_x)
+    baselines = _parse_baselines(v, data.get("baselines"), nodes)
     return Scenario(name=name, duration_s=duration, nodes=nodes, record=record,
-                    events=events, description=description, source=source, config_dir=cdir)
+                    events=events, description=description, source=source, config_dir=cdir,
+                    stop_when=stop_when, baselines=baselines)
 
 
 def _parse_nodes(v: _Validator, raw: Any, cdir: Path) -> dict[str, dict[str, ParamValue]]:
@@ -156,7 +228,8 @@ def _parse_nodes(v: _Validator, raw: Any, cdir: Path) -> dict[str, dict[str, Par
     return nodes
 
 
-def _parse_events(v: _Validator, raw: Any, duration: float, cdir: Path) -> tuple[Event, ...]:
+def _parse_events(v: _Validator, raw: Any, duration: float, cdir: Path,
+                  selector: bool = False) -> tuple[Event, ...]:
     if raw is None:
         return ()
     if not isinstance(raw, list):
@@ -182,6 +255,11 @@ def _parse_events(v: _Validator, raw: Any, duration: float, cdir: Path) -> tuple
             v.fail(key, f"needs exactly one of {list(EVENT_KINDS)}, got {kinds or 'none'}")
         kind = kinds[0]
         if kind == "mode":
+            if selector:
+                v.fail(f"{key}.mode", f"{MODE_SELECTOR_NODE} commands /locomotion_mode in this "
+                       "scenario: a mode event would be a second commander; remove the event "
+                       "(the start mode is the initial_mode of the selector and the planner) "
+                       "or the selector")
             mode = v.string(item["mode"], f"{key}.mode")
             if mode not in MODES:
                 v.fail(f"{key}.mode", f"unknown locomotion mode {mode!r}; known: {list(MODES)}")
@@ -194,6 +272,94 @@ def _parse_events(v: _Validator, raw: Any, duration: float, cdir: Path) -> tuple
                        "(planner.max_body_speed_mps in config/locomotion.yaml)")
             events.append(Event(at_s, kind, speed))
     return tuple(sorted(events, key=lambda e: e.at_s))
+
+
+def _check_selector(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
+                    cdir: Path) -> None:
+    if MODE_SELECTOR_NODE not in nodes:
+        return
+    missing = [n for n in (PLANNER_NODE, SLIP_ESTIMATOR_NODE) if n not in nodes]
+    if missing:
+        v.fail("nodes", f"{MODE_SELECTOR_NODE} needs {PLANNER_NODE} (which it commands) and "
+               f"{SLIP_ESTIMATOR_NODE} (whose estimates it takes): add {' and '.join(missing)}")
+    # the selector commands its initial mode (latched) at start: the planner must start in it
+    initial = {name: nodes[name].get("initial_mode",
+                                     known_parameters(NODES[name], cdir).get("initial_mode"))
+               for name in (MODE_SELECTOR_NODE, PLANNER_NODE)}
+    if initial[MODE_SELECTOR_NODE] != initial[PLANNER_NODE]:
+        v.fail(f"nodes.{MODE_SELECTOR_NODE}.initial_mode",
+               f"{initial[MODE_SELECTOR_NODE]!r} differs from the {PLANNER_NODE} initial_mode "
+               f"{initial[PLANNER_NODE]!r}: the selector would switch the planner at the start; "
+               "set both the same")
+
+
+def _check_course(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
+                  cdir: Path) -> float | None:
+    """The end x of the sim's course (None without one), checked with load_course; a file
+    path made absolute in ``nodes`` (the nodes run in another folder)."""
+    sim = nodes[SIM_NODE]
+    course = sim.get("course", "")
+    if not course:
+        return None
+    assert isinstance(course, str)  # checked against the parameter file
+    path = Path(course)
+    if path.suffix or path.is_file():  # a file (else a name in config/courses)
+        sim["course"] = course = str(path.expanduser().resolve())
+    config_dir = sim.get("config_dir") or cdir
+    try:
+        return load_course(course, load_project_config(str(config_dir))).end_x
+    except ConfigError as exc:
+        v.fail(f"nodes.{SIM_NODE}.course", f"not a valid course: {exc}")
+
+
+def _parse_stop_when(v: _Validator, raw: Any, duration: float,
+                     course_end_x: float | None) -> StopWhen:
+    if raw is None:
+        return StopWhen()
+    if not isinstance(raw, dict):
+        v.fail("stop_when", "must be a mapping like {course_end: true, no_progress_s: 10.0}, "
+               f"got {_type_name(raw)}")
+    v.check_keys(raw, STOP_WHEN_KEYS, "stop_when")
+    course_end = v.boolean(raw.get("course_end", False), "stop_when.course_end")
+    if course_end and course_end_x is None:
+        v.fail("stop_when.course_end", f"needs a course: set nodes.{SIM_NODE}.course (a "
+               "course file, or a name in config/courses)")
+    no_progress = None
+    if raw.get("no_progress_s") is not None:
+        no_progress = v.number(raw["no_progress_s"], "stop_when.no_progress_s")
+        if no_progress <= 0.0:
+            v.fail("stop_when.no_progress_s", f"must be > 0, got {no_progress}")
+        if no_progress >= duration:
+            v.fail("stop_when.no_progress_s", f"{no_progress} s is not shorter than the run "
+                   f"(duration_s {duration}): it would never be checked")
+    return StopWhen(course_end=course_end, course_end_x=course_end_x if course_end else None,
+                    no_progress_s=no_progress)
+
+
+def _parse_baselines(v: _Validator, raw: Any,
+                     nodes: dict[str, dict[str, ParamValue]]) -> tuple[str, ...]:
+    if raw is None:
+        return ()
+    if not isinstance(raw, list):
+        v.fail("baselines", f"must be a list of modes like {list(BASELINE_MODES)}, "
+               f"got {_type_name(raw)}")
+    if raw and MODE_SELECTOR_NODE not in nodes:
+        v.fail("baselines", f"need {MODE_SELECTOR_NODE} in the nodes (a baseline is the "
+               "scenario without the selector, in one fixed mode)")
+    modes: list[str] = []
+    for i, item in enumerate(raw):
+        key = f"baselines[{i}]"
+        mode = v.string(item, key)
+        if mode == STOP:
+            v.fail(key, f"{STOP!r} is no baseline (the rover would not move); "
+                   f"choose from {list(BASELINE_MODES)}")
+        if mode not in BASELINE_MODES:
+            v.fail(key, f"unknown locomotion mode {mode!r}{_did_you_mean(mode, BASELINE_MODES)};"
+                   f" choose from {list(BASELINE_MODES)}")
+        if mode in modes:
+            v.fail(key, f"{mode!r} is listed twice")
+        modes.append(mode)
+    return tuple(modes)
 
 
 class _Validator:

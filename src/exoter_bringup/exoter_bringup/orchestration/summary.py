@@ -1,18 +1,28 @@
-"""What a scenario run leaves behind: :class:`RunResult` and ``summary.json``."""
+"""What a scenario run leaves behind: :class:`RunResult` and ``summary.json``.
+
+For plots a :class:`RunResult` keeps what the run's observer heard within the run (up to
+the end of the run, ``duration_s`` or the stop condition): ``poses`` (/odom), ``currents``
+(/motor_currents total current and charge), ``estimates`` (/slip_estimator/estimate),
+``decisions`` and ``selector_switches`` (/mode_selector/decision), ``mode_timeline`` (the
+planner's active mode from t = 0 on) and, after a run with baselines, ``baselines`` (mode ->
+the baseline's RunResult).
+"""
 
 from __future__ import annotations
 
+import bisect
 import json
 import math
 import signal
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from .observer import Pose
+from .observer import CurrentSample, Pose, SelectorSwitch, StatusSample
 from .scenario import Event, Scenario
 
 SUMMARY_FILE = "summary.json"
+ENDED_BY = ("duration", "course_end", "no_progress")  # why a run ended (None: it failed)
 
 
 @dataclass
@@ -42,9 +52,15 @@ class ModeSwitch:
     t_s: float | None  # simulation time of the planner step that switched (None: unknown)
     from_mode: str
     to_mode: str
+    x_m: float | None = None  # base_link x on /odom at the switch (the nearest pose)
+    reason: str | None = None  # the selector's reason (None: no selector, or none found)
 
-    def as_json(self) -> dict[str, Any]:
-        return {"t_s": self.t_s, "from": self.from_mode, "to": self.to_mode}
+    def as_json(self, with_reason: bool = False) -> dict[str, Any]:
+        out = {"t_s": self.t_s, "from": self.from_mode, "to": self.to_mode,
+               "x_m": _rounded(self.x_m, 6)}
+        if with_reason:
+            out["reason"] = self.reason
+        return out
 
 
 @dataclass(frozen=True)
@@ -62,7 +78,7 @@ class RunResult:
 
     scenario: Scenario
     out_dir: Path
-    domain_id: int
+    domain_id: int | None  # None: the run never got one
     ok: bool = False
     error: str | None = None
     failed_node: str | None = None
@@ -76,6 +92,44 @@ class RunResult:
     events_sent: list[SentEvent] = field(default_factory=list)
     nodes: dict[str, NodeRecord] = field(default_factory=dict)
     bag_dir: Path | None = None
+    ended_by: str | None = None  # one of ENDED_BY; None if the run failed
+    # what the observer heard within the run, for plots
+    poses: list[Pose] = field(default_factory=list)
+    currents: list[CurrentSample] = field(default_factory=list)
+    estimates: list[StatusSample] = field(default_factory=list)
+    decisions: list[StatusSample] = field(default_factory=list)
+    selector_switches: list[SelectorSwitch] = field(default_factory=list)
+    baselines: dict[str, RunResult] = field(default_factory=dict)  # mode -> its run
+
+    @property
+    def completed(self) -> bool | None:
+        """Whether the rover reached the end of the course; None if that was not asked."""
+        if not self.scenario.stop_when.course_end:
+            return None
+        return self.ended_by == "course_end"
+
+    @property
+    def charge_as(self) -> float | None:
+        """Total motor charge over the run (A s): the last /motor_currents minus the first."""
+        if not self.currents:
+            return None
+        return self.currents[-1].charge_as - self.currents[0].charge_as
+
+    @property
+    def as_per_m(self) -> float | None:
+        """Charge per metre travelled (A s/m); None without charge or distance."""
+        charge, distance = self.charge_as, self.distance_m
+        if charge is None or distance is None or distance <= 0.0:
+            return None
+        return charge / distance
+
+    @property
+    def mode_timeline(self) -> list[tuple[float, str]]:
+        """(t_s, mode) from t = 0: the initial mode, then each timed switch."""
+        if self.initial_mode is None:
+            return []
+        return [(0.0, self.initial_mode)] + [(s.t_s, s.to_mode) for s in self.mode_switches
+                                             if s.t_s is not None]
 
     @property
     def distance_m(self) -> float | None:
@@ -98,7 +152,9 @@ class RunResult:
         return {
             "scenario": {"name": sc.name, "file": sc.source, "description": sc.description,
                          "duration_s": sc.duration_s, "record": sc.record,
-                         "nodes": sc.nodes, "events": [e.as_json() for e in sc.events]},
+                         "nodes": sc.nodes, "events": [e.as_json() for e in sc.events],
+                         "stop_when": sc.stop_when.as_json(), "baselines": list(sc.baselines),
+                         "baseline_of": sc.baseline_of},
             "ok": self.ok,
             "error": self.error,
             "failed_node": self.failed_node,
@@ -106,16 +162,32 @@ class RunResult:
             "duration_s": round(self.simulated_s, 9),
             "wall_time_s": round(self.wall_time_s, 3),
             "real_time_factor": _rounded(self.real_time_factor, 3),
+            "ended_by": self.ended_by,
+            "completed": self.completed,
             "distance_m": _rounded(self.distance_m, 6),
+            "charge_as": _rounded(self.charge_as, 6),
+            "as_per_m": _rounded(self.as_per_m, 6),
             "start_pose": _pose_json(self.start_pose),
             "final_pose": _pose_json(self.final_pose),
             "initial_mode": self.initial_mode,
-            "mode_switches": [s.as_json() for s in self.mode_switches],
+            "mode_switches": [s.as_json(with_reason=sc.has_selector)
+                              for s in self.mode_switches],
             "events_sent": [e.as_json() for e in self.events_sent],
             "exit_codes": self.exit_codes,
             "nodes": {name: rec.as_json(self.out_dir) for name, rec in self.nodes.items()},
             "bag": _relative(self.bag_dir, self.out_dir) if self.bag_dir else None,
+            "baselines": {mode: base.brief_json(self.out_dir)
+                          for mode, base in self.baselines.items()},
         }
+
+    def brief_json(self, relative_to: Path) -> dict[str, Any]:
+        """The figures of this run for the summary of the run it is a baseline of."""
+        return {"ok": self.ok, "error": self.error,
+                "distance_m": _rounded(self.distance_m, 6),
+                "duration_s": round(self.simulated_s, 9),
+                "charge_as": _rounded(self.charge_as, 6), "as_per_m": _rounded(self.as_per_m, 6),
+                "completed": self.completed, "ended_by": self.ended_by,
+                "summary": _relative(self.summary_path, relative_to)}
 
     def write(self) -> Path:
         self.summary_path.write_text(json.dumps(self.as_json(), indent=2) + "\n")
@@ -144,6 +216,33 @@ def mode_switches(active_modes: list[str], gait_switches: list[tuple[int, str]],
             break
         switches.append(ModeSwitch(None if t_ns is None else t_ns * 1e-9, prev, new))
     return active_modes[0], switches
+
+
+def annotate_switches(switches: list[ModeSwitch], poses: list[Pose],
+                      selector_switches: list[SelectorSwitch] | None = None) -> list[ModeSwitch]:
+    """``switches`` with ``x_m`` (base_link x of the pose nearest in time) and, given the
+    selector's switched decisions, ``reason``: that of the latest one at or before the switch
+    whose mode is the new mode."""
+    times = [p.t_ns for p in poses]
+    out = []
+    for sw in switches:
+        if sw.t_s is None:
+            out.append(sw)
+            continue
+        t_ns = int(round(sw.t_s * 1e9))
+        x_m = None
+        if poses:
+            i = bisect.bisect_left(times, t_ns)
+            near = min((j for j in (i - 1, i) if 0 <= j < len(poses)),
+                       key=lambda j: abs(times[j] - t_ns))
+            x_m = poses[near].position[0]
+        reason = None
+        if selector_switches is not None:
+            before = [d for d in selector_switches if d.mode == sw.to_mode and d.t_ns <= t_ns]
+            if before:
+                reason = sorted(before, key=lambda d: d.t_ns)[-1].reason
+        out.append(replace(sw, x_m=x_m, reason=reason))
+    return out
 
 
 def describe_exit(code: int | None) -> str:
