@@ -111,6 +111,23 @@ def test_mode_event_switches_the_planner_at_its_sim_time(smoke_run) -> None:
     assert (switch["from"], switch["to"]) == ("normal_driving", "wheel_walking")
     # sent when the sim reached 1.5 s; the lockstep planner takes it within a few periods
     assert 1.5 <= switch["t_s"] <= 1.7
+    assert 0.0 < switch["x_m"] < summary["final_pose"]["x"]  # where it switched
+    assert "reason" not in switch  # no mode selector in the graph
+
+
+def test_summary_figures_of_a_run_to_its_duration(smoke_run) -> None:
+    result, summary = smoke_run
+    assert summary["ended_by"] == "duration" and summary["completed"] is None
+    assert summary["charge_as"] > 0
+    assert summary["as_per_m"] == pytest.approx(summary["charge_as"] / summary["distance_m"],
+                                                rel=1e-4)
+    assert summary["baselines"] == {}
+    # for plots: every control period of the run, up to its end
+    assert len(result.poses) == len(result.currents) == 151
+    assert result.poses[-1].t_ns == result.currents[-1].t_ns == 3_000_000_000
+    assert result.estimates == [] and result.decisions == []  # no such nodes
+    [(t0, first), (t1, then)] = result.mode_timeline
+    assert (t0, first, then) == (0.0, "normal_driving", "wheel_walking") and 1.5 <= t1 <= 1.7
 
 
 def _scenario_file(tmp_path: Path, **changes: Any) -> Path:

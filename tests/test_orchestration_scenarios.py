@@ -12,11 +12,28 @@ import pytest
 import yaml
 
 from exoter_bringup.cli import main
-from exoter_bringup.orchestration import load_scenario, parse_scenario
+from exoter_bringup.orchestration import (
+    CurrentSample,
+    Pose,
+    RunResult,
+    SelectorSwitch,
+    baseline_scenario,
+    load_scenario,
+    parse_scenario,
+)
 from exoter_bringup.orchestration.registry import NODES, known_parameters
-from exoter_bringup.orchestration.scenario import ScenarioError
-from exoter_bringup.orchestration.summary import describe_exit, mode_switches
-from exoter_core.config import default_config_dir
+from exoter_bringup.orchestration.runner import StopCheck
+from exoter_bringup.orchestration.scenario import ScenarioError, StopWhen
+from exoter_bringup.orchestration.summary import (
+    ModeSwitch,
+    annotate_switches,
+    describe_exit,
+    mode_switches,
+)
+from exoter_bringup.run_cli import baseline_table
+from exoter_core.config import default_config_dir, load_project_config
+from exoter_core.course import load_course
+from exoter_core.protocols import STUCK_SPEED_MPS
 
 REPO = Path(__file__).resolve().parent.parent
 SCENARIOS = REPO / "config" / "scenarios"
@@ -236,7 +253,8 @@ def test_shipped_scenarios_are_valid_and_document_the_schema(path: Path) -> None
     assert scenario.name == path.stem
     assert "exoter_sim_node" in scenario.nodes
     header = path.read_text().split("\nname:")[0]
-    for key in ("duration_s", "record", "nodes", "events", "at_s", "mode", "speed_mps"):
+    for key in ("duration_s", "record", "nodes", "events", "at_s", "mode", "speed_mps",
+                "stop_when", "course_end", "no_progress_s", "baselines", "exoter_mode_selector"):
         assert key in header, f"{path.name}: the header comment does not document {key}"
 
 
@@ -288,3 +306,229 @@ def test_exit_descriptions() -> None:
     assert describe_exit(2) == "exited with code 2"
     assert describe_exit(-9) == "killed by SIGKILL (exit code -9)"
     assert describe_exit(None) == "not started"
+
+
+# -- stop_when, the course, baselines ---------------------------------------------------------
+
+def _course_file(tmp_path: Path, text: str, name: str = "course.yaml") -> Path:
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+TINY_COURSE = "start_x_m: -1.0\nsegments:\n  - {length_m: 1.5, terrain: 1, slope_deg: 0}\n"
+
+
+def test_course_end_takes_the_end_of_the_sim_course(tmp_path: Path,
+                                                     monkeypatch: pytest.MonkeyPatch) -> None:
+    _course_file(tmp_path, TINY_COURSE)
+    monkeypatch.chdir(tmp_path)  # a relative course path is taken from the current folder
+    sc = parse_scenario(_with(nodes=_nodes(sim={"course": "course.yaml"}),
+                              stop_when={"course_end": True, "no_progress_s": 2}), "inline")
+    assert sc.stop_when == StopWhen(course_end=True, course_end_x=pytest.approx(0.5),
+                                    no_progress_s=2.0)
+    # made absolute: the nodes run in the repository folder
+    assert sc.nodes["exoter_sim_node"]["course"] == str(tmp_path / "course.yaml")
+    named = parse_scenario(_course_scenario(course_end=True), "inline")
+    assert named.nodes["exoter_sim_node"]["course"] == "demo"  # a name in config/courses
+    demo = load_course("demo", load_project_config())
+    assert named.stop_when.course_end_x == pytest.approx(demo.end_x)
+    # a course without course_end is still checked, but no end is taken from it
+    assert parse_scenario(_course_scenario(), "inline").stop_when == StopWhen()
+    assert parse_scenario(_valid(), "inline").stop_when == StopWhen()  # no stop_when at all
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("segments:\n  - {length_m: 2.0, terrain: 99, slope_deg: 0}\n",
+     "'segments[0].terrain' = 99 is not a known terrain"),
+    ("start_x_m: -1.0\nsegments:\n  - {length_m: 1.2, terrain: 1, slope_deg: 0}\n",
+     "the first segment must reach x >= 0.4 m"),
+    ("segments: [1, 2\n", "not valid YAML: while parsing a flow sequence"),
+], ids=["unknown terrain", "first segment too short", "not YAML"])
+def test_a_bad_course_is_a_scenario_error(tmp_path: Path, text: str, expected: str,
+                                          capsys: pytest.CaptureFixture[str]) -> None:
+    course = _course_file(tmp_path, text)
+    path = _write(tmp_path, _with(nodes=_nodes(sim={"course": str(course)}),
+                                  stop_when={"course_end": True}))
+    code, err = _run_cli([str(path), "--out", str(tmp_path / "out")], capsys)
+    assert code == 2
+    [line] = err.strip().splitlines()
+    assert line.startswith(f"error: {path}: nodes.exoter_sim_node.course: not a valid course: "
+                           f"{course}"), line
+    assert expected in line
+    assert not (tmp_path / "out").exists()
+
+
+def test_missing_course_file_is_named(tmp_path: Path) -> None:
+    with pytest.raises(ScenarioError, match=r"inline: nodes.exoter_sim_node.course: not a "
+                       r"valid course: .*nope.yaml"):
+        parse_scenario(_with(nodes=_nodes(sim={"course": str(tmp_path / "nope.yaml")})),
+                       "inline")
+
+
+def test_selector_scenario_and_its_baselines() -> None:
+    sc = parse_scenario(_selector(
+        nodes=_nodes(sim={"course": "demo"}, planner={"planned_speed_mps": 0.06},
+                     exoter_slip_estimator={}, exoter_mode_selector={"hysteresis": 0.3}),
+        events=[{"at_s": 1.0, "speed_mps": 0.05}], stop_when={"course_end": True},
+        baselines=["wheel_walking", "normal_driving"]), "inline")
+    assert sc.has_selector and sc.baselines == ("wheel_walking", "normal_driving")
+    assert list(sc.nodes) == ["exoter_slip_estimator", "exoter_mode_selector", "exoter_planner",
+                              "exoter_sim_node"]  # the selector starts before the sim
+    base = baseline_scenario(sc, "wheel_walking")
+    assert base.name == "t-baseline_wheel_walking" and base.baseline_of == "wheel_walking"
+    assert list(base.nodes) == ["exoter_slip_estimator", "exoter_planner", "exoter_sim_node"]
+    assert base.nodes["exoter_planner"] == {"planned_speed_mps": 0.06,
+                                            "initial_mode": "wheel_walking"}
+    assert base.baselines == () and not base.has_selector
+    assert base.stop_when == sc.stop_when and base.events == sc.events
+    assert sc.nodes["exoter_planner"] == {"planned_speed_mps": 0.06}  # unchanged
+    with pytest.raises(ScenarioError, match="baselines: 'stop' is not one of"):
+        baseline_scenario(sc, "stop")
+
+
+def test_mode_selector_is_a_listener_started_before_the_sim() -> None:
+    spec = NODES["exoter_mode_selector"]
+    assert (spec.package, spec.executable, spec.params_file) == (
+        "exoter_mode_selector", "exoter_mode_selector", "exoter_mode_selector.yaml")
+    assert spec.up_topics == ("/locomotion_mode", "/mode_selector/decision")
+    assert spec.defaults == {"use_sim_time": True} and not spec.drives_sim
+    order = list(NODES)
+    assert order.index("exoter_mode_selector") < order.index("exoter_sim_node")
+
+
+def _poses(xs: list[float], dt_s: float = 0.5) -> list[Pose]:
+    return [Pose(int(round(i * dt_s * 1e9)), (x, 0.0, 0.1), (0.0, 0.0, 0.0, 1.0))
+            for i, x in enumerate(xs)]
+
+
+def test_stop_check_course_end() -> None:
+    check = StopCheck(StopWhen(course_end=True, course_end_x=0.4))
+    poses = _poses([0.0, 0.1, 0.2])
+    assert check.active and check.scan(poses, end_ns=10**10) is None
+    poses += _poses([0.0, 0.1, 0.2, 0.35, 0.41, 0.5])[3:]
+    ended_by, t_ns, what = check.scan(poses, end_ns=10**10)
+    assert (ended_by, t_ns) == ("course_end", 2_000_000_000)
+    assert "reached the end of the course (x = 0.400 m)" in what
+    # a pose after the end of the run does not count
+    late = StopCheck(StopWhen(course_end=True, course_end_x=0.4))
+    assert late.scan(poses, end_ns=1_500_000_000) is None
+    assert not StopCheck(StopWhen()).active
+
+
+def test_stop_check_no_progress_only_after_its_window() -> None:
+    window = 2.0
+    slow = STUCK_SPEED_MPS * window * 0.5  # moved per window: half the stuck threshold
+    xs = [i * 0.5 * slow / window for i in range(12)]  # 0.5 s apart
+    check = StopCheck(StopWhen(no_progress_s=window))
+    assert check.min_move_m == pytest.approx(STUCK_SPEED_MPS * window)
+    ended_by, t_ns, what = check.scan(_poses(xs), end_ns=10**10)
+    assert (ended_by, t_ns) == ("no_progress", 2_000_000_000)  # the first check, at 2 s
+    assert "no progress" in what
+    moving = StopCheck(StopWhen(no_progress_s=window))
+    assert moving.scan(_poses([i * 0.04 for i in range(40)]), end_ns=10**11) is None
+    # stuck from 5 s on: found once the window holds only the stuck part
+    xs = [min(i, 10) * 0.04 for i in range(30)]  # 0.5 s apart: stops at 5 s
+    ended_by, t_ns, _ = StopCheck(StopWhen(no_progress_s=window)).scan(_poses(xs), 10**11)
+    assert (ended_by, t_ns) == ("no_progress", 7_000_000_000)
+    both = StopCheck(StopWhen(course_end=True, course_end_x=0.1, no_progress_s=window))
+    assert both.scan(_poses([0.0] * 5 + [0.2]), 10**11)[0] == "no_progress"
+
+
+def test_switches_get_the_place_and_the_selector_reason() -> None:
+    poses = _poses([0.0, 0.1, 0.2, 0.3, 0.4])
+    switches = [ModeSwitch(1.1, "normal_driving", "wheel_walking"),
+                ModeSwitch(1.9, "wheel_walking", "normal_driving"),
+                ModeSwitch(None, "normal_driving", "stop")]
+    decided = [SelectorSwitch(500_000_000, "wheel_walking", "early", {}),
+               SelectorSwitch(1_000_000_000, "wheel_walking", "WW cheaper", {}),
+               SelectorSwitch(1_050_000_000, "normal_driving", "other mode", {}),
+               SelectorSwitch(1_200_000_000, "wheel_walking", "after the switch", {}),
+               SelectorSwitch(1_900_000_000, "normal_driving", "ND cheaper", {})]
+    annotated = annotate_switches(switches, poses, decided)
+    assert [(s.x_m, s.reason) for s in annotated] == [
+        (0.2, "WW cheaper"), (0.4, "ND cheaper"), (None, None)]
+    assert annotated[0].as_json(with_reason=True) == {
+        "t_s": 1.1, "from": "normal_driving", "to": "wheel_walking", "x_m": 0.2,
+        "reason": "WW cheaper"}
+    plain = annotate_switches(switches[:1], poses)  # no selector in the graph
+    assert plain[0].reason is None and plain[0].as_json() == {
+        "t_s": 1.1, "from": "normal_driving", "to": "wheel_walking", "x_m": 0.2}
+    assert annotate_switches(switches[:1], [])[0].x_m is None
+
+
+def _result(tmp_path: Path, scenario_data: dict[str, Any], xs: list[float],
+            charges: list[float], ended_by: str | None, ok: bool = True) -> RunResult:
+    sc = parse_scenario(scenario_data, "inline")
+    res = RunResult(sc, tmp_path, 7, ok=ok, ended_by=ended_by)
+    res.poses = _poses(xs)
+    res.start_pose, res.final_pose = res.poses[0], res.poses[-1]
+    res.simulated_s = res.final_pose.t_ns * 1e-9
+    res.currents = [CurrentSample(p.t_ns, 2.0, q) for p, q in zip(res.poses, charges,
+                                                                     strict=True)]
+    res.initial_mode = "normal_driving"
+    res.mode_switches = [ModeSwitch(0.5, "normal_driving", "wheel_walking", x_m=0.1),
+                         ModeSwitch(None, "wheel_walking", "stop")]
+    return res
+
+
+def test_summary_figures_charge_per_metre_and_ending(tmp_path: Path) -> None:
+    res = _result(tmp_path, _course_scenario(course_end=True), [0.0, 0.1, 0.2, 0.4],
+                  [0.5, 1.0, 2.0, 4.5], "course_end")
+    assert res.charge_as == pytest.approx(4.0)  # last minus first
+    assert res.as_per_m == pytest.approx(10.0)
+    assert res.completed is True
+    assert res.mode_timeline == [(0.0, "normal_driving"), (0.5, "wheel_walking")]
+    summary = res.as_json()
+    assert summary["ended_by"] == "course_end" and summary["completed"] is True
+    assert summary["charge_as"] == pytest.approx(4.0)
+    assert summary["as_per_m"] == pytest.approx(10.0)
+    assert summary["distance_m"] == pytest.approx(0.4)
+    assert summary["mode_switches"][0] == {"t_s": 0.5, "from": "normal_driving",
+                                           "to": "wheel_walking", "x_m": 0.1}
+    assert summary["scenario"]["stop_when"] == {
+        "course_end": True, "course_end_x_m": load_course("demo", load_project_config()).end_x,
+        "no_progress_s": None}
+    assert summary["baselines"] == {} and summary["scenario"]["baselines"] == []
+    stuck = _result(tmp_path, _course_scenario(course_end=True), [0.0] * 4, [0.0] * 4,
+                    "no_progress")
+    assert stuck.completed is False and stuck.charge_as == 0.0 and stuck.as_per_m is None
+    plain = _result(tmp_path, _valid(), [0.0, 0.1, 0.2, 0.3], [0, 1, 2, 3], "duration")
+    assert plain.completed is None and plain.as_json()["completed"] is None
+    empty = RunResult(plain.scenario, tmp_path, None)
+    assert (empty.charge_as, empty.as_per_m, empty.mode_timeline) == (None, None, [])
+    res.mode_switches.insert(0, ModeSwitch(0.0, "stop", "normal_driving"))
+    res.initial_mode = "stop"  # a mode of no time is left out of the timeline
+    assert res.mode_timeline == [(0.0, "normal_driving"), (0.5, "wheel_walking")]
+
+
+def test_baselines_in_the_summary_and_the_table(tmp_path: Path) -> None:
+    main_run = _result(tmp_path, _selector(nodes=_nodes(
+        sim={"course": "demo"}, exoter_slip_estimator={}, exoter_mode_selector={}),
+        stop_when={"course_end": True}, baselines=["normal_driving", "wheel_walking"]),
+        [0.0, 0.2, 0.4, 0.6], [0, 1, 2, 3], "course_end")
+    for mode, xs, ended_by, ok in (("normal_driving", [0.0, 0.1, 0.1, 0.1], "no_progress", True),
+                                   ("wheel_walking", [0.0, 0.1], None, False)):
+        base_sc = baseline_scenario(main_run.scenario, mode)
+        base = RunResult(base_sc, tmp_path / f"baseline_{mode}", 8, ok=ok, ended_by=ended_by,
+                         error=None if ok else "exoter_planner exited with code 1")
+        base.poses = _poses(xs)
+        base.start_pose, base.final_pose = base.poses[0], base.poses[-1]
+        base.simulated_s = base.final_pose.t_ns * 1e-9
+        base.currents = [CurrentSample(p.t_ns, 1.0, i * 2.0) for i, p in enumerate(base.poses)]
+        main_run.baselines[mode] = base
+    summary = main_run.as_json()
+    assert summary["mode_switches"][0]["reason"] is None  # the selector was in the graph
+    assert summary["baselines"]["normal_driving"] == {
+        "ok": True, "error": None, "distance_m": pytest.approx(0.1), "duration_s": 1.5,
+        "charge_as": 6.0, "as_per_m": pytest.approx(60.0), "completed": False,
+        "ended_by": "no_progress", "summary": "baseline_normal_driving/summary.json"}
+    assert summary["baselines"]["wheel_walking"]["ok"] is False
+    assert summary["baselines"]["wheel_walking"]["completed"] is False
+    table = baseline_table(main_run).splitlines()
+    assert table[0].split() == ["mode", "completed", "distance", "m", "duration", "s", "charge",
+                                "A", "s", "A", "s/m"]
+    assert table[1].split() == ["adaptive", "yes", "0.600", "1.50", "3.00", "5.00"]
+    assert table[2].split() == ["normal_driving", "no", "0.100", "1.50", "6.00", "60.00"]
+    assert table[3].split()[:6] == ["wheel_walking", "no", "0.100", "0.50", "2.00", "20.00"]
+    assert "failed: exoter_planner exited with code 1" in table[3]

@@ -308,8 +308,10 @@ def _check_course(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
     config_dir = sim.get("config_dir") or cdir
     try:
         return load_course(course, load_project_config(str(config_dir))).end_x
-    except ConfigError as exc:
-        v.fail(f"nodes.{SIM_NODE}.course", f"not a valid course: {exc}")
+    except ConfigError as exc:  # on one line (a YAML error spans several)
+        text = " ".join(line.strip() for line in str(exc).splitlines()
+                        if line.strip() and line.strip() != "^")
+        v.fail(f"nodes.{SIM_NODE}.course", f"not a valid course: {text}")
 
 
 def _parse_stop_when(v: _Validator, raw: Any, duration: float,

@@ -125,11 +125,19 @@ class RunResult:
 
     @property
     def mode_timeline(self) -> list[tuple[float, str]]:
-        """(t_s, mode) from t = 0: the initial mode, then each timed switch."""
+        """(t_s, mode) from t = 0: the initial mode, then each timed switch; a mode that
+        lasted no time is left out (a planner started in wheel walking reports normal driving
+        until its first step, at t = 0, enters the gait)."""
         if self.initial_mode is None:
             return []
-        return [(0.0, self.initial_mode)] + [(s.t_s, s.to_mode) for s in self.mode_switches
-                                             if s.t_s is not None]
+        timeline = [(0.0, self.initial_mode)]
+        for switch in self.mode_switches:
+            if switch.t_s is None:
+                continue
+            if switch.t_s <= timeline[-1][0]:
+                timeline.pop()
+            timeline.append((switch.t_s, switch.to_mode))
+        return timeline
 
     @property
     def distance_m(self) -> float | None:
