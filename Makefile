@@ -30,7 +30,7 @@ help:
 	@echo "make setup   venv (.venv) + pinned requirements + editable packages + colcon build (ros_ws/)"
 	@echo "make test    ruff check + pytest tests/ (PYTEST_ARGS='-m \"not graph\"' to skip DDS tests)"
 	@echo "make lint    ruff check"
-	@echo "make demo    sim + planner nodes over DDS: ND then WW on terrain 4, measured"
+	@echo "make demo    the closed-loop traverse: mode selector + all nodes over DDS on the demo course, vs fixed ND and WW"
 	@echo "make bench   exoter bench sim; exoter bench graph (sim + planner over DDS); exoter bench record; campaign modes"
 	@echo "make clean   remove .venv, ros_ws build/install/log"
 
@@ -72,10 +72,10 @@ test: setup
 	$(ROS_ENV) ruff check .
 	$(ROS_ENV) python -m pytest $(PYTEST_ARGS)
 
+# The main job: the closed-loop traverse of the demo course, every node its own process over
+# DDS, recorded; then the same course in fixed ND and fixed WW. Results in out/runs/demo-*/.
 demo: setup
-	@echo "== normal driving, then wheel walking, on terrain 4 (sim + planner nodes over DDS)"
-	$(ROS_ENV) exoter sim --ros --terrain 4 --duration 12 --mode normal_driving
-	$(ROS_ENV) exoter sim --ros --terrain 4 --duration 12 --mode wheel_walking
+	$(ROS_ENV) exoter run config/scenarios/demo.yaml
 
 bench: setup
 	$(ROS_ENV) exoter bench sim

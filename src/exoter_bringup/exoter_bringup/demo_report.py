@@ -67,3 +67,40 @@ def write_traverse_figures(run: RunResult) -> list[Path]:
     baselines = [tr for mode, b in run.baselines.items()
                  if (tr := trace_of_run(LABELS.get(mode, mode), b)) is not None]
     return plot_traverse(run.out_dir, course, table, adaptive, baselines)
+
+
+def aim_check(run: RunResult) -> dict | None:
+    """The main job's aim against the fixed-mode baselines: the adaptive run completes the
+    course, its A s/m is at most the better fixed mode's and its time at most the slower
+    one's. A fixed mode that does not complete the course has no A s/m for it and counts
+    as infinitely slow. None without baselines or a course end condition."""
+    if not run.baselines or run.completed is None:
+        return None
+    done = {m: b for m, b in run.baselines.items() if b.ok and b.completed}
+    best = min(done, key=lambda m: done[m].as_per_m or math.inf) if done else None
+    slowest = (None if len(done) < len(run.baselines) else
+               max(done, key=lambda m: done[m].simulated_s))
+    best_as = done[best].as_per_m if best else None
+    slow_s = done[slowest].simulated_s if slowest else math.inf
+    own_as = run.as_per_m if run.as_per_m is not None else math.inf
+    charge_ok = run.completed and (best_as is None or own_as <= best_as)
+    time_ok = run.completed and run.simulated_s <= slow_s
+    return {
+        "completed": run.completed,
+        "better_fixed_mode": best, "better_fixed_as_per_m": best_as,
+        "as_per_m_at_most_better_fixed": bool(charge_ok),
+        "slower_fixed_mode": slowest or next(m for m in run.baselines if m not in done),
+        "slower_fixed_duration_s": None if math.isinf(slow_s) else slow_s,
+        "duration_at_most_slower_fixed": bool(time_ok),
+        "met": bool(run.completed and charge_ok and time_ok),
+    }
+
+
+def add_to_summary(run: RunResult, figures: list[Path], aim: dict | None) -> None:
+    """``figures`` (relative to the run folder) and ``aim`` into its summary.json."""
+    import json
+
+    data = json.loads(run.summary_path.read_text())
+    data["figures"] = [str(p.relative_to(run.out_dir)) for p in figures]
+    data["aim"] = aim
+    run.summary_path.write_text(json.dumps(data, indent=2) + "\n")

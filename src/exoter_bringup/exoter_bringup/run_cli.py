@@ -88,6 +88,16 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(f"bag {result.bag_dir}")
     if result.baselines:
         print(baseline_table(result))
+    from .demo_report import add_to_summary, aim_check, write_traverse_figures
+
+    figures = write_traverse_figures(result)
+    aim = aim_check(result)
+    add_to_summary(result, figures, aim)
+    for p in figures:
+        print(f"wrote {p}")
+    if aim is not None:
+        print(f"aim (completes; A s/m <= the better fixed mode's; time <= the slower one's): "
+              f"{'met' if aim['met'] else 'not met'}")
     print(f"wrote {result.summary_path}")
     return 0
 

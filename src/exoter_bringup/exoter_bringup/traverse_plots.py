@@ -114,13 +114,14 @@ def plot_path(out: Path, course: Course, adaptive: TraverseTrace,
     for t_sw, mode in adaptive.switches:
         xs = float(adaptive.x_at(t_sw))
         ax.plot([xs], [ground.at(xs)[0] + 0.02], "kv", ms=7)
-        ax.annotate(f"-> {MODE_STYLE.get(mode, (mode,))[0]} at {t_sw:.0f} s", (xs, 0.0),
+        ax.annotate(f"selector: -> {MODE_STYLE.get(mode, (mode,))[0]} at {t_sw:.0f} s",
+                    (xs, 0.0),
                     xycoords=("data", "axes fraction"), xytext=(3, 4),
                     textcoords="offset points", fontsize=8)
     _shade_segments(ax, course)
     ax.set_ylabel("ground height (m)")
-    ax.set_title(f"{course.name}: the adaptive run's path, coloured by the planner's mode",
-                 pad=24)
+    ax.set_title(f"{course.name}: the adaptive run's path, coloured by the planner's active "
+                 "mode", pad=24)
     ax.legend(loc="upper left", fontsize=8)
     labelled: set = set()
     _by_mode(ax2, adaptive, adaptive.x, adaptive.t, adaptive.t, labelled=labelled)
