@@ -7,14 +7,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from exoter_bringup.traverse import tick_of
 from exoter_core.config import load_project_config
 from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitPlanner
 from exoter_core.sim import ExoterSim
 from exoter_core.slip_campaign import with_accelerated_steps
 from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
-from exoter_core.slip_estimation import Pose2D, yaw_of
-from exoter_planner.conversions import gait_state_values
-from exoter_slip_estimator.pipeline import EstimatorPipeline, TickInput, gait_sample, joint_sample
+from exoter_slip_estimator.pipeline import EstimatorPipeline
 
 
 def readings(terrain: int, slope: float, mode: str, duration: float = 12.0) -> list[float]:
@@ -29,12 +28,7 @@ def readings(terrain: int, slope: float, mode: str, duration: float = 12.0) -> l
         for _ in range(int(round(duration / period)) + 1):
             s = sim.state()
             out = planner.update(s.t, dict(zip(s.joint_names, s.position.tolist(), strict=True)))
-            tick = TickInput(s.t, gait_sample(gait_state_values(out.state)),
-                             joint_sample(s.joint_names, s.position.tolist(), s.effort.tolist()),
-                             Pose2D(float(s.base_position[0]), float(s.base_position[1]),
-                                    yaw_of(tuple(s.base_orientation_xyzw))),
-                             tuple(float(a) for a in s.imu_linear_acceleration))
-            values += [e.sigma for e in pipeline.update(tick) if e.valid]
+            values += [e.sigma for e in pipeline.update(tick_of(s, out)) if e.valid]
             sim.set_velocity_targets(out.targets)
             sim.advance(period)
     return values

@@ -21,10 +21,10 @@ import numpy as np
 from exoter_core.blm_table import BlmTable
 from exoter_core.config import ProjectConfig
 from exoter_core.course import Course
-from exoter_core.gait import NORMAL_DRIVING, STOP, WHEEL_WALKING, GaitPlanner
+from exoter_core.gait import NORMAL_DRIVING, STOP, WHEEL_WALKING, GaitPlanner, PlannerOutput
 from exoter_core.mode_selection import Decision, ModeEstimate, ModeSelector, SelectorSettings
 from exoter_core.protocols import STUCK_SPEED_MPS
-from exoter_core.sim import ExoterSim, SimSettings
+from exoter_core.sim import ExoterSim, SimSettings, SimState
 from exoter_core.slip_correction import SlipCorrection
 from exoter_core.slip_estimation import Pose2D, yaw_of
 from exoter_planner.conversions import gait_state_values
@@ -107,17 +107,13 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
             s = sim.state()
             joints = dict(zip(s.joint_names, s.position.tolist(), strict=True))
             out = planner.update(s.t, joints)
-            pose = Pose2D(float(s.base_position[0]), float(s.base_position[1]),
-                          yaw_of(tuple(s.base_orientation_xyzw)))
+            tick = tick_of(s, out)
+            pose = tick.pose
             ts.append(s.t)
             xs.append(pose.x)
             cur.append(float(np.sum(s.drive_current)))
             charge.append(float(np.sum(s.drive_charge)))
             active.append(out.state.active_mode)
-            tick = TickInput(s.t, gait_sample(gait_state_values(out.state)),
-                             joint_sample(s.joint_names, s.position.tolist(),
-                                          s.effort.tolist()),
-                             pose, tuple(float(a) for a in s.imu_linear_acceleration))
             new = pipeline.update(tick)
             estimates.extend(new)
             if selector is not None:
@@ -143,6 +139,18 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
             sim.advance(period)
     return TraverseResult(mode, ended_by, np.array(ts), np.array(xs), np.array(cur),
                           np.array(charge), active, estimates, decisions)
+
+
+def tick_of(state: SimState, out: PlannerOutput) -> TickInput:
+    """The estimator pipeline's input for one control tick, as the node graph delivers it:
+    the gait state through its message key/values, the joint states, the odometry pose and
+    the IMU's specific force."""
+    pose = Pose2D(float(state.base_position[0]), float(state.base_position[1]),
+                  yaw_of(tuple(state.base_orientation_xyzw)))
+    return TickInput(state.t, gait_sample(gait_state_values(out.state)),
+                     joint_sample(state.joint_names, state.position.tolist(),
+                                  state.effort.tolist()),
+                     pose, tuple(float(a) for a in state.imu_linear_acceleration))
 
 
 def _mode_estimate(est: SlipEstimate) -> ModeEstimate:
