@@ -20,6 +20,7 @@ from sensor_msgs.msg import Imu, JointState
 from slip_estimator_synthetic import SyntheticTick, accelerated_step, nd_ticks
 from std_msgs.msg import String
 
+from exoter_bringup.orchestration.support import frozen
 from exoter_core.config import load_project_config
 from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitPlanner
 from exoter_core.sim import ExoterSim, SimSettings
@@ -207,6 +208,9 @@ def test_estimates_in_the_graph_equal_the_in_process_run(start_node, observer: O
 
 
 
+DISCOVERY_SETTLE_S = 1.0  # wall s for the other participants to discover a new node
+
+
 def test_walking_from_the_start_gives_the_slip_campaigns_step_estimates(
     start_node, observer: Observer
 ) -> None:
@@ -226,8 +230,17 @@ def test_walking_from_the_start_gives_the_slip_campaigns_step_estimates(
     estimator.wait_for_output(r"first /joint_states, stamped 0.000 s", 20.0)
     observer.spin_until(lambda: observer.estimate_sub.get_publisher_count() > 0, 10.0,
                         "the estimator's publisher")
-    planner = start_node("exoter_planner", {**PLANNER, "initial_mode": WHEEL_WALKING,
-                                            "accelerated_step_factor": k})
+    # The planner starts the run (the lockstep sim waits for it): it meets the estimator while
+    # the sim is frozen, or the estimator could match the planner's gait state only after
+    # the first accelerated step began (discovery took up to seconds under load) and miss it.
+    with frozen(sim, hold=True):
+        planner = start_node("exoter_planner", {**PLANNER, "initial_mode": WHEEL_WALKING,
+                                                "accelerated_step_factor": k})
+        observer.spin_until(lambda: observer.node.node.count_publishers("/planner/gait_state"),
+                            20.0, "the planner's gait state publisher")
+        settle_until = time.monotonic() + DISCOVERY_SETTLE_S
+        while time.monotonic() < settle_until:
+            observer.node.spin_once(0.05)
     observer.spin_until(lambda: observer.odom_ns >= round(duration * 1e9), 40.0,
                         f"/odom at {duration} s")
     for _ in range(5):
