@@ -270,3 +270,17 @@ def test_bad_settings_name_the_setting(kwargs, name):
 def test_unknown_active_mode_is_refused(table):
     with pytest.raises(ValueError, match="unknown active mode"):
         ModeSelector(table).on_active_mode(0.0, "crawl")
+
+
+def test_progress_window():
+    from exoter_core.progress import ProgressWindow
+
+    w = ProgressWindow(2.0, 0.01)  # less than 0.02 m in 2 s: no progress
+    assert w.add(0.0, 0.0, 0.0) is None and w.add(1.9, 0.0, 0.0) is None
+    assert w.add(2.0, 0.015, 0.0) == pytest.approx(0.015) and w.stalled(0.015)
+    assert w.add(3.0, 0.05, 0.0) == pytest.approx(0.05)  # against the pose at t = 1
+    assert not w.stalled(w.add(4.0, 0.08, 0.0)) and not w.stalled(None)
+    w.clear()
+    assert w.add(5.0, 0.0, 0.0) is None
+    with pytest.raises(ValueError, match="window_s"):
+        ProgressWindow(0.0, 0.01)

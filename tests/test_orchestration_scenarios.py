@@ -421,7 +421,7 @@ def test_stop_check_no_progress_only_after_its_window() -> None:
     slow = STUCK_SPEED_MPS * window * 0.5  # moved per window: half the stuck threshold
     xs = [i * 0.5 * slow / window for i in range(12)]  # 0.5 s apart
     check = StopCheck(StopWhen(no_progress_s=window))
-    assert check.min_move_m == pytest.approx(STUCK_SPEED_MPS * window)
+    assert check.progress.min_move == pytest.approx(STUCK_SPEED_MPS * window)
     ended_by, t_ns, what = check.scan(_poses(xs), end_ns=10**10)
     assert (ended_by, t_ns) == ("no_progress", 2_000_000_000)  # the first check, at 2 s
     assert "no progress" in what

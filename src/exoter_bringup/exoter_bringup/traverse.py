@@ -23,6 +23,7 @@ from exoter_core.config import ProjectConfig
 from exoter_core.course import Course
 from exoter_core.gait import NORMAL_DRIVING, STOP, WHEEL_WALKING, GaitPlanner, PlannerOutput
 from exoter_core.mode_selection import Decision, ModeEstimate, ModeSelector, SelectorSettings
+from exoter_core.progress import ProgressWindow
 from exoter_core.protocols import STUCK_SPEED_MPS
 from exoter_core.sim import ExoterSim, SimSettings, SimState
 from exoter_core.slip_correction import SlipCorrection
@@ -101,7 +102,7 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
     estimates: list[SlipEstimate] = []
     decisions: list[Decision] = []
     ended_by = "duration"
-    window = int(round(no_progress_s / period))
+    progress = ProgressWindow(no_progress_s, STUCK_SPEED_MPS)
     with ExoterSim(cfg, settings=SimSettings(seed=seed), ground=course.ground()) as sim:
         for _ in range(int(round(max_duration_s / period)) + 1):
             s = sim.state()
@@ -132,7 +133,7 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
             if pose.x >= course.end_x:
                 ended_by = "course_end"
                 break
-            if len(xs) > window and xs[-1] - xs[-1 - window] < STUCK_SPEED_MPS * no_progress_s:
+            if progress.stalled(progress.add(s.t, pose.x, pose.y)):
                 ended_by = "no_progress"
                 break
             sim.set_velocity_targets(out.targets)

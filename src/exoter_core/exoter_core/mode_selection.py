@@ -32,11 +32,11 @@ in words, so the node can publish why it did what it did.
 from __future__ import annotations
 
 import math
-from collections import deque
 from dataclasses import dataclass, field
 
 from .blm_table import BlmTable, TableLookup
 from .gait import MODES, NORMAL_DRIVING, STOP, WHEEL_WALKING
+from .progress import ProgressWindow
 
 SHORT = {NORMAL_DRIVING: "ND", WHEEL_WALKING: "WW", STOP: "stop"}
 MIN_CONFIRM_ESTIMATES = 2
@@ -118,11 +118,12 @@ class ModeSelector:
     _pending: _Pending | None = field(init=False, default=None)
     _last_valid_t: float = field(init=False, default=-math.inf)
     _last_request_t: float = field(init=False, default=-math.inf)
-    _poses: deque = field(init=False, default_factory=deque)  # (t, x, y)
+    _progress: ProgressWindow = field(init=False)  # odometry since the mode became active
     _vetoes: dict[str, tuple[float, float, float]] = field(init=False, default_factory=dict)
 
     def __post_init__(self) -> None:
         self.mode = self.settings.initial_mode
+        self._progress = ProgressWindow(self.settings.progress_window_s, self.table.stuck_speed)
 
     # -- inputs ----------------------------------------------------------------------------
     def on_active_mode(self, t: float, active_mode: str) -> None:
@@ -133,6 +134,7 @@ class ModeSelector:
             self.active_mode, self._active_since = active_mode, t
             self._pending = None
             self._last_valid_t = -math.inf  # estimates of the previous mode do not count
+            self._progress.clear()  # nor does its progress
 
     def on_estimate(self, est: ModeEstimate) -> Decision | None:
         """Eq. 23 on the table at a valid estimate of the current mode; None if it does not
@@ -160,25 +162,17 @@ class ModeSelector:
     def on_pose(self, t: float, x: float, y: float) -> Decision | None:
         """Odometry: a mode that makes no progress over the window is vetoed here."""
         s = self.settings
-        self._poses.append((t, x, y))
-        while self._poses and self._poses[0][0] < t - s.progress_window_s - 1e-9:
-            self._poses.popleft()
+        moved = self._progress.add(t, x, y)
         for mode, (_, vx, vy) in list(self._vetoes.items()):
             if math.hypot(x - vx, y - vy) > s.veto_distance_m:
                 del self._vetoes[mode]
         mode = self.mode
-        if (mode == STOP or self.active_mode != mode
-                or t - self._active_since < s.progress_window_s or mode in self._vetoes):
-            return None
-        t0, x0, y0 = self._poses[0]
-        if t - t0 < s.progress_window_s - 1e-6:
-            return None
-        advanced = math.hypot(x - x0, y - y0)
-        if advanced >= self.table.stuck_speed * (t - t0):
+        if (mode == STOP or self.active_mode != mode or mode in self._vetoes
+                or not self._progress.stalled(moved)):
             return None
         self._vetoes[mode] = (t, x, y)
         other = WHEEL_WALKING if mode == NORMAL_DRIVING else NORMAL_DRIVING
-        seen = f"{SHORT[mode]} advanced {advanced:.3f} m in {t - t0:.1f} s"
+        seen = f"{SHORT[mode]} advanced {moved:.3f} m in {s.progress_window_s:.1f} s"
         if other in self._vetoes:
             return self._switch(t, STOP, f"neither mode makes progress here ({seen}; "
                                 f"{SHORT[other]} made none here either): stopping", None)

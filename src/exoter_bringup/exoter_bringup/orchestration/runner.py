@@ -22,12 +22,12 @@ the same way and the run reports the node, its exit code and its last log lines.
 from __future__ import annotations
 
 import contextlib
-import math
 import time
 from collections import deque
 from collections.abc import Callable
 from pathlib import Path
 
+from exoter_core.progress import ProgressWindow
 from exoter_core.protocols import STUCK_SPEED_MPS
 
 from ..bag.launch import matched_topics
@@ -176,14 +176,13 @@ class StopCheck:
     def __init__(self, stop_when: StopWhen) -> None:
         self.end_x = stop_when.course_end_x if stop_when.course_end else None
         self.window_s = stop_when.no_progress_s
-        self.window_ns = None if self.window_s is None else int(round(self.window_s * 1e9))
-        self.min_move_m = STUCK_SPEED_MPS * (self.window_s or 0.0)
+        self.progress = (None if self.window_s is None else
+                         ProgressWindow(self.window_s, STUCK_SPEED_MPS))
         self._next = 0  # the next pose to look at
-        self._back = 0  # the latest pose at least window_ns before it
 
     @property
     def active(self) -> bool:
-        return self.end_x is not None or self.window_ns is not None
+        return self.end_x is not None or self.progress is not None
 
     def scan(self, poses: list[Pose], end_ns: int) -> tuple[str, int, str] | None:
         while self._next < len(poses):
@@ -195,19 +194,13 @@ class StopCheck:
                 return ("course_end", pose.t_ns,
                         f"base_link x {x:.3f} m reached the end of the course "
                         f"(x = {self.end_x:.3f} m)")
-            if self.window_ns is not None and pose.t_ns >= self.window_ns:
-                since = pose.t_ns - self.window_ns
-                while (self._back + 1 < self._next
-                       and poses[self._back + 1].t_ns <= since):
-                    self._back += 1
-                ref = poses[self._back]
-                if ref.t_ns <= since:
-                    moved = math.hypot(x - ref.position[0], y - ref.position[1])
-                    if moved < self.min_move_m:
-                        return ("no_progress", pose.t_ns,
-                                f"no progress: moved {moved:.4f} m in the last "
-                                f"{self.window_s} s (less than {self.min_move_m:.4f} m)")
             self._next += 1
+            if self.progress is not None:
+                moved = self.progress.add(pose.t_ns * 1e-9, x, y)
+                if self.progress.stalled(moved):
+                    return ("no_progress", pose.t_ns,
+                            f"no progress: moved {moved:.4f} m in the last {self.window_s} s "
+                            f"(less than {self.progress.min_move:.4f} m)")
         return None
 
 
