@@ -199,10 +199,12 @@ def test_stuck_normal_driving_switches_to_walking_and_requests_a_step(
     assert walking_since - 0.5 <= t_req / 1e9 <= planner.step_requests[0] + 1e-9
     assert planner.modes[-1] == WHEEL_WALKING
 
+    # the log reaches the file after the messages (the node's output is not flushed per line)
+    selector.wait_for_output(r"requesting an accelerated step", DISCOVERY_S)
     out = selector.output()
     assert "ignored a malformed /slip_estimator/estimate message: estimate source = " \
            "'flying'" in out, out
-    assert "switch to WW" in out and "requesting an accelerated step" in out
+    assert "switch to WW" in out
     assert "Traceback" not in out and selector.poll() is None
     assert selector.stop() == 0, out
 
