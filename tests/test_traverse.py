@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -57,3 +59,28 @@ def test_unknown_mode_is_refused(setup):
     config, course, table, correction = setup
     with pytest.raises(ValueError, match="adaptive"):
         run_traverse(config, course, "crawl", table, correction, 1.0)
+
+
+def _exoter(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "exoter_bringup.cli", *args],
+                          capture_output=True, text=True, timeout=300)
+
+
+def test_traverse_command_drives_a_course_and_writes_its_figures(tmp_path):
+    course = tmp_path / "two.yaml"
+    course.write_text(TWO_SEGMENTS)
+    run = _exoter("traverse", "--course", str(course), "--modes", "adaptive",
+                  "--max-duration", "20", "--out", str(tmp_path / "figs"))
+    assert run.returncode == 0, run.stderr
+    assert "-> wheel_walking" in run.stdout and "accelerated-step request" in run.stdout
+    assert (tmp_path / "figs" / "traverse_slip.png").stat().st_size > 10_000
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["--course", "nope"], "config file not found"),
+    (["--stale-after", "-1"], "--stale-after: -1.0 outside"),
+    (["--modes", "crawl"], "invalid choice: 'crawl'"),
+])
+def test_traverse_command_bad_input_is_one_clear_error(args, message):
+    run = _exoter("traverse", *args)
+    assert run.returncode == 2 and message in run.stderr and "Traceback" not in run.stderr

@@ -16,7 +16,7 @@ import numpy as np
 
 from exoter_core.config import ConfigError, load_project_config
 
-from . import bag_cli, campaign_cli, run_cli
+from . import bag_cli, campaign_cli, run_cli, traverse_cli
 from .cli_args import UsageError, add_common, finite
 
 
@@ -197,7 +197,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 # Further command groups: modules with an ``add_commands(subparsers)`` function that adds
 # their subcommands (with ``set_defaults(func=...)``), so each group lives in its own module.
-COMMAND_GROUPS: list = [campaign_cli.add_commands, run_cli.add_commands, bag_cli.add_commands]
+COMMAND_GROUPS: list = [campaign_cli.add_commands, run_cli.add_commands, bag_cli.add_commands,
+                        traverse_cli.add_commands]
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -83,7 +83,8 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
                  correction: SlipCorrection | None, max_duration_s: float,
                  selector_settings: SelectorSettings | None = None,
                  no_progress_s: float = 30.0, seed: int = 0,
-                 accelerated_step_factor: float = 1.0) -> TraverseResult:
+                 accelerated_step_factor: float = 1.0,
+                 accelerated_step_every: int = 0) -> TraverseResult:
     """Drive ``course`` until the base passes its end, makes no progress for
     ``no_progress_s``, the selector stops it, or ``max_duration_s`` passes."""
     if mode not in (ADAPTIVE, NORMAL_DRIVING, WHEEL_WALKING):
@@ -91,7 +92,7 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
                          f"got {mode!r}")
     from exoter_core.slip_campaign import with_accelerated_steps
 
-    cfg = with_accelerated_steps(config, accelerated_step_factor, 0)
+    cfg = with_accelerated_steps(config, accelerated_step_factor, accelerated_step_every)
     planner = GaitPlanner(cfg)
     pipeline = EstimatorPipeline(cfg.rover, correction=correction)
     selector = (ModeSelector(table, selector_settings or SelectorSettings())

@@ -51,8 +51,8 @@ class SelectorSettings:
     hysteresis: float = 0.2  # the other mode must be cheaper by this fraction of AV_current
     confirm_s: float = 1.0  # s the switch condition must hold (and >= 2 estimates)
     min_dwell_s: float = 8.0  # s after a switch before the next one
-    stale_after_s: float = 6.0  # s without a valid WW step estimate: request an accelerated step
-    request_interval_s: float = 4.0  # s between two requests at most once
+    stale_after_s: float = 2.0  # s without a valid WW step estimate: request an accelerated step
+    request_interval_s: float = 1.0  # s between two requests at least
     progress_window_s: float = 15.0  # s over which odometry progress is checked
     veto_distance_m: float = 0.3  # a mode vetoed for no progress stays so within this distance
     initial_mode: str = NORMAL_DRIVING
