@@ -6,10 +6,10 @@ exoter_mode_selector:
     config_dir: ""              # "" = default config folder (only blm_table.yaml is read)
     initial_mode: normal_driving  # commanded at start: normal_driving | wheel_walking
     hysteresis: 0.2             # the other mode must be cheaper by this fraction of AV_current
-    confirm_s: 1.0              # s the switch condition must hold (and >= 2 estimates)
+    confirm_s: 0.5              # s the switch condition must hold (and >= 2 estimates)
     min_dwell_s: 8.0            # s after a switch before the next one
     stale_after_s: 2.0          # s without a valid WW step estimate: request an accelerated step
-    request_interval_s: 1.0     # s between two accelerated-step requests at least
+    request_interval_s: 1.0     # s between two accelerated-step requests at least (one outstanding)
     progress_window_s: 15.0     # s of odometry over which a mode must make progress
     veto_distance_m: 0.3        # m the rover must move before a vetoed mode is allowed again
     tick_rate_hz: 2.0           # timer on the node clock (sim time with use_sim_time), Hz

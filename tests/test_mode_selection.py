@@ -210,12 +210,18 @@ def test_stale_wheel_walking_estimate_requests_an_accelerated_step(table):
     active(sel, 1.0, WW)
     d = sel.tick(1.0)
     assert d is not None and d.request_step and "no step estimate yet" in d.reason
-    assert sel.tick(3.0) is None  # not again before request_interval_s
-    assert sel.tick(5.0).request_step  # still none: asks again
-    sel.on_estimate(ww(6.0, 0.5))  # terrain 2: WW stays
-    assert sel.tick(9.0) is None and sel.tick(11.9) is None
-    late = sel.tick(12.1)
+    assert sel.tick(3.0) is None and sel.tick(6.9) is None  # one request at a time
+    again = sel.tick(7.1)  # no estimate stale_after_s after the request: asks again
+    assert again.request_step and "no step estimate yet" in again.reason
+    sel.on_estimate(ww(8.0, 0.5))  # terrain 2: WW stays
+    assert sel.tick(9.0) is None and sel.tick(13.9) is None
+    late = sel.tick(14.1)
     assert late.request_step and "6.1 s old" in late.reason
+    # request_interval_s spaces requests even when stale_after_s is shorter
+    fast = ModeSelector(table, SelectorSettings(initial_mode=WW, stale_after_s=0.5,
+                                                request_interval_s=4.0))
+    active(fast, 0.0, WW)
+    assert fast.tick(0.0).request_step and fast.tick(1.0) is None and fast.tick(4.0).request_step
 
 
 def test_a_cell_where_neither_mode_progresses_stops_the_rover(table):

@@ -20,7 +20,7 @@ from std_srvs.srv import Trigger
 
 from exoter_core.blm_table import BlmTable, TableLookup, load_blm_table
 from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING
-from exoter_core.mode_selection import ModeEstimate, ModeSelector
+from exoter_core.mode_selection import ModeEstimate, ModeSelector, SelectorSettings
 from exoter_mode_selector.conversions import LOOKUP_KEYS, decision_values, parse_decision
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_ros_common.stamps import ns_to_stamp, stamp_ns, stamp_seconds
@@ -157,11 +157,12 @@ def test_stuck_normal_driving_switches_to_walking_and_requests_a_step(
     assert (sw["sigma"], sw["slope_deg"], sw["av_nd"], sw["nearest_terrain"]) == (
         repr(sigma), repr(look.slope_deg), "inf", str(look.nearest_cell[0]))
     assert float(sw["av_ww"]) == look.av_ww
-    # Before it: one "confirming" decision per estimate, over confirm_s (1 s) of estimates.
+    # Before it: one "confirming" decision per estimate, over confirm_s of estimates (the
+    # default of the parameter file, which the node was started with).
     before = [(t, v) for t, v in decisions if t < t_sw]
     assert before and all(v["reason"].startswith("WW preferred, confirming")
                           and v["switched"] == "false" for _, v in before)
-    assert t_sw - before[0][0] == 1_000_000_000
+    assert t_sw - before[0][0] == round(SelectorSettings().confirm_s * 1e9)
     # The same estimates in-process (the selector saw the active mode before the first one
     # it answered) give the same decisions, key for key.
     core = ModeSelector(table)

@@ -21,9 +21,11 @@ advances less than the table's stuck speed over ``progress_window_s`` is vetoed 
 rover has moved ``veto_distance_m`` away; the selector then tries the other mode, and stops
 when both are vetoed at the same place.
 
-While wheel walking, estimates come only from accelerated steps: with none valid since
-entering the mode, or none for ``stale_after_s``, the selector asks for one (the node calls
-the planner's service), at most every ``request_interval_s``.
+While wheel walking, estimates come only from accelerated steps: on entering the mode, and
+then whenever ``stale_after_s`` passed since the last valid estimate or the last request,
+the selector asks for one (the node calls the planner's service), at most every
+``request_interval_s``. One request is outstanding at a time: an accelerated step is the
+next full step after the request, so its estimate comes a step or two later.
 
 Every call returns a :class:`Decision` (or None when there is nothing new) with the reason
 in words, so the node can publish why it did what it did.
@@ -49,7 +51,7 @@ class SelectorSettingsError(ValueError):
 @dataclass(frozen=True)
 class SelectorSettings:
     hysteresis: float = 0.2  # the other mode must be cheaper by this fraction of AV_current
-    confirm_s: float = 1.0  # s the switch condition must hold (and >= 2 estimates)
+    confirm_s: float = 0.5  # s the switch condition must hold (and >= 2 estimates)
     min_dwell_s: float = 8.0  # s after a switch before the next one
     stale_after_s: float = 2.0  # s without a valid WW step estimate: request an accelerated step
     request_interval_s: float = 1.0  # s between two requests at least
@@ -186,8 +188,9 @@ class ModeSelector:
             return None
         if t - self._last_request_t < s.request_interval_s:
             return None
-        fresh_since = max(self._last_valid_t, self._active_since)
-        if self._last_valid_t >= self._active_since and t - fresh_since < s.stale_after_s:
+        # one request at a time: the next one stale_after_s after the last estimate or request
+        waited_since = max(self._last_valid_t, self._last_request_t)
+        if waited_since >= self._active_since and t - waited_since < s.stale_after_s:
             return None
         self._last_request_t = t
         what = ("no step estimate yet in WW" if self._last_valid_t < self._active_since else
