@@ -51,3 +51,7 @@ nodes:
   exoter_slip_estimator: {}
   exoter_mode_selector:
     initial_mode: normal_driving
+    # at k = 1 an accelerated step is an ordinary step (fixed WW uses the same charge with
+    # every step accelerated or none): ask for one at every step, an estimate per step
+    stale_after_s: 0.5
+    request_interval_s: 0.5
