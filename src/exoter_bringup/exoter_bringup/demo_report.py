@@ -17,13 +17,13 @@ import numpy as np
 from exoter_core.blm_table import load_blm_table
 from exoter_core.course import load_course
 from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING
+from exoter_slip_estimator.pipeline import SOURCE_MODES
 
 from .orchestration.registry import SIM_NODE
 from .orchestration.summary import RunResult
 from .traverse_plots import TraverseTrace, plot_traverse
 
 LABELS = {NORMAL_DRIVING: "fixed ND", WHEEL_WALKING: "fixed WW"}
-SOURCE_MODES = {"normal_driving": NORMAL_DRIVING, "wheel_walking_step": WHEEL_WALKING}
 
 
 def trace_of_run(label: str, run: RunResult) -> TraverseTrace | None:

@@ -30,7 +30,7 @@ from exoter_core.slip_correction import SlipCorrection
 from exoter_core.slip_estimation import Pose2D, yaw_of
 from exoter_planner.conversions import gait_state_values
 from exoter_slip_estimator.pipeline import (
-    SOURCE_ND,
+    SOURCE_MODES,
     EstimatorPipeline,
     SlipEstimate,
     TickInput,
@@ -156,5 +156,5 @@ def tick_of(state: SimState, out: PlannerOutput) -> TickInput:
 
 
 def _mode_estimate(est: SlipEstimate) -> ModeEstimate:
-    mode = NORMAL_DRIVING if est.source == SOURCE_ND else WHEEL_WALKING
-    return ModeEstimate(est.t, mode, est.valid, est.sigma, est.slope_deg, est.reason)
+    return ModeEstimate(est.t, SOURCE_MODES[est.source], est.valid, est.sigma, est.slope_deg,
+                        est.reason)

@@ -21,6 +21,7 @@ import numpy as np  # noqa: E402
 
 from exoter_core.blm_table import BlmTable  # noqa: E402
 from exoter_core.course import Course  # noqa: E402
+from exoter_slip_estimator.pipeline import SOURCE_MODES  # noqa: E402
 
 MODE_STYLE = {"normal_driving": ("ND", "tab:orange"), "wheel_walking": ("WW", "tab:blue"),
               "stop": ("stop", "tab:red")}
@@ -59,8 +60,7 @@ def trace_of_traverse(label: str, run) -> TraverseTrace:  # noqa: ANN001 - Trave
     for t, m in zip(run.t, run.active_mode, strict=True):
         if not modes or modes[-1][1] != m:
             modes.append((float(t), m))
-    est = [(e.t, "normal_driving" if e.source == "normal_driving" else "wheel_walking",
-            e.sigma) for e in run.estimates if e.valid]
+    est = [(e.t, SOURCE_MODES[e.source], e.sigma) for e in run.estimates if e.valid]
     return TraverseTrace(label, run.t, run.x, modes, run.t, run.total_current, run.charge, est,
                          [(d.t, d.mode) for d in run.switches])
 

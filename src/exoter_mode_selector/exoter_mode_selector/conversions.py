@@ -13,12 +13,12 @@ from collections.abc import Mapping
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import Odometry
 
-from exoter_core.gait import NORMAL_DRIVING, STOP, WHEEL_WALKING
+from exoter_core.gait import STOP
 from exoter_core.mode_selection import Decision, ModeEstimate
 from exoter_ros_common.diagnostics import status_array, status_values
 from exoter_ros_common.stamps import stamp_seconds, to_stamp
 from exoter_slip_estimator.conversions import parse_estimate
-from exoter_slip_estimator.pipeline import SOURCE_ND, SOURCE_WW
+from exoter_slip_estimator.pipeline import SOURCE_MODES
 
 STATUS_NAME = "exoter_mode_selector"
 HARDWARE_ID = "exoter"
@@ -40,8 +40,6 @@ DECISION_KEYS = (
 )
 # The keys that come from the table lookup: "" in a decision without one.
 LOOKUP_KEYS = DECISION_KEYS[4:-1]
-# The estimate's source -> the locomotion mode it was measured in.
-SOURCE_MODES = {SOURCE_ND: NORMAL_DRIVING, SOURCE_WW: WHEEL_WALKING}
 
 
 class EstimateMessageError(ValueError):

@@ -28,7 +28,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
 from exoter_core.config import LEGS, RoverConfig
-from exoter_core.gait import MODES, NORMAL_DRIVING, SIDES, StepRecord
+from exoter_core.gait import MODES, NORMAL_DRIVING, SIDES, WHEEL_WALKING, StepRecord
 from exoter_core.rover_model import wheel_joint
 from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
 from exoter_core.slip_estimation import (
@@ -42,6 +42,7 @@ from exoter_core.slip_estimation import (
 
 SOURCE_ND = "normal_driving"
 SOURCE_WW = "wheel_walking_step"
+SOURCE_MODES = {SOURCE_ND: NORMAL_DRIVING, SOURCE_WW: WHEEL_WALKING}  # the mode of a source
 WHEEL_JOINTS = tuple(wheel_joint(leg) for leg in LEGS)
 STEP_TIME_TOLERANCE_S = 1e-6  # a tick "is" a step's start / end within this (stamps: 1 ns)
 # Reasons of an invalid ND estimate that are part of normal operation (start-up, after a
