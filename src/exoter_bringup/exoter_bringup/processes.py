@@ -227,5 +227,7 @@ def start_ros2_run(
     env = dict(ros_env())
     env["ROS_DOMAIN_ID"] = str(domain_id)
     env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    # log lines reach the log at once: the orchestration waits for some of them
+    env.setdefault("RCUTILS_LOGGING_BUFFERED_STREAM", "0")
     env.update(extra_env or {})
     return NodeProcess([str(exe), *ros_args(params, params_file)], env, Path(log_path))

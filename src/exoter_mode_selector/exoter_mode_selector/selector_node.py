@@ -77,6 +77,7 @@ from std_srvs.srv import Trigger
 
 from exoter_core.config import ConfigError
 from exoter_core.mode_selection import Decision, ModeSelector, SelectorSettingsError
+from exoter_ros_common.matching import match_logging
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_ros_common.stamps import stamp_seconds
@@ -115,9 +116,12 @@ class ModeSelectorNode(Node):
                                                    DECISION_QOS)
         self._step_client = self.create_client(Trigger, STEP_SERVICE)
         self.create_subscription(DiagnosticArray, ESTIMATE_TOPIC, self._on_estimate,
-                                 ESTIMATE_QOS)
-        self.create_subscription(String, ACTIVE_MODE_TOPIC, self._on_active_mode, LATCHED_QOS)
-        self.create_subscription(Odometry, ODOM_TOPIC, self._on_odom, ODOM_QOS)
+                                 ESTIMATE_QOS,
+                                 event_callbacks=match_logging(self, ESTIMATE_TOPIC))
+        self.create_subscription(String, ACTIVE_MODE_TOPIC, self._on_active_mode, LATCHED_QOS,
+                                 event_callbacks=match_logging(self, ACTIVE_MODE_TOPIC))
+        self.create_subscription(Odometry, ODOM_TOPIC, self._on_odom, ODOM_QOS,
+                                 event_callbacks=match_logging(self, ODOM_TOPIC))
         # The node clock: simulation time when use_sim_time is set (the timer then runs with
         # /clock), wall time otherwise.
         self.create_timer(1.0 / s.tick_rate_hz, self._on_tick)

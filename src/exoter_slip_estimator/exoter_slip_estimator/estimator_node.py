@@ -87,6 +87,7 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from sensor_msgs.msg import Imu, JointState
 
+from exoter_ros_common.matching import match_logging
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 
@@ -133,7 +134,7 @@ class SlipEstimatorNode(Node):
         for key, topic in TOPIC_NAMES.items():
             self.create_subscription(
                 TOPIC_TYPES[key], topic, lambda msg, key=key: self._on_input(key, msg),
-                INPUT_QOS)
+                INPUT_QOS, event_callbacks=match_logging(self, topic))
         # Ticks whose /odom or /imu never came are flushed on wall time, whatever the ROS clock.
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.create_timer(FLUSH_PERIOD_S, self._drain, clock=steady)

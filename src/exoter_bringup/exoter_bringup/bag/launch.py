@@ -42,7 +42,8 @@ def recording_topics(proc: NodeProcess) -> set[str]:
 
 
 def matched_topics(proc: NodeProcess) -> set[str]:
-    """The topics on which the recorder has been matched with a publisher (from its log)."""
+    """The topics on which a node (the recorder, a listener) has been matched with a publisher
+    (its ``matched TOPIC: N publisher(s)`` log lines)."""
     return set(re.findall(r"matched (\S+): \d+ publisher", proc.output()))
 
 

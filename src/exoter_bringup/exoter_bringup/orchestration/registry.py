@@ -55,6 +55,12 @@ class NodeSpec:
     drives_sim: bool = False
     # events at 0 s become these start-up parameters (event kind -> parameter)
     event_params: dict[str, str] = field(default_factory=dict)
+    # Topics this node subscribes to and logs its matches on (``matched TOPIC: N
+    # publisher(s)``, exoter_ros_common.matching): before the run starts it is waited for
+    # until it has matched the publishers of those the scenario's other nodes publish.
+    # Seeing a publisher on the graph does not mean every subscriber has matched it (a
+    # listener matched the planner's gait state up to a second late under load).
+    matches: tuple[str, ...] = ()
 
 
 NODES: dict[str, NodeSpec] = {
@@ -65,6 +71,7 @@ NODES: dict[str, NodeSpec] = {
             "exoter_slip_estimator.yaml",
             up_topics=("/slip_estimator/estimate", "/slip_estimator/last_valid"),
             defaults={"use_sim_time": True},
+            matches=("/joint_states", "/odom", "/imu", "/planner/gait_state"),
         ),
         # a listener (it commands /locomotion_mode, latched): up before the sim, so it hears
         # the run from t = 0 and the planner gets its mode when it starts
@@ -73,6 +80,7 @@ NODES: dict[str, NodeSpec] = {
             "exoter_mode_selector.yaml",
             up_topics=("/locomotion_mode", "/mode_selector/decision"),
             defaults={"use_sim_time": True},
+            matches=("/slip_estimator/estimate", "/planner/active_mode", "/odom"),
         ),
         NodeSpec(
             PLANNER_NODE, "exoter_planner", "exoter_planner", "exoter_planner.yaml",

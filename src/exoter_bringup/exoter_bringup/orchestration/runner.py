@@ -268,6 +268,7 @@ class _Run:
             self._wait_up(obs, drivers)
             if sc.record:
                 self._wait_for_recorder(obs, drivers)
+            self._wait_for_matches(obs, [NODES[n] for n in sc.nodes])
             if any(spec.name == PLANNER_NODE for spec in drivers):
                 self._wait_for(obs, PLANNER_NODE, lambda: bool(obs.active_modes),
                                f"no /planner/active_mode from {PLANNER_NODE} reached this "
@@ -298,6 +299,27 @@ class _Run:
         if missing:
             self.log(f"warning: {RECORDER.name} is not matched on {', '.join(missing)} after "
                      f"{RECORDER_MATCH_TIMEOUT_S:.0f} s; the bag may miss their first messages")
+
+    def _wait_for_matches(self, obs: Observer, specs: list[NodeSpec]) -> None:
+        """Until every node with ``matches`` has matched the publishers of those topics that
+        the run's nodes publish (its ``matched TOPIC`` log lines); a node that does not
+        within RECORDER_MATCH_TIMEOUT_S fails the run (it would miss the run's start)."""
+        published = {topic for spec in specs for topic in spec.up_topics}
+        wanted = {spec.name: set(spec.matches) & published for spec in specs if spec.matches}
+        deadline = time.monotonic() + RECORDER_MATCH_TIMEOUT_S
+        while True:
+            missing = {name: sorted(topics - matched_topics(self.procs[name]))
+                       for name, topics in wanted.items()}
+            missing = {name: topics for name, topics in missing.items() if topics}
+            if not missing:
+                return
+            if time.monotonic() > deadline:
+                name, topics = next(iter(missing.items()))
+                self._fail_withlog_tail(name, f"{name} did not match the publishers of "
+                                        f"{', '.join(topics)} within "
+                                        f"{RECORDER_MATCH_TIMEOUT_S:.0f} s")
+            obs.spin_once(0.05)
+            self._check_alive(obs)
 
     def _wait_for(self, obs: Observer, name: str, done: Callable[[], bool],
                   failure: str) -> None:
