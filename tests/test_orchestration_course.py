@@ -14,7 +14,6 @@ import pytest
 import yaml
 
 from exoter_bringup.orchestration import load_scenario, run_scenario
-from exoter_bringup.processes import executable_path
 from exoter_core.protocols import STUCK_SPEED_MPS
 
 pytestmark = pytest.mark.graph
@@ -84,14 +83,6 @@ def test_run_ends_when_the_rover_makes_no_progress(tmp_path: Path) -> None:
     assert summary["charge_as"] is not None and summary["charge_as"] >= 0.0
 
 
-def _installed(package: str) -> bool:
-    try:
-        executable_path(package, package)
-    except FileNotFoundError:
-        return False
-    return True
-
-
 def test_baselines_run_in_their_own_folders(tmp_path: Path,
                                             capsys: pytest.CaptureFixture[str]) -> None:
     """The runner's baseline loop on a scenario without the selector (the validation asks for
@@ -129,8 +120,6 @@ def test_baselines_run_in_their_own_folders(tmp_path: Path,
     assert "[baseline wheel_walking]" in capsys.readouterr().out
 
 
-@pytest.mark.skipif(not _installed("exoter_mode_selector"),
-                    reason="exoter_mode_selector is not installed (make setup)")
 def test_selector_in_the_graph_with_a_baseline(tmp_path: Path) -> None:
     """The whole chain: the selector's decisions and the estimator's estimates reach the
     result, then the normal-driving baseline runs without the selector."""
