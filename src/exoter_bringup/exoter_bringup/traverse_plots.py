@@ -134,11 +134,7 @@ def plot_path(out: Path, course: Course, adaptive: TraverseTrace,
     ax2.set_ylabel("time (s)")
     ax2.set_xlim(course.start_x, course.end_x)
     ax2.legend(loc="upper left", fontsize=8)
-    fig.tight_layout()
-    p = out / "traverse_path_modes.png"
-    fig.savefig(p, dpi=110)
-    plt.close(fig)
-    return p
+    return _save(fig, out / "traverse_path_modes.png")
 
 
 def plot_slip(out: Path, course: Course, table: BlmTable, adaptive: TraverseTrace) -> Path:
@@ -161,11 +157,7 @@ def plot_slip(out: Path, course: Course, table: BlmTable, adaptive: TraverseTrac
     ax.set_ylabel("slip")
     ax.set_title("Estimated vs true slip (adaptive run)", pad=24)
     ax.legend(loc="upper left", fontsize=8)
-    fig.tight_layout()
-    p = out / "traverse_slip.png"
-    fig.savefig(p, dpi=110)
-    plt.close(fig)
-    return p
+    return _save(fig, out / "traverse_slip.png")
 
 
 def plot_current(out: Path, course: Course, traces: list[TraverseTrace]) -> Path:
@@ -184,11 +176,14 @@ def plot_current(out: Path, course: Course, traces: list[TraverseTrace]) -> Path
     ax2.set_ylabel("charge (A s)")
     ax2.set_xlabel("base_link x along the course (m)")
     ax2.set_xlim(course.start_x, course.end_x)
+    return _save(fig, out / "traverse_current.png")
+
+
+def _save(fig, path: Path) -> Path:  # noqa: ANN001 - a matplotlib Figure
     fig.tight_layout()
-    p = out / "traverse_current.png"
-    fig.savefig(p, dpi=110)
+    fig.savefig(path, dpi=110)
     plt.close(fig)
-    return p
+    return path
 
 
 def _running_mean(t: np.ndarray, v: np.ndarray, window_s: float) -> np.ndarray:
