@@ -111,12 +111,12 @@ def plot_path(out: Path, course: Course, adaptive: TraverseTrace,
     x = adaptive.x
     z = np.array([ground.at(float(v))[0] for v in x])
     _by_mode(ax, adaptive, x, z + 0.02, adaptive.t, lw=4)
-    for t_sw, mode in adaptive.switches:
+    for k, (t_sw, mode) in enumerate(adaptive.switches):
         xs = float(adaptive.x_at(t_sw))
         ax.plot([xs], [ground.at(xs)[0] + 0.02], "kv", ms=7)
         ax.annotate(f"selector: -> {MODE_STYLE.get(mode, (mode,))[0]} at {t_sw:.0f} s",
-                    (xs, 0.0),
-                    xycoords=("data", "axes fraction"), xytext=(3, 4),
+                    (xs, 0.0), xycoords=("data", "axes fraction"),
+                    xytext=(3, 4 + 12 * (k % 3)),  # stacked: switches can be close
                     textcoords="offset points", fontsize=8)
     _shade_segments(ax, course)
     ax.set_ylabel("ground height (m)")
