@@ -238,6 +238,7 @@ def test_walking_from_the_start_gives_the_slip_campaigns_step_estimates(
                                                 "accelerated_step_factor": k})
         observer.spin_until(lambda: observer.node.node.count_publishers("/planner/gait_state"),
                             20.0, "the planner's gait state publisher")
+        estimator.wait_for_output(r"matched /planner/gait_state: 1 publisher", 20.0)
         settle_until = time.monotonic() + DISCOVERY_SETTLE_S
         while time.monotonic() < settle_until:
             observer.node.spin_once(0.05)

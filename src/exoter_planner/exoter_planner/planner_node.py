@@ -87,8 +87,11 @@ from .parameters import PlannerNodeSettings, declare_and_read
 NODE_NAME = "exoter_planner"
 REJECT_LOG_THROTTLE_S = 1.0  # wall seconds between rejection log lines of /joint_states
 
-# Matches the simulation's state and command topics (RELIABLE, KEEP_LAST 10, VOLATILE).
-STATE_QOS = reliable(10)
+# RELIABLE, VOLATILE, as the simulation's state and command topics. In lockstep one state is
+# in flight at a time; fed faster (a bag replayed at --rate 2 is 100 states/s) a busy planner
+# on shared cores would lose states from a queue of 10, so it keeps 2 s of them at 50 Hz, and
+# its answers likewise until every reader has them.
+STATE_QOS = reliable(100)
 COMMAND_QOS = STATE_QOS
 CMD_VEL_QOS = reliable(10)
 

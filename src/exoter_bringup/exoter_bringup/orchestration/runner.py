@@ -1,22 +1,22 @@
 """Running a scenario: the node graph as separate processes over DDS, then a summary.
 
 Start: the recorder, the nodes that only listen and the simulation together; the sim, in
-lockstep, publishes its state at t = 0 and holds it until a driver (the planner) answers.
-Once they are up (their topics on the graph, the recorder matched with them, this process
-hearing /odom), the sim is frozen (SIGSTOP) while the drivers start and meet everyone on an
-idle graph (DDS discovery takes up to seconds on a loaded machine, longer into a busy
-graph); then the sim continues and the drivers' first answer starts the run, so every
-process has the run from t = 0. Events at 0 s are the drivers' start-up values. The run
-lasts ``duration_s`` of simulated time (the /odom stamps), or less when a ``stop_when``
-condition holds on a pose of /odom first (the run then ends at that pose's stamp: the
-figures stop there); the other events are sent when this process sees the simulation time
-reach them. A scenario with ``baselines`` is then run once per baseline mode, without the
-selector, into ``OUT/baseline_<mode>/``, one after the other, each on its own domain like
-the main run. Stop: the drivers and listeners first
-(reverse start order), the sim next, the recorder last, so the bag gets every message; each
-with its registry ``stop_signal`` (SIGTERM for the nodes, SIGINT for the recorder, which
-finalizes the bag on it), then SIGINT, SIGTERM, SIGKILL. If a node dies the rest are stopped
-the same way and the run reports the node, its exit code and its last log lines.
+lockstep, publishes its state at t = 0 and holds it until a driver (the planner) answers. Once
+they are up (their topics on the graph, the recorder and the listeners matched with them, this
+process hearing /odom: a frozen process cannot answer DDS discovery), the sim is frozen
+(SIGSTOP) while the drivers start and meet everyone on an idle graph (DDS discovery takes up to
+seconds on a loaded machine, longer into a busy graph); then the sim continues and the drivers'
+first answer starts the run, so every process has the run from t = 0. Events at 0 s are the
+drivers' start-up values. The run lasts ``duration_s`` of simulated time (the /odom stamps), or
+less when a ``stop_when`` condition holds on a pose of /odom first (the run then ends at that
+pose's stamp: the figures stop there); the other events are sent when this process sees the
+simulation time reach them. A scenario with ``baselines`` is then run once per baseline mode,
+without the selector, into ``OUT/baseline_<mode>/``, one after the other, each on its own
+domain like the main run. Stop: the drivers and listeners first (reverse start order), the sim
+next, the recorder last, so the bag gets every message; each with its registry ``stop_signal``
+(SIGTERM for the nodes, SIGINT for the recorder, which finalizes the bag on it), then SIGINT,
+SIGTERM, SIGKILL. If a node dies the rest are stopped the same way and the run reports the
+node, its exit code and its last log lines.
 """
 
 from __future__ import annotations
@@ -256,6 +256,8 @@ class _Run:
             self._wait_for_recorder(obs, [*listeners, sim])
         self._wait_for(obs, SIM_NODE, lambda: bool(obs.poses),
                        f"no /odom from {SIM_NODE} reached this process")
+        # a frozen sim cannot answer discovery: the listeners match it before it is frozen
+        self._wait_for_matches(obs, [*listeners, sim])
         at_zero = [e for e in sc.events if e.at_s == 0.0]
         with frozen(self.procs[SIM_NODE], hold=bool(drivers)):
             # DDS discovery takes up to seconds here (0.1-2.5 s measured, longer into a busy
