@@ -233,7 +233,7 @@ def test_replay_reproduces_the_recorded_timing(tmp_path: Path, ros_domain_id: in
                 tn.spin_once(0.05)
             pub = tn.node.create_publisher(String, "/test/steady", RELIABLE_10)
             tn.spin_until(lambda: pub.get_subscription_count() >= 1, 30, "the recorder")
-            time.sleep(0.3)
+            wait_matched(rec, ["/test/steady"])  # and the recorder's reader knows the writer
             _publish_steady(tn, pub, intervals)
             time.sleep(0.3)
         assert rec.returncode == 0, rec.output()
