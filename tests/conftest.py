@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import os
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
+from pathlib import Path
 
 import pytest
 
@@ -14,7 +15,13 @@ os.environ.setdefault("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
 # rclpy's per-process log files go to a scratch folder, not ~/.ros/log.
 os.environ.setdefault("ROS_LOG_DIR", tempfile.mkdtemp(prefix="exoter-ros-log-"))
 
-from ros_helpers import lease_domain_id  # noqa: E402
+from ros_helpers import (  # noqa: E402
+    REPO_ROOT,
+    NodeProcess,
+    ParamValue,
+    lease_domain_id,
+    start_ros2_run,
+)
 
 
 @pytest.fixture
@@ -33,3 +40,22 @@ def _graph_tests_get_own_domain(request: pytest.FixtureRequest) -> None:
     """Tests marked `graph` always run on a leased domain, even if they don't ask for it."""
     if request.node.get_closest_marker("graph") is not None:
         request.getfixturevalue("ros_domain_id")
+
+
+@pytest.fixture
+def start_node(tmp_path: Path, ros_domain_id: int) -> Iterator[Callable[..., NodeProcess]]:
+    """``start_node(package, params)``: the package's node as ``ros2 run`` starts it, on the
+    test's domain, with ``config/<package>.yaml`` and ``params`` on top, its output in
+    ``tmp_path``; every node started is stopped after the test."""
+    started: list[NodeProcess] = []
+
+    def start(package: str, params: dict[str, ParamValue]) -> NodeProcess:
+        log = tmp_path / f"{package}_{len(started)}.log"
+        proc = start_ros2_run(package, package, params, ros_domain_id, log,
+                              REPO_ROOT / "config" / f"{package}.yaml")
+        started.append(proc)
+        return proc
+
+    yield start
+    for proc in started:
+        proc.stop()

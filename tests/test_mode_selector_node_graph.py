@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from ros_helpers import REPO_ROOT, NodeProcess, ParamValue, TestNode, start_ros2_run
+from ros_helpers import REPO_ROOT, NodeProcess, TestNode
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
@@ -30,7 +30,6 @@ from exoter_slip_estimator.pipeline import SOURCE_ND, SlipEstimate
 pytestmark = [pytest.mark.graph, pytest.mark.timeout(90)]
 
 PACKAGE = "exoter_mode_selector"
-PARAMS_FILE = REPO_ROOT / "config" / "exoter_mode_selector.yaml"
 TABLE_FILE = REPO_ROOT / "config" / "blm_table.yaml"
 T0_NS = 100_000_000_000  # simulation-like time: the run is at 100 s
 PERIOD_NS = 100_000_000  # one estimate (and one /clock) per 0.1 s of simulation time
@@ -99,18 +98,8 @@ def planner(ros_domain_id: int) -> Iterator[Planner]:
 
 
 @pytest.fixture
-def start_selector(tmp_path: Path, ros_domain_id: int) -> Iterator[Callable[..., NodeProcess]]:
-    started: list[NodeProcess] = []
-
-    def start(params: dict[str, ParamValue]) -> NodeProcess:
-        log = tmp_path / f"{PACKAGE}_{len(started)}.log"
-        proc = start_ros2_run(PACKAGE, PACKAGE, params, ros_domain_id, log, PARAMS_FILE)
-        started.append(proc)
-        return proc
-
-    yield start
-    for proc in started:
-        proc.stop()
+def start_selector(start_node: Callable[..., NodeProcess]) -> Callable[..., NodeProcess]:
+    return lambda params: start_node(PACKAGE, params)
 
 
 def test_stuck_normal_driving_switches_to_walking_and_requests_a_step(

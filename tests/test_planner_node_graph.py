@@ -11,14 +11,13 @@ import math
 import re
 import time
 from collections.abc import Callable, Iterator
-from pathlib import Path
 from typing import Any
 
 import pytest
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
-from ros_helpers import REPO_ROOT, NodeProcess, ParamValue, TestNode, start_ros2_run
+from ros_helpers import NodeProcess, ParamValue, TestNode
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
@@ -33,8 +32,6 @@ from exoter_ros_common.stamps import ns_to_stamp, stamp_ns
 
 pytestmark = [pytest.mark.graph, pytest.mark.timeout(60)]
 
-SIM_PARAMS_FILE = REPO_ROOT / "config" / "exoter_sim_node.yaml"
-PLANNER_PARAMS_FILE = REPO_ROOT / "config" / "exoter_planner.yaml"
 LOCKSTEP = {"lockstep": True, "real_time_factor": 0.0, "terrain": 1}
 # Test-side readers keep many samples: the loop runs several times faster than real time.
 READER_QOS = reliable(1000)
@@ -116,20 +113,6 @@ def operator(ros_domain_id: int) -> Iterator[Operator]:
         yield Operator(node)
 
 
-@pytest.fixture
-def start_node(tmp_path: Path, ros_domain_id: int) -> Iterator[Callable[..., NodeProcess]]:
-    started: list[NodeProcess] = []
-
-    def start(package: str, params: dict[str, ParamValue]) -> NodeProcess:
-        params_file = SIM_PARAMS_FILE if package == "exoter_sim_node" else PLANNER_PARAMS_FILE
-        log = tmp_path / f"{package}_{len(started)}.log"
-        proc = start_ros2_run(package, package, params, ros_domain_id, log, params_file)
-        started.append(proc)
-        return proc
-
-    yield start
-    for proc in started:
-        proc.stop()
 
 
 def start_graph(

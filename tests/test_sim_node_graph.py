@@ -4,19 +4,17 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterator
-from pathlib import Path
 
 import pytest
 from builtin_interfaces.msg import Time
 from nav_msgs.msg import Odometry
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
-from ros_helpers import REPO_ROOT, NodeProcess, ParamValue, TestNode, start_ros2_run
+from ros_helpers import NodeProcess, TestNode
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState
 
 pytestmark = [pytest.mark.graph, pytest.mark.timeout(60)]
 
-PARAMS_FILE = REPO_ROOT / "config" / "exoter_sim_node.yaml"
 LEGS = ("fl", "fr", "ml", "mr", "rl", "rr")
 WHEELS = [f"{leg}_wheel_joint" for leg in LEGS]
 RELIABLE_10 = QoSProfile(
@@ -71,22 +69,8 @@ class SimClient:
 
 
 @pytest.fixture
-def start_sim(
-    tmp_path: Path, ros_domain_id: int
-) -> Iterator[Callable[[dict[str, ParamValue]], NodeProcess]]:
-    started: list[NodeProcess] = []
-
-    def start(params: dict[str, ParamValue]) -> NodeProcess:
-        log = tmp_path / f"exoter_sim_node_{len(started)}.log"
-        proc = start_ros2_run(
-            "exoter_sim_node", "exoter_sim_node", params, ros_domain_id, log, PARAMS_FILE
-        )
-        started.append(proc)
-        return proc
-
-    yield start
-    for proc in started:
-        proc.stop()
+def start_sim(start_node: Callable[..., NodeProcess]) -> Callable[..., NodeProcess]:
+    return lambda params: start_node("exoter_sim_node", params)
 
 
 @pytest.fixture

@@ -9,13 +9,12 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable, Iterator
-from pathlib import Path
 
 import pytest
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import Point, Quaternion
 from nav_msgs.msg import Odometry
-from ros_helpers import REPO_ROOT, NodeProcess, ParamValue, TestNode, start_ros2_run
+from ros_helpers import TestNode
 from sensor_msgs.msg import Imu, JointState
 from slip_estimator_synthetic import SyntheticTick, accelerated_step, nd_ticks
 from std_msgs.msg import String
@@ -35,10 +34,6 @@ from exoter_slip_estimator.pipeline import EstimatorPipeline, TickInput, gait_sa
 
 pytestmark = [pytest.mark.graph, pytest.mark.timeout(90)]
 
-PARAMS_FILES = {
-    name: REPO_ROOT / "config" / f"{name}.yaml"
-    for name in ("exoter_sim_node", "exoter_planner", "exoter_slip_estimator")
-}
 TERRAIN, SEED, FACTOR, EVERY = 4, 0, 1.0, 3
 FLAT_SLIP = 0.4786  # terrain 4, docs/RESULTS.md Table 4 protocol
 SIM = {"lockstep": True, "real_time_factor": 0.0, "terrain": TERRAIN, "seed": SEED}
@@ -91,20 +86,6 @@ def observer(ros_domain_id: int) -> Iterator[Observer]:
         yield Observer(node)
 
 
-@pytest.fixture
-def start_node(tmp_path: Path, ros_domain_id: int) -> Iterator[Callable[..., NodeProcess]]:
-    started: list[NodeProcess] = []
-
-    def start(package: str, params: dict[str, ParamValue]) -> NodeProcess:
-        log = tmp_path / f"{package}_{len(started)}.log"
-        proc = start_ros2_run(package, package, params, ros_domain_id, log,
-                              PARAMS_FILES[package])
-        started.append(proc)
-        return proc
-
-    yield start
-    for proc in started:
-        proc.stop()
 
 
 def in_process_estimates(first_ns: int, last_ns: int, switch_ns: int
