@@ -80,6 +80,12 @@ def test_bench_sim_reports_both_figures():
         (["calibrate", "--out", "x", "--terrains", "0"], "outside"),
         (["sim", "--config-dir", "/nonexistent"], "config folder not found"),
         (["bogus"], "invalid choice"),
+        (["campaign", "modes", "--out", "x", "--slopes", "0", "6", "0"],
+         "--slopes lists 0 twice"),
+        (["campaign", "modes", "--out", "x", "--terrains", "1", "2", "1"],
+         "--terrains lists 1 twice"),
+        (["campaign", "slip", "--out", "x", "--factors", "2", "2", "3"],
+         "--factors lists 2 twice"),
     ],
 )
 def test_user_mistakes_give_one_line_error_and_exit_2(args, message):

@@ -118,6 +118,8 @@ def test_the_project_table_loads_and_reads_the_campaign():
     (lambda d: d["cells"][1].update(terrain=1, slope_deg=0.0), "twice"),
     (lambda d: d["cells"][0].update(speed_nd_mps="fast"), "speed_nd_mps"),
     (lambda d: d.update(terrains="all"), "terrains"),
+    (lambda d: d["provenance"]["protocol"].update(stuck_speed_mps=0.0),
+     r"stuck_speed_mps' = 0.0 must be > 0"),
 ])
 def test_a_malformed_table_names_the_problem(tmp_path, mutate, message):
     data = table_data()
@@ -126,6 +128,19 @@ def test_a_malformed_table_names_the_problem(tmp_path, mutate, message):
     with pytest.raises(BlmTableError, match=message) as err:
         load_blm_table(path)
     assert str(path) in str(err.value)
+
+
+def test_the_terrain_axis_runs_from_least_to_most_slip_whatever_the_files_order(tmp_path):
+    """A campaign may run its terrains in any order (`--terrains 3 1 2`): the loader orders
+    the axis by the flat normal-driving slip, and every lookup is the same."""
+    data = table_data()
+    data["terrains"] = data["terrains"][::-1]
+    data["cells"] = data["cells"][::-1]
+    ordered = load_blm_table(write_table(tmp_path, table_data(), "a.yaml"))
+    shuffled = load_blm_table(write_table(tmp_path, data, "b.yaml"))
+    assert shuffled.terrain_ids == ordered.terrain_ids == (1, 2, 3)
+    for sigma, slope in ((0.1, 0.0), (0.35, 5.0), (0.9, 10.0)):
+        assert shuffled.lookup(sigma, slope) == ordered.lookup(sigma, slope)
 
 
 def test_a_missing_or_unreadable_table_names_the_file(tmp_path):
@@ -267,10 +282,21 @@ def test_progress_clears_the_veto(table):
     ({"hysteresis": 1.5}, "hysteresis"), ({"confirm_s": -1.0}, "confirm_s"),
     ({"progress_window_s": 0.0}, "progress_window_s"), ({"initial_mode": "stop"}, "initial_mode"),
     ({"min_dwell_s": math.inf}, "min_dwell_s"),
+    ({"hysteresis": "high"}, "hysteresis = 'high' must be a number"),
+    ({"confirm_s": True}, "confirm_s = True must be a number"),
 ])
 def test_bad_settings_name_the_setting(kwargs, name):
     with pytest.raises(SelectorSettingsError, match=name):
         SelectorSettings(**kwargs)
+
+
+def test_settings_from_a_nodes_parameters():
+    """The selector's names are taken, the node's others (table_file, use_sim_time) left."""
+    s = SelectorSettings.from_parameters({"hysteresis": 0.3, "confirm_s": 1, "table_file": "",
+                                          "use_sim_time": True})
+    assert (s.hysteresis, s.confirm_s, s.min_dwell_s) == (0.3, 1, SelectorSettings().min_dwell_s)
+    with pytest.raises(SelectorSettingsError, match="stale_after_s = -1"):
+        SelectorSettings.from_parameters({"stale_after_s": -1.0})
 
 
 def test_unknown_active_mode_is_refused(table):

@@ -13,7 +13,7 @@ from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import Odometry
 
-from exoter_core.blm_table import BlmTable, BlmTableError
+from exoter_core.blm_table import BlmTable, BlmTableError, blm_table_path
 from exoter_core.config import ConfigError
 from exoter_core.gait import NORMAL_DRIVING, STOP, WHEEL_WALKING
 from exoter_core.mode_selection import (
@@ -29,7 +29,6 @@ from exoter_mode_selector.parameters import (
     SelectorNodeSettings,
     load_table,
     settings_of,
-    table_path,
 )
 from exoter_slip_estimator.conversions import estimate_msg
 from exoter_slip_estimator.pipeline import SOURCE_ND, SOURCE_WW, SlipEstimate
@@ -191,11 +190,12 @@ def test_out_of_range_setting_is_the_cores_error() -> None:
         settings_of(_defaults() | {"initial_mode": "stop"})
 
 
-def test_table_path_and_load(tmp_path: Path) -> None:
+def test_the_table_file_and_loading_it(tmp_path: Path) -> None:
     base = settings_of(_defaults())
-    assert table_path(base) == REPO_ROOT / "config" / "blm_table.yaml"
+    project_table = REPO_ROOT / "config" / "blm_table.yaml"
+    assert blm_table_path(base.table_file, base.config_dir) == project_table
     with_dir = SelectorNodeSettings("", str(tmp_path), 2.0, SelectorSettings())
-    assert table_path(with_dir) == tmp_path / "blm_table.yaml"
+    assert blm_table_path(with_dir.table_file, with_dir.config_dir) == tmp_path / "blm_table.yaml"
     with pytest.raises(BlmTableError, match=f"config file not found: {tmp_path}/blm_table"):
         load_table(with_dir)
     nowhere = SelectorNodeSettings("", str(tmp_path / "nope"), 2.0, SelectorSettings())
@@ -204,7 +204,8 @@ def test_table_path_and_load(tmp_path: Path) -> None:
     bad = tmp_path / "bad.yaml"
     bad.write_text("terrains:\n- id: 1\nslopes_deg: [0.0]\n")
     explicit = SelectorNodeSettings(str(bad), str(tmp_path / "nope"), 2.0, SelectorSettings())
-    assert table_path(explicit) == bad  # table_file wins: config_dir is not needed
+    # table_file wins: config_dir is not needed
+    assert blm_table_path(explicit.table_file, explicit.config_dir) == bad
     with pytest.raises(BlmTableError, match=f"{bad}: missing key 'cells'"):
         load_table(explicit)
     table, path = load_table(base)  # the project's table

@@ -3,6 +3,8 @@ the parts of a run that need no DDS (summary figures)."""
 
 from __future__ import annotations
 
+import json
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -12,6 +14,7 @@ import pytest
 import yaml
 
 from exoter_bringup.cli import main
+from exoter_bringup.demo_report import aim_check
 from exoter_bringup.orchestration import (
     CurrentSample,
     Pose,
@@ -157,6 +160,23 @@ BAD_CASES = [
                             exoter_slip_estimator={}, exoter_mode_selector={})),
      "nodes.exoter_mode_selector.initial_mode: 'normal_driving' differs from the "
      "exoter_planner initial_mode 'wheel_walking'"),
+    ("selector setting out of range",
+     _selector(nodes=_nodes(exoter_slip_estimator={}, exoter_mode_selector={"hysteresis": 1.5})),
+     "nodes.exoter_mode_selector: hysteresis = 1.5 must be in [0, 1)"),
+    ("selector and planner both starting stopped",
+     _selector(nodes=_nodes(planner={"initial_mode": "stop"}, exoter_slip_estimator={},
+                            exoter_mode_selector={"initial_mode": "stop"})),
+     "nodes.exoter_mode_selector: initial_mode = 'stop' must be normal_driving or "
+     "wheel_walking"),
+    ("selector table missing",
+     _selector(nodes=_nodes(exoter_slip_estimator={},
+                            exoter_mode_selector={"table_file": "/nowhere/blm.yaml"})),
+     "nodes.exoter_mode_selector.table_file: no usable BLM table: config file not found: "
+     "/nowhere/blm.yaml"),
+    ("step factor without a correction line",
+     _selector(nodes=_nodes(planner={"accelerated_step_factor": 1.3},
+                            exoter_slip_estimator={}, exoter_mode_selector={})),
+     "nodes.exoter_planner.accelerated_step_factor: k = 1.3 has no correction line in "),
     # stop_when
     ("stop_when not a mapping", _with(stop_when=["course_end"]),
      "stop_when: must be a mapping like {course_end: true, no_progress_s: 10.0}, got a list"),
@@ -387,6 +407,23 @@ def test_selector_scenario_and_its_baselines() -> None:
         baseline_scenario(sc, "stop")
 
 
+def test_a_relative_table_file_is_made_absolute(tmp_path: Path,
+                                                monkeypatch: pytest.MonkeyPatch) -> None:
+    """The nodes run in another folder: a table given relative to where `exoter run` runs is
+    passed on absolute, and checked before anything starts."""
+    (tmp_path / "tables").mkdir()
+    shutil.copy(default_config_dir() / "blm_table.yaml", tmp_path / "tables" / "mine.yaml")
+    monkeypatch.chdir(tmp_path)
+    sc = parse_scenario(_selector(nodes=_nodes(
+        exoter_slip_estimator={}, exoter_mode_selector={"table_file": "tables/mine.yaml"})),
+        "inline")
+    assert sc.nodes["exoter_mode_selector"]["table_file"] == str(tmp_path / "tables" / "mine.yaml")
+    # a step factor without a correction line is fine when the estimator does not correct
+    parse_scenario(_selector(nodes=_nodes(
+        planner={"accelerated_step_factor": 1.3}, exoter_slip_estimator={"use_correction": False},
+        exoter_mode_selector={})), "inline")
+
+
 def test_mode_selector_is_a_listener_started_before_the_sim() -> None:
     spec = NODES["exoter_mode_selector"]
     assert (spec.package, spec.executable, spec.params_file) == (
@@ -532,3 +569,74 @@ def test_baselines_in_the_summary_and_the_table(tmp_path: Path) -> None:
     assert table[2].split() == ["normal_driving", "no", "0.100", "1.50", "6.00", "60.00"]
     assert table[3].split()[:6] == ["wheel_walking", "no", "0.100", "0.50", "2.00", "20.00"]
     assert "failed: exoter_planner exited with code 1" in table[3]
+    # the aim cannot be judged without the failed baseline
+    assert aim_check(main_run) == {
+        "completed": True, "met": None,
+        "undecided": "the wheel_walking baseline run failed: exoter_planner exited with code 1"}
+
+
+def test_aim_against_the_baselines(tmp_path: Path) -> None:
+    """Met: completes, A s/m at most the better fixed mode's, time at most the slower one's;
+    a fixed mode that does not complete has no A s/m and counts as infinitely slow."""
+    main_run = _result(tmp_path, _selector(nodes=_nodes(
+        sim={"course": "demo"}, exoter_slip_estimator={}, exoter_mode_selector={}),
+        stop_when={"course_end": True}, baselines=["normal_driving", "wheel_walking"]),
+        [0.0, 0.2, 0.4, 0.6], [0, 1, 2, 3], "course_end")  # 1.5 s, 5 A s/m
+
+    def baseline(mode: str, completed: bool, duration_s: float, as_per_m: float) -> None:
+        """A baseline run over 1 m in ``duration_s``, at ``as_per_m``."""
+        base = RunResult(baseline_scenario(main_run.scenario, mode), tmp_path / mode, 8,
+                         ok=True, ended_by="course_end" if completed else "no_progress")
+        base.poses = _poses([0.0, 1.0])
+        base.start_pose, base.final_pose = base.poses[0], base.poses[-1]
+        base.simulated_s = duration_s
+        base.currents = [CurrentSample(0, 1.0, 0.0), CurrentSample(1, 1.0, as_per_m)]
+        main_run.baselines[mode] = base
+
+    baseline("normal_driving", False, 9.0, 1.0)  # cheaper but stalls: not a reference
+    baseline("wheel_walking", True, 1.0, 6.0)
+    aim = aim_check(main_run)
+    assert aim is not None
+    assert (aim["better_fixed_mode"], aim["better_fixed_as_per_m"]) == ("wheel_walking", 6.0)
+    assert (aim["slower_fixed_mode"], aim["slower_fixed_duration_s"]) == ("normal_driving",
+                                                                          None)
+    assert aim["as_per_m_at_most_better_fixed"] and aim["duration_at_most_slower_fixed"]
+    assert aim["met"] is True
+    baseline("normal_driving", True, 1.2, 4.0)  # now completes, cheaper and faster
+    aim = aim_check(main_run)
+    assert aim is not None and aim["better_fixed_mode"] == "normal_driving"
+    assert not aim["as_per_m_at_most_better_fixed"] and not aim["duration_at_most_slower_fixed"]
+    assert aim["met"] is False
+    main_run.baselines.clear()
+    assert aim_check(main_run) is None
+
+
+def test_a_failed_baseline_fails_the_command(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                             monkeypatch: pytest.MonkeyPatch) -> None:
+    """`exoter run` reports the whole table and the summary, then exits 1: the job asked for
+    the baselines, and the aim is undecided without them."""
+    data = _selector(nodes=_nodes(sim={"course": "demo"}, exoter_slip_estimator={},
+                                  exoter_mode_selector={}),
+                     stop_when={"course_end": True}, baselines=["wheel_walking"])
+    path = _write(tmp_path, data)
+
+    def fake_run(scenario: Any, out: Path, *_args: Any, **_kw: Any) -> RunResult:
+        res = _result(Path(out), data, [0.0, 0.2, 0.4, 0.6], [0, 1, 2, 3], "course_end")
+        base = RunResult(baseline_scenario(res.scenario, "wheel_walking"),
+                         Path(out) / "baseline_wheel_walking", 8, ok=False,
+                         error="exoter_planner exited with code 1")
+        res.baselines["wheel_walking"] = base
+        res.out_dir.mkdir(parents=True, exist_ok=True)
+        res.summary_path.write_text(json.dumps(res.as_json()))
+        return res
+
+    monkeypatch.setattr("exoter_bringup.orchestration.run_scenario", fake_run)
+    code = main(["run", str(path), "--out", str(tmp_path / "out")])
+    out, err = capsys.readouterr()
+    assert code == 1, err
+    assert "failed: exoter_planner exited with code 1" in out
+    assert "aim (completes; A s/m <= the better fixed mode's; time <= the slower one's): " \
+           "undecided (the wheel_walking baseline run failed" in out
+    assert err.strip() == "error: the wheel_walking baseline run(s) failed (see the table above)"
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["aim"]["met"] is None and summary["figures"]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -10,7 +11,7 @@ import pytest
 
 from exoter_bringup.traverse import ADAPTIVE, run_traverse
 from exoter_core.blm_table import load_blm_table
-from exoter_core.config import load_project_config
+from exoter_core.config import default_config_dir, load_project_config
 from exoter_core.course import load_course
 from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
 
@@ -80,7 +81,23 @@ def test_traverse_command_drives_a_course_and_writes_its_figures(tmp_path):
     (["--course", "nope"], "config file not found"),
     (["--stale-after", "-1"], "--stale-after: -1.0 outside"),
     (["--modes", "crawl"], "invalid choice: 'crawl'"),
+    (["--modes", "adaptive", "adaptive"], "--modes lists adaptive twice"),
+    (["--modes", "normal_driving", "--out", "figs"], "--out writes the adaptive run's figures: "
+     "add adaptive to --modes"),
+    (["--out", __file__], f"--out {__file__}: exists and is not a folder"),
+    (["--factor", "1.3"], "--factor 1.3: "),
 ])
 def test_traverse_command_bad_input_is_one_clear_error(args, message):
     run = _exoter("traverse", *args)
     assert run.returncode == 2 and message in run.stderr and "Traceback" not in run.stderr
+    assert run.stdout == ""  # refused before any run
+
+
+def test_a_bad_selector_parameter_file_is_named(tmp_path):
+    config = tmp_path / "config"
+    shutil.copytree(default_config_dir(), config)
+    params = config / "exoter_mode_selector.yaml"
+    params.write_text(params.read_text().replace("hysteresis: 0.2", "hysteresis: high"))
+    run = _exoter("traverse", "--config-dir", str(config), "--modes", "adaptive")
+    assert run.returncode == 2 and "Traceback" not in run.stderr, run.stderr
+    assert f"error: {params}: hysteresis = 'high' must be a number" in run.stderr

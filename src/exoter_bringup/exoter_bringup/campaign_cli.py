@@ -15,7 +15,7 @@ from pathlib import Path
 
 from exoter_core.config import load_project_config
 
-from .cli_args import UsageError, add_common, finite
+from .cli_args import UsageError, add_common, finite, no_repeats
 
 
 def _commit() -> str:
@@ -42,6 +42,8 @@ def cmd_campaign_slip(args: argparse.Namespace) -> int:
     terrains = args.terrains or sorted(config.terrains)
     for t in terrains:
         config.terrain(t)
+    no_repeats("--terrains", terrains)
+    no_repeats("--factors", args.factors)
     if len(terrains) < 3:
         raise UsageError("the leave-one-terrain-out correction needs at least 3 terrains")
     out = Path(args.out)
@@ -188,6 +190,9 @@ def cmd_campaign_modes(args: argparse.Namespace) -> int:
     terrains = args.terrains or sorted(config.terrains)
     for t in terrains:
         config.terrain(t)
+    no_repeats("--terrains", terrains)
+    no_repeats("--slopes", args.slopes)
+    args.slopes = sorted(args.slopes)  # the table's slope axis ascends
     out = Path(args.out)
     tasks = campaign_tasks(terrains, args.slopes, args.reps, args.duration, args.physics_rate)
     fn = _mode_task_over_ros if args.transport == "ros" else _mode_task_in_process

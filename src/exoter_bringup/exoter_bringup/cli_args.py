@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 import math
+from collections.abc import Sequence
+from typing import Any
 
 
 class UsageError(Exception):
@@ -33,3 +35,11 @@ def add_common(p: argparse.ArgumentParser) -> None:
         default=500.0,
         help="physics rate in Hz (default 500)",
     )
+
+
+def no_repeats(option: str, values: Sequence[Any]) -> None:
+    """UsageError if ``values`` (an option's list) names something twice."""
+    repeated = sorted({v for v in values if list(values).count(v) > 1})
+    if repeated:
+        shown = ", ".join(f"{v:g}" if isinstance(v, float) else str(v) for v in repeated)
+        raise UsageError(f"{option} lists {shown} twice")

@@ -73,9 +73,15 @@ def aim_check(run: RunResult) -> dict | None:
     """The main job's aim against the fixed-mode baselines: the adaptive run completes the
     course, its A s/m is at most the better fixed mode's and its time at most the slower
     one's. A fixed mode that does not complete the course has no A s/m for it and counts
-    as infinitely slow. None without baselines or a course end condition."""
+    as infinitely slow. None without baselines or a course end condition; ``met`` None (with
+    the reason) when a baseline run failed: the aim cannot be judged without it."""
     if not run.baselines or run.completed is None:
         return None
+    failed = [m for m, b in run.baselines.items() if not b.ok]
+    if failed:
+        return {"completed": run.completed, "met": None,
+                "undecided": "; ".join(f"the {m} baseline run failed: {run.baselines[m].error}"
+                                       for m in failed)}
     done = {m: b for m, b in run.baselines.items() if b.ok and b.completed}
     best = min(done, key=lambda m: done[m].as_per_m or math.inf) if done else None
     slowest = (None if len(done) < len(run.baselines) else

@@ -96,9 +96,15 @@ def cmd_run(args: argparse.Namespace) -> int:
     for p in figures:
         print(f"wrote {p}")
     if aim is not None:
+        verdict = {True: "met", False: "not met", None: f"undecided ({aim.get('undecided')})"}
         print(f"aim (completes; A s/m <= the better fixed mode's; time <= the slower one's): "
-              f"{'met' if aim['met'] else 'not met'}")
+              f"{verdict[aim['met']]}")
     print(f"wrote {result.summary_path}")
+    failed = [mode for mode, run in result.baselines.items() if not run.ok]
+    if failed:
+        print(f"error: the {' and '.join(failed)} baseline run(s) failed (see the table above)",
+              file=sys.stderr)
+        return 1
     return 0
 
 

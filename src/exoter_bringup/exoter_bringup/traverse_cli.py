@@ -7,11 +7,10 @@ at a course or at selector settings before a full ``exoter run``.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 from pathlib import Path
 from typing import Any
 
-from .cli_args import UsageError, finite
+from .cli_args import UsageError, finite, no_repeats
 
 MODES = ("adaptive", "normal_driving", "wheel_walking")
 
@@ -54,13 +53,12 @@ def selector_settings(config_dir: Path, **overrides: float | None) -> Any:
     from .orchestration.registry import MODE_SELECTOR_NODE, NODES, known_parameters
 
     params = known_parameters(NODES[MODE_SELECTOR_NODE], config_dir)
-    names = {f.name for f in dataclasses.fields(SelectorSettings)}
-    values = {k: v for k, v in params.items() if k in names}
-    values.update({k: v for k, v in overrides.items() if v is not None})
+    params.update({k: v for k, v in overrides.items() if v is not None})
     try:
-        return SelectorSettings(**values)
+        return SelectorSettings.from_parameters(params)
     except SelectorSettingsError as exc:
-        raise UsageError(str(exc)) from None
+        raise UsageError(f"{config_dir / NODES[MODE_SELECTOR_NODE].params_file}: {exc}"
+                         ) from None
 
 
 def cmd_traverse(args: argparse.Namespace) -> int:
@@ -72,10 +70,20 @@ def cmd_traverse(args: argparse.Namespace) -> int:
     from .traverse import run_traverse
     from .traverse_plots import plot_traverse, trace_of_traverse
 
+    no_repeats("--modes", args.modes)
+    if args.out is not None:
+        if "adaptive" not in args.modes:
+            raise UsageError("--out writes the adaptive run's figures: add adaptive to --modes")
+        if Path(args.out).exists() and not Path(args.out).is_dir():
+            raise UsageError(f"--out {args.out}: exists and is not a folder")
     config = load_project_config(args.config_dir)
     course = load_course(args.course, config)
     table = load_blm_table(config.config_dir / BLM_TABLE_FILE)
     correction = SlipCorrection.load(config.config_dir / CORRECTION_FILE)
+    if correction.for_factor(args.factor) is None and args.modes != ["normal_driving"]:
+        raise UsageError(f"--factor {args.factor:g}: {config.config_dir / CORRECTION_FILE} has "
+                         "no correction line for it (the step estimates would all be invalid); "
+                         f"fitted k: {', '.join(f'{k:g}' for k in sorted(correction.lines))}")
     settings = selector_settings(config.config_dir, stale_after_s=args.stale_after,
                                  request_interval_s=args.request_interval)
     print(f"course {course.name}: {len(course.segments)} segments, end x = {course.end_x:.2f} m;"

@@ -5,15 +5,16 @@ mode's mean speed and current and the normal-driving wheel slip (Eq. 1) measured
 
 A lookup places a slip estimate in the table without knowing the terrain:
 
-* the *terrain coordinate* ``u`` (0 = the first terrain of the table, 1 = the second, ...) is
-  where the estimated slip lies among the terrains' normal-driving slips *at the estimated
-  slope* (each terrain's slip linearly interpolated over slope). Slip grows with the slope,
-  so the flat slip of Table 4 alone would take a slope on hard ground for loose soil. The
-  wheel-walking step estimate, corrected to the normal-driving slip, reads the same value
-  on the same ground (docs/RESULTS.md section 8), so both modes use this axis. When the slip
-  is at or above the largest of the table at that slope (the wheels cannot propel any
-  more), the terrains that reach it cannot be told apart: the lookup takes the first of
-  them, the most favourable one, and says so (``saturated``);
+* the *terrain coordinate* ``u`` (0 = the terrain of least normal-driving slip on the flattest
+  slope of the table, 1 = the next, ...; the loader orders them so) is where the estimated
+  slip lies among the terrains' normal-driving slips *at the estimated slope* (each terrain's
+  slip linearly interpolated over slope). Slip grows with the slope, so the flat slip of Table
+  4 alone would take a slope on hard ground for loose soil. The wheel-walking step estimate,
+  corrected to the normal-driving slip, reads the same value on the same ground
+  (docs/RESULTS.md section 8), so both modes use this axis. When the slip is at or above the
+  largest of the table at that slope (the wheels cannot propel any more), the terrains that
+  reach it cannot be told apart: the lookup takes the first of them, the most favourable one,
+  and says so (``saturated``);
 * each mode's speed and current are interpolated bilinearly in (``u``, slope) and
   AV = current / speed (A s/m, the quantity of Figs. 11-12); a mode whose interpolated
   speed is below the table's stuck speed makes no progress (AV = inf). BLM = AV_WW - AV_ND
@@ -31,7 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .config import ConfigError, _read_yaml, _Section
+from .config import ConfigError, _read_yaml, _Section, default_config_dir
 
 BLM_TABLE_FILE = "blm_table.yaml"
 SATURATION_TOL = 0.01  # slips within this of the largest count as "at the largest"
@@ -152,6 +153,17 @@ def _bracket(grid: tuple[float, ...], x: float) -> tuple[int, float]:
     return j, (x - grid[j]) / (grid[j + 1] - grid[j])
 
 
+def blm_table_path(table_file: str | Path = "", config_dir: str | Path = "") -> Path:
+    """``table_file``, else ``blm_table.yaml`` in ``config_dir`` (or the default config
+    folder); ConfigError if that folder does not exist."""
+    if str(table_file):
+        return Path(table_file).expanduser()
+    cdir = Path(config_dir).expanduser() if str(config_dir) else default_config_dir()
+    if not cdir.is_dir():
+        raise ConfigError(f"config folder not found: {cdir}")
+    return cdir / BLM_TABLE_FILE
+
+
 def load_blm_table(path: str | Path) -> BlmTable:
     """Read and validate a BLM table; :class:`BlmTableError` names the problem."""
     p = Path(path)
@@ -184,6 +196,9 @@ def _parse(top: _Section, source: str) -> BlmTable:
     protocol = top.section("provenance").section("protocol") if "provenance" in top.data \
         else None
     stuck = protocol.number("stuck_speed_mps", lo=0.0, default=0.002) if protocol else 0.002
+    if stuck <= 0.0:
+        raise BlmTableError(f"{source}: 'provenance.protocol.stuck_speed_mps' = {stuck} must "
+                            "be > 0 (below it a mode makes no progress; some cells are 0 m/s)")
     grids = {k: np.full((len(terrains), len(slopes)), math.nan) for k in CELL_KEYS}
     for cell in top.items("cells"):
         tid = cell.integer("terrain", lo=1)
@@ -209,7 +224,11 @@ def _parse(top: _Section, source: str) -> BlmTable:
     if holes:
         raise BlmTableError(f"{source}: the grid misses the cells (terrain, slope) {holes[:5]}"
                             f"{' ...' if len(holes) > 5 else ''}")
-    return BlmTable(tuple(terrains), tuple(slopes), grids["nd_slip"],
-                    np.maximum(grids["speed_nd_mps"], 0.0), np.maximum(grids["speed_ww_mps"],
-                                                                        0.0),
-                    grids["current_nd_a"], grids["current_ww_a"], stuck, source)
+    # the terrain axis runs from the least to the most slipping terrain (on the flattest
+    # slope of the table), whatever order the campaign ran them in
+    flattest = int(np.argmin(np.abs(np.asarray(slopes))))
+    order = np.argsort(grids["nd_slip"][:, flattest], kind="stable")
+    g = {k: grid[order] for k, grid in grids.items()}
+    return BlmTable(tuple(terrains[i] for i in order), tuple(slopes), g["nd_slip"],
+                    np.maximum(g["speed_nd_mps"], 0.0), np.maximum(g["speed_ww_mps"], 0.0),
+                    g["current_nd_a"], g["current_ww_a"], stuck, source)

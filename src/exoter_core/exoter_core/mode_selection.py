@@ -33,7 +33,9 @@ in words, so the node can publish why it did what it did.
 
 from __future__ import annotations
 
+import dataclasses
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 from .blm_table import BlmTable, TableLookup
@@ -59,7 +61,19 @@ class SelectorSettings:
     veto_distance_m: float = 0.3  # a mode vetoed for no progress stays so within this distance
     initial_mode: str = NORMAL_DRIVING
 
+    @classmethod
+    def from_parameters(cls, values: Mapping[str, object]) -> SelectorSettings:
+        """The settings named in ``values`` (a node's parameters by name: the other names are
+        ignored), the defaults for the rest; SelectorSettingsError names a bad one."""
+        names = {f.name for f in dataclasses.fields(cls)}
+        return cls(**{k: v for k, v in values.items() if k in names})  # type: ignore[arg-type]
+
     def __post_init__(self) -> None:
+        for f in dataclasses.fields(self):
+            value = getattr(self, f.name)
+            if f.name != "initial_mode" and (isinstance(value, bool)
+                                             or not isinstance(value, int | float)):
+                raise SelectorSettingsError(f"{f.name} = {value!r} must be a number")
         if not 0.0 <= self.hysteresis < 1.0:
             raise SelectorSettingsError(f"hysteresis = {self.hysteresis} must be in [0, 1)")
         for name in ("confirm_s", "min_dwell_s", "stale_after_s", "request_interval_s",

@@ -15,8 +15,7 @@ from typing import Any
 
 from rclpy.node import Node
 
-from exoter_core.blm_table import BLM_TABLE_FILE, BlmTable, load_blm_table
-from exoter_core.config import ConfigError, default_config_dir
+from exoter_core.blm_table import BLM_TABLE_FILE, BlmTable, blm_table_path, load_blm_table
 from exoter_core.mode_selection import SelectorSettings
 from exoter_ros_common.parameters import DOUBLE, STRING, declare
 
@@ -124,32 +123,13 @@ def declare_and_read(node: Node) -> SelectorNodeSettings:
 def settings_of(values: dict[str, Any]) -> SelectorNodeSettings:
     """The node settings from parameter values by name (SelectorSettingsError if one of the
     selector's is out of range)."""
-    selector = SelectorSettings(
-        hysteresis=values["hysteresis"],
-        confirm_s=values["confirm_s"],
-        min_dwell_s=values["min_dwell_s"],
-        stale_after_s=values["stale_after_s"],
-        request_interval_s=values["request_interval_s"],
-        progress_window_s=values["progress_window_s"],
-        veto_distance_m=values["veto_distance_m"],
-        initial_mode=values["initial_mode"],
-    )
+    selector = SelectorSettings.from_parameters(values)
     return SelectorNodeSettings(values["table_file"], values["config_dir"],
                                 values["tick_rate_hz"], selector)
-
-
-def table_path(settings: SelectorNodeSettings) -> Path:
-    """``table_file``, or ``blm_table.yaml`` in ``config_dir`` (or the default config folder)."""
-    if settings.table_file:
-        return Path(settings.table_file).expanduser()
-    cdir = Path(settings.config_dir).expanduser() if settings.config_dir else default_config_dir()
-    if not cdir.is_dir():
-        raise ConfigError(f"config folder not found: {cdir}")
-    return cdir / BLM_TABLE_FILE
 
 
 def load_table(settings: SelectorNodeSettings) -> tuple[BlmTable, Path]:
     """The BLM table and where it was read from; BlmTableError (a ConfigError) names the file
     and the problem."""
-    path = table_path(settings)
+    path = blm_table_path(settings.table_file, settings.config_dir)
     return load_blm_table(path), path

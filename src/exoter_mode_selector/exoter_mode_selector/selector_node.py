@@ -24,10 +24,10 @@ Parameters (read-only, config/exoter_mode_selector.yaml; :mod:`.parameters`):
   config_dir          '' = the default config folder (exoter_core.config.default_config_dir)
   initial_mode        normal_driving | wheel_walking (default normal_driving)
   hysteresis          0.2: the other mode must be cheaper by this fraction of AV_current
-  confirm_s           1.0 s (and >= 2 estimates) before a switch
+  confirm_s           0.5 s (and >= 2 estimates) before a switch
   min_dwell_s         8.0 s between two switches
-  stale_after_s       6.0 s without a valid step estimate in WW: request an accelerated step
-  request_interval_s  4.0 s between two requests at least
+  stale_after_s       2.0 s without a valid step estimate in WW: request an accelerated step
+  request_interval_s  1.0 s between two requests at least
   progress_window_s   15.0 s odometry window of the no-progress veto
   veto_distance_m     0.3 m the rover must move before a vetoed mode is allowed again
   tick_rate_hz        2.0 Hz timer on the node clock (simulation time with use_sim_time)

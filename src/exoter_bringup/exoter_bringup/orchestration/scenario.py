@@ -26,7 +26,9 @@ Schema (every scenario file repeats it in its header comment)::
 The parameters a node takes are those of its file ``config/<node>.yaml``; a value must have
 the type of the value there (an integer is fine for a float). With ``exoter_mode_selector``
 in the nodes the selector commands /locomotion_mode: ``mode`` events are refused, and
-``exoter_planner`` and ``exoter_slip_estimator`` are required. A course of the sim given as a
+``exoter_planner`` and ``exoter_slip_estimator`` are required; the selector's settings, its
+BLM table and the planner's step factor (it needs a correction line) are checked here, as
+the node would at start-up. A course of the sim or a selector ``table_file`` given as a
 file path relative to the current folder is made absolute (the nodes run in the repository
 folder); a course is checked when the scenario is loaded. Every mistake is a
 :class:`ScenarioError` whose one-line message names the file and the key.
@@ -44,9 +46,12 @@ from typing import Any, NoReturn
 
 import yaml
 
+from exoter_core.blm_table import blm_table_path, load_blm_table
 from exoter_core.config import ConfigError, default_config_dir, load_project_config
 from exoter_core.course import load_course
 from exoter_core.gait import MODES, STOP
+from exoter_core.mode_selection import SelectorSettings, SelectorSettingsError
+from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
 
 from ..processes import ParamValue
 from .registry import (
@@ -291,6 +296,42 @@ def _check_selector(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
                f"{initial[MODE_SELECTOR_NODE]!r} differs from the {PLANNER_NODE} initial_mode "
                f"{initial[PLANNER_NODE]!r}: the selector would switch the planner at the start; "
                "set both the same")
+    # what the selector node checks at start-up, checked before anything starts
+    selector = nodes[MODE_SELECTOR_NODE]
+    params = {**known_parameters(NODES[MODE_SELECTOR_NODE], cdir), **selector}
+    try:
+        SelectorSettings.from_parameters(params)
+    except SelectorSettingsError as exc:
+        v.fail(f"nodes.{MODE_SELECTOR_NODE}", str(exc))
+    table_file = str(params.get("table_file") or "")
+    if table_file:  # made absolute: the nodes run in another folder
+        selector["table_file"] = table_file = str(Path(table_file).expanduser().resolve())
+    try:
+        load_blm_table(blm_table_path(table_file, str(params.get("config_dir") or cdir)))
+    except ConfigError as exc:
+        v.fail(f"nodes.{MODE_SELECTOR_NODE}.table_file", f"no usable BLM table: {_one_line(exc)}")
+    # in wheel walking the selector decides on the corrected accelerated-step estimates
+    estimator = {**known_parameters(NODES[SLIP_ESTIMATOR_NODE], cdir),
+                 **nodes[SLIP_ESTIMATOR_NODE]}
+    planner = {**known_parameters(NODES[PLANNER_NODE], cdir), **nodes[PLANNER_NODE]}
+    factor = planner.get("accelerated_step_factor")
+    if estimator.get("use_correction", True) and isinstance(factor, int | float):
+        path = Path(str(estimator.get("config_dir") or cdir)) / CORRECTION_FILE
+        try:
+            correction = SlipCorrection.load(path)
+        except ConfigError as exc:
+            v.fail(f"nodes.{SLIP_ESTIMATOR_NODE}", _one_line(exc))
+        if correction.for_factor(factor) is None:
+            v.fail(f"nodes.{PLANNER_NODE}.accelerated_step_factor",
+                   f"k = {factor:g} has no correction line in {path} (fitted k: "
+                   f"{', '.join(f'{k:g}' for k in sorted(correction.lines))}): every step "
+                   f"estimate would be invalid and {MODE_SELECTOR_NODE} blind in wheel walking")
+
+
+def _one_line(exc: Exception) -> str:
+    """An error's text on one line (a YAML error spans several)."""
+    return " ".join(line.strip() for line in str(exc).splitlines()
+                    if line.strip() and line.strip() != "^")
 
 
 def _check_course(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
@@ -308,10 +349,8 @@ def _check_course(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
     config_dir = sim.get("config_dir") or cdir
     try:
         return load_course(course, load_project_config(str(config_dir))).end_x
-    except ConfigError as exc:  # on one line (a YAML error spans several)
-        text = " ".join(line.strip() for line in str(exc).splitlines()
-                        if line.strip() and line.strip() != "^")
-        v.fail(f"nodes.{SIM_NODE}.course", f"not a valid course: {text}")
+    except ConfigError as exc:
+        v.fail(f"nodes.{SIM_NODE}.course", f"not a valid course: {_one_line(exc)}")
 
 
 def _parse_stop_when(v: _Validator, raw: Any, duration: float,
