@@ -176,7 +176,8 @@ BAD_CASES = [
     ("step factor without a correction line",
      _selector(nodes=_nodes(planner={"accelerated_step_factor": 1.3},
                             exoter_slip_estimator={}, exoter_mode_selector={})),
-     "nodes.exoter_planner.accelerated_step_factor: k = 1.3 has no correction line in "),
+     "nodes.exoter_planner.accelerated_step_factor: no correction line for k = 1.3 in "
+     "slip_correction.yaml (has 1, 1.25"),
     # stop_when
     ("stop_when not a mapping", _with(stop_when=["course_end"]),
      "stop_when: must be a mapping like {course_end: true, no_progress_s: 10.0}, got a list"),

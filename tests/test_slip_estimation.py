@@ -18,7 +18,6 @@ from exoter_core.slip_estimation import (
     estimate_step,
     slope_from_specific_force,
     turning_radius_eq21,
-    yaw_of,
 )
 
 
@@ -32,8 +31,7 @@ def _feed_nd(config, states, estimator, drop_odometry_after: float | None = None
     idx = [states[0].joint_names.index(n) for n in wheels]
     out = None
     for s in states:
-        pose = Pose2D(float(s.base_position[0]), float(s.base_position[1]),
-                      yaw_of(tuple(s.base_orientation_xyzw)))
+        pose = Pose2D.from_pose(s.base_position, s.base_orientation_xyzw)
         if drop_odometry_after is not None and s.t > drop_odometry_after:
             pose = None
         estimator.add(s.t, s.position[idx].tolist(), s.effort[idx].tolist(), pose,

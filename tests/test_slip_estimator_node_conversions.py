@@ -24,7 +24,7 @@ from exoter_core.gait import (
 from exoter_core.sim import ExoterSim, SimSettings
 from exoter_core.slip_campaign import run_slip_estimation, with_accelerated_steps
 from exoter_core.slip_correction import CORRECTION_FILE, LinearCorrection, SlipCorrection
-from exoter_core.slip_estimation import Pose2D, yaw_of
+from exoter_core.slip_estimation import Pose2D
 from exoter_planner.conversions import gait_state_msg, gait_state_values
 from exoter_slip_estimator import conversions, sync
 from exoter_slip_estimator.parameters import EstimatorNodeSettings, load_inputs
@@ -386,8 +386,7 @@ def test_pipeline_matches_the_in_process_slip_campaign(config, correction) -> No
             s = sim.state()
             jsample = joint_sample(s.joint_names, s.position.tolist(), s.effort.tolist())
             out = planner.update(s.t, jsample.positions)
-            pose = Pose2D(float(s.base_position[0]), float(s.base_position[1]),
-                          yaw_of(tuple(s.base_orientation_xyzw)))
+            pose = Pose2D.from_pose(s.base_position, s.base_orientation_xyzw)
             gait = gait_sample(gait_state_values(out.state))
             tick = TickInput(s.t, gait, jsample, pose,
                              tuple(float(v) for v in s.imu_linear_acceleration))

@@ -25,7 +25,7 @@ from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitPlanner
 from exoter_core.sim import ExoterSim, SimSettings
 from exoter_core.slip_campaign import run_slip_estimation, with_accelerated_steps
 from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
-from exoter_core.slip_estimation import Pose2D, turning_radius_eq21, yaw_of
+from exoter_core.slip_estimation import Pose2D, turning_radius_eq21
 from exoter_planner.conversions import GAIT_STATUS_NAME, gait_state_values, parse_gait_state
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_ros_common.stamps import ns_to_stamp, stamp_ns
@@ -111,10 +111,9 @@ def in_process_estimates(first_ns: int, last_ns: int, switch_ns: int
             joints = joint_sample(s.joint_names, s.position.tolist(), s.effort.tolist())
             result = planner.update(ns_to_seconds(t_ns), joints.positions)
             if t_ns >= first_ns:
-                q = tuple(float(v) for v in s.base_orientation_xyzw)
                 tick = TickInput(
                     ns_to_seconds(t_ns), gait_sample(gait_state_values(result.state)), joints,
-                    Pose2D(float(s.base_position[0]), float(s.base_position[1]), yaw_of(q)),
+                    Pose2D.from_pose(s.base_position, s.base_orientation_xyzw),
                     tuple(float(v) for v in s.imu_linear_acceleration))
                 out += [(t_ns, estimate_values(e)) for e in pipeline.update(tick)]
             sim.set_velocity_targets(result.targets)

@@ -181,7 +181,9 @@ def _write_csv(path: Path, columns: list[str], rows: list[dict]) -> None:
 def cmd_campaign_modes(args: argparse.Namespace) -> int:
     import yaml
 
+    from exoter_core.blm_table import BLM_TABLE_FILE
     from exoter_core.mode_campaign import blm_table, campaign_tasks
+    from exoter_core.protocols import STUCK_SPEED_MPS
 
     from .campaign_exec import TaskFailure, run_tasks
     from .mode_plots import plot_mode_figures
@@ -215,7 +217,7 @@ def cmd_campaign_modes(args: argparse.Namespace) -> int:
     _write_csv(out / "blm.csv", list(cells[0]) if cells else ["terrain"], cells)
     protocol = {"terrains": terrains, "slopes_deg": args.slopes, "reps": args.reps,
                 "duration_s": args.duration, "physics_rate_hz": args.physics_rate,
-                "transport": args.transport, "stuck_speed_mps": _stuck_speed()}
+                "transport": args.transport, "stuck_speed_mps": STUCK_SPEED_MPS}
     figs = plot_mode_figures(out, rows, cells, terrains, args.slopes) if cells else []
     simulated = len(ok) * args.duration
     print(f"{len(ok)} runs ({simulated:.0f} s simulated) in {wall:.0f} s wall: real-time "
@@ -233,7 +235,7 @@ def cmd_campaign_modes(args: argparse.Namespace) -> int:
             "cells": [{k: (float(v) if isinstance(v, float) else v) for k, v in c.items()}
                       for c in cells],
         }
-        path = config.config_dir / "blm_table.yaml"
+        path = config.config_dir / BLM_TABLE_FILE
         path.write_text("# Best-locomotion-mode table (Eq. 23), written by `exoter campaign "
                         "modes`;\n# do not edit by hand. blm_as_per_m > 0: normal driving is "
                         "better.\n" + yaml.safe_dump(table, sort_keys=False))
@@ -244,12 +246,6 @@ def cmd_campaign_modes(args: argparse.Namespace) -> int:
     for p in (out / "modes.csv", out / "blm.csv", *figs):
         print(f"wrote {p}")
     return 1 if failed else 0
-
-
-def _stuck_speed() -> float:
-    from exoter_core.protocols import STUCK_SPEED_MPS
-
-    return STUCK_SPEED_MPS
 
 
 def add_mode_commands(kinds: argparse._SubParsersAction) -> None:

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from exoter_core.blm_table import load_blm_table
+from exoter_core.blm_table import BLM_TABLE_FILE, load_blm_table
 from exoter_core.course import load_course
 from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING
 from exoter_slip_estimator.pipeline import SOURCE_MODES
@@ -60,7 +60,7 @@ def write_traverse_figures(run: RunResult) -> list[Path]:
 
     config = load_project_config(sc.config_dir)
     course = load_course(str(course_name), config)
-    table = load_blm_table(config.config_dir / "blm_table.yaml")
+    table = load_blm_table(config.config_dir / BLM_TABLE_FILE)
     adaptive = trace_of_run("adaptive" if run.baselines else sc.name, run)
     if adaptive is None:
         return []

@@ -12,6 +12,7 @@ import numpy as np
 
 from exoter_core.config import ProjectConfig
 from exoter_core.metrics import rolling_resistance, slip_ratio
+from exoter_core.slip_estimation import yaw_of
 
 
 @dataclass(frozen=True)
@@ -34,11 +35,6 @@ class RunReport:
         return self.charge / self.distance if self.distance > 1e-6 else math.inf
 
 
-def _yaw(q: np.ndarray) -> float:
-    x, y, z, w = q
-    return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-
-
 def run_report(config: ProjectConfig, times: np.ndarray, positions: np.ndarray,
                orientations: np.ndarray, wheel_angles: np.ndarray, wheel_efforts: np.ndarray,
                currents: np.ndarray | None, charge: float | None,
@@ -54,7 +50,7 @@ def run_report(config: ProjectConfig, times: np.ndarray, positions: np.ndarray,
     steady_speed = steady_dist / span if span > 0 else 0.0
     wheel_speed = (float(np.mean(wheel_angles[steady][-1] - wheel_angles[steady][0])) * r / span
                    if span > 0 else 0.0)
-    drift = math.degrees(_yaw(orientations[-1]) - _yaw(orientations[0]))
+    drift = math.degrees(yaw_of(orientations[-1]) - yaw_of(orientations[0]))
     return RunReport(
         duration=duration,
         distance=distance,

@@ -27,7 +27,7 @@ from exoter_core.progress import ProgressWindow
 from exoter_core.protocols import STUCK_SPEED_MPS
 from exoter_core.sim import ExoterSim, SimSettings, SimState
 from exoter_core.slip_correction import SlipCorrection
-from exoter_core.slip_estimation import Pose2D, yaw_of
+from exoter_core.slip_estimation import Pose2D
 from exoter_planner.conversions import gait_state_values
 from exoter_slip_estimator.pipeline import (
     SOURCE_MODES,
@@ -147,8 +147,7 @@ def tick_of(state: SimState, out: PlannerOutput) -> TickInput:
     """The estimator pipeline's input for one control tick, as the node graph delivers it:
     the gait state through its message key/values, the joint states, the odometry pose and
     the IMU's specific force."""
-    pose = Pose2D(float(state.base_position[0]), float(state.base_position[1]),
-                  yaw_of(tuple(state.base_orientation_xyzw)))
+    pose = Pose2D.from_pose(state.base_position, state.base_orientation_xyzw)
     return TickInput(state.t, gait_sample(gait_state_values(out.state)),
                      joint_sample(state.joint_names, state.position.tolist(),
                                   state.effort.tolist()),

@@ -80,10 +80,10 @@ def cmd_traverse(args: argparse.Namespace) -> int:
     course = load_course(args.course, config)
     table = load_blm_table(config.config_dir / BLM_TABLE_FILE)
     correction = SlipCorrection.load(config.config_dir / CORRECTION_FILE)
-    if correction.for_factor(args.factor) is None and args.modes != ["normal_driving"]:
-        raise UsageError(f"--factor {args.factor:g}: {config.config_dir / CORRECTION_FILE} has "
-                         "no correction line for it (the step estimates would all be invalid); "
-                         f"fitted k: {', '.join(f'{k:g}' for k in sorted(correction.lines))}")
+    why = correction.no_line_for(args.factor)
+    if why and args.modes != ["normal_driving"]:
+        raise UsageError(f"--factor {args.factor:g}: {why} in {config.config_dir}: the step "
+                         "estimates would all be invalid")
     settings = selector_settings(config.config_dir, stale_after_s=args.stale_after,
                                  request_interval_s=args.request_interval)
     print(f"course {course.name}: {len(course.segments)} segments, end x = {course.end_x:.2f} m;"

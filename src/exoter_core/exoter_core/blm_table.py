@@ -33,6 +33,7 @@ from pathlib import Path
 import numpy as np
 
 from .config import ConfigError, _read_yaml, _Section, default_config_dir
+from .protocols import STUCK_SPEED_MPS
 
 BLM_TABLE_FILE = "blm_table.yaml"
 SATURATION_TOL = 0.01  # slips within this of the largest count as "at the largest"
@@ -181,9 +182,6 @@ def load_blm_table(path: str | Path) -> BlmTable:
 
 
 def _parse(top: _Section, source: str) -> BlmTable:
-    if not isinstance(top.data, dict):
-        raise BlmTableError(f"{source}: must be a mapping with 'terrains', 'slopes_deg', "
-                            "'cells'")
     terrains = [t.integer("id", lo=1) for t in top.items("terrains")]
     if len(set(terrains)) != len(terrains):
         raise BlmTableError(f"{source}: 'terrains' lists an id twice: {terrains}")
@@ -195,7 +193,8 @@ def _parse(top: _Section, source: str) -> BlmTable:
         raise BlmTableError(f"{source}: 'slopes_deg' must be strictly ascending, got {slopes}")
     protocol = top.section("provenance").section("protocol") if "provenance" in top.data \
         else None
-    stuck = protocol.number("stuck_speed_mps", lo=0.0, default=0.002) if protocol else 0.002
+    stuck = (protocol.number("stuck_speed_mps", lo=0.0, default=STUCK_SPEED_MPS) if protocol
+             else STUCK_SPEED_MPS)
     if stuck <= 0.0:
         raise BlmTableError(f"{source}: 'provenance.protocol.stuck_speed_mps' = {stuck} must "
                             "be > 0 (below it a mode makes no progress; some cells are 0 m/s)")

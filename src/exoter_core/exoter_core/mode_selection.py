@@ -161,12 +161,12 @@ class ModeSelector:
             return None
         self._last_valid_t = est.t
         look = self.table.lookup(est.sigma, est.slope_deg)
-        candidate, why = self._preferred(look)
+        candidate, why, in_band = self._preferred(look)
         where = look.describe(self.table.terrain_ids)
         costs = (f"sigma {est.sigma:.3f}, slope {est.slope_deg:.1f} deg -> {where}: "
                  f"AV_ND {_av(look.av_nd)}, AV_WW {_av(look.av_ww)} A s/m")
         if candidate == self.mode:
-            if self._pending is not None and why.startswith("within"):
+            if self._pending is not None and in_band:
                 # inside the band: neither a reason to switch nor evidence against it
                 return self._decision(est.t, False, f"stay in {SHORT[self.mode]} ({why}, "
                                       f"{SHORT[self._pending.mode]} pending); {costs}", look)
@@ -213,28 +213,31 @@ class ModeSelector:
                               request_step=True)
 
     # -- the rules -------------------------------------------------------------------------
-    def _preferred(self, look: TableLookup) -> tuple[str, str]:
+    def _preferred(self, look: TableLookup) -> tuple[str, str, bool]:
+        """The mode the table prefers here, why, and whether the other mode is cheaper but
+        only within the hysteresis band."""
         cur, h = self.mode, self.settings.hysteresis
         other = WHEEL_WALKING if cur == NORMAL_DRIVING else NORMAL_DRIVING
         av = {NORMAL_DRIVING: look.av_nd, WHEEL_WALKING: look.av_ww}
         usable = {m: not math.isinf(av[m]) and m not in self._vetoes for m in av}
         if not usable[cur] and not usable[other]:
-            return STOP, "neither mode makes progress in this cell"
+            return STOP, "neither mode makes progress in this cell", False
+
         def stuck(m: str) -> str:
             return (f"{SHORT[m]} makes no progress here" if math.isinf(av[m]) else
                     f"{SHORT[m]} made no progress here (odometry)")
 
         if not usable[cur]:
-            return other, stuck(cur)
+            return other, stuck(cur), False
         if not usable[other]:
-            return cur, stuck(other)
+            return cur, stuck(other), False
         margin = av[WHEEL_WALKING] - av[NORMAL_DRIVING]
         if av[other] < av[cur] * (1.0 - h):
             return other, (f"{SHORT[other]} cheaper by {abs(margin):.1f} A s/m "
-                           f"(BLM {margin:+.1f}, hysteresis {h:.0%})")
+                           f"(BLM {margin:+.1f}, hysteresis {h:.0%})"), False
         if av[other] < av[cur]:
-            return cur, f"within the hysteresis: BLM {margin:+.1f} A s/m"
-        return cur, f"BLM {margin:+.1f} A s/m"
+            return cur, f"within the hysteresis: BLM {margin:+.1f} A s/m", True
+        return cur, f"BLM {margin:+.1f} A s/m", False
 
     def _consider(self, t: float, candidate: str, why: str, look: TableLookup) -> Decision:
         s = self.settings

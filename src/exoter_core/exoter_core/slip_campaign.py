@@ -21,7 +21,7 @@ from .config import ProjectConfig
 from .gait import WHEEL_WALKING, GaitPlanner
 from .protocols import SLIP_RUN_S, SLIP_SPEED_FACTORS
 from .sim import ExoterSim, SimSettings
-from .slip_estimation import AcceleratedStepTracker, Pose2D, StepSlipEstimate, yaw_of
+from .slip_estimation import AcceleratedStepTracker, Pose2D, StepSlipEstimate
 
 PAPER_SPEED_FACTORS = SLIP_SPEED_FACTORS
 PAPER_RUN_S = SLIP_RUN_S
@@ -75,8 +75,7 @@ def run_slip_estimation(config: ProjectConfig, terrain: int, factor: float,
             s = sim.state()
             joints = dict(zip(s.joint_names, s.position.tolist(), strict=True))
             out = planner.update(s.t, joints)
-            pose = Pose2D(float(s.base_position[0]), float(s.base_position[1]),
-                          yaw_of(tuple(s.base_orientation_xyzw)))
+            pose = Pose2D.from_pose(s.base_position, s.base_orientation_xyzw)
             est = tracker.update(s.t, out.state.step, joints, pose, planner.speed)
             if est is not None:
                 steps.append(est)

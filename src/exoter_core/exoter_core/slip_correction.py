@@ -65,6 +65,13 @@ class SlipCorrection:
                 return line
         return None
 
+    def no_line_for(self, factor: float) -> str | None:
+        """None if ``factor`` has a line, else why not (naming the fitted factors)."""
+        if self.for_factor(factor) is not None:
+            return None
+        known = ", ".join(f"{k:g}" for k in sorted(self.lines))
+        return f"no correction line for k = {factor:g} in {CORRECTION_FILE} (has {known})"
+
     def save(self, path: Path) -> None:
         data = {"provenance": self.provenance,
                 "lines": [{"speed_factor": k, "offset": line.offset, "gain": line.gain}

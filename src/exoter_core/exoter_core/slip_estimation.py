@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from .config import RoverConfig
@@ -32,6 +33,12 @@ class Pose2D:
     x: float
     y: float
     yaw: float
+
+    @classmethod
+    def from_pose(cls, position: Sequence[float], quat_xyzw: Sequence[float]) -> Pose2D:
+        """The planar part of a 3-D pose (position, orientation quaternion x, y, z, w)."""
+        x, y, z, w = (float(v) for v in quat_xyzw)
+        return cls(float(position[0]), float(position[1]), yaw_of((x, y, z, w)))
 
     def point(self, bx: float, by: float) -> tuple[float, float]:
         """A point given in base_link (x forward, y left), in the odometry frame."""

@@ -13,7 +13,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu, JointState
 
-from exoter_core.slip_estimation import Pose2D, yaw_of
+from exoter_core.slip_estimation import Pose2D
 from exoter_planner.conversions import parse_gait_state
 from exoter_ros_common.diagnostics import status_array, status_values
 from exoter_ros_common.stamps import ns_to_stamp, stamp_ns  # noqa: F401 (re-exported)
@@ -72,7 +72,7 @@ def joint_sample_of(msg: JointState) -> JointSample:
 def pose_of(msg: Odometry) -> Pose2D:
     """The planar pose of base_link in odom (yaw from the orientation quaternion)."""
     p, q = msg.pose.pose.position, msg.pose.pose.orientation
-    return Pose2D(float(p.x), float(p.y), yaw_of((q.x, q.y, q.z, q.w)))
+    return Pose2D.from_pose((p.x, p.y, p.z), (q.x, q.y, q.z, q.w))
 
 
 def specific_force_of(msg: Imu) -> tuple[float, float, float]:

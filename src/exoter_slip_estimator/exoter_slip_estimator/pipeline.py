@@ -30,7 +30,7 @@ from dataclasses import dataclass, field, replace
 from exoter_core.config import LEGS, RoverConfig
 from exoter_core.gait import MODES, NORMAL_DRIVING, SIDES, WHEEL_WALKING, StepRecord
 from exoter_core.rover_model import wheel_joint
-from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
+from exoter_core.slip_correction import SlipCorrection
 from exoter_core.slip_estimation import (
     AcceleratedStepTracker,
     NormalDrivingEstimator,
@@ -365,11 +365,10 @@ class EstimatorPipeline:
         else:
             line = self.correction.for_factor(est.factor)
             if line is None:
-                known = ", ".join(f"{k:g}" for k in sorted(self.correction.lines))
                 return SlipEstimate(
                     valid=False, sigma=_NAN, corrected=False,
-                    reason=(f"no correction line for k = {est.factor:g} in {CORRECTION_FILE} "
-                            f"(has {known}): only the Eq. 20 value (sigma_eq20) is given"),
+                    reason=(f"{self.correction.no_line_for(est.factor)}: only the Eq. 20 value "
+                            "(sigma_eq20) is given"),
                     **common)
             sigma, corrected, note = line.apply(est.sigma), True, ""
         speed = self._step_speed.get(est.step_index, _NAN)

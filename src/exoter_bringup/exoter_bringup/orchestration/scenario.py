@@ -183,8 +183,8 @@ def parse_scenario(data: Any, source: str = "<scenario>", default_name: str = "s
     if duration <= 0.0:
         v.fail("duration_s", f"must be > 0, got {duration}")
     record = v.boolean(data.get("record", True), "record")
-    nodes = _parse_nodes(v, data.get("nodes"), cdir)
-    _check_selector(v, nodes, cdir)
+    nodes, files = _parse_nodes(v, data.get("nodes"), cdir)
+    _check_selector(v, nodes, files, cdir)
     events = _parse_events(v, data.get("events"), duration, cdir,
                            selector=MODE_SELECTOR_NODE in nodes)
     course_end_x = _check_course(v, nodes, cdir)
@@ -195,7 +195,10 @@ def parse_scenario(data: Any, source: str = "<scenario>", default_name: str = "s
                     stop_when=stop_when, baselines=baselines)
 
 
-def _parse_nodes(v: _Validator, raw: Any, cdir: Path) -> dict[str, dict[str, ParamValue]]:
+def _parse_nodes(v: _Validator, raw: Any, cdir: Path
+                 ) -> tuple[dict[str, dict[str, ParamValue]], dict[str, dict[str, ParamValue]]]:
+    """The scenario's overrides per node, checked against the node's parameter file, and
+    the values of those files (``known_parameters``) per node."""
     if raw is None:
         v.fail("nodes", f"missing: a mapping of node name to parameters, with {SIM_NODE}")
     if not isinstance(raw, dict):
@@ -207,6 +210,7 @@ def _parse_nodes(v: _Validator, raw: Any, cdir: Path) -> dict[str, dict[str, Par
     if SIM_NODE not in raw:
         v.fail("nodes", f"{SIM_NODE} is required (the simulation is the clock of the run)")
     nodes: dict[str, dict[str, ParamValue]] = {}
+    files: dict[str, dict[str, ParamValue]] = {}
     for name, spec in NODES.items():  # registry order
         if name not in raw:
             continue
@@ -215,7 +219,7 @@ def _parse_nodes(v: _Validator, raw: Any, cdir: Path) -> dict[str, dict[str, Par
             v.fail(f"nodes.{name}", "must be a mapping of parameter to value (or nothing), "
                    f"got {_type_name(overrides)}")
         try:
-            known = known_parameters(spec, cdir)
+            known = files[name] = known_parameters(spec, cdir)
         except ConfigError as exc:
             v.fail(f"nodes.{name}", str(exc))
         checked: dict[str, ParamValue] = {}
@@ -230,7 +234,7 @@ def _parse_nodes(v: _Validator, raw: Any, cdir: Path) -> dict[str, dict[str, Par
     if lockstep and PLANNER_NODE not in nodes:
         v.fail("nodes", f"{SIM_NODE} runs in lockstep (the default) and waits for "
                f"/joint_commands: add {PLANNER_NODE} or set lockstep: false")
-    return nodes
+    return nodes, files
 
 
 def _parse_events(v: _Validator, raw: Any, duration: float, cdir: Path,
@@ -241,6 +245,7 @@ def _parse_events(v: _Validator, raw: Any, duration: float, cdir: Path,
         v.fail("events", f"must be a list of {{at_s: ..., mode: ...}} or "
                f"{{at_s: ..., speed_mps: ...}}, got {_type_name(raw)}")
     events = []
+    speed_limit: float | None = None  # from config/locomotion.yaml, read at the first need
     for i, item in enumerate(raw):
         key = f"events[{i}]"
         if not isinstance(item, dict):
@@ -271,49 +276,46 @@ def _parse_events(v: _Validator, raw: Any, duration: float, cdir: Path,
             events.append(Event(at_s, kind, mode))
         else:
             speed = v.number(item["speed_mps"], f"{key}.speed_mps")
-            limit = load_project_config(cdir).locomotion.planner.max_body_speed
-            if not 0.0 <= speed <= limit:
-                v.fail(f"{key}.speed_mps", f"{speed} m/s is outside [0, {limit}] "
+            if speed_limit is None:
+                speed_limit = load_project_config(cdir).locomotion.planner.max_body_speed
+            if not 0.0 <= speed <= speed_limit:
+                v.fail(f"{key}.speed_mps", f"{speed} m/s is outside [0, {speed_limit}] "
                        "(planner.max_body_speed_mps in config/locomotion.yaml)")
             events.append(Event(at_s, kind, speed))
     return tuple(sorted(events, key=lambda e: e.at_s))
 
 
 def _check_selector(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
-                    cdir: Path) -> None:
+                    files: dict[str, dict[str, ParamValue]], cdir: Path) -> None:
     if MODE_SELECTOR_NODE not in nodes:
         return
     missing = [n for n in (PLANNER_NODE, SLIP_ESTIMATOR_NODE) if n not in nodes]
     if missing:
         v.fail("nodes", f"{MODE_SELECTOR_NODE} needs {PLANNER_NODE} (which it commands) and "
                f"{SLIP_ESTIMATOR_NODE} (whose estimates it takes): add {' and '.join(missing)}")
+    # the effective parameters: the node's file, the scenario's overrides on top
+    selector, planner, estimator = ({**files[n], **nodes[n]} for n in (
+        MODE_SELECTOR_NODE, PLANNER_NODE, SLIP_ESTIMATOR_NODE))
     # the selector commands its initial mode (latched) at start: the planner must start in it
-    initial = {name: nodes[name].get("initial_mode",
-                                     known_parameters(NODES[name], cdir).get("initial_mode"))
-               for name in (MODE_SELECTOR_NODE, PLANNER_NODE)}
-    if initial[MODE_SELECTOR_NODE] != initial[PLANNER_NODE]:
+    if selector.get("initial_mode") != planner.get("initial_mode"):
         v.fail(f"nodes.{MODE_SELECTOR_NODE}.initial_mode",
-               f"{initial[MODE_SELECTOR_NODE]!r} differs from the {PLANNER_NODE} initial_mode "
-               f"{initial[PLANNER_NODE]!r}: the selector would switch the planner at the start; "
-               "set both the same")
+               f"{selector.get('initial_mode')!r} differs from the {PLANNER_NODE} initial_mode "
+               f"{planner.get('initial_mode')!r}: the selector would switch the planner at the "
+               "start; set both the same")
     # what the selector node checks at start-up, checked before anything starts
-    selector = nodes[MODE_SELECTOR_NODE]
-    params = {**known_parameters(NODES[MODE_SELECTOR_NODE], cdir), **selector}
     try:
-        SelectorSettings.from_parameters(params)
+        SelectorSettings.from_parameters(selector)
     except SelectorSettingsError as exc:
         v.fail(f"nodes.{MODE_SELECTOR_NODE}", str(exc))
-    table_file = str(params.get("table_file") or "")
+    table_file = str(selector.get("table_file") or "")
     if table_file:  # made absolute: the nodes run in another folder
-        selector["table_file"] = table_file = str(Path(table_file).expanduser().resolve())
+        nodes[MODE_SELECTOR_NODE]["table_file"] = table_file = str(
+            Path(table_file).expanduser().resolve())
     try:
-        load_blm_table(blm_table_path(table_file, str(params.get("config_dir") or cdir)))
+        load_blm_table(blm_table_path(table_file, str(selector.get("config_dir") or cdir)))
     except ConfigError as exc:
         v.fail(f"nodes.{MODE_SELECTOR_NODE}.table_file", f"no usable BLM table: {_one_line(exc)}")
     # in wheel walking the selector decides on the corrected accelerated-step estimates
-    estimator = {**known_parameters(NODES[SLIP_ESTIMATOR_NODE], cdir),
-                 **nodes[SLIP_ESTIMATOR_NODE]}
-    planner = {**known_parameters(NODES[PLANNER_NODE], cdir), **nodes[PLANNER_NODE]}
     factor = planner.get("accelerated_step_factor")
     if estimator.get("use_correction", True) and isinstance(factor, int | float):
         path = Path(str(estimator.get("config_dir") or cdir)) / CORRECTION_FILE
@@ -321,11 +323,11 @@ def _check_selector(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
             correction = SlipCorrection.load(path)
         except ConfigError as exc:
             v.fail(f"nodes.{SLIP_ESTIMATOR_NODE}", _one_line(exc))
-        if correction.for_factor(factor) is None:
+        why = correction.no_line_for(factor)
+        if why:
             v.fail(f"nodes.{PLANNER_NODE}.accelerated_step_factor",
-                   f"k = {factor:g} has no correction line in {path} (fitted k: "
-                   f"{', '.join(f'{k:g}' for k in sorted(correction.lines))}): every step "
-                   f"estimate would be invalid and {MODE_SELECTOR_NODE} blind in wheel walking")
+                   f"{why} in {path.parent}: every step estimate would be invalid and "
+                   f"{MODE_SELECTOR_NODE} blind in wheel walking")
 
 
 def _one_line(exc: Exception) -> str:

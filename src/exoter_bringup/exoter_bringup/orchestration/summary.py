@@ -18,6 +18,8 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
+from exoter_core.slip_estimation import yaw_of
+
 from .observer import CurrentSample, Pose, SelectorSwitch, StatusSample
 from .scenario import Event, Scenario
 
@@ -270,7 +272,7 @@ def _pose_json(pose: Pose | None) -> dict[str, Any] | None:
         return None
     x, y, z = pose.position
     qx, qy, qz, qw = pose.orientation_xyzw
-    yaw = math.degrees(math.atan2(2 * (qw * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz)))
+    yaw = math.degrees(yaw_of(pose.orientation_xyzw))
     return {"t_s": pose.t_ns * 1e-9, "x": x, "y": y, "z": z, "yaw_deg": yaw,
             "orientation_xyzw": [qx, qy, qz, qw]}
 
