@@ -3,7 +3,7 @@ with a known slip, and accelerated wheel-walking steps of known geometry.
 
 Each tick is a :class:`SyntheticTick` of plain values; the unit tests turn it into the
 pipeline's :class:`TickInput`, the fault graph test into ROS messages. The gait state values
-are the planner's own (``exoter_planner.conversions.gait_state_values``).
+are the planner's own (``exoter_core.gait_state_text.gait_state_values``).
 """
 
 from __future__ import annotations
@@ -13,10 +13,10 @@ from dataclasses import dataclass, replace
 
 from exoter_core.config import LEGS
 from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitState, StepRecord
+from exoter_core.gait_state_text import gait_state_values
 from exoter_core.rover_model import walking_joint, wheel_joint
 from exoter_core.slip_estimation import Pose2D
-from exoter_planner.conversions import gait_state_values
-from exoter_slip_estimator.pipeline import TickInput, gait_sample, joint_sample
+from exoter_core.slip_pipeline import TickInput, gait_sample, joint_sample
 
 PERIOD_S = 0.02
 WHEEL_RADIUS = 0.07  # config/rover.yaml

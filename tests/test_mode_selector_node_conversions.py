@@ -23,6 +23,7 @@ from exoter_core.mode_selection import (
     SelectorSettings,
     SelectorSettingsError,
 )
+from exoter_core.slip_pipeline import SOURCE_ND, SOURCE_WW, SlipEstimate
 from exoter_mode_selector import conversions
 from exoter_mode_selector.parameters import (
     PARAMETERS,
@@ -31,7 +32,6 @@ from exoter_mode_selector.parameters import (
     settings_of,
 )
 from exoter_slip_estimator.conversions import estimate_msg
-from exoter_slip_estimator.pipeline import SOURCE_ND, SOURCE_WW, SlipEstimate
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 

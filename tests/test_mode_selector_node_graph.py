@@ -21,11 +21,11 @@ from std_srvs.srv import Trigger
 from exoter_core.blm_table import BlmTable, TableLookup, load_blm_table
 from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING
 from exoter_core.mode_selection import ModeEstimate, ModeSelector, SelectorSettings
+from exoter_core.slip_pipeline import SOURCE_ND, SlipEstimate
 from exoter_mode_selector.conversions import LOOKUP_KEYS, decision_values, parse_decision
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_ros_common.stamps import ns_to_stamp, stamp_ns, stamp_seconds
 from exoter_slip_estimator.conversions import estimate_msg
-from exoter_slip_estimator.pipeline import SOURCE_ND, SlipEstimate
 
 pytestmark = [pytest.mark.graph, pytest.mark.timeout(90)]
 

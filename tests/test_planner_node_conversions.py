@@ -10,6 +10,7 @@ from sensor_msgs.msg import JointState
 
 from exoter_core.config import ConfigError, load_project_config
 from exoter_core.gait import WHEEL_WALKING, GaitPlanner, GaitState, PlannerInputError, StepRecord
+from exoter_core.gait_state_text import GAIT_STATE_KEYS, gait_state_values
 from exoter_core.rover_model import joint_sets
 from exoter_planner import conversions
 from exoter_planner.parameters import PlannerNodeSettings, planner_config, validate
@@ -25,12 +26,12 @@ def _state(step: StepRecord | None, last: StepRecord | None) -> GaitState:
 
 
 def test_gait_state_keys_in_order_and_empty_without_a_step() -> None:
-    values = conversions.gait_state_values(
+    values = gait_state_values(
         GaitState("normal_driving", "normal_driving", 0.0, 0.0, None, None, 0.08))
-    assert list(values) == list(conversions.GAIT_STATE_KEYS)
+    assert list(values) == list(GAIT_STATE_KEYS)
     assert values["requested_mode"] == values["active_mode"] == "normal_driving"
     assert values["body_speed_mps"] == "0.08" and values["gait_rate"] == "0"
-    for key in conversions.GAIT_STATE_KEYS[4:]:
+    for key in GAIT_STATE_KEYS[4:]:
         assert values[key] == "", key
 
 

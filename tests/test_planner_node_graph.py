@@ -23,10 +23,11 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
 from exoter_core.config import load_project_config
+from exoter_core.gait_state_text import GAIT_STATE_KEYS
 from exoter_core.rover_model import joint_sets
 from exoter_core.runs import run_planned
 from exoter_core.sim import SimSettings
-from exoter_planner.conversions import GAIT_STATE_KEYS, parse_gait_state
+from exoter_planner.conversions import parse_gait_state
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_ros_common.stamps import ns_to_stamp, stamp_ns
 

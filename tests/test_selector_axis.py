@@ -13,7 +13,7 @@ from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitPlanner
 from exoter_core.sim import ExoterSim
 from exoter_core.slip_campaign import with_accelerated_steps
 from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
-from exoter_slip_estimator.pipeline import EstimatorPipeline
+from exoter_core.slip_pipeline import EstimatorPipeline
 
 
 def readings(terrain: int, slope: float, mode: str, duration: float = 12.0) -> list[float]:

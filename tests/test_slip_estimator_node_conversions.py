@@ -21,14 +21,12 @@ from exoter_core.gait import (
     GaitState,
     StepRecord,
 )
+from exoter_core.gait_state_text import gait_state_values
 from exoter_core.sim import ExoterSim, SimSettings
 from exoter_core.slip_campaign import run_slip_estimation, with_accelerated_steps
 from exoter_core.slip_correction import CORRECTION_FILE, LinearCorrection, SlipCorrection
 from exoter_core.slip_estimation import Pose2D
-from exoter_planner.conversions import gait_state_msg, gait_state_values
-from exoter_slip_estimator import conversions, sync
-from exoter_slip_estimator.parameters import EstimatorNodeSettings, load_inputs
-from exoter_slip_estimator.pipeline import (
+from exoter_core.slip_pipeline import (
     SOURCE_ND,
     SOURCE_WW,
     EstimatorPipeline,
@@ -38,6 +36,9 @@ from exoter_slip_estimator.pipeline import (
     gait_sample,
     joint_sample,
 )
+from exoter_planner.conversions import gait_state_msg
+from exoter_slip_estimator import conversions, sync
+from exoter_slip_estimator.parameters import EstimatorNodeSettings, load_inputs
 
 
 @pytest.fixture(scope="module")

@@ -22,15 +22,16 @@ from std_msgs.msg import String
 from exoter_bringup.orchestration.support import frozen
 from exoter_core.config import load_project_config
 from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitPlanner
+from exoter_core.gait_state_text import gait_state_values
 from exoter_core.sim import ExoterSim, SimSettings
 from exoter_core.slip_campaign import run_slip_estimation, with_accelerated_steps
 from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
 from exoter_core.slip_estimation import Pose2D, turning_radius_eq21
-from exoter_planner.conversions import GAIT_STATUS_NAME, gait_state_values, parse_gait_state
+from exoter_core.slip_pipeline import EstimatorPipeline, TickInput, gait_sample, joint_sample
+from exoter_planner.conversions import GAIT_STATUS_NAME, parse_gait_state
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_ros_common.stamps import ns_to_stamp, stamp_ns
 from exoter_slip_estimator.conversions import estimate_values, ns_to_seconds, parse_estimate
-from exoter_slip_estimator.pipeline import EstimatorPipeline, TickInput, gait_sample, joint_sample
 
 pytestmark = [pytest.mark.graph, pytest.mark.timeout(90)]
 

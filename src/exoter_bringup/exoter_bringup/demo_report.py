@@ -17,7 +17,7 @@ import numpy as np
 from exoter_core.blm_table import BLM_TABLE_FILE, load_blm_table
 from exoter_core.course import load_course
 from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING
-from exoter_slip_estimator.pipeline import SOURCE_MODES
+from exoter_core.slip_pipeline import SOURCE_MODES
 
 from .orchestration.registry import SIM_NODE
 from .orchestration.summary import RunResult

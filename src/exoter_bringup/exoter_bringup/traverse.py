@@ -2,7 +2,7 @@
 
 Per control tick (the planner's rate): the simulation's state goes to the planner core, its
 gait state and the sensor readings to the slip estimator's pipeline (exactly the node's
-:class:`~exoter_slip_estimator.pipeline.EstimatorPipeline`), the estimates, the active mode
+:class:`~exoter_core.slip_pipeline.EstimatorPipeline`), the estimates, the active mode
 and the odometry pose to the mode selector core; a switch becomes the planner's requested
 mode, a request for an accelerated step goes to the planner. ``mode`` fixed (normal driving
 or wheel walking) runs the same loop without the selector: the fixed-mode baselines.
@@ -22,14 +22,14 @@ from exoter_core.blm_table import BlmTable
 from exoter_core.config import ProjectConfig
 from exoter_core.course import Course
 from exoter_core.gait import NORMAL_DRIVING, STOP, WHEEL_WALKING, GaitPlanner, PlannerOutput
+from exoter_core.gait_state_text import gait_state_values
 from exoter_core.mode_selection import Decision, ModeEstimate, ModeSelector, SelectorSettings
 from exoter_core.progress import ProgressWindow
 from exoter_core.protocols import STUCK_SPEED_MPS
 from exoter_core.sim import ExoterSim, SimSettings, SimState
 from exoter_core.slip_correction import SlipCorrection
 from exoter_core.slip_estimation import Pose2D
-from exoter_planner.conversions import gait_state_values
-from exoter_slip_estimator.pipeline import (
+from exoter_core.slip_pipeline import (
     SOURCE_MODES,
     EstimatorPipeline,
     SlipEstimate,

@@ -21,7 +21,7 @@ import numpy as np  # noqa: E402
 
 from exoter_core.blm_table import BlmTable  # noqa: E402
 from exoter_core.course import Course  # noqa: E402
-from exoter_slip_estimator.pipeline import SOURCE_MODES  # noqa: E402
+from exoter_core.slip_pipeline import SOURCE_MODES  # noqa: E402
 
 MODE_STYLE = {"normal_driving": ("ND", "tab:orange"), "wheel_walking": ("WW", "tab:blue"),
               "stop": ("stop", "tab:red")}

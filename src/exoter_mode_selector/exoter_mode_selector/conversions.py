@@ -15,10 +15,10 @@ from nav_msgs.msg import Odometry
 
 from exoter_core.gait import STOP
 from exoter_core.mode_selection import Decision, ModeEstimate
+from exoter_core.slip_pipeline import SOURCE_MODES
 from exoter_ros_common.diagnostics import status_array, status_values
 from exoter_ros_common.stamps import stamp_seconds, to_stamp
 from exoter_slip_estimator.conversions import parse_estimate
-from exoter_slip_estimator.pipeline import SOURCE_MODES
 
 STATUS_NAME = "exoter_mode_selector"
 HARDWARE_ID = "exoter"

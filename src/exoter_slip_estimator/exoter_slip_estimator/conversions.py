@@ -14,11 +14,7 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu, JointState
 
 from exoter_core.slip_estimation import Pose2D
-from exoter_planner.conversions import parse_gait_state
-from exoter_ros_common.diagnostics import status_array, status_values
-from exoter_ros_common.stamps import ns_to_stamp, stamp_ns  # noqa: F401 (re-exported)
-
-from .pipeline import (
+from exoter_core.slip_pipeline import (
     SOURCE_ND,
     GaitSample,
     GaitStateError,
@@ -28,6 +24,9 @@ from .pipeline import (
     gait_sample,
     joint_sample,
 )
+from exoter_planner.conversions import parse_gait_state
+from exoter_ros_common.diagnostics import status_array, status_values
+from exoter_ros_common.stamps import ns_to_stamp, stamp_ns  # noqa: F401 (re-exported)
 
 STATUS_NAME = "exoter_slip_estimator"
 HARDWARE_ID = "exoter"

@@ -21,7 +21,7 @@ to come; a missing /odom or /imu is passed on as missing, so the estimators repo
 Repeated and older stamps are dropped; a topic going back in time (a restarted simulation)
 restarts the estimator.
 
-Estimation (:mod:`exoter_slip_estimator.pipeline` over :mod:`exoter_core.slip_estimation`):
+Estimation (:mod:`exoter_core.slip_pipeline` over :mod:`exoter_core.slip_estimation`):
 
 * active mode ``normal_driving``: slip by Eq. 1, rolling resistance by Eq. 6 inverted and the
   slope from the IMU over a sliding window of ``nd_window_s``, published every tick, stamped
@@ -87,13 +87,18 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from sensor_msgs.msg import Imu, JointState
 
+from exoter_core.slip_pipeline import (
+    ROUTINE_REASONS,
+    EstimatorPipeline,
+    GaitStateError,
+    SlipEstimate,
+)
 from exoter_ros_common.matching import match_logging
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 
 from . import conversions, sync
 from .parameters import EstimatorNodeSettings, declare_and_read, load_inputs
-from .pipeline import ROUTINE_REASONS, EstimatorPipeline, GaitStateError, SlipEstimate
 
 NODE_NAME = "exoter_slip_estimator"
 LOG_THROTTLE_S = 2.0  # wall seconds between repeated warnings of one kind

@@ -1,4 +1,4 @@
-"""The slip estimator node's logic without ROS: one synchronized tick in, estimates out.
+"""The slip estimator's logic without ROS: one synchronized tick in, estimates out.
 
 :class:`EstimatorPipeline` takes one :class:`TickInput` per control period (the joint
 states, the odometry pose, the IMU's specific force and the planner's gait state of one
@@ -27,11 +27,11 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
-from exoter_core.config import LEGS, RoverConfig
-from exoter_core.gait import MODES, NORMAL_DRIVING, SIDES, WHEEL_WALKING, StepRecord
-from exoter_core.rover_model import wheel_joint
-from exoter_core.slip_correction import SlipCorrection
-from exoter_core.slip_estimation import (
+from .config import LEGS, RoverConfig
+from .gait import MODES, NORMAL_DRIVING, SIDES, WHEEL_WALKING, StepRecord
+from .rover_model import wheel_joint
+from .slip_correction import SlipCorrection
+from .slip_estimation import (
     AcceleratedStepTracker,
     NormalDrivingEstimator,
     Pose2D,
@@ -113,7 +113,7 @@ def _gait_side(values: Mapping[str, str], key: str) -> str:
 
 
 def gait_sample(values: Mapping[str, str]) -> GaitSample:
-    """The gait state's key/value pairs (``exoter_planner.conversions.gait_state_values``) read
+    """The gait state's key/value pairs (``exoter_core.gait_state_text.gait_state_values``) read
     back: active mode, body speed and the current step as a :class:`StepRecord` (its ``end``
     is not known yet: NaN). :class:`GaitStateError` names a missing or malformed key."""
     mode = _value(values, "active_mode")
