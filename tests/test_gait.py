@@ -230,6 +230,23 @@ def test_repeated_stamp_gives_the_same_answer_and_time_cannot_go_back(config):
         planner.update(0.01, positions)
 
 
+def test_restart_is_a_new_planner_with_the_same_requests(config):
+    """Time went back (a restarted simulation, a replayed bag): the planner starts afresh,
+    keeping the requested mode and speed."""
+    planner = GaitPlanner(config)
+    planner.request_mode(WHEEL_WALKING)
+    planner.set_speed(0.05)
+    _drive(planner, 3.0)
+    planner.restart()
+    fresh = GaitPlanner(config, requested_mode=WHEEL_WALKING)
+    fresh.set_speed(0.05)
+    again, _, _ = _drive(planner, 3.0)
+    reference, _, _ = _drive(fresh, 3.0)
+    assert [o.targets for _, o, _ in again] == [o.targets for _, o, _ in reference]
+    assert [o.state for _, o, _ in again] == [o.state for _, o, _ in reference]
+    assert again[-1][1].state.active_mode == WHEEL_WALKING
+
+
 def test_hold_makes_the_next_command_ramp_from_rest(config):
     planner = GaitPlanner(config)
     log, positions, t = _drive(planner, 2.0)

@@ -248,6 +248,15 @@ class GaitPlanner:
         self._last_output = PlannerOutput(limited, state)
         return self._last_output
 
+    def restart(self) -> None:
+        """Start afresh, as a new planner, keeping the mode and speed requests: for a time
+        that went back (a restarted simulation, a bag replayed again)."""
+        self._gait = _Gait()
+        self._last = {n: 0.0 for n in self._joints.actuated}
+        self._body_speed = 0.0
+        self._time = None
+        self._last_output = None
+
     def hold(self, t: float) -> None:
         """Record that the rover was commanded to rest at ``t`` (e.g. after a rejected input).
 

@@ -190,7 +190,8 @@ class PlannerNode(Node):
                 f"/joint_states went back in time ({self._last_ns} ns -> {t_ns} ns): "
                 "restarting the planner (mode and speed requests kept)"
             )
-            self._reset_planner()
+            self.planner.restart()
+            self._last_ns = self._last_command = None
         try:
             positions = conversions.joint_positions(msg)
             out = self.planner.update(conversions.stamp_seconds(stamp), positions)
@@ -209,12 +210,6 @@ class PlannerNode(Node):
         self._gait_pub.publish(conversions.gait_state_msg(stamp, out.state))
         if out.state.active_mode != self._published_mode:
             self._publish_active_mode(out.state.active_mode)
-
-    def _reset_planner(self) -> None:
-        mode, speed = self.planner.requested_mode, self.planner.speed
-        self.planner = GaitPlanner(self.config, requested_mode=mode)
-        self.planner.set_speed(speed)
-        self._last_ns = self._last_command = None
 
     def _publish_active_mode(self, mode: str) -> None:
         self._mode_pub.publish(String(data=mode))
