@@ -8,10 +8,9 @@ import numpy as np
 import pytest
 
 from exoter_bringup.traverse import tick_of
-from exoter_core.config import load_project_config
+from exoter_core.config import load_project_config, with_accelerated_steps
 from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitPlanner
 from exoter_core.sim import ExoterSim
-from exoter_core.slip_campaign import with_accelerated_steps
 from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
 from exoter_core.slip_pipeline import EstimatorPipeline
 

@@ -12,7 +12,7 @@ from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticStatus
 from slip_estimator_synthetic import accelerated_step, gait_values, nd_ticks
 
-from exoter_core.config import ConfigError, load_project_config
+from exoter_core.config import ConfigError, load_project_config, with_accelerated_steps
 from exoter_core.gait import (
     NORMAL_DRIVING,
     STOP,
@@ -23,7 +23,7 @@ from exoter_core.gait import (
 )
 from exoter_core.gait_state_text import gait_state_values
 from exoter_core.sim import ExoterSim, SimSettings
-from exoter_core.slip_campaign import run_slip_estimation, with_accelerated_steps
+from exoter_core.slip_campaign import run_slip_estimation
 from exoter_core.slip_correction import CORRECTION_FILE, LinearCorrection, SlipCorrection
 from exoter_core.slip_estimation import Pose2D
 from exoter_core.slip_pipeline import (

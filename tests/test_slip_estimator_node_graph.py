@@ -20,11 +20,11 @@ from slip_estimator_synthetic import SyntheticTick, accelerated_step, nd_ticks
 from std_msgs.msg import String
 
 from exoter_bringup.orchestration.support import frozen
-from exoter_core.config import load_project_config
+from exoter_core.config import load_project_config, with_accelerated_steps
 from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitPlanner
 from exoter_core.gait_state_text import gait_state_values
 from exoter_core.sim import ExoterSim, SimSettings
-from exoter_core.slip_campaign import run_slip_estimation, with_accelerated_steps
+from exoter_core.slip_campaign import run_slip_estimation
 from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
 from exoter_core.slip_estimation import Pose2D, turning_radius_eq21
 from exoter_core.slip_pipeline import EstimatorPipeline, TickInput, gait_sample, joint_sample

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from exoter_core.blm_table import BlmTable
-from exoter_core.config import ProjectConfig
+from exoter_core.config import ProjectConfig, with_accelerated_steps
 from exoter_core.course import Course
 from exoter_core.gait import NORMAL_DRIVING, STOP, WHEEL_WALKING, GaitPlanner, PlannerOutput
 from exoter_core.gait_state_text import gait_state_values
@@ -90,8 +90,6 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
     if mode not in (ADAPTIVE, NORMAL_DRIVING, WHEEL_WALKING):
         raise ValueError(f"mode must be {ADAPTIVE}, {NORMAL_DRIVING} or {WHEEL_WALKING}, "
                          f"got {mode!r}")
-    from exoter_core.slip_campaign import with_accelerated_steps
-
     cfg = with_accelerated_steps(config, accelerated_step_factor, accelerated_step_every)
     planner = GaitPlanner(cfg)
     pipeline = EstimatorPipeline(cfg.rover, correction=correction)

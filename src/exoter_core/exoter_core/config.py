@@ -7,11 +7,14 @@ from __future__ import annotations
 
 import math
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
 import yaml
+
+# k of an accelerated wheel-walking step (Section 3): the loader's bounds, also the node's
+ACCELERATED_STEP_FACTOR_RANGE = (1.0, 10.0)
 
 LEGS = ("fl", "fr", "ml", "mr", "rl", "rr")
 
@@ -457,7 +460,9 @@ def load_locomotion(path: Path) -> LocomotionConfig:
     return LocomotionConfig(
         wheel_walking=WheelWalkingConfig(
             step_amplitude=math.radians(ww.number("step_amplitude_deg", lo=1.0, hi=40.0)),
-            accelerated_step_factor=ww.number("accelerated_step_factor", lo=1.0, hi=10.0),
+            accelerated_step_factor=ww.number("accelerated_step_factor",
+                                              lo=ACCELERATED_STEP_FACTOR_RANGE[0],
+                                              hi=ACCELERATED_STEP_FACTOR_RANGE[1]),
             accelerated_step_every=ww.integer("accelerated_step_every", lo=0),
             first_bracing_side=side,
         ),
@@ -495,3 +500,11 @@ def load_project_config(config_dir: str | Path | None = None) -> ProjectConfig:
     locomotion = load_locomotion(cdir / "locomotion.yaml")
     return ProjectConfig(rover=rover, soil_model=soil, terrains=terrains, locomotion=locomotion,
                          config_dir=cdir)
+
+
+def with_accelerated_steps(config: ProjectConfig, factor: float, every: int) -> ProjectConfig:
+    """``config`` with the accelerated-step factor k and period (every n-th full step; 0 =
+    on request only) replaced (a modified copy)."""
+    ww = replace(config.locomotion.wheel_walking, accelerated_step_factor=factor,
+                 accelerated_step_every=every)
+    return replace(config, locomotion=replace(config.locomotion, wheel_walking=ww))

@@ -9,7 +9,6 @@ The true slip is the terrain's flat normal-driving slip measured with the Table 
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
@@ -17,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .calibration import measure_flat_nd
-from .config import ProjectConfig
+from .config import ProjectConfig, with_accelerated_steps
 from .gait import WHEEL_WALKING, GaitPlanner
 from .protocols import SLIP_RUN_S, SLIP_SPEED_FACTORS
 from .sim import ExoterSim, SimSettings
@@ -51,13 +50,6 @@ class SlipRun:
     def turn_radius_measured(self) -> float:
         v = [s.turn_radius_measured for s in self.valid]
         return float(np.median(v)) if v else math.nan
-
-
-def with_accelerated_steps(config: ProjectConfig, factor: float, every: int) -> ProjectConfig:
-    ww = dataclasses.replace(config.locomotion.wheel_walking, accelerated_step_factor=factor,
-                             accelerated_step_every=every)
-    return dataclasses.replace(config, locomotion=dataclasses.replace(config.locomotion,
-                                                                      wheel_walking=ww))
 
 
 def run_slip_estimation(config: ProjectConfig, terrain: int, factor: float,

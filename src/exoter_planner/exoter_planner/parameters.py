@@ -15,7 +15,13 @@ from typing import Any
 from rcl_interfaces.msg import ParameterType
 from rclpy.node import Node
 
-from exoter_core.config import ConfigError, ProjectConfig, load_project_config
+from exoter_core.config import (
+    ACCELERATED_STEP_FACTOR_RANGE,
+    ConfigError,
+    ProjectConfig,
+    load_project_config,
+    with_accelerated_steps,
+)
 from exoter_core.gait import MODES, NORMAL_DRIVING
 from exoter_ros_common.parameters import declare
 
@@ -23,8 +29,6 @@ _DOUBLE = ParameterType.PARAMETER_DOUBLE
 _INTEGER = ParameterType.PARAMETER_INTEGER
 _STRING = ParameterType.PARAMETER_STRING
 
-# The loader's bounds of wheel_walking.accelerated_step_factor (config.load_locomotion).
-ACCEL_FACTOR_RANGE = (1.0, 10.0)
 
 DESCRIPTIONS: dict[str, tuple[int, str]] = {
     "config_dir": (
@@ -44,7 +48,7 @@ DESCRIPTIONS: dict[str, tuple[int, str]] = {
     "accelerated_step_factor": (
         _DOUBLE,
         "k: an accelerated step runs the stepping wheels at k x their planned rate, "
-        f"k in [{ACCEL_FACTOR_RANGE[0]}, {ACCEL_FACTOR_RANGE[1]}]; "
+        f"k in [{ACCELERATED_STEP_FACTOR_RANGE[0]}, {ACCELERATED_STEP_FACTOR_RANGE[1]}]; "
         "default wheel_walking.accelerated_step_factor",
     ),
     "initial_mode": (_STRING, f"locomotion mode at start-up, one of {list(MODES)}"),
@@ -96,7 +100,7 @@ def validate(settings: PlannerNodeSettings, project: ProjectConfig) -> None:
             f"parameter 'accelerated_step_every' = {settings.accelerated_step_every} "
             "must be >= 0 (0 = only on request)"
         )
-    lo, hi = ACCEL_FACTOR_RANGE
+    lo, hi = ACCELERATED_STEP_FACTOR_RANGE
     if not lo <= settings.accelerated_step_factor <= hi:
         raise ConfigError(
             f"parameter 'accelerated_step_factor' = {settings.accelerated_step_factor} "
@@ -111,13 +115,7 @@ def validate(settings: PlannerNodeSettings, project: ProjectConfig) -> None:
 
 def planner_config(project: ProjectConfig, settings: PlannerNodeSettings) -> ProjectConfig:
     """``project`` with the parameters' locomotion values (a modified copy)."""
-    loc = project.locomotion
-    wheel_walking = replace(
-        loc.wheel_walking,
-        accelerated_step_every=settings.accelerated_step_every,
-        accelerated_step_factor=settings.accelerated_step_factor,
-    )
-    locomotion = replace(
-        loc, planned_body_speed=settings.planned_speed_mps, wheel_walking=wheel_walking
-    )
-    return replace(project, locomotion=locomotion)
+    steps = with_accelerated_steps(project, settings.accelerated_step_factor,
+                                   settings.accelerated_step_every)
+    return replace(steps, locomotion=replace(steps.locomotion,
+                                             planned_body_speed=settings.planned_speed_mps))
