@@ -32,11 +32,29 @@ def test_correction_file_round_trip_and_errors(tmp_path: Path):
     back = SlipCorrection.load(path)
     assert back.for_factor(1.0).apply(0.2) == pytest.approx(0.1)
     assert back.for_factor(2.0) is None
-    path.write_text("lines: [{speed_factor: 1}]\n")
-    with pytest.raises(ConfigError, match="malformed"):
-        SlipCorrection.load(path)
     with pytest.raises(ConfigError, match="not found"):
         SlipCorrection.load(tmp_path / "missing.yaml")
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    ("lines: [{speed_factor: 1}]\n", "missing key 'lines[0].offset'"),
+    ("lines: [{speed_factor: true, offset: 0, gain: 1}]\n",
+     "'lines[0].speed_factor' must be a number, got True"),
+    ("lines: [{speed_factor: 0.5, offset: 0, gain: 1}]\n",
+     "'lines[0].speed_factor' = 0.5 outside [1.0, 10.0]"),
+    ("lines: [{speed_factor: 1, offset: .nan, gain: 1}]\n", "'lines[0].offset' must be finite"),
+    ("lines:\n- {speed_factor: 2, offset: 0, gain: 1}\n- {speed_factor: 2.0, offset: 1, gain: 1}\n",
+     "'lines[1].speed_factor' = 2 appears twice"),
+    ("lines: []\n", "'lines' must be a non-empty list"),
+    ("- 1\n", "top level must be a mapping"),
+    ("lines: [\n", "not valid YAML"),
+])
+def test_a_malformed_correction_file_names_the_key(tmp_path: Path, text: str, message: str):
+    path = tmp_path / "slip_correction.yaml"
+    path.write_text(text)
+    with pytest.raises(ConfigError) as err:
+        SlipCorrection.load(path)
+    assert str(err.value).startswith(str(path)) and message in str(err.value)
 
 
 def test_campaign_slip_writes_the_table_and_figures(tmp_path: Path):

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from .config import ConfigError
+from .config import ACCELERATED_STEP_FACTOR_RANGE, ConfigError, _read_yaml, _Section
 
 CORRECTION_FILE = "slip_correction.yaml"
 
@@ -83,17 +83,19 @@ class SlipCorrection:
 
     @classmethod
     def load(cls, path: Path) -> SlipCorrection:
+        """Read ``slip_correction.yaml``; ConfigError names the file and the key."""
         if not path.is_file():
             raise ConfigError(f"slip correction file not found: {path} (run "
                               "`exoter campaign slip` to make it)")
-        try:
-            data = yaml.safe_load(path.read_text())
-            lines = {}
-            for i, item in enumerate(data["lines"]):
-                k, a, b = (float(item[key]) for key in ("speed_factor", "offset", "gain"))
-                if not all(math.isfinite(v) for v in (k, a, b)):
-                    raise ValueError(f"lines[{i}] has a non-finite value")
-                lines[k] = LinearCorrection(k, a, b)
-            return cls(lines, dict(data.get("provenance") or {}))
-        except (yaml.YAMLError, KeyError, TypeError, ValueError) as exc:
-            raise ConfigError(f"{path}: malformed slip correction ({exc})") from exc
+        top = _Section(_read_yaml(path), str(path))
+        lines = {}
+        for item in top.items("lines"):
+            k = item.number("speed_factor", lo=ACCELERATED_STEP_FACTOR_RANGE[0],
+                            hi=ACCELERATED_STEP_FACTOR_RANGE[1])
+            if k in lines:
+                raise ConfigError(f"{path}: '{item.path}.speed_factor' = {k:g} appears twice")
+            lines[k] = LinearCorrection(k, item.number("offset"), item.number("gain"))
+        provenance = top.data.get("provenance") or {}
+        if not isinstance(provenance, dict):
+            raise ConfigError(f"{path}: 'provenance' must be a mapping")
+        return cls(lines, dict(provenance))
