@@ -5,10 +5,11 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
-from exoter_core.blm_table import BlmTableError, load_blm_table
+from exoter_core.blm_table import BlmTableError, load_blm_table, save_blm_table
 from exoter_core.config import default_config_dir
 from exoter_core.mode_selection import (
     ModeEstimate,
@@ -141,6 +142,18 @@ def test_the_terrain_axis_runs_from_least_to_most_slip_whatever_the_files_order(
     assert shuffled.terrain_ids == ordered.terrain_ids == (1, 2, 3)
     for sigma, slope in ((0.1, 0.0), (0.35, 5.0), (0.9, 10.0)):
         assert shuffled.lookup(sigma, slope) == ordered.lookup(sigma, slope)
+
+
+def test_a_saved_table_loads_as_written(tmp_path):
+    data = table_data()
+    saved = tmp_path / "saved.yaml"
+    save_blm_table(saved, data["provenance"], data["terrains"], data["slopes_deg"],
+                   data["cells"])
+    assert saved.read_text().startswith("# Best-locomotion-mode table (Eq. 23)")
+    a, b = load_blm_table(saved), load_blm_table(write_table(tmp_path, data))
+    assert a.terrain_ids == b.terrain_ids and a.slopes_deg == b.slopes_deg
+    for grid in ("nd_slip", "speed_nd", "speed_ww", "current_nd", "current_ww"):
+        assert np.array_equal(getattr(a, grid), getattr(b, grid)), grid
 
 
 def test_a_missing_or_unreadable_table_names_the_file(tmp_path):

@@ -179,9 +179,8 @@ def _write_csv(path: Path, columns: list[str], rows: list[dict]) -> None:
 
 
 def cmd_campaign_modes(args: argparse.Namespace) -> int:
-    import yaml
 
-    from exoter_core.blm_table import BLM_TABLE_FILE
+    from exoter_core.blm_table import BLM_TABLE_FILE, save_blm_table
     from exoter_core.mode_campaign import blm_table, campaign_tasks
     from exoter_core.protocols import STUCK_SPEED_MPS
 
@@ -226,19 +225,14 @@ def cmd_campaign_modes(args: argparse.Namespace) -> int:
     for f in failed:
         print(f"error: task {f.task} crashed: {f.error}", file=sys.stderr)
     if not args.no_write and not failed:
-        table = {
-            "provenance": {"date": datetime.date.today().isoformat(), "commit": _commit(),
-                           "command": "exoter campaign modes", "protocol": protocol},
-            "terrains": [{"id": t, "sigma": config.terrains[t].sigma_paper,
-                          "rho": config.terrains[t].rho_paper} for t in terrains],
-            "slopes_deg": list(args.slopes),
-            "cells": [{k: (float(v) if isinstance(v, float) else v) for k, v in c.items()}
-                      for c in cells],
-        }
         path = config.config_dir / BLM_TABLE_FILE
-        path.write_text("# Best-locomotion-mode table (Eq. 23), written by `exoter campaign "
-                        "modes`;\n# do not edit by hand. blm_as_per_m > 0: normal driving is "
-                        "better.\n" + yaml.safe_dump(table, sort_keys=False))
+        save_blm_table(
+            path,
+            {"date": datetime.date.today().isoformat(), "commit": _commit(),
+             "command": "exoter campaign modes", "protocol": protocol},
+            [{"id": t, "sigma": config.terrains[t].sigma_paper,
+              "rho": config.terrains[t].rho_paper} for t in terrains],
+            args.slopes, cells)
         print(f"wrote {path}")
     (out / "campaign_modes.json").write_text(json.dumps(
         {"protocol": protocol, "wall_s": wall, "runs": len(ok), "failed": len(failed),

@@ -31,8 +31,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import yaml
 
-from .config import ConfigError, _read_yaml, _Section, default_config_dir
+from .config import ConfigError, _read_yaml, _Section, config_folder
 from .protocols import STUCK_SPEED_MPS
 
 BLM_TABLE_FILE = "blm_table.yaml"
@@ -159,10 +160,23 @@ def blm_table_path(table_file: str | Path = "", config_dir: str | Path = "") -> 
     folder); ConfigError if that folder does not exist."""
     if str(table_file):
         return Path(table_file).expanduser()
-    cdir = Path(config_dir).expanduser() if str(config_dir) else default_config_dir()
-    if not cdir.is_dir():
-        raise ConfigError(f"config folder not found: {cdir}")
-    return cdir / BLM_TABLE_FILE
+    return config_folder(str(config_dir)) / BLM_TABLE_FILE
+
+
+def save_blm_table(path: Path, provenance: dict, terrains: list[dict],
+                   slopes_deg: list[float], cells: list[dict]) -> None:
+    """Write the table :func:`load_blm_table` reads: ``cells`` one mapping per (terrain,
+    slope) with ``CELL_KEYS`` and the campaign's AV / BLM columns."""
+    table = {
+        "provenance": provenance,
+        "terrains": terrains,
+        "slopes_deg": list(slopes_deg),
+        "cells": [{k: (float(v) if isinstance(v, float) else v) for k, v in c.items()}
+                  for c in cells],
+    }
+    path.write_text("# Best-locomotion-mode table (Eq. 23), written by `exoter campaign "
+                    "modes`;\n# do not edit by hand. blm_as_per_m > 0: normal driving is "
+                    "better.\n" + yaml.safe_dump(table, sort_keys=False))
 
 
 def load_blm_table(path: str | Path) -> BlmTable:

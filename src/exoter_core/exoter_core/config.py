@@ -42,6 +42,14 @@ def default_config_dir() -> Path:
         ) from exc
 
 
+def config_folder(config_dir: str | Path | None = None) -> Path:
+    """``config_dir`` ('' or None: :func:`default_config_dir`), which must exist."""
+    cdir = Path(config_dir).expanduser() if config_dir else default_config_dir()
+    if not cdir.is_dir():
+        raise ConfigError(f"config folder not found: {cdir}")
+    return cdir
+
+
 class _Section:
     """A mapping read from one YAML file, with the key path for error messages."""
 
@@ -492,9 +500,7 @@ def load_project_config(config_dir: str | Path | None = None) -> ProjectConfig:
 
     Default folder: :func:`default_config_dir`.
     """
-    cdir = Path(config_dir) if config_dir else default_config_dir()
-    if not cdir.is_dir():
-        raise ConfigError(f"config folder not found: {cdir}")
+    cdir = config_folder(config_dir)
     rover = load_rover_config(cdir / "rover.yaml")
     soil, terrains = load_terrains(cdir / "terrains.yaml")
     locomotion = load_locomotion(cdir / "locomotion.yaml")

@@ -9,13 +9,12 @@ config folder the node reads only ``rover.yaml`` (geometry, masses) and, with
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 from rcl_interfaces.msg import ParameterType
 from rclpy.node import Node
 
-from exoter_core.config import ConfigError, RoverConfig, default_config_dir, load_rover_config
+from exoter_core.config import RoverConfig, config_folder, load_rover_config
 from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
 from exoter_ros_common.parameters import declare
 
@@ -77,9 +76,7 @@ def declare_and_read(node: Node) -> EstimatorNodeSettings:
 
 def load_inputs(settings: EstimatorNodeSettings) -> tuple[RoverConfig, SlipCorrection | None]:
     """The rover configuration and (with ``use_correction``) the slip correction lines."""
-    cdir = Path(settings.config_dir) if settings.config_dir else default_config_dir()
-    if not cdir.is_dir():
-        raise ConfigError(f"config folder not found: {cdir}")
+    cdir = config_folder(settings.config_dir)
     rover = load_rover_config(cdir / "rover.yaml")
     correction = SlipCorrection.load(cdir / CORRECTION_FILE) if settings.use_correction else None
     return rover, correction
