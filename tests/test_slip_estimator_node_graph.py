@@ -30,8 +30,8 @@ from exoter_core.slip_estimation import Pose2D, turning_radius_eq21
 from exoter_core.slip_pipeline import EstimatorPipeline, TickInput, gait_sample, joint_sample
 from exoter_planner.conversions import GAIT_STATUS_NAME, parse_gait_state
 from exoter_ros_common.qos import LATCHED_QOS, reliable
-from exoter_ros_common.stamps import ns_to_stamp, stamp_ns
-from exoter_slip_estimator.conversions import estimate_values, ns_to_seconds, parse_estimate
+from exoter_ros_common.stamps import ns_to_seconds, ns_to_stamp, stamp_ns
+from exoter_slip_estimator.conversions import estimate_values, parse_estimate
 
 pytestmark = [pytest.mark.graph, pytest.mark.timeout(90)]
 

@@ -12,7 +12,6 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from typing import Any
 
-from rcl_interfaces.msg import ParameterType
 from rclpy.node import Node
 
 from exoter_core.config import (
@@ -23,35 +22,30 @@ from exoter_core.config import (
     with_accelerated_steps,
 )
 from exoter_core.gait import MODES, NORMAL_DRIVING
-from exoter_ros_common.parameters import declare
-
-_DOUBLE = ParameterType.PARAMETER_DOUBLE
-_INTEGER = ParameterType.PARAMETER_INTEGER
-_STRING = ParameterType.PARAMETER_STRING
-
+from exoter_ros_common.parameters import DOUBLE, INTEGER, STRING, declare
 
 DESCRIPTIONS: dict[str, tuple[int, str]] = {
     "config_dir": (
-        _STRING,
+        STRING,
         "project config folder; '' = the default (EXOTER_CONFIG_DIR, source tree or share)",
     ),
     "planned_speed_mps": (
-        _DOUBLE,
+        DOUBLE,
         "planned body speed at start-up (m/s), in [0, planner.max_body_speed_mps]; "
         "default locomotion.planned_body_speed_mps; /cmd_vel linear.x changes it at run time",
     ),
     "accelerated_step_every": (
-        _INTEGER,
+        INTEGER,
         "every n-th full wheel-walking step is accelerated; 0 = only on request "
         "(/planner/request_accelerated_step); default wheel_walking.accelerated_step_every",
     ),
     "accelerated_step_factor": (
-        _DOUBLE,
+        DOUBLE,
         "k: an accelerated step runs the stepping wheels at k x their planned rate, "
         f"k in [{ACCELERATED_STEP_FACTOR_RANGE[0]}, {ACCELERATED_STEP_FACTOR_RANGE[1]}]; "
         "default wheel_walking.accelerated_step_factor",
     ),
-    "initial_mode": (_STRING, f"locomotion mode at start-up, one of {list(MODES)}"),
+    "initial_mode": (STRING, f"locomotion mode at start-up, one of {list(MODES)}"),
 }
 
 

@@ -27,3 +27,9 @@ def stamp_ns(stamp: Time) -> int:
 def stamp_seconds(stamp: Time) -> float:
     """A builtin_interfaces/Time as seconds (the nodes' time base: simulation time)."""
     return stamp.sec + stamp.nanosec / 1e9
+
+
+def ns_to_seconds(t_ns: int) -> float:
+    """Stamp nanoseconds as seconds, exactly as :func:`stamp_seconds` reads that stamp."""
+    sec, nanosec = divmod(int(t_ns), 1_000_000_000)
+    return sec + nanosec / 1e9

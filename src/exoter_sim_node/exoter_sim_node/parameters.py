@@ -9,60 +9,54 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from rcl_interfaces.msg import ParameterType
 from rclpy.node import Node
 
 from exoter_core.config import ConfigError
 from exoter_core.ground import MAX_SLOPE_DEG
-from exoter_ros_common.parameters import declare
-
-_DOUBLE = ParameterType.PARAMETER_DOUBLE
-_INTEGER = ParameterType.PARAMETER_INTEGER
-_BOOL = ParameterType.PARAMETER_BOOL
-_STRING = ParameterType.PARAMETER_STRING
+from exoter_ros_common.parameters import BOOL, DOUBLE, INTEGER, STRING, declare
 
 # name: (default, type, description, (lo, hi) range for doubles or None)
 PARAMETERS: dict[str, tuple[Any, int, str, tuple[float, float] | None]] = {
-    "terrain": (1, _INTEGER, "terrain id (config/terrains.yaml)", None),
+    "terrain": (1, INTEGER, "terrain id (config/terrains.yaml)", None),
     "slope_deg": (
         0.0,
-        _DOUBLE,
+        DOUBLE,
         "ground slope in degrees, uphill along +x positive",
         (-MAX_SLOPE_DEG, MAX_SLOPE_DEG),
     ),
-    "physics_rate_hz": (500.0, _DOUBLE, "physics step rate (Hz)", (100.0, 20000.0)),
+    "physics_rate_hz": (500.0, DOUBLE, "physics step rate (Hz)", (100.0, 20000.0)),
     "publish_rate_hz": (
         50.0,
-        _DOUBLE,
+        DOUBLE,
         "state publish rate (Hz); also the control period in lockstep. "
         "physics_rate_hz must be a whole multiple of it",
         (0.1, 1000.0),
     ),
     "real_time_factor": (
         1.0,
-        _DOUBLE,
+        DOUBLE,
         "sim seconds per wall second: 1.0 = wall-clock pace, 0 = as fast as possible",
         (0.0, 1000.0),
     ),
     "lockstep": (
         False,
-        _BOOL,
+        BOOL,
         "publish the state at t, then advance one control period only after a "
         "/joint_commands message stamped t arrives (deterministic runs over DDS)",
         None,
     ),
     "course": (
         "",
-        _STRING,
+        STRING,
         "a course of terrain patches and slopes: a file, or a name in config/courses; "
         "'' = one terrain and one slope (the terrain and slope_deg parameters)",
         None,
     ),
-    "seed": (0, _INTEGER, "random seed of the simulation", None),
-    "gui": (False, _BOOL, "open the pybullet GUI (needs a display)", None),
+    "seed": (0, INTEGER, "random seed of the simulation", None),
+    "gui": (False, BOOL, "open the pybullet GUI (needs a display)", None),
     "config_dir": (
         "",
-        _STRING,
+        STRING,
         "project config folder; '' = the default (EXOTER_CONFIG_DIR, source tree or share)",
         None,
     ),

@@ -26,7 +26,7 @@ from exoter_core.slip_pipeline import (
 )
 from exoter_planner.conversions import parse_gait_state
 from exoter_ros_common.diagnostics import status_array, status_values
-from exoter_ros_common.stamps import ns_to_stamp, stamp_ns  # noqa: F401 (re-exported)
+from exoter_ros_common.stamps import ns_to_seconds, ns_to_stamp, stamp_ns  # noqa: F401 (re-exported)
 
 STATUS_NAME = "exoter_slip_estimator"
 HARDWARE_ID = "exoter"
@@ -54,12 +54,6 @@ ESTIMATE_KEYS = (
 ND_KEYS = frozenset({"source", "sigma", "rho", "slope_deg", "valid", "reason"})
 
 
-
-
-def ns_to_seconds(t_ns: int) -> float:
-    """Stamp nanoseconds as seconds, exactly as the planner reads a stamp (sec + nanosec/1e9)."""
-    sec, nanosec = divmod(int(t_ns), 1_000_000_000)
-    return sec + nanosec / 1e9
 
 
 # -- inputs ------------------------------------------------------------------------------------

@@ -11,43 +11,38 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from rcl_interfaces.msg import ParameterType
 from rclpy.node import Node
 
 from exoter_core.config import RoverConfig, config_folder, load_rover_config
 from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
-from exoter_ros_common.parameters import declare
-
-_DOUBLE = ParameterType.PARAMETER_DOUBLE
-_BOOL = ParameterType.PARAMETER_BOOL
-_STRING = ParameterType.PARAMETER_STRING
+from exoter_ros_common.parameters import BOOL, DOUBLE, STRING, declare
 
 # name: (default, type, description, (lo, hi) for doubles or None)
 PARAMETERS: dict[str, tuple[Any, int, str, tuple[float, float] | None]] = {
     "nd_window_s": (
         2.0,
-        _DOUBLE,
+        DOUBLE,
         "normal driving: length of the sliding window of Eq. 1 / Eq. 6 / the IMU slope (s); "
         "an estimate is valid once the window spans half of it",
         (0.1, 60.0),
     ),
     "settle_s": (
         2.0,
-        _DOUBLE,
+        DOUBLE,
         "after a change of the planner's active mode (and at start) the normal-driving window "
         "is emptied and takes no sample for this long (s)",
         (0.0, 600.0),
     ),
     "config_dir": (
         "",
-        _STRING,
+        STRING,
         "project config folder (rover.yaml, slip_correction.yaml); '' = the default "
         "(EXOTER_CONFIG_DIR, source tree or share)",
         None,
     ),
     "use_correction": (
         True,
-        _BOOL,
+        BOOL,
         f"correct the step estimate (Eq. 20) by the line of its speed factor in "
         f"{CORRECTION_FILE}; false = publish the Eq. 20 value as the estimate",
         None,

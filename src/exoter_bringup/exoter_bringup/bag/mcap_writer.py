@@ -125,11 +125,6 @@ class McapFileWriter:
         if self._chunk_len >= self.chunk_size:
             self.flush_chunk()
 
-    @property
-    def open_chunk_bytes(self) -> int:
-        """Bytes of messages not yet on disk."""
-        return self._chunk_len
-
     def _compress(self, data: bytes) -> tuple[str, bytes]:
         if self._zstd is not None:
             return "zstd", self._zstd.compress(data)

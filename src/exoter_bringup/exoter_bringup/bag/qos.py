@@ -20,7 +20,6 @@ from typing import Any
 import yaml
 
 INFINITE_NS = 9_223_372_036_854_775_807  # RMW_DURATION_INFINITE
-POLICIES = ("history", "reliability", "durability", "liveliness")
 # rmw enum values (metadata version <= 8 stored these integers)
 _BY_VALUE = {
     "history": {0: "system_default", 1: "keep_last", 2: "keep_all", 3: "unknown"},
