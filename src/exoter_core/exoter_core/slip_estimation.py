@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 
 from .config import RoverConfig
 from .gait import SIDES, StepRecord
+from .metrics import slip_ratio
 from .rover_model import walking_joint, walking_joint_positions, wheel_joint
 
 MIN_WHEEL_SPEED = 0.005  # m/s: below it Eq. 1 is not defined well enough
@@ -157,7 +158,7 @@ class NormalDrivingEstimator:
         if v_d < MIN_WHEEL_SPEED:
             return NormalDrivingEstimate(t, nan, rho, slope, False,
                                          f"wheels too slow ({v_d:.4f} m/s) for Eq. 1")
-        sigma = (v_d - v_r) / v_d  # Eq. 1
+        sigma = slip_ratio(v_d, v_r)  # Eq. 1
         return NormalDrivingEstimate(t, sigma, rho, slope, True)
 
 
