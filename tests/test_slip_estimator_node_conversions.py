@@ -259,6 +259,7 @@ def test_nd_settles_after_start_and_after_every_mode_change(config) -> None:
     assert all(not e.valid and e.reason.startswith("settling after") for e in settling)
     assert not out[25].valid and out[25].reason == "too few samples"
     assert out[40].reason == "window not full yet"  # 0.3 s of samples < half the window
+    assert all(e.routine for e in out[:41])  # normal operation: the node does not warn
     assert out[60].valid and out[60].sigma == pytest.approx(0.25, abs=1e-9)
     assert out[-1].valid and abs(out[-1].slope_deg) < 1e-9
     # A stop and back: the window restarts, settles, then is valid again.
@@ -290,6 +291,7 @@ def test_nd_bad_joint_states_and_lost_odometry(config) -> None:
     assert not out[95].valid and out[95].reason.startswith("no odometry/IMU for")
     assert not out[105].valid and "gap" in out[105].reason
     assert all(math.isnan(e.sigma) for e in out if not e.valid)
+    assert not any(e.routine for e in out[60:])  # faults: the node warns about them
 
 
 def test_step_estimate_corrected_by_its_speed_factor(config, correction) -> None:

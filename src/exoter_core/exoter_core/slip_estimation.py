@@ -86,6 +86,7 @@ class NormalDrivingEstimate:
     slope: float  # rad
     valid: bool
     reason: str = ""
+    routine: bool = False  # invalid as part of normal operation (the window filling), no fault
 
 
 @dataclass
@@ -128,7 +129,8 @@ class NormalDrivingEstimator:
         s = list(self._samples)
         nan = math.nan
         if len(s) < 3:
-            return NormalDrivingEstimate(t, nan, nan, nan, False, "too few samples")
+            return NormalDrivingEstimate(t, nan, nan, nan, False, "too few samples",
+                                         routine=True)
         if t - s[-1].t > MAX_ODOMETRY_GAP_S:
             return NormalDrivingEstimate(t, nan, nan, nan, False,
                                          f"no odometry/IMU for {t - s[-1].t:.2f} s")
@@ -138,7 +140,8 @@ class NormalDrivingEstimator:
                                          f"odometry gap of {gaps:.2f} s in the window")
         span = s[-1].t - s[0].t
         if span < 0.5 * self.window_s - 1e-9:
-            return NormalDrivingEstimate(t, nan, nan, nan, False, "window not full yet")
+            return NormalDrivingEstimate(t, nan, nan, nan, False, "window not full yet",
+                                         routine=True)
         r = self.rover.wheel_radius
         v_d = r * (s[-1].wheel_angle - s[0].wheel_angle) / span
         v_r = math.hypot(s[-1].x - s[0].x, s[-1].y - s[0].y) / span

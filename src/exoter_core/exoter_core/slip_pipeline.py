@@ -45,9 +45,6 @@ SOURCE_WW = "wheel_walking_step"
 SOURCE_MODES = {SOURCE_ND: NORMAL_DRIVING, SOURCE_WW: WHEEL_WALKING}  # the mode of a source
 WHEEL_JOINTS = tuple(wheel_joint(leg) for leg in LEGS)
 STEP_TIME_TOLERANCE_S = 1e-6  # a tick "is" a step's start / end within this (stamps: 1 ns)
-# Reasons of an invalid ND estimate that are part of normal operation (start-up, after a
-# mode change), not faults: the node does not warn about them.
-ROUTINE_REASONS = ("settling after", "too few samples", "window not full yet")
 
 _NAN = math.nan
 
@@ -212,6 +209,9 @@ class SlipEstimate:
     d_w: float = _NAN  # m
     corrected: bool | None = None  # WW: sigma went through the correction line
     note: str = ""  # remark on a valid estimate (e.g. "uncorrected")
+    # invalid as part of normal operation (settling after start or a mode change, the window
+    # filling), not a fault: the node does not warn about it
+    routine: bool = False
 
 
 def _finite(values: Sequence[float]) -> bool:
@@ -304,8 +304,8 @@ class EstimatorPipeline:
     # -- normal driving ---------------------------------------------------------------------
     def _nd_estimate(self, tick: TickInput, pose: Pose2D | None,
                      force: tuple[float, float, float] | None) -> SlipEstimate:
-        def invalid(reason: str) -> SlipEstimate:
-            return SlipEstimate(tick.t, SOURCE_ND, False, reason, _NAN)
+        def invalid(reason: str, routine: bool = False) -> SlipEstimate:
+            return SlipEstimate(tick.t, SOURCE_ND, False, reason, _NAN, routine=routine)
 
         joints = tick.joints
         if joints.problem:
@@ -321,12 +321,13 @@ class EstimatorPipeline:
             return invalid(f"non-finite joint states: {', '.join(bad)}")
         if tick.t < self._settle_until - 1e-9:
             left = self._settle_until - tick.t
-            return invalid(f"settling after the switch to {SOURCE_ND} ({left:.2f} s left)")
+            return invalid(f"settling after the switch to {SOURCE_ND} ({left:.2f} s left)",
+                           routine=True)
         self._nd.add(tick.t, [joints.positions[n] for n in WHEEL_JOINTS],
                      [joints.efforts[n] for n in WHEEL_JOINTS], pose, force)
         est = self._nd.estimate(tick.t)
         return SlipEstimate(tick.t, SOURCE_ND, est.valid, est.reason, est.sigma, rho=est.rho,
-                            slope_deg=math.degrees(est.slope))
+                            slope_deg=math.degrees(est.slope), routine=est.routine)
 
     # -- wheel walking ----------------------------------------------------------------------
     @staticmethod

@@ -88,7 +88,6 @@ from rclpy.node import Node
 from sensor_msgs.msg import Imu, JointState
 
 from exoter_core.slip_pipeline import (
-    ROUTINE_REASONS,
     EstimatorPipeline,
     GaitStateError,
     SlipEstimate,
@@ -208,7 +207,7 @@ class SlipEstimatorNode(Node):
                 log.info(f"{est.source}: valid estimates at t = {est.t:.3f} s, sigma = "
                          f"{est.sigma:.4f}")
             return
-        if est.reason.startswith(ROUTINE_REASONS):
+        if est.routine:
             return
         if est.step_index is None:
             kind = (est.source, re.sub(r"[0-9.]+", "#", est.reason))
