@@ -79,10 +79,13 @@ class _GraphObserver:
     def __init__(self, domain_id: int, mode: str) -> None:
         import rclpy
         from rclpy.executors import SingleThreadedExecutor
-        from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+        from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
         from rosgraph_msgs.msg import Clock
         from sensor_msgs.msg import JointState
         from std_msgs.msg import String
+
+        from exoter_ros_common.qos import LATCHED_QOS, reliable
+        from exoter_ros_common.stamps import stamp_ns
 
         os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
         self.context = rclpy.Context()
@@ -93,23 +96,20 @@ class _GraphObserver:
         self.sim_ns = -1
         self.command_stamps: list[int] = []
         self.active_mode = ""
-        latched = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
-                             reliability=ReliabilityPolicy.RELIABLE,
-                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self._stamp_ns = stamp_ns
         n = self.node
+        # the clock only as the latest time (best effort, depth 1: cheap); every command
         n.create_subscription(Clock, "/clock", self._on_clock, QoSProfile(
             history=HistoryPolicy.KEEP_LAST, depth=1, reliability=ReliabilityPolicy.BEST_EFFORT))
-        n.create_subscription(JointState, "/joint_commands", self._on_command, QoSProfile(
-            history=HistoryPolicy.KEEP_LAST, depth=1000, reliability=ReliabilityPolicy.RELIABLE))
-        n.create_subscription(String, "/planner/active_mode", self._on_mode, latched)
-        n.create_publisher(String, "/locomotion_mode", latched).publish(String(data=mode))
+        n.create_subscription(JointState, "/joint_commands", self._on_command, reliable(1000))
+        n.create_subscription(String, "/planner/active_mode", self._on_mode, LATCHED_QOS)
+        n.create_publisher(String, "/locomotion_mode", LATCHED_QOS).publish(String(data=mode))
 
     def _on_clock(self, msg: Any) -> None:  # rosgraph_msgs/Clock
-        self.sim_ns = max(self.sim_ns, msg.clock.sec * 1_000_000_000 + msg.clock.nanosec)
+        self.sim_ns = max(self.sim_ns, self._stamp_ns(msg.clock))
 
     def _on_command(self, msg: Any) -> None:  # sensor_msgs/JointState
-        self.command_stamps.append(msg.header.stamp.sec * 1_000_000_000
-                                   + msg.header.stamp.nanosec)
+        self.command_stamps.append(self._stamp_ns(msg.header.stamp))
 
     def _on_mode(self, msg: Any) -> None:  # std_msgs/String
         self.active_mode = msg.data

@@ -127,22 +127,24 @@ class _Observer:
         import rclpy
         from nav_msgs.msg import Odometry
         from rclpy.executors import SingleThreadedExecutor
-        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
         from sensor_msgs.msg import JointState
         from std_msgs.msg import String
 
-        reliable = QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE)
-        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        from exoter_ros_common.qos import LATCHED_QOS, reliable
+        from exoter_ros_common.stamps import stamp_ns
+        from exoter_sim_node.conversions import MOTOR_CURRENT_TOTAL
+
+        self._stamp_ns, self._total = stamp_ns, MOTOR_CURRENT_TOTAL
         self.context = rclpy.Context()
         rclpy.init(context=self.context, domain_id=self.domain_id)
         self.node = rclpy.create_node("exoter_sim_demo_observer", context=self.context)
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
-        self.node.create_subscription(Odometry, "/odom", self._on_odom, reliable)
-        self.node.create_subscription(JointState, "/joint_states", self._on_joints, reliable)
-        self.node.create_subscription(JointState, "/motor_currents", self._on_currents, reliable)
-        self._mode_pub = self.node.create_publisher(String, "/locomotion_mode", latched)
+        qos = reliable(50)
+        self.node.create_subscription(Odometry, "/odom", self._on_odom, qos)
+        self.node.create_subscription(JointState, "/joint_states", self._on_joints, qos)
+        self.node.create_subscription(JointState, "/motor_currents", self._on_currents, qos)
+        self._mode_pub = self.node.create_publisher(String, "/locomotion_mode", LATCHED_QOS)
         self._mode_pub.publish(String(data=self.mode))
         return self
 
@@ -151,9 +153,8 @@ class _Observer:
         self.node.destroy_node()
         self.context.shutdown()
 
-    @staticmethod
-    def _stamp(msg) -> int:
-        return msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+    def _stamp(self, msg) -> int:
+        return self._stamp_ns(msg.header.stamp)
 
     def _on_odom(self, msg) -> None:
         p, q = msg.pose.pose.position, msg.pose.pose.orientation
@@ -165,7 +166,7 @@ class _Observer:
                                          [msg.effort[i] for i in idx])
 
     def _on_currents(self, msg) -> None:
-        i = list(msg.name).index("total")
+        i = list(msg.name).index(self._total)
         self.currents[self._stamp(msg)] = (msg.effort[i], msg.position[i])
 
     def wait(self, done, processes: list, what: str) -> None:

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import os
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -20,9 +21,6 @@ from .registry import NodeSpec
 from .scenario import Event
 
 ODOM_DEPTH = 200  # the observer must not lose /odom while busy (it shares the CPU)
-MOTOR_CURRENT_TOTAL = "total"  # the JointState name of the sum over the drives
-SLIP_ESTIMATOR_STATUS = "exoter_slip_estimator"
-MODE_SELECTOR_STATUS = "exoter_mode_selector"
 
 
 @dataclass(frozen=True)
@@ -84,22 +82,21 @@ class Observer:
         from geometry_msgs.msg import Twist
         from nav_msgs.msg import Odometry
         from rclpy.executors import SingleThreadedExecutor
-        from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
         from sensor_msgs.msg import JointState
         from std_msgs.msg import String
 
-        from exoter_ros_common.diagnostics import status_values
+        from exoter_mode_selector.conversions import parse_decision
+        from exoter_planner.conversions import parse_gait_state
+        from exoter_ros_common.qos import LATCHED_QOS, reliable
+        from exoter_ros_common.stamps import stamp_ns
+        from exoter_sim_node.conversions import MOTOR_CURRENT_TOTAL
+        from exoter_slip_estimator.conversions import parse_estimate
 
         os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
-
-        def reliable(depth: int) -> QoSProfile:
-            return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=depth,
-                              reliability=ReliabilityPolicy.RELIABLE)
-
-        latched = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
-                             reliability=ReliabilityPolicy.RELIABLE,
-                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        self._string, self._twist, self._status_values = String, Twist, status_values
+        self._string, self._twist = String, Twist
+        self._stamp_ns, self._total = stamp_ns, MOTOR_CURRENT_TOTAL
+        self._parse_gait, self._parse_estimate, self._parse_decision = (
+            parse_gait_state, parse_estimate, parse_decision)
         self.context = rclpy.Context()
         rclpy.init(context=self.context, domain_id=self.domain_id)
         self.node = rclpy.create_node(self.name, context=self.context)
@@ -107,9 +104,9 @@ class Observer:
         self.executor.add_node(self.node)
         n = self.node
         n.create_subscription(Odometry, "/odom", self._on_odom, reliable(ODOM_DEPTH))
-        self._mode_pub = n.create_publisher(String, "/locomotion_mode", latched)
+        self._mode_pub = n.create_publisher(String, "/locomotion_mode", LATCHED_QOS)
         self._cmd_vel_pub = n.create_publisher(Twist, "/cmd_vel", reliable(10))
-        n.create_subscription(String, "/planner/active_mode", self._on_active_mode, latched)
+        n.create_subscription(String, "/planner/active_mode", self._on_active_mode, LATCHED_QOS)
         n.create_subscription(DiagnosticArray, "/planner/gait_state", self._on_gait,
                               reliable(ODOM_DEPTH))
         n.create_subscription(JointState, "/motor_currents", self._on_currents,
@@ -168,7 +165,7 @@ class Observer:
 
     # -- callbacks -----------------------------------------------------------------------
     def _on_odom(self, msg: Any) -> None:  # nav_msgs/Odometry
-        t_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        t_ns = self._stamp_ns(msg.header.stamp)
         if self.poses and t_ns <= self.poses[-1].t_ns:
             return  # the lockstep sim republishes while it waits
         p, q = msg.pose.pose.position, msg.pose.pose.orientation
@@ -179,40 +176,39 @@ class Observer:
             self.active_modes.append(msg.data)
 
     def _on_gait(self, msg: Any) -> None:  # diagnostic_msgs/DiagnosticArray
-        if not msg.status:
-            return
-        mode = next((kv.value for kv in msg.status[0].values if kv.key == "active_mode"), None)
+        try:
+            mode = self._parse_gait(msg).get("active_mode")
+        except KeyError:
+            return  # no gait status in it
         if mode is not None and mode != self._gait_mode:
-            t_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
-            self.gait_switches.append((t_ns, mode))
+            self.gait_switches.append((self._stamp_ns(msg.header.stamp), mode))
             self._gait_mode = mode
 
     def _on_currents(self, msg: Any) -> None:  # sensor_msgs/JointState
-        t_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        t_ns = self._stamp_ns(msg.header.stamp)
         if self.currents and t_ns <= self.currents[-1].t_ns:
             return  # the lockstep sim republishes while it waits
         try:
-            i = list(msg.name).index(MOTOR_CURRENT_TOTAL)
+            i = list(msg.name).index(self._total)
             current, charge = float(msg.effort[i]), float(msg.position[i])
         except (ValueError, IndexError):
             return  # no total in it
         self.currents.append(CurrentSample(t_ns, current, charge))
 
-    def _status(self, msg: Any, name: str) -> StatusSample | None:
+    def _status(self, msg: Any, parse: Callable[[Any], dict[str, str]]) -> StatusSample | None:
         try:
-            values = self._status_values(msg, name)
+            values = parse(msg)
         except KeyError:
             return None
-        return StatusSample(msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec,
-                            values)
+        return StatusSample(self._stamp_ns(msg.header.stamp), values)
 
     def _on_estimate(self, msg: Any) -> None:  # diagnostic_msgs/DiagnosticArray
-        sample = self._status(msg, SLIP_ESTIMATOR_STATUS)
+        sample = self._status(msg, self._parse_estimate)
         if sample is not None:
             self.estimates.append(sample)
 
     def _on_decision(self, msg: Any) -> None:  # diagnostic_msgs/DiagnosticArray
-        sample = self._status(msg, MODE_SELECTOR_STATUS)
+        sample = self._status(msg, self._parse_decision)
         if sample is None:
             return
         self.decisions.append(sample)
