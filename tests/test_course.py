@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import pytest
@@ -53,6 +54,18 @@ def test_bad_course_is_a_clear_error(config, tmp_path: Path, text, message):
     path.write_text(text)
     with pytest.raises(ConfigError, match=message):
         load_course(path, config)
+
+
+def test_the_start_limits_follow_the_rovers_wheels(config, tmp_path: Path):
+    """The whole rover must start on the first segment: the limit is its wheels' reach plus
+    a wheel radius (0.265 + 2 x 0.07 m for ExoTeR), from config/rover.yaml."""
+    path = tmp_path / "c.yaml"
+    path.write_text("start_x_m: -0.41\nsegments:\n  - {length_m: 2, terrain: 1, slope_deg: 0}\n")
+    assert load_course(path, config).start_x == -0.41
+    longer = dataclasses.replace(config, rover=dataclasses.replace(
+        config.rover, wheel_x=(0.4, 0.0, -0.4)))
+    with pytest.raises(ConfigError, match=r"'start_x_m' = -0.41 must be <= -0.540 .* x = \+-0.400"):
+        load_course(path, longer)
 
 
 def test_missing_course_is_named(config):

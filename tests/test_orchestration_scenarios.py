@@ -363,7 +363,7 @@ def test_course_end_takes_the_end_of_the_sim_course(tmp_path: Path,
     ("segments:\n  - {length_m: 2.0, terrain: 99, slope_deg: 0}\n",
      "'segments[0].terrain' = 99 is not a known terrain"),
     ("start_x_m: -1.0\nsegments:\n  - {length_m: 1.2, terrain: 1, slope_deg: 0}\n",
-     "the first segment must reach x >= 0.4 m"),
+     "the first segment must reach x >= 0.405 m"),
     ("segments: [1, 2\n", "not valid YAML: while parsing a flow sequence"),
 ], ids=["unknown terrain", "first segment too short", "not YAML"])
 def test_a_bad_course_is_a_scenario_error(tmp_path: Path, text: str, expected: str,

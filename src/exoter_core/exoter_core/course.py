@@ -72,9 +72,13 @@ def load_course(path: str | Path, config: ProjectConfig) -> Course:
     if not isinstance(name, str):
         raise ConfigError(f"{p}: 'name' must be a string")
     start_x = top.number("start_x_m", default=-1.0)
-    if start_x > -0.4:
-        raise ConfigError(f"{p}: 'start_x_m' = {start_x} must be <= -0.4 so the whole rover "
-                          "(wheelbase 0.53 m) starts on the first segment")
+    rover = config.rover
+    # the wheels' reach from base_link at the start (x = 0), plus a wheel radius of margin
+    reach = max(abs(x) for x in rover.wheel_x) + 2.0 * rover.wheel_radius
+    if start_x > -reach:
+        raise ConfigError(f"{p}: 'start_x_m' = {start_x} must be <= {-reach:.3f} so the whole "
+                          f"rover (wheels at x = +-{max(abs(x) for x in rover.wheel_x):.3f} m, "
+                          f"radius {rover.wheel_radius:.3f} m) starts on the first segment")
     segments = []
     for item in top.items("segments"):
         item.check_no_unknown({"length_m", "terrain", "slope_deg"})
@@ -87,7 +91,7 @@ def load_course(path: str | Path, config: ProjectConfig) -> Course:
             terrain_id=tid,
             slope_deg=item.number("slope_deg", lo=-MAX_SLOPE_DEG, hi=MAX_SLOPE_DEG),
         ))
-    if segments[0].length + start_x < 0.4:
-        raise ConfigError(f"{p}: the first segment must reach x >= 0.4 m (the rover's front "
-                          "wheels start at x = 0.27 m)")
+    if segments[0].length + start_x < reach:
+        raise ConfigError(f"{p}: the first segment must reach x >= {reach:.3f} m (the rover's "
+                          f"front wheels start at x = {max(rover.wheel_x):.3f} m)")
     return Course(name, start_x, tuple(segments))
