@@ -221,3 +221,15 @@ def test_bad_table_or_parameter_exits_2_with_one_line(start_selector, tmp_path: 
     assert rc == 2, out
     selector.wait_for_output(message.format(table=re.escape(str(bad))), 1.0)
     assert "Traceback" not in out and len(out.strip().splitlines()) == 1, out
+
+
+def test_a_misspelt_parameter_is_named_not_silently_ignored(start_selector) -> None:
+    """rclpy ignores an override nobody declared: the node names it (and what it meant)."""
+    selector = start_selector({"hysterisis": 0.9})
+    selector.wait_for_output(r"unknown parameter\(s\) ignored: hysterisis \(did you mean "
+                             r"hysteresis\?\); this node's parameters: config_dir, confirm_s, "
+                             r"hysteresis, ", 20.0)
+    out = selector.output()
+    assert "start_type_description_service" not in out
+    assert "hysteresis 0.2" in out  # the default stays in force
+    assert selector.stop() == 0, out

@@ -19,6 +19,8 @@ from rclpy.signals import SignalHandlerOptions
 
 from exoter_core.config import ConfigError
 
+from .parameters import unknown_overrides
+
 STOP_POLL_S = 0.1  # s: how often the default spin loop checks for a stop
 
 
@@ -50,6 +52,9 @@ def run_node(node_name: str, make_node: Callable[[], Node], args: list[str] | No
             node = make_node()
         except startup_errors as exc:
             return fail(node_name, str(exc), 2)
+        warning = unknown_overrides(node)
+        if warning:
+            node.get_logger().warning(warning)
         executor = SingleThreadedExecutor(context=node.context)
         executor.add_node(node)
         return spin(node, executor, stop)

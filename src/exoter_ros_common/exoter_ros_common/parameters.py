@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import difflib
 import math
 from typing import Any
 
@@ -52,3 +53,21 @@ def declare(node: Node, name: str, default: Any, ptype: int, description: str,
     except ParameterException as exc:
         raise ConfigError(f"parameter '{name}': {exc}") from None
     return as_double(name, value, value_range) if ptype == DOUBLE else value
+
+
+RCLPY_INTERNAL = ("start_type_description_service",)  # declared by rclpy on every node
+
+
+def unknown_overrides(node: Node) -> str | None:
+    """A warning naming the parameter overrides (``-p``, ``--params-file``) that ``node`` did
+    not declare, which rclpy ignores silently (a misspelt ``-p hysterisis:=0.9`` would leave
+    the default in force); None if there are none."""
+    overrides = getattr(node, "_parameter_overrides", {})  # rclpy has no public view of them
+    unknown = sorted(name for name in overrides if not node.has_parameter(name))
+    if not unknown:
+        return None
+    known = sorted(n for n in node.get_parameters_by_prefix("") if n not in RCLPY_INTERNAL)
+    hints = [f"{name} (did you mean {close[0]}?)" if (close := difflib.get_close_matches(
+        name, known, n=1)) else name for name in unknown]
+    return (f"unknown parameter(s) ignored: {', '.join(hints)}; this node's parameters: "
+            f"{', '.join(known)}")
