@@ -27,7 +27,7 @@ def _commit() -> str:
 
 
 def cmd_campaign_slip(args: argparse.Namespace) -> int:
-    from exoter_core.slip_campaign import run_campaign
+    from exoter_core.slip_campaign import slip_run_task, true_slip_task
     from exoter_core.slip_correction import (
         CORRECTION_FILE,
         SlipCorrection,
@@ -36,6 +36,7 @@ def cmd_campaign_slip(args: argparse.Namespace) -> int:
     )
     from exoter_core.slip_estimation import turning_radius_eq21
 
+    from .campaign_exec import TaskFailure, run_tasks
     from .slip_plots import plot_slip_figures
 
     config = load_project_config(args.config_dir)
@@ -48,8 +49,17 @@ def cmd_campaign_slip(args: argparse.Namespace) -> int:
         raise UsageError("the leave-one-terrain-out correction needs at least 3 terrains")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    truth, runs = run_campaign(config, terrains, args.factors, args.duration, args.every,
-                               args.workers)
+    slips = run_tasks(true_slip_task, (config,), terrains, args.workers,
+                      label="campaign slip: true slips")
+    tasks = [(t, k) for t in terrains for k in args.factors]
+    runs = run_tasks(slip_run_task, (config, args.duration, args.every), tasks, args.workers,
+                     label="campaign slip: runs")
+    failed = [r for r in (*slips, *runs) if isinstance(r, TaskFailure)]
+    for f in failed:
+        print(f"error: task {f.task} crashed: {f.error}", file=sys.stderr)
+    if failed:
+        return 1
+    truth = dict(zip(terrains, slips, strict=True))
     raw = {(r.terrain, r.speed_factor): r for r in runs}
     speed, half_track = config.locomotion.planned_body_speed, config.rover.wheel_y
     rows, rows_eq20, lines = [], [], {}

@@ -10,7 +10,6 @@ The true slip is the terrain's flat normal-driving slip measured with the Table 
 from __future__ import annotations
 
 import math
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -76,26 +75,13 @@ def run_slip_estimation(config: ProjectConfig, terrain: int, factor: float,
     return SlipRun(terrain, factor, steps)
 
 
-def _task(args: tuple) -> SlipRun:
-    config, terrain, factor, duration, every = args
+def true_slip_task(config: ProjectConfig, terrain: int) -> float:
+    """One campaign task: the terrain's flat normal-driving slip (Eq. 1), the reference."""
+    return measure_flat_nd(config, terrain).sigma
+
+
+def slip_run_task(config: ProjectConfig, duration: float, every: int,
+                  task: tuple[int, float]) -> SlipRun:
+    """One campaign task: :func:`run_slip_estimation` on (terrain, speed factor k)."""
+    terrain, factor = task
     return run_slip_estimation(config, terrain, factor, duration, every)
-
-
-def _flat_slip(args: tuple) -> tuple[int, float]:
-    config, terrain = args
-    return terrain, measure_flat_nd(config, terrain).sigma
-
-
-def run_campaign(config: ProjectConfig, terrains: list[int], factors: list[float],
-                 duration: float = PAPER_RUN_S, every: int = 3,
-                 workers: int = 1) -> tuple[dict[int, float], list[SlipRun]]:
-    """All runs (in a process pool when ``workers > 1``): the true slips and the runs."""
-    tasks = [(config, t, k, duration, every) for t in terrains for k in factors]
-    if workers > 1:
-        with ProcessPoolExecutor(max_workers=workers) as pool:
-            truth = dict(pool.map(_flat_slip, [(config, t) for t in terrains]))
-            runs = list(pool.map(_task, tasks))
-    else:
-        truth = dict(map(_flat_slip, [(config, t) for t in terrains]))
-        runs = [_task(t) for t in tasks]
-    return truth, runs
