@@ -16,9 +16,10 @@ import numpy as np
 
 from .calibration import measure_flat_nd
 from .config import ProjectConfig, with_accelerated_steps
-from .gait import WHEEL_WALKING, GaitPlanner
+from .gait import WHEEL_WALKING
 from .protocols import SLIP_RUN_S, SLIP_SPEED_FACTORS
-from .sim import ExoterSim, SimSettings
+from .runs import run_planned
+from .sim import SimSettings
 from .slip_estimation import AcceleratedStepTracker, Pose2D, StepSlipEstimate
 
 PAPER_SPEED_FACTORS = SLIP_SPEED_FACTORS
@@ -54,24 +55,19 @@ class SlipRun:
 def run_slip_estimation(config: ProjectConfig, terrain: int, factor: float,
                         duration: float = PAPER_RUN_S, every: int = 3,
                         settings: SimSettings | None = None) -> SlipRun:
-    """One wheel-walking run with accelerated steps and the estimator in the loop."""
+    """One wheel-walking run with accelerated steps, the estimator fed every control tick
+    (it only reads the run, so it runs over the recorded ticks)."""
     cfg = with_accelerated_steps(config, factor, every)
-    planner = GaitPlanner(cfg)
-    planner.request_mode(WHEEL_WALKING)
+    run = run_planned(cfg, terrain, 0.0, WHEEL_WALKING, duration, settings, keep_states=True)
     tracker = AcceleratedStepTracker(cfg.rover)
-    period = 1.0 / cfg.locomotion.planner.control_rate
+    speed = cfg.locomotion.planned_body_speed
     steps: list[StepSlipEstimate] = []
-    with ExoterSim(cfg, terrain, 0.0, settings) as sim:
-        for _ in range(int(round(duration / period)) + 1):
-            s = sim.state()
-            joints = dict(zip(s.joint_names, s.position.tolist(), strict=True))
-            out = planner.update(s.t, joints)
-            pose = Pose2D.from_pose(s.base_position, s.base_orientation_xyzw)
-            est = tracker.update(s.t, out.state.step, joints, pose, planner.speed)
-            if est is not None:
-                steps.append(est)
-            sim.set_velocity_targets(out.targets)
-            sim.advance(period)
+    for s, out in zip(run.states, run.outputs, strict=True):
+        joints = dict(zip(s.joint_names, s.position.tolist(), strict=True))
+        pose = Pose2D.from_pose(s.base_position, s.base_orientation_xyzw)
+        est = tracker.update(s.t, out.state.step, joints, pose, speed)
+        if est is not None:
+            steps.append(est)
     return SlipRun(terrain, factor, steps)
 
 
