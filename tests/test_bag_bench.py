@@ -13,7 +13,7 @@ pytestmark = [pytest.mark.graph, pytest.mark.timeout(90)]
 
 def test_bench_record_reports_loss_and_cpu() -> None:
     res = subprocess.run(
-        [sys.executable, "-m", "exoter_bringup.cli", "bench", "record", "--duration", "1.5"],
+        [sys.executable, "-m", "exoter_cli.main", "bench", "record", "--duration", "1.5"],
         capture_output=True, text=True, timeout=80)
     assert res.returncode == 0, res.stdout + res.stderr
     for topic in ("/joint_states", "/odom"):

@@ -15,14 +15,14 @@ from rosbags.highlevel import AnyReader
 from rosbags.rosbag2 import Reader as Rosbag2Reader
 from rosbags.typesys import Stores, get_typestore
 
-from exoter_bringup.bag import qos as qos_mod
-from exoter_bringup.bag.logclock import LogClock, clock_ns_from_cdr
-from exoter_bringup.bag.mcap_writer import MAGIC
-from exoter_bringup.bag.metadata import read_metadata
-from exoter_bringup.bag.msgdefs import DELIMITER, full_definition
-from exoter_bringup.bag.recover import recover
-from exoter_bringup.bag.writer import BagWriter
-from exoter_bringup.cli import main
+from exoter_bag.storage import qos as qos_mod
+from exoter_bag.recover import recover
+from exoter_bag.storage.logclock import LogClock, clock_ns_from_cdr
+from exoter_bag.storage.mcap_writer import MAGIC
+from exoter_bag.storage.metadata import read_metadata
+from exoter_bag.storage.msgdefs import DELIMITER, full_definition
+from exoter_bag.storage.writer import BagWriter
+from exoter_cli.main import main
 
 TS = get_typestore(Stores.ROS2_JAZZY)
 ODOM, JOINTS, DIAG = "nav_msgs/msg/Odometry", "sensor_msgs/msg/JointState", \

@@ -24,9 +24,9 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
-from exoter_bringup.bag.launch import start_recorder, wait_matched, wait_recording
-from exoter_bringup.bag.reader import open_bag
-from exoter_bringup.cli import main
+from exoter_bag.storage.reader import open_bag
+from exoter_bringup.recorder_process import start_recorder, wait_matched, wait_recording
+from exoter_cli.main import main
 
 pytestmark = [pytest.mark.graph, pytest.mark.timeout(120)]
 
@@ -47,7 +47,7 @@ def stamp_ns(stamp: Any) -> int:
 
 
 def exoter(*args: str, **kwargs: Any) -> subprocess.Popen[str]:
-    return subprocess.Popen([sys.executable, "-m", "exoter_bringup.cli", *args],
+    return subprocess.Popen([sys.executable, "-m", "exoter_cli.main", *args],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                             **kwargs)
 

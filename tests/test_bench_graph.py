@@ -13,7 +13,7 @@ pytestmark = [pytest.mark.graph, pytest.mark.timeout(90)]
 
 def test_bench_graph_reports_real_time_factor_and_one_command_per_tick() -> None:
     res = subprocess.run(
-        [sys.executable, "-m", "exoter_bringup.cli", "bench", "graph", "--duration", "2"],
+        [sys.executable, "-m", "exoter_cli.main", "bench", "graph", "--duration", "2"],
         capture_output=True, text=True, timeout=80,
     )
     assert res.returncode == 0, res.stdout + res.stderr

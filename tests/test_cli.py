@@ -14,7 +14,7 @@ from exoter_core.config import default_config_dir, load_project_config
 
 
 def exoter(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "exoter_bringup.cli", *args],
+    return subprocess.run([sys.executable, "-m", "exoter_cli.main", *args],
                           capture_output=True, text=True, cwd=cwd, timeout=300)
 
 

@@ -10,8 +10,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from exoter_bringup.demo_report import write_traverse_figures
 from exoter_bringup.orchestration import load_scenario, run_scenario
+from exoter_cli.demo_report import write_traverse_figures
 
 pytestmark = pytest.mark.graph
 

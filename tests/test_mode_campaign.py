@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from exoter_bringup.campaign_exec import TaskFailure, run_tasks
+from exoter_cli.campaign_exec import TaskFailure, run_tasks
 from exoter_core.mode_campaign import ModeResult, blm_table
 
 
@@ -50,7 +50,7 @@ def test_a_crashed_task_is_reported_and_the_rest_finish(workers):
 
 
 def _campaign(out: Path, *extra: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "exoter_bringup.cli", "campaign", "modes",
+    return subprocess.run([sys.executable, "-m", "exoter_cli.main", "campaign", "modes",
                            "--out", str(out), "--terrains", "3", "--slopes", "0", "6",
                            "--reps", "2", "--duration", "3", "--no-write", *extra],
                           capture_output=True, text=True, timeout=300)
@@ -89,7 +89,7 @@ def test_dask_local_cluster_gives_the_same_numbers(tmp_path: Path):
     (["--scheduler", "tcp://127.0.0.1:9"], "cannot reach the Dask scheduler"),
 ])
 def test_bad_input_is_a_clear_error_before_any_work(tmp_path: Path, args, message):
-    res = subprocess.run([sys.executable, "-m", "exoter_bringup.cli", "campaign", "modes",
+    res = subprocess.run([sys.executable, "-m", "exoter_cli.main", "campaign", "modes",
                           "--out", str(tmp_path / "o"), *args], capture_output=True, text=True,
                          timeout=120)
     assert res.returncode == 2, res.stdout + res.stderr
@@ -99,11 +99,11 @@ def test_bad_input_is_a_clear_error_before_any_work(tmp_path: Path, args, messag
 
 @pytest.mark.graph
 def test_ros_transport_gives_the_same_numbers_as_in_process(tmp_path: Path):
-    ros = subprocess.run([sys.executable, "-m", "exoter_bringup.cli", "campaign", "modes",
+    ros = subprocess.run([sys.executable, "-m", "exoter_cli.main", "campaign", "modes",
                           "--out", str(tmp_path / "ros"), "--terrains", "2", "--slopes", "3",
                           "--reps", "1", "--duration", "2", "--no-write", "--workers", "1",
                           "--transport", "ros"], capture_output=True, text=True, timeout=300)
-    local = subprocess.run([sys.executable, "-m", "exoter_bringup.cli", "campaign", "modes",
+    local = subprocess.run([sys.executable, "-m", "exoter_cli.main", "campaign", "modes",
                             "--out", str(tmp_path / "local"), "--terrains", "2", "--slopes",
                             "3", "--reps", "1", "--duration", "2", "--no-write", "--workers",
                             "1"], capture_output=True, text=True, timeout=300)

@@ -142,7 +142,7 @@ def test_killed_node_stops_the_run_and_is_reported(tmp_path: Path) -> None:
     path = _scenario_file(tmp_path, name="long", duration_s=600.0)
     out = tmp_path / "run"
     proc = subprocess.Popen(
-        [sys.executable, "-m", "exoter_bringup.cli", "run", str(path), "--out", str(out)],
+        [sys.executable, "-m", "exoter_cli.main", "run", str(path), "--out", str(out)],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=dict(os.environ))
     try:
         assert proc.stdout is not None
@@ -203,7 +203,7 @@ def test_a_domain_in_use_is_refused(ros_domain_id: int, tmp_path: Path,
                                     capsys: pytest.CaptureFixture[str]) -> None:
     from ros_helpers import TestNode
 
-    from exoter_bringup.cli import main
+    from exoter_cli.main import main
 
     path = _scenario_file(tmp_path)
     with TestNode("someone_else", ros_domain_id) as other:

@@ -13,8 +13,6 @@ from typing import Any
 import pytest
 import yaml
 
-from exoter_bringup.cli import main
-from exoter_bringup.demo_report import aim_check
 from exoter_bringup.orchestration import (
     CurrentSample,
     Pose,
@@ -33,7 +31,9 @@ from exoter_bringup.orchestration.summary import (
     describe_exit,
     mode_switches,
 )
-from exoter_bringup.run_cli import baseline_table
+from exoter_cli.commands.run import baseline_table
+from exoter_cli.demo_report import aim_check
+from exoter_cli.main import main
 from exoter_core.config import default_config_dir, load_project_config
 from exoter_core.course import load_course
 from exoter_core.protocols import STUCK_SPEED_MPS
@@ -255,7 +255,7 @@ def test_out_dir_holding_a_run_is_refused(tmp_path: Path,
 
 def test_error_through_the_real_command_has_no_traceback(tmp_path: Path) -> None:
     path = _write(tmp_path, _with(nodes=_nodes(sim={"slope": 5.0})))
-    proc = subprocess.run([sys.executable, "-m", "exoter_bringup.cli", "run", str(path)],
+    proc = subprocess.run([sys.executable, "-m", "exoter_cli.main", "run", str(path)],
                           capture_output=True, text=True, timeout=60, check=False)
     assert proc.returncode == 2
     assert "Traceback" not in proc.stderr

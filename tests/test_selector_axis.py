@@ -7,12 +7,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from exoter_bringup.traverse import tick_of
 from exoter_core.config import load_project_config, with_accelerated_steps
 from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitPlanner
 from exoter_core.sim import ExoterSim
 from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
 from exoter_core.slip_pipeline import EstimatorPipeline
+from exoter_core.traverse import tick_of
 
 
 def readings(terrain: int, slope: float, mode: str, duration: float = 12.0) -> list[float]:

@@ -10,7 +10,7 @@ import pytest
 
 def _report(*args: str, domain_id: int | None = None) -> list[str]:
     extra = ["--domain-id", str(domain_id)] if domain_id is not None else []
-    res = subprocess.run([sys.executable, "-m", "exoter_bringup.cli", "sim", *args, *extra],
+    res = subprocess.run([sys.executable, "-m", "exoter_cli.main", "sim", *args, *extra],
                          capture_output=True, text=True, timeout=240)
     assert res.returncode == 0, res.stdout + res.stderr
     lines = res.stdout.strip().splitlines()

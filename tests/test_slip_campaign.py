@@ -59,7 +59,7 @@ def test_a_malformed_correction_file_names_the_key(tmp_path: Path, text: str, me
 
 def test_campaign_slip_writes_the_table_and_figures(tmp_path: Path):
     out = tmp_path / "slip"
-    res = subprocess.run([sys.executable, "-m", "exoter_bringup.cli", "campaign", "slip",
+    res = subprocess.run([sys.executable, "-m", "exoter_cli.main", "campaign", "slip",
                           "--out", str(out), "--terrains", "2", "4", "6", "--factors", "1", "2",
                           "--duration", "6", "--no-write", "--workers", "2"],
                          capture_output=True, text=True, timeout=300)
@@ -89,7 +89,7 @@ def test_campaign_slip_writes_the_table_and_figures(tmp_path: Path):
     (["--duration", "-1"], "outside"),
 ])
 def test_campaign_slip_bad_input(tmp_path: Path, args, message):
-    res = subprocess.run([sys.executable, "-m", "exoter_bringup.cli", "campaign", "slip",
+    res = subprocess.run([sys.executable, "-m", "exoter_cli.main", "campaign", "slip",
                           "--out", str(tmp_path / "o"), *args], capture_output=True, text=True,
                          timeout=60)
     assert res.returncode == 2 and message in res.stderr and "Traceback" not in res.stderr

@@ -9,11 +9,11 @@ from pathlib import Path
 
 import pytest
 
-from exoter_bringup.traverse import ADAPTIVE, run_traverse
 from exoter_core.blm_table import load_blm_table
 from exoter_core.config import default_config_dir, load_project_config
 from exoter_core.course import load_course
 from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
+from exoter_core.traverse import ADAPTIVE, run_traverse
 
 # hard flat ground, then loose soil (terrain 5) at 6 deg: in the BLM table normal driving
 # stalls there and wheel walking climbs
@@ -63,7 +63,7 @@ def test_unknown_mode_is_refused(setup):
 
 
 def _exoter(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "exoter_bringup.cli", *args],
+    return subprocess.run([sys.executable, "-m", "exoter_cli.main", *args],
                           capture_output=True, text=True, timeout=300)
 
 

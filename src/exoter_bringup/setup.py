@@ -1,4 +1,4 @@
-"""ament_python package of the ExoTeR emulator's orchestration (the `exoter` command)."""
+"""ament_python package of the ExoTeR emulator's orchestration: scenarios, processes, launch."""
 
 from setuptools import find_packages, setup
 
@@ -16,13 +16,7 @@ setup(
     zip_safe=True,
     maintainer="ExoTeR emulator developers",
     maintainer_email="exoter-emulator@example.com",
-    description="Orchestration of the ExoTeR emulator",
+    description="Orchestration of the ExoTeR emulator: scenarios, runner, launch files",
     license="Apache-2.0",
     python_requires=">=3.11",
-    entry_points={
-        "console_scripts": [
-            "exoter = exoter_bringup.cli:main",
-            "exoter_recorder = exoter_bringup.bag.recorder_node:main",
-        ],
-    },
 )

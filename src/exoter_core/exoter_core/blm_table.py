@@ -33,8 +33,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from .config import ConfigError, _read_yaml, _Section, config_folder
-from .protocols import STUCK_SPEED_MPS
+from exoter_core.config import ConfigError, _read_yaml, _Section, config_folder
+from exoter_core.protocols import STUCK_SPEED_MPS
 
 BLM_TABLE_FILE = "blm_table.yaml"
 SATURATION_TOL = 0.01  # slips within this of the largest count as "at the largest"

@@ -19,11 +19,11 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from .config import ConfigError, ProjectConfig, TerrainConfig
-from .metrics import DrivingFigures, driving_figures
-from .runs import RunSpec, run_normal_driving
-from .sim import SimSettings
-from .soil import bekker_sinkage, compaction_resistance
+from exoter_core.config import ConfigError, ProjectConfig, TerrainConfig
+from exoter_core.metrics import DrivingFigures, driving_figures
+from exoter_core.runs import RunSpec, run_normal_driving
+from exoter_core.sim import SimSettings
+from exoter_core.soil import bekker_sinkage, compaction_resistance
 
 
 @dataclass(frozen=True)

@@ -18,8 +18,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from .config import ConfigError, ProjectConfig, _read_yaml, _Section
-from .ground import MAX_SLOPE_DEG, Ground, Segment
+from exoter_core.config import ConfigError, ProjectConfig, _read_yaml, _Section
+from exoter_core.ground import MAX_SLOPE_DEG, Ground, Segment
 
 
 @dataclass(frozen=True)

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .config import DriveConfig
+from exoter_core.config import DriveConfig
 
 
 class DriveBank:

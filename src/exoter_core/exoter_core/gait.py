@@ -33,8 +33,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from .config import LEGS, ProjectConfig
-from .rover_model import joint_sets, walking_joint, wheel_joint
+from exoter_core.config import LEGS, ProjectConfig
+from exoter_core.rover_model import joint_sets, walking_joint, wheel_joint
 
 NORMAL_DRIVING = "normal_driving"
 WHEEL_WALKING = "wheel_walking"

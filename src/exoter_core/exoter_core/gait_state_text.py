@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 
-from .gait import GaitState, StepRecord
+from exoter_core.gait import GaitState, StepRecord
 
 GAIT_STATE_KEYS = (
     "requested_mode",

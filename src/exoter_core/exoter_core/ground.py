@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .config import ConfigError
+from exoter_core.config import ConfigError
 
 MAX_SLOPE_DEG = 30.0  # the normal-contact and compaction models assume a moderate slope
 

@@ -3,7 +3,7 @@
 Each task is one run: a terrain, a slope, a mode (normal driving or wheel walking), a
 repetition (its seed draws the initial heading), 17 s by default, the planner core closing
 the loop on the simulation core in one process (no DDS). Tasks are independent, so any
-executor runs them: a local process pool, or a Dask cluster (exoter_bringup).
+executor runs them: a local process pool, or a Dask cluster (exoter_cli.campaign_exec).
 
 Per run: mean speed = signed advance along the course (x) / duration; mean current and
 charge from the drive model (I = |tau| / (G e k)); A s/m = charge / advance. A run that
@@ -24,11 +24,11 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from .config import ProjectConfig
-from .gait import NORMAL_DRIVING, WHEEL_WALKING
-from .protocols import MODE_REPS, MODE_RUN_S, MODE_SLOPES_DEG, STUCK_SPEED_MPS
-from .runs import run_planned
-from .sim import SimSettings
+from exoter_core.config import ProjectConfig
+from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING
+from exoter_core.protocols import MODE_REPS, MODE_RUN_S, MODE_SLOPES_DEG, STUCK_SPEED_MPS
+from exoter_core.runs import run_planned
+from exoter_core.sim import SimSettings
 
 PAPER_SLOPES = MODE_SLOPES_DEG
 PAPER_REPS = MODE_REPS

@@ -38,9 +38,9 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
-from .blm_table import BlmTable, TableLookup
-from .gait import MODES, NORMAL_DRIVING, STOP, WHEEL_WALKING
-from .progress import ProgressWindow
+from exoter_core.blm_table import BlmTable, TableLookup
+from exoter_core.gait import MODES, NORMAL_DRIVING, STOP, WHEEL_WALKING
+from exoter_core.progress import ProgressWindow
 
 SHORT = {NORMAL_DRIVING: "ND", WHEEL_WALKING: "WW", STOP: "stop"}
 MIN_CONFIRM_ESTIMATES = 2

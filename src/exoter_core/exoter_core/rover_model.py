@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .config import LEGS, RoverConfig
+from exoter_core.config import LEGS, RoverConfig
 
 SIDE_BOGIES = {"fl": "left_bogie", "ml": "left_bogie", "fr": "right_bogie", "mr": "right_bogie",
                "rl": "rear_bogie", "rr": "rear_bogie"}

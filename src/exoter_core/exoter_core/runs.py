@@ -7,10 +7,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .config import ProjectConfig
-from .gait import GaitPlanner, PlannerOutput
-from .metrics import RunSamples
-from .sim import ExoterSim, SimSettings, SimState
+from exoter_core.config import ProjectConfig
+from exoter_core.gait import GaitPlanner, PlannerOutput
+from exoter_core.metrics import RunSamples
+from exoter_core.sim import ExoterSim, SimSettings, SimState
 
 
 @dataclass(frozen=True)

@@ -17,11 +17,11 @@ from dataclasses import dataclass, field
 import numpy as np
 import pybullet as pb
 
-from .config import ConfigError, ProjectConfig
-from .drives import DriveBank
-from .ground import Ground
-from .rover_model import build_urdf, joint_sets, wheel_link
-from .soil import SoilParams, WheelSoilModel
+from exoter_core.config import ConfigError, ProjectConfig
+from exoter_core.drives import DriveBank
+from exoter_core.ground import Ground
+from exoter_core.rover_model import build_urdf, joint_sets, wheel_link
+from exoter_core.soil import SoilParams, WheelSoilModel
 
 MAX_BODY_SPEED = 5.0  # m/s; anything faster is a physics blow-up for this rover
 

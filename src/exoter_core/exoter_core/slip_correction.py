@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from .config import ACCELERATED_STEP_FACTOR_RANGE, ConfigError, _read_yaml, _Section
+from exoter_core.config import ACCELERATED_STEP_FACTOR_RANGE, ConfigError, _read_yaml, _Section
 
 CORRECTION_FILE = "slip_correction.yaml"
 

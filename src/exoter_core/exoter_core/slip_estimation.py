@@ -18,10 +18,10 @@ from collections import deque
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from .config import RoverConfig
-from .gait import SIDES, StepRecord
-from .metrics import slip_ratio
-from .rover_model import walking_joint, walking_joint_positions, wheel_joint
+from exoter_core.config import RoverConfig
+from exoter_core.gait import SIDES, StepRecord
+from exoter_core.metrics import slip_ratio
+from exoter_core.rover_model import walking_joint, walking_joint_positions, wheel_joint
 
 MIN_WHEEL_SPEED = 0.005  # m/s: below it Eq. 1 is not defined well enough
 MAX_ODOMETRY_GAP_S = 0.2  # a longer gap in odometry means "odometry stopped"

@@ -27,11 +27,11 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
-from .config import LEGS, RoverConfig
-from .gait import MODES, NORMAL_DRIVING, SIDES, WHEEL_WALKING, StepRecord
-from .rover_model import wheel_joint
-from .slip_correction import SlipCorrection
-from .slip_estimation import (
+from exoter_core.config import LEGS, RoverConfig
+from exoter_core.gait import MODES, NORMAL_DRIVING, SIDES, WHEEL_WALKING, StepRecord
+from exoter_core.rover_model import wheel_joint
+from exoter_core.slip_correction import SlipCorrection
+from exoter_core.slip_estimation import (
     AcceleratedStepTracker,
     NormalDrivingEstimator,
     Pose2D,

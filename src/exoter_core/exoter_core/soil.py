@@ -41,7 +41,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from .config import SoilModelConfig, TerrainConfig
+from exoter_core.config import SoilModelConfig, TerrainConfig
 
 
 @dataclass(frozen=True)

@@ -77,13 +77,12 @@ from std_srvs.srv import Trigger
 
 from exoter_core.config import ConfigError
 from exoter_core.mode_selection import Decision, ModeSelector, SelectorSettingsError
+from exoter_mode_selector import conversions
+from exoter_mode_selector.parameters import SelectorNodeSettings, declare_and_read, load_table
 from exoter_ros_common.matching import match_logging
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_ros_common.stamps import stamp_seconds
-
-from . import conversions
-from .parameters import SelectorNodeSettings, declare_and_read, load_table
 
 NODE_NAME = "exoter_mode_selector"
 LOG_THROTTLE_S = 2.0  # wall seconds between repeated warnings of one kind

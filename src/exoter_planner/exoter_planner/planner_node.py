@@ -78,11 +78,10 @@ from std_srvs.srv import Trigger
 from exoter_core.config import ProjectConfig
 from exoter_core.gait import GaitPlanner, PlannerInputError
 from exoter_core.rover_model import joint_sets
+from exoter_planner import conversions
+from exoter_planner.parameters import PlannerNodeSettings, declare_and_read
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
-
-from . import conversions
-from .parameters import PlannerNodeSettings, declare_and_read
 
 NODE_NAME = "exoter_planner"
 REJECT_LOG_THROTTLE_S = 1.0  # wall seconds between rejection log lines of /joint_states

@@ -3,7 +3,7 @@
 DDS discovery is not symmetric: that a publisher is seen on the graph does not mean every
 subscriber has matched it yet. A node that must hear a run from its start logs its matches
 with these callbacks, and the orchestration waits for those lines (the recorder writes the
-same lines; ``exoter_bringup.bag.launch.matched_topics`` reads them).
+same lines; ``exoter_bringup.recorder_process.matched_topics`` reads them).
 """
 
 from __future__ import annotations

@@ -18,8 +18,7 @@ from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
 from exoter_core.config import ConfigError
-
-from .parameters import unknown_overrides
+from exoter_ros_common.parameters import unknown_overrides
 
 STOP_POLL_S = 0.1  # s: how often the default spin loop checks for a stop
 
@@ -29,21 +28,34 @@ def fail(node_name: str, message: str, code: int) -> int:
     return code
 
 
+class StopSignals(threading.Event):
+    """Set by the first SIGINT or SIGTERM; ``count`` is how many arrived (a node that
+    finalizes on stop, like the recorder, hurries on the second)."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.count = 0
+
+    def arrived(self, *_: object) -> None:
+        self.count += 1
+        self.set()
+
+
 def spin_until_stopped(node: Node, executor: SingleThreadedExecutor,
-                       stop: threading.Event) -> int:
+                       stop: StopSignals) -> int:
     while not stop.is_set() and node.context.ok():
         executor.spin_once(timeout_sec=STOP_POLL_S)
     return 0
 
 
 def run_node(node_name: str, make_node: Callable[[], Node], args: list[str] | None = None,
-             spin: Callable[[Node, SingleThreadedExecutor, threading.Event], int]
+             spin: Callable[[Node, SingleThreadedExecutor, StopSignals], int]
              = spin_until_stopped,
              startup_errors: tuple[type[Exception], ...] = (ConfigError,)) -> int:
     """Run a node until SIGINT/SIGTERM: 0 on a normal stop, 2 on a start-up error (one line,
     no traceback), else what ``spin`` returns."""
-    stop = threading.Event()
-    previous = {sig: signal.signal(sig, lambda *_: stop.set())
+    stop = StopSignals()
+    previous = {sig: signal.signal(sig, stop.arrived)
                 for sig in (signal.SIGINT, signal.SIGTERM)}
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     node: Node | None = None

@@ -43,9 +43,8 @@ from exoter_core.course import load_course
 from exoter_core.sim import CommandError, ExoterSim, SimSettings, SimState, SimulationDiverged
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import reliable
-
-from . import conversions
-from .parameters import SimNodeSettings, declare_and_read
+from exoter_sim_node import conversions
+from exoter_sim_node.parameters import SimNodeSettings, declare_and_read
 
 NODE_NAME = "exoter_sim_node"
 REPUBLISH_PERIOD_S = 0.5  # wall seconds between republications while waiting in lockstep

@@ -95,9 +95,8 @@ from exoter_core.slip_pipeline import (
 from exoter_ros_common.matching import match_logging
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
-
-from . import conversions, sync
-from .parameters import EstimatorNodeSettings, declare_and_read, load_inputs
+from exoter_slip_estimator import conversions, sync
+from exoter_slip_estimator.parameters import EstimatorNodeSettings, declare_and_read, load_inputs
 
 NODE_NAME = "exoter_slip_estimator"
 LOG_THROTTLE_S = 2.0  # wall seconds between repeated warnings of one kind

@@ -15,9 +15,9 @@ After a run, for plots, a :class:`RunResult` holds ``poses`` (:class:`Pose`), ``
 ``mode_timeline`` ((t_s, mode) pairs) and ``baselines`` (mode -> :class:`RunResult`).
 """
 
-from .observer import CurrentSample, Pose, SelectorSwitch, StatusSample
-from .runner import run_scenario
-from .scenario import (
+from exoter_bringup.orchestration.observer import CurrentSample, Pose, SelectorSwitch, StatusSample
+from exoter_bringup.orchestration.runner import run_scenario
+from exoter_bringup.orchestration.scenario import (
     Event,
     Scenario,
     ScenarioError,
@@ -26,8 +26,8 @@ from .scenario import (
     load_scenario,
     parse_scenario,
 )
-from .summary import ModeSwitch, RunResult
-from .support import OrchestrationError
+from exoter_bringup.orchestration.summary import ModeSwitch, RunResult
+from exoter_bringup.orchestration.support import OrchestrationError
 
 __all__ = [
     "CurrentSample",

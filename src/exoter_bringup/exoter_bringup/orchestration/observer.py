@@ -17,8 +17,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from .registry import NodeSpec
-from .scenario import Event
+from exoter_bringup.orchestration.registry import NodeSpec
+from exoter_bringup.orchestration.scenario import Event
 
 ODOM_DEPTH = 200  # the observer must not lose /odom while busy (it shares the CPU)
 

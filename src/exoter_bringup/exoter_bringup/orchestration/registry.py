@@ -22,9 +22,8 @@ from typing import Any
 
 import yaml
 
+from exoter_bringup.processes import ParamValue
 from exoter_core.config import ConfigError
-
-from ..processes import ParamValue
 
 SIM_NODE = "exoter_sim_node"
 PLANNER_NODE = "exoter_planner"
@@ -98,7 +97,7 @@ NODES: dict[str, NodeSpec] = {
     )
 }
 
-RECORDER = NodeSpec("exoter_recorder", "exoter_bringup", "exoter_recorder", None,
+RECORDER = NodeSpec("exoter_recorder", "exoter_bag", "exoter_recorder", None,
                     stop_signal=signal.SIGINT)
 
 

@@ -27,15 +27,16 @@ from collections import deque
 from collections.abc import Callable
 from pathlib import Path
 
-from exoter_core.progress import ProgressWindow
-from exoter_core.protocols import STUCK_SPEED_MPS
-
-from ..bag.launch import matched_topics
-from ..processes import NodeProcess, ParamValue, executable_path, start_ros2_run
-from .observer import Observer, Pose
-from .registry import NODES, PLANNER_NODE, RECORDER, SIM_NODE, NodeSpec
-from .scenario import Event, Scenario, StopWhen, baseline_scenario, load_scenario
-from .summary import (
+from exoter_bringup.orchestration.observer import Observer, Pose
+from exoter_bringup.orchestration.registry import NODES, PLANNER_NODE, RECORDER, SIM_NODE, NodeSpec
+from exoter_bringup.orchestration.scenario import (
+    Event,
+    Scenario,
+    StopWhen,
+    baseline_scenario,
+    load_scenario,
+)
+from exoter_bringup.orchestration.summary import (
     NodeRecord,
     RunResult,
     SentEvent,
@@ -43,7 +44,7 @@ from .summary import (
     describe_exit,
     mode_switches,
 )
-from .support import (
+from exoter_bringup.orchestration.support import (
     OrchestrationError,
     frozen,
     join_empty_domain,
@@ -52,6 +53,10 @@ from .support import (
     sigint_ignored,
     stop_process,
 )
+from exoter_bringup.processes import NodeProcess, ParamValue, executable_path, start_ros2_run
+from exoter_bringup.recorder_process import matched_topics
+from exoter_core.progress import ProgressWindow
+from exoter_core.protocols import STUCK_SPEED_MPS
 
 UP_TIMEOUT_S = 60.0  # wall seconds for a node to appear on the graph
 STALL_TIMEOUT_S = 30.0  # wall seconds without new simulation time: the graph is stuck

@@ -46,15 +46,7 @@ from typing import Any, NoReturn
 
 import yaml
 
-from exoter_core.blm_table import blm_table_path, load_blm_table
-from exoter_core.config import ConfigError, default_config_dir, load_project_config
-from exoter_core.course import load_course
-from exoter_core.gait import MODES, STOP
-from exoter_core.mode_selection import SelectorSettings, SelectorSettingsError
-from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
-
-from ..processes import ParamValue
-from .registry import (
+from exoter_bringup.orchestration.registry import (
     MODE_SELECTOR_NODE,
     NODES,
     PLANNER_NODE,
@@ -62,6 +54,13 @@ from .registry import (
     SLIP_ESTIMATOR_NODE,
     known_parameters,
 )
+from exoter_bringup.processes import ParamValue
+from exoter_core.blm_table import blm_table_path, load_blm_table
+from exoter_core.config import ConfigError, default_config_dir, load_project_config
+from exoter_core.course import load_course
+from exoter_core.gait import MODES, STOP
+from exoter_core.mode_selection import SelectorSettings, SelectorSettingsError
+from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
 
 TOP_KEYS = ("name", "description", "duration_s", "record", "nodes", "events", "stop_when",
             "baselines")

@@ -18,10 +18,9 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
+from exoter_bringup.orchestration.observer import CurrentSample, Pose, SelectorSwitch, StatusSample
+from exoter_bringup.orchestration.scenario import Event, Scenario
 from exoter_core.slip_estimation import yaw_of
-
-from .observer import CurrentSample, Pose, SelectorSwitch, StatusSample
-from .scenario import Event, Scenario
 
 SUMMARY_FILE = "summary.json"
 ENDED_BY = ("duration", "course_end", "no_progress")  # why a run ended (None: it failed)

@@ -10,11 +10,10 @@ import threading
 from collections.abc import Iterator
 from pathlib import Path
 
+from exoter_bringup.orchestration.observer import Observer
+from exoter_bringup.orchestration.summary import SUMMARY_FILE
+from exoter_bringup.processes import NodeProcess, lease_domain_id
 from exoter_core.config import ConfigError
-
-from ..processes import NodeProcess, lease_domain_id
-from .observer import Observer
-from .summary import SUMMARY_FILE
 
 DOMAIN_SETTLE_S = 0.5  # wall seconds of discovery before a domain counts as empty
 DOMAIN_ATTEMPTS = 5

@@ -1,0 +1,2 @@
+"""The `exoter` command: :mod:`.main` (entry point), :mod:`.commands` (one module per
+subcommand), :mod:`.plots` (the figures), :mod:`.bench` (the benchmarks)."""

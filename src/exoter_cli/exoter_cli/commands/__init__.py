@@ -1,0 +1,1 @@
+"""The subcommands of `exoter`, one module each with ``add_commands(subparsers)``."""

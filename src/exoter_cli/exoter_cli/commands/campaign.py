@@ -1,0 +1,238 @@
+"""`exoter campaign ...`: the paper's experiments, run in-process (ROS-free cores)."""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import datetime
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from exoter_cli.args import UsageError, add_common, finite, no_repeats
+from exoter_core.config import load_project_config
+
+
+def _commit() -> str:
+    try:
+        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
+                              text=True, timeout=5, cwd=Path(__file__).parent).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return ""
+
+
+def cmd_campaign_slip(args: argparse.Namespace) -> int:
+    from exoter_cli.campaign_exec import TaskFailure, run_tasks
+    from exoter_cli.plots.slip import plot_slip_figures
+    from exoter_core.slip_campaign import (
+        SLIP_ROW_COLUMNS,
+        analyse_slip_campaign,
+        slip_run_task,
+        true_slip_task,
+    )
+    from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
+
+    config = load_project_config(args.config_dir)
+    terrains = args.terrains or sorted(config.terrains)
+    for t in terrains:
+        config.terrain(t)
+    no_repeats("--terrains", terrains)
+    no_repeats("--factors", args.factors)
+    if len(terrains) < 3:
+        raise UsageError("the leave-one-terrain-out correction needs at least 3 terrains")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    slips = run_tasks(true_slip_task, (config,), terrains, args.workers,
+                      label="campaign slip: true slips")
+    tasks = [(t, k) for t in terrains for k in args.factors]
+    runs = run_tasks(slip_run_task, (config, args.duration, args.every), tasks, args.workers,
+                     label="campaign slip: runs")
+    failed = [r for r in (*slips, *runs) if isinstance(r, TaskFailure)]
+    for f in failed:
+        print(f"error: task {f.task} crashed: {f.error}", file=sys.stderr)
+    if failed:
+        return 1
+    result = analyse_slip_campaign(config, terrains, args.factors, slips, runs)
+    rows, rows_eq20, lines, summary = (result.rows, result.rows_eq20, result.lines,
+                                       result.summary)
+    columns = list(SLIP_ROW_COLUMNS)
+    for name, table in (("slip_estimation.csv", rows), ("slip_estimation_eq20.csv", rows_eq20)):
+        with open(out / name, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=columns)
+            w.writeheader()
+            w.writerows(table)
+    summary["protocol"] = {"duration_s": args.duration, "accelerated_step_every": args.every,
+                           "factors": args.factors, "terrains": terrains}
+    (out / "slip_summary.json").write_text(json.dumps(summary, indent=2, default=float) + "\n")
+    figs = plot_slip_figures(out, rows, rows_eq20, args.factors)
+    if not args.no_write:
+        SlipCorrection(lines, {
+            "date": datetime.date.today().isoformat(), "commit": _commit(),
+            "protocol": "flat wheel walking, accelerated step every "
+                        f"{args.every} full steps, {args.duration} s per run",
+            "terrains": terrains}).save(config.config_dir / CORRECTION_FILE)
+        print(f"wrote {config.config_dir / CORRECTION_FILE}")
+    for label, s in summary.items():
+        if label in ("corrected_loo", "eq20"):
+            print(f"{label}: best speed factor x{s['best_factor']:g}: max error "
+                  f"{s['best_max_error'] * 100:.2f} %, turning radius (Eqs. 21-22) "
+                  f"{s['best_turn_radius_m']:.2f} m")
+    for p in (out / "slip_estimation.csv", out / "slip_estimation_eq20.csv",
+              out / "slip_summary.json", *figs):
+        print(f"wrote {p}")
+    return 0
+
+
+def _factors(text: str) -> float:
+    return finite(float, 1.0, 10.0)(text)
+
+
+def add_commands(sub: argparse._SubParsersAction) -> None:
+    from exoter_core.protocols import SLIP_RUN_S as PAPER_RUN_S
+    from exoter_core.protocols import SLIP_SPEED_FACTORS as PAPER_SPEED_FACTORS
+
+    p = sub.add_parser("campaign", help="the paper's experiments (in-process, no DDS)")
+    kinds = p.add_subparsers(dest="campaign", required=True)
+    s = kinds.add_parser("slip", help="slip estimation in wheel walking (Table 5, Figs. 13-14)")
+    add_common(s)
+    s.add_argument("--out", required=True, help="folder for the CSVs, summary and PNGs")
+    s.add_argument("--terrains", type=finite(int, 1), nargs="+", default=None)
+    s.add_argument("--factors", type=_factors, nargs="+", default=list(PAPER_SPEED_FACTORS),
+                   help="speed increments k (default: the paper's x1 ... x5)")
+    s.add_argument("--duration", type=finite(float, 2.0, 600.0), default=PAPER_RUN_S,
+                   help=f"s per run (default {PAPER_RUN_S}, the paper's)")
+    s.add_argument("--every", type=finite(int, 1, 100), default=3,
+                   help="accelerated step every n-th full step (default 3: sides alternate)")
+    s.add_argument("--workers", type=finite(int, 1, 64), default=2)
+    s.add_argument("--no-write", action="store_true",
+                   help="do not write config/slip_correction.yaml")
+    s.set_defaults(func=cmd_campaign_slip)
+    add_mode_commands(kinds)
+
+
+def _mode_task_in_process(config, task):
+    from exoter_core.mode_campaign import run_mode_task
+
+    return run_mode_task(config, task)
+
+
+def _mode_task_over_ros(config, task):
+    """One task through the real node graph: sim + planner as processes, own domain."""
+    from exoter_cli.sim_over_dds import run_graph
+    from exoter_core.mode_campaign import mode_result
+
+    run = run_graph(config, task.terrain, task.slope_deg, config.locomotion.planned_body_speed,
+                    task.duration_s, task.physics_rate_hz, task.rep, None, task.mode)
+    return mode_result(task, run.t, run.position, run.total_current, run.charge,
+                       run.wheel_angles, config.rover.wheel_radius)
+
+
+def _fmt(value) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        if math.isnan(value):
+            return "nan"
+        if math.isinf(value):
+            return "inf" if value > 0 else "-inf"
+        return f"{value:.6f}"
+    return str(value)
+
+
+def _write_csv(path: Path, columns: list[str], rows: list[dict]) -> None:
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(columns)
+        for r in rows:
+            w.writerow([_fmt(r[c]) for c in columns])
+
+
+def cmd_campaign_modes(args: argparse.Namespace) -> int:
+
+    from exoter_cli.campaign_exec import TaskFailure, run_tasks
+    from exoter_cli.plots.modes import plot_mode_figures
+    from exoter_core.blm_table import BLM_TABLE_FILE, save_blm_table
+    from exoter_core.mode_campaign import blm_table, campaign_tasks
+    from exoter_core.protocols import STUCK_SPEED_MPS
+
+    config = load_project_config(args.config_dir)
+    terrains = args.terrains or sorted(config.terrains)
+    for t in terrains:
+        config.terrain(t)
+    no_repeats("--terrains", terrains)
+    no_repeats("--slopes", args.slopes)
+    args.slopes = sorted(args.slopes)  # the table's slope axis ascends
+    out = Path(args.out)
+    tasks = campaign_tasks(terrains, args.slopes, args.reps, args.duration, args.physics_rate)
+    fn = _mode_task_over_ros if args.transport == "ros" else _mode_task_in_process
+    workers = args.workers
+    t0 = time.perf_counter()
+    results = run_tasks(fn, (config,), tasks, workers, args.scheduler, label="campaign modes")
+    wall = time.perf_counter() - t0
+    failed = [r for r in results if isinstance(r, TaskFailure)]
+    ok = [r for r in results if not isinstance(r, TaskFailure)]
+    out.mkdir(parents=True, exist_ok=True)
+    rows = [r.row() for r in ok]
+    _write_csv(out / "modes.csv", ["terrain", "slope_deg", "mode", "rep", "speed_mps",
+                                   "current_a", "charge_as", "distance_m", "as_per_m", "stuck",
+                                   "wheel_slip"], rows)
+    cells = [{"terrain": c.terrain, "slope_deg": c.slope_deg, "av_nd": c.av_nd,
+              "av_ww": c.av_ww, "blm_as_per_m": c.blm, "best_mode": c.best_mode,
+              "nd_slip": c.nd_slip, "speed_nd_mps": c.speed_nd, "speed_ww_mps": c.speed_ww,
+              "current_nd_a": c.current_nd, "current_ww_a": c.current_ww}
+             for c in blm_table(ok)]
+    _write_csv(out / "blm.csv", list(cells[0]) if cells else ["terrain"], cells)
+    protocol = {"terrains": terrains, "slopes_deg": args.slopes, "reps": args.reps,
+                "duration_s": args.duration, "physics_rate_hz": args.physics_rate,
+                "transport": args.transport, "stuck_speed_mps": STUCK_SPEED_MPS}
+    figs = plot_mode_figures(out, rows, cells, terrains, args.slopes) if cells else []
+    simulated = len(ok) * args.duration
+    print(f"{len(ok)} runs ({simulated:.0f} s simulated) in {wall:.0f} s wall: real-time "
+          f"factor {simulated / wall:.1f} with {workers if not args.scheduler else 'dask'} "
+          "worker(s)")
+    for f in failed:
+        print(f"error: task {f.task} crashed: {f.error}", file=sys.stderr)
+    if not args.no_write and not failed:
+        path = config.config_dir / BLM_TABLE_FILE
+        save_blm_table(
+            path,
+            {"date": datetime.date.today().isoformat(), "commit": _commit(),
+             "command": "exoter campaign modes", "protocol": protocol},
+            [{"id": t, "sigma": config.terrains[t].sigma_paper,
+              "rho": config.terrains[t].rho_paper} for t in terrains],
+            args.slopes, cells)
+        print(f"wrote {path}")
+    (out / "campaign_modes.json").write_text(json.dumps(
+        {"protocol": protocol, "wall_s": wall, "runs": len(ok), "failed": len(failed),
+         "real_time_factor": simulated / wall if wall > 0 else None}, indent=2) + "\n")
+    for p in (out / "modes.csv", out / "blm.csv", *figs):
+        print(f"wrote {p}")
+    return 1 if failed else 0
+
+
+def add_mode_commands(kinds: argparse._SubParsersAction) -> None:
+    from exoter_core.protocols import MODE_REPS as PAPER_REPS
+    from exoter_core.protocols import MODE_RUN_S as PAPER_DURATION_S
+    from exoter_core.protocols import MODE_SLOPES_DEG as PAPER_SLOPES
+
+    m = kinds.add_parser("modes", help="ND vs WW on terrains x slopes, BLM table (Figs. 9-12)")
+    add_common(m)
+    m.add_argument("--out", required=True, help="folder for modes.csv, blm.csv and the PNGs")
+    m.add_argument("--reps", type=finite(int, 1, 100), default=PAPER_REPS)
+    m.add_argument("--duration", type=finite(float, 1.0, 600.0), default=PAPER_DURATION_S,
+                   help="s per run")
+    m.add_argument("--slopes", type=finite(float, -30.0, 30.0), nargs="+",
+                   default=list(PAPER_SLOPES), help="deg")
+    m.add_argument("--terrains", type=finite(int, 1), nargs="+", default=None)
+    m.add_argument("--workers", type=finite(int, 1, 256), default=os.cpu_count() or 1)
+    m.add_argument("--scheduler", default=None,
+                   help="address of a Dask distributed scheduler to run the tasks on")
+    m.add_argument("--transport", choices=["inprocess", "ros"], default="inprocess",
+                   help="ros: every task through the node graph (processes over DDS)")
+    m.add_argument("--no-write", action="store_true",
+                   help="do not write config/blm_table.yaml")
+    m.set_defaults(func=cmd_campaign_modes)

@@ -1,0 +1,73 @@
+"""`exoter sim`: drive the rover in one mode, in-process or over DDS, and print what it measured."""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from exoter_cli.args import UsageError, add_common, finite
+from exoter_core.config import load_project_config
+
+
+def cmd_sim(args: argparse.Namespace) -> int:
+    config = load_project_config(args.config_dir)
+    config.terrain(args.terrain)  # check before importing the simulator
+
+    from exoter_cli.report import print_run_report, run_report
+    from exoter_core.gait import PlannerInputError
+    from exoter_core.runs import run_planned
+    from exoter_core.sim import SimSettings
+
+    speed = args.speed if args.speed is not None else config.locomotion.planned_body_speed
+    if args.ros:
+        from exoter_cli.sim_over_dds import run_sim_over_dds
+
+        return run_sim_over_dds(config, args.terrain, args.slope, speed, args.duration,
+                                args.physics_rate, args.seed, args.domain_id, args.mode)
+    settings = SimSettings(physics_rate_hz=args.physics_rate, seed=args.seed)
+    t0 = time.perf_counter()
+    try:
+        run = run_planned(config, args.terrain, args.slope, args.mode, args.duration, settings,
+                          speed=speed, keep_states=True)
+    except PlannerInputError as exc:
+        raise UsageError(str(exc)) from exc
+    wall = time.perf_counter() - t0
+    print(f"ExoTeR in-process (planner + simulation, no DDS): {args.mode} at {speed} m/s on "
+          f"terrain {args.terrain}, slope {args.slope} deg; {args.duration} s simulated in "
+          f"{wall:.2f} s (real-time factor {args.duration / wall:.1f})")
+    states = run.states
+    wheels = [states[0].joint_names.index(n) for n in states[0].joint_names
+              if n.endswith("_wheel_joint")]
+    print_run_report(run_report(
+        config, run.samples.t, run.samples.base_position,
+        np.array([s.base_orientation_xyzw for s in states]),
+        np.array([s.position[wheels] for s in states]),
+        np.array([s.effort[wheels] for s in states]),
+        run.samples.total_current, float(run.samples.charge[-1])))
+    return 0
+
+
+def add_commands(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("sim", help="drive the rover in one mode and print what it measured")
+    add_common(p)
+    p.add_argument("--terrain", type=finite(int, 1), default=1)
+    p.add_argument("--slope", type=finite(float, -30.0, 30.0), default=0.0, help="deg")
+    p.add_argument("--duration", type=finite(float, 0.1, 3600.0), default=17.0, help="s")
+    p.add_argument(
+        "--speed",
+        type=finite(float, 0.0, 1.0),
+        default=None,
+        help="planned body speed, m/s (default: config/locomotion.yaml)",
+    )
+    p.add_argument("--seed", type=finite(int, 0), default=0)
+    p.add_argument("--mode", choices=["normal_driving", "wheel_walking"],
+                   default="normal_driving")
+    p.add_argument(
+        "--ros",
+        action="store_true",
+        help="run the simulation node as its own process over DDS (lockstep)",
+    )
+    p.add_argument("--domain-id", type=finite(int, 0, 232), default=None)
+    p.set_defaults(func=cmd_sim)

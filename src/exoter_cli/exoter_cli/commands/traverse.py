@@ -1,0 +1,112 @@
+"""``exoter traverse``: a course driven in one process (adaptive and/or fixed modes).
+
+The same cores as the node graph (:mod:`exoter_core.traverse`), without DDS: a quick look
+at a course or at selector settings before a full ``exoter run``.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import Any
+
+from exoter_cli.args import UsageError, finite, no_repeats
+
+MODES = ("adaptive", "normal_driving", "wheel_walking")
+
+
+def add_commands(sub: Any) -> None:
+    p = sub.add_parser(
+        "traverse",
+        help="drive a course in-process: the mode selector's closed loop and/or fixed modes",
+        description="Drive a course (config/courses) with the simulation, planner, slip "
+        "estimator and mode selector cores in one process (no DDS), in the adaptive mode and/or "
+        "fixed modes; print distance, time, charge, A s/m and the selector's switches; with "
+        "--out also the traverse figures. The run ends at the end of the course, after "
+        "--no-progress s without progress, when the selector stops the rover, or after "
+        "--max-duration s.",
+    )
+    p.add_argument("--course", default="demo", help="a course name or file (default demo)")
+    p.add_argument("--modes", nargs="+", choices=MODES, default=list(MODES))
+    p.add_argument("--max-duration", type=finite(float, 1.0, 3600.0), default=400.0,
+                   help="s of simulated time at most (default 400)")
+    p.add_argument("--no-progress", type=finite(float, 1.0, 600.0), default=30.0,
+                   help="s without progress that end a run (default 30)")
+    p.add_argument("--factor", type=finite(float, 1.0, 5.0), default=1.0,
+                   help="accelerated-step speed factor k (default 1)")
+    p.add_argument("--every", type=finite(int, 0, 100), default=0,
+                   help="every n-th full WW step accelerated; 0 = only when the selector asks")
+    p.add_argument("--stale-after", type=finite(float, 0.0, 600.0), default=None,
+                   help="the selector's stale_after_s (default: config/exoter_mode_selector.yaml)")
+    p.add_argument("--request-interval", type=finite(float, 0.0, 600.0), default=None,
+                   help="the selector's request_interval_s (default: the parameter file's)")
+    p.add_argument("--seed", type=finite(int, 0), default=0)
+    p.add_argument("--out", default=None, help="folder for the traverse figures")
+    p.add_argument("--config-dir", default=None, help="config folder (default: the project's)")
+    p.set_defaults(func=cmd_traverse)
+
+
+def selector_settings(config_dir: Path, **overrides: float | None) -> Any:
+    """The selector settings of config/exoter_mode_selector.yaml, with ``overrides``."""
+    from exoter_bringup.orchestration.registry import MODE_SELECTOR_NODE, NODES, known_parameters
+    from exoter_core.mode_selection import SelectorSettings, SelectorSettingsError
+
+    params = known_parameters(NODES[MODE_SELECTOR_NODE], config_dir)
+    params.update({k: v for k, v in overrides.items() if v is not None})
+    try:
+        return SelectorSettings.from_parameters(params)
+    except SelectorSettingsError as exc:
+        raise UsageError(f"{config_dir / NODES[MODE_SELECTOR_NODE].params_file}: {exc}"
+                         ) from None
+
+
+def cmd_traverse(args: argparse.Namespace) -> int:
+    from exoter_cli.plots.traverse import plot_traverse, trace_of_traverse
+    from exoter_core.blm_table import BLM_TABLE_FILE, load_blm_table
+    from exoter_core.config import load_project_config
+    from exoter_core.course import load_course
+    from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
+    from exoter_core.traverse import run_traverse
+
+    no_repeats("--modes", args.modes)
+    if args.out is not None:
+        if "adaptive" not in args.modes:
+            raise UsageError("--out writes the adaptive run's figures: add adaptive to --modes")
+        if Path(args.out).exists() and not Path(args.out).is_dir():
+            raise UsageError(f"--out {args.out}: exists and is not a folder")
+    config = load_project_config(args.config_dir)
+    course = load_course(args.course, config)
+    table = load_blm_table(config.config_dir / BLM_TABLE_FILE)
+    correction = SlipCorrection.load(config.config_dir / CORRECTION_FILE)
+    why = correction.no_line_for(args.factor)
+    if why and args.modes != ["normal_driving"]:
+        raise UsageError(f"--factor {args.factor:g}: {why} in {config.config_dir}: the step "
+                         "estimates would all be invalid")
+    settings = selector_settings(config.config_dir, stale_after_s=args.stale_after,
+                                 request_interval_s=args.request_interval)
+    print(f"course {course.name}: {len(course.segments)} segments, end x = {course.end_x:.2f} m;"
+          f" k = {args.factor:g}, every {args.every}; selector stale_after_s "
+          f"{settings.stale_after_s:g}, request_interval_s {settings.request_interval_s:g}")
+    runs = {}
+    print(f"{'mode':<16}{'ended by':>12}{'distance m':>12}{'time s':>9}{'charge A s':>12}"
+          f"{'A s/m':>9}")
+    for mode in args.modes:
+        run = run_traverse(config, course, mode, table, correction, args.max_duration,
+                           settings, args.no_progress, args.seed, args.factor, args.every)
+        runs[mode] = run
+        print(f"{mode:<16}{run.ended_by:>12}{run.distance_m:>12.3f}{run.duration_s:>9.1f}"
+              f"{run.charge_as:>12.1f}{run.as_per_m:>9.2f}")
+        for d in run.switches:
+            x = float(run.x[min(int(round(d.t * config.locomotion.planner.control_rate)),
+                                len(run.x) - 1)])
+            print(f"    t {d.t:7.2f} s  x {x:6.3f} m  -> {d.mode}: {d.reason}")
+        requests = sum(d.request_step for d in run.decisions)
+        if mode == "adaptive":
+            print(f"    {requests} accelerated-step request(s)")
+    if args.out and "adaptive" in runs:
+        labels = {"normal_driving": "fixed ND", "wheel_walking": "fixed WW"}
+        baselines = [trace_of_traverse(labels[m], r) for m, r in runs.items() if m != "adaptive"]
+        for p in plot_traverse(Path(args.out), course, table,
+                               trace_of_traverse("adaptive", runs["adaptive"]), baselines):
+            print(f"wrote {p}")
+    return 0

@@ -1,0 +1,111 @@
+"""The traverse figures of a node-graph run (``exoter run`` with a course and baselines).
+
+Turns the orchestration's :class:`~exoter_bringup.orchestration.summary.RunResult` (what
+the orchestrating process heard on /odom, /motor_currents, /planner/active_mode,
+/slip_estimator/estimate and /mode_selector/decision) into
+:class:`~exoter_cli.plots.traverse.TraverseTrace` objects and writes the PNGs of
+:mod:`exoter_cli.plots.traverse` into the run's folder.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from exoter_bringup.orchestration.registry import SIM_NODE
+from exoter_bringup.orchestration.summary import RunResult
+from exoter_cli.plots.traverse import TraverseTrace, plot_traverse
+from exoter_core.blm_table import BLM_TABLE_FILE, load_blm_table
+from exoter_core.course import load_course
+from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING
+from exoter_core.slip_pipeline import SOURCE_MODES
+
+LABELS = {NORMAL_DRIVING: "fixed ND", WHEEL_WALKING: "fixed WW"}
+
+
+def trace_of_run(label: str, run: RunResult) -> TraverseTrace | None:
+    """The trace of one run (None if it heard no /odom or no /motor_currents)."""
+    if not run.poses or not run.currents:
+        return None
+    t = np.array([p.t_ns * 1e-9 for p in run.poses])
+    x = np.array([p.position[0] for p in run.poses])
+    ct = np.array([c.t_ns * 1e-9 for c in run.currents])
+    estimates = []
+    for e in run.estimates:
+        v = e.values
+        mode = SOURCE_MODES.get(v.get("source", ""))
+        try:
+            sigma = float(v.get("sigma", "nan"))
+        except ValueError:
+            continue
+        if mode and v.get("valid") == "true" and math.isfinite(sigma):
+            estimates.append((e.t_ns * 1e-9, mode, sigma))
+    switches = [(s.t_ns * 1e-9, s.mode) for s in run.selector_switches]
+    return TraverseTrace(label, t, x, list(run.mode_timeline), ct,
+                         np.array([c.current_a for c in run.currents]),
+                         np.array([c.charge_as for c in run.currents]), estimates, switches)
+
+
+def write_traverse_figures(run: RunResult) -> list[Path]:
+    """The PNGs of a run with a course (and its baselines) in ``run.out_dir``; [] when the
+    scenario has no course or the run heard nothing."""
+    sc = run.scenario
+    course_name = sc.nodes.get(SIM_NODE, {}).get("course")
+    if not course_name:
+        return []
+    from exoter_core.config import load_project_config
+
+    config = load_project_config(sc.config_dir)
+    course = load_course(str(course_name), config)
+    table = load_blm_table(config.config_dir / BLM_TABLE_FILE)
+    adaptive = trace_of_run("adaptive" if run.baselines else sc.name, run)
+    if adaptive is None:
+        return []
+    baselines = [tr for mode, b in run.baselines.items()
+                 if (tr := trace_of_run(LABELS.get(mode, mode), b)) is not None]
+    return plot_traverse(run.out_dir, course, table, adaptive, baselines)
+
+
+def aim_check(run: RunResult) -> dict | None:
+    """The main job's aim against the fixed-mode baselines: the adaptive run completes the
+    course, its A s/m is at most the better fixed mode's and its time at most the slower
+    one's. A fixed mode that does not complete the course has no A s/m for it and counts
+    as infinitely slow. None without baselines or a course end condition; ``met`` None (with
+    the reason) when a baseline run failed: the aim cannot be judged without it."""
+    if not run.baselines or run.completed is None:
+        return None
+    failed = [m for m, b in run.baselines.items() if not b.ok]
+    if failed:
+        return {"completed": run.completed, "met": None,
+                "undecided": "; ".join(f"the {m} baseline run failed: {run.baselines[m].error}"
+                                       for m in failed)}
+    done = {m: b for m, b in run.baselines.items() if b.ok and b.completed}
+    best = min(done, key=lambda m: done[m].as_per_m or math.inf) if done else None
+    slowest = (None if len(done) < len(run.baselines) else
+               max(done, key=lambda m: done[m].simulated_s))
+    best_as = done[best].as_per_m if best else None
+    slow_s = done[slowest].simulated_s if slowest else math.inf
+    own_as = run.as_per_m if run.as_per_m is not None else math.inf
+    charge_ok = run.completed and (best_as is None or own_as <= best_as)
+    time_ok = run.completed and run.simulated_s <= slow_s
+    return {
+        "completed": run.completed,
+        "better_fixed_mode": best, "better_fixed_as_per_m": best_as,
+        "as_per_m_at_most_better_fixed": bool(charge_ok),
+        "slower_fixed_mode": slowest or next(m for m in run.baselines if m not in done),
+        "slower_fixed_duration_s": None if math.isinf(slow_s) else slow_s,
+        "duration_at_most_slower_fixed": bool(time_ok),
+        "met": bool(run.completed and charge_ok and time_ok),
+    }
+
+
+def add_to_summary(run: RunResult, figures: list[Path], aim: dict | None) -> None:
+    """``figures`` (relative to the run folder) and ``aim`` into its summary.json."""
+    import json
+
+    data = json.loads(run.summary_path.read_text())
+    data["figures"] = [str(p.relative_to(run.out_dir)) for p in figures]
+    data["aim"] = aim
+    run.summary_path.write_text(json.dumps(data, indent=2) + "\n")

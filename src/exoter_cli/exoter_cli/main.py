@@ -1,0 +1,54 @@
+"""``exoter``: the project's command line (one entry point, subcommands).
+
+Each subcommand lives in its own module of :mod:`exoter_cli.commands`, which adds its
+parser with ``add_commands(subparsers)`` (and ``set_defaults(func=...)``). User mistakes
+(bad arguments, bad config, a bad bag) end with a one-line ``error: ...`` and exit code 2;
+nothing a user types should produce a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from exoter_bag.storage.errors import BagError
+from exoter_cli.args import UsageError
+from exoter_cli.commands import (
+    bag,
+    bench,
+    calibrate,
+    campaign,
+    plot,
+    run,
+    sim,
+    traverse,
+)
+from exoter_core.config import ConfigError
+
+# In the order `exoter --help` lists them.
+COMMAND_MODULES = (sim, calibrate, plot, bench, campaign, run, bag, traverse)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="exoter", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    for module in COMMAND_MODULES:
+        module.add_commands(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args))
+    except (ConfigError, UsageError, BagError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,206 @@
+"""Figures of a course traverse: the path coloured by mode, estimated vs true slip, current.
+
+The figures take :class:`TraverseTrace` objects, built from an in-process run
+(:func:`trace_of_traverse`) or from a node-graph run's observations (the orchestration's
+run result, see :mod:`exoter_cli.demo_report`). "True slip" is what the estimator
+estimates: the steady normal-driving slip (Eq. 1) that the mode campaign measured on the
+terrain and slope of the segment under base_link (``nd_slip`` of the BLM table cell); the
+estimator never sees it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from exoter_core.blm_table import BlmTable  # noqa: E402
+from exoter_core.course import Course  # noqa: E402
+from exoter_core.slip_pipeline import SOURCE_MODES  # noqa: E402
+
+MODE_STYLE = {"normal_driving": ("ND", "tab:orange"), "wheel_walking": ("WW", "tab:blue"),
+              "stop": ("stop", "tab:red")}
+TERRAIN_SHADES = {1: "#eeeeee", 2: "#e3dccf", 3: "#d9ccb0", 4: "#cfbb91", 5: "#c4aa73",
+                  6: "#b99955"}
+
+
+@dataclass
+class TraverseTrace:
+    """One run along the course, as plain arrays."""
+
+    label: str  # "adaptive", "fixed ND", ...
+    t: np.ndarray  # s: poses
+    x: np.ndarray  # m: base_link x at t
+    modes: list[tuple[float, str]]  # (t from which, active mode)
+    current_t: np.ndarray  # s
+    current: np.ndarray  # A, total
+    charge: np.ndarray  # A s, cumulative (the drive model's, integrated at the physics rate)
+    estimates: list[tuple[float, str, float]] = field(default_factory=list)  # (t, mode, sigma)
+    switches: list[tuple[float, str]] = field(default_factory=list)  # (t, new commanded mode)
+
+    def x_at(self, t: np.ndarray | float) -> np.ndarray:
+        return np.interp(t, self.t, self.x)
+
+    def mode_at(self, t: float) -> str:
+        mode = self.modes[0][1] if self.modes else "normal_driving"
+        for t0, m in self.modes:
+            if t0 <= t:
+                mode = m
+        return mode
+
+
+def trace_of_traverse(label: str, run) -> TraverseTrace:  # noqa: ANN001 - TraverseResult
+    """A :class:`~exoter_core.traverse.TraverseResult` as a trace."""
+    modes: list[tuple[float, str]] = []
+    for t, m in zip(run.t, run.active_mode, strict=True):
+        if not modes or modes[-1][1] != m:
+            modes.append((float(t), m))
+    est = [(e.t, SOURCE_MODES[e.source], e.sigma) for e in run.estimates if e.valid]
+    return TraverseTrace(label, run.t, run.x, modes, run.t, run.total_current, run.charge, est,
+                         [(d.t, d.mode) for d in run.switches])
+
+
+def true_slip(course: Course, table: BlmTable, x: np.ndarray) -> np.ndarray:
+    """The campaign's steady ND slip of the segment under each ``x`` (see the module doc)."""
+    out = np.full(len(x), np.nan)
+    for k, xi in enumerate(x):
+        seg = course.segments[course.segment_at(float(xi))]
+        if seg.terrain_id in table.terrain_ids and table.slopes_deg[0] <= seg.slope_deg \
+                <= table.slopes_deg[-1]:
+            i = table.terrain_ids.index(seg.terrain_id)
+            out[k] = np.interp(seg.slope_deg, table.slopes_deg, table.nd_slip[i])
+    return out
+
+
+def _shade_segments(ax, course: Course) -> None:  # noqa: ANN001
+    x0 = course.start_x
+    for seg in course.segments:
+        ax.axvspan(x0, x0 + seg.length, color=TERRAIN_SHADES.get(seg.terrain_id, "#dddddd"),
+                   zorder=0)
+        ax.text(x0 + seg.length / 2, 1.0, f"T{seg.terrain_id}\n{seg.slope_deg:g} deg",
+                transform=ax.get_xaxis_transform(), ha="center", va="bottom", fontsize=8)
+        x0 += seg.length
+
+
+def _by_mode(ax, trace: TraverseTrace, xs: np.ndarray, ys: np.ndarray, ts: np.ndarray,  # noqa: ANN001
+             lw: float = 2.5, labelled: set | None = None) -> None:
+    modes = np.array([trace.mode_at(float(t)) for t in ts])
+    labelled = set() if labelled is None else labelled
+    start = 0
+    for k in range(1, len(ts) + 1):
+        if k == len(ts) or modes[k] != modes[start]:
+            short, color = MODE_STYLE.get(modes[start], (modes[start], "k"))
+            label = short if short not in labelled else None
+            labelled.add(short)
+            ax.plot(xs[start:k + 1], ys[start:k + 1], color=color, lw=lw, label=label)
+            start = k
+
+
+def plot_path(out: Path, course: Course, adaptive: TraverseTrace,
+              baselines: list[TraverseTrace]) -> Path:
+    ground = course.ground()
+    fig, (ax, ax2) = plt.subplots(2, 1, figsize=(9, 6.5), sharex=True,
+                                  gridspec_kw={"height_ratios": [1, 1.4]})
+    xg = np.linspace(course.start_x, course.end_x, 400)
+    ax.plot(xg, [ground.at(float(v))[0] for v in xg], color="0.4", lw=1)
+    x = adaptive.x
+    z = np.array([ground.at(float(v))[0] for v in x])
+    _by_mode(ax, adaptive, x, z + 0.02, adaptive.t, lw=4)
+    for k, (t_sw, mode) in enumerate(adaptive.switches):
+        xs = float(adaptive.x_at(t_sw))
+        ax.plot([xs], [ground.at(xs)[0] + 0.02], "kv", ms=7)
+        ax.annotate(f"selector: -> {MODE_STYLE.get(mode, (mode,))[0]} at {t_sw:.0f} s",
+                    (xs, 0.0), xycoords=("data", "axes fraction"),
+                    xytext=(3, 4 + 12 * (k % 3)),  # stacked: switches can be close
+                    textcoords="offset points", fontsize=8)
+    _shade_segments(ax, course)
+    ax.set_ylabel("ground height (m)")
+    ax.set_title(f"{course.name}: the adaptive run's path, coloured by the planner's active "
+                 "mode", pad=24)
+    ax.legend(loc="upper left", fontsize=8)
+    labelled: set = set()
+    _by_mode(ax2, adaptive, adaptive.x, adaptive.t, adaptive.t, labelled=labelled)
+    ax2.text(float(adaptive.x[-1]), float(adaptive.t[-1]), f" {adaptive.label}", fontsize=8)
+    for b in baselines:
+        _by_mode(ax2, b, b.x, b.t, b.t, lw=1.2, labelled=labelled)
+        ax2.text(float(b.x[-1]), float(b.t[-1]), f" {b.label}", fontsize=8)
+    _shade_segments(ax2, course)
+    ax2.set_xlabel("base_link x along the course (m)")
+    ax2.set_ylabel("time (s)")
+    ax2.set_xlim(course.start_x, course.end_x)
+    ax2.legend(loc="upper left", fontsize=8)
+    return _save(fig, out / "traverse_path_modes.png")
+
+
+def plot_slip(out: Path, course: Course, table: BlmTable, adaptive: TraverseTrace) -> Path:
+    fig, ax = plt.subplots(figsize=(9, 4))
+    xg = np.linspace(course.start_x, course.end_x, 600)
+    ax.plot(xg, true_slip(course, table, xg), color="k", lw=1.5,
+            label="true: campaign's steady ND slip of the segment")
+    for mode, marker, size in (("normal_driving", ".", 3), ("wheel_walking", "D", 25)):
+        pts = [(t, s) for t, m, s in adaptive.estimates if m == mode]
+        if pts:
+            ts, sig = np.array(pts).T
+            short, color = MODE_STYLE[mode]
+            name = "ND estimate (Eq. 1)" if mode == "normal_driving" else \
+                "WW accelerated-step estimate (Eq. 20, corrected)"
+            ax.scatter(adaptive.x_at(ts), sig, s=size, marker=marker, color=color, label=name,
+                       zorder=3)
+    _shade_segments(ax, course)
+    ax.set_xlim(course.start_x, course.end_x)
+    ax.set_xlabel("base_link x along the course (m)")
+    ax.set_ylabel("slip")
+    ax.set_title("Estimated vs true slip (adaptive run)", pad=24)
+    ax.legend(loc="upper left", fontsize=8)
+    return _save(fig, out / "traverse_slip.png")
+
+
+def plot_current(out: Path, course: Course, traces: list[TraverseTrace]) -> Path:
+    fig, (ax, ax2) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+    styles = ["-", "--", ":"]
+    for k, tr in enumerate(traces):
+        x = tr.x_at(tr.current_t)
+        ax.plot(x, _running_mean(tr.current_t, tr.current, 2.0), styles[k % 3], lw=1.2,
+                label=tr.label)
+        ax2.plot(x, tr.charge - tr.charge[0], styles[k % 3], label=tr.label)
+    for a in (ax, ax2):
+        _shade_segments(a, course)
+        a.legend(loc="upper left", fontsize=8)
+    ax.set_ylabel("total drive current (A),\n2 s running mean")
+    ax.set_title("Drive current along the course", pad=24)
+    ax2.set_ylabel("charge (A s)")
+    ax2.set_xlabel("base_link x along the course (m)")
+    ax2.set_xlim(course.start_x, course.end_x)
+    return _save(fig, out / "traverse_current.png")
+
+
+def _save(fig, path: Path) -> Path:  # noqa: ANN001 - a matplotlib Figure
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def _running_mean(t: np.ndarray, v: np.ndarray, window_s: float) -> np.ndarray:
+    """Mean of ``v`` over the last ``window_s`` (the wheel-walking current swings with each
+    step)."""
+    if len(t) < 2:
+        return v
+    n = max(1, int(round(window_s / float(np.median(np.diff(t))))))
+    c = np.cumsum(np.insert(v, 0, 0.0))
+    idx = np.arange(1, len(v) + 1)
+    lo = np.maximum(idx - n, 0)
+    return (c[idx] - c[lo]) / (idx - lo)
+
+
+def plot_traverse(out: Path, course: Course, table: BlmTable, adaptive: TraverseTrace,
+                  baselines: list[TraverseTrace]) -> list[Path]:
+    out.mkdir(parents=True, exist_ok=True)
+    return [plot_path(out, course, adaptive, baselines),
+            plot_slip(out, course, table, adaptive),
+            plot_current(out, course, [adaptive, *baselines])]

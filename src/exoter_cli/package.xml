@@ -1,0 +1,23 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>exoter_cli</name>
+  <version>0.1.0</version>
+  <description>The `exoter` command of the ExoTeR emulator: sim, calibrate, campaigns, traverse,
+    run, info / replay / bag recover, bench, plot (commands/), and the figures (plots/).</description>
+  <maintainer email="exoter-emulator@example.com">ExoTeR emulator developers</maintainer>
+  <license>Apache-2.0</license>
+
+  <exec_depend>exoter_core</exec_depend>
+  <exec_depend>exoter_ros_common</exec_depend>
+  <exec_depend>exoter_bag</exec_depend>
+  <exec_depend>exoter_bringup</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+
+  <test_depend>python3-pytest</test_depend>
+
+  <export>
+    <build_type>ament_python</build_type>
+  </export>
+</package>
