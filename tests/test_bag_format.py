@@ -15,8 +15,8 @@ from rosbags.highlevel import AnyReader
 from rosbags.rosbag2 import Reader as Rosbag2Reader
 from rosbags.typesys import Stores, get_typestore
 
-from exoter_bag.storage import qos as qos_mod
 from exoter_bag.recover import recover
+from exoter_bag.storage import qos as qos_mod
 from exoter_bag.storage.logclock import LogClock, clock_ns_from_cdr
 from exoter_bag.storage.mcap_writer import MAGIC
 from exoter_bag.storage.metadata import read_metadata
@@ -75,12 +75,12 @@ def write_bag(path: Path, compression: str = "zstd", chunk_size: int = 8192) -> 
     latched = [qos_mod.make_profile(durability="transient_local")]
     writer.add_topic("/odom", ODOM, reliable, HASHES[ODOM])
     writer.add_topic("/joint_states", JOINTS, reliable, HASHES[JOINTS])
-    writer.add_topic("/planner/gait_state", DIAG, latched, HASHES[DIAG])
+    writer.add_topic("/exoter_planner/gait_state", DIAG, latched, HASHES[DIAG])
     for k in range(N):
         t = k * 20_000_000
         writer.write("/joint_states", _joints(k), t)
         writer.write("/odom", _odom(k), t)
-        writer.write("/planner/gait_state", _diag(k), t + 1000)
+        writer.write("/exoter_planner/gait_state", _diag(k), t + 1000)
     return writer
 
 
@@ -116,7 +116,7 @@ def test_rosbags_reads_every_message_with_the_bags_own_definitions(bag: Path) ->
     counts: dict[str, int] = {}
     with AnyReader([bag]) as reader:
         assert {c.topic: c.msgtype for c in reader.connections} == {
-            "/odom": ODOM, "/joint_states": JOINTS, "/planner/gait_state": DIAG}
+            "/odom": ODOM, "/joint_states": JOINTS, "/exoter_planner/gait_state": DIAG}
         for conn, timestamp, raw in reader.messages():
             msg = reader.deserialize(raw, conn.msgtype)
             counts[conn.topic] = counts.get(conn.topic, 0) + 1
@@ -124,9 +124,9 @@ def test_rosbags_reads_every_message_with_the_bags_own_definitions(bag: Path) ->
                 k = round(msg.pose.pose.position.x / 0.01)
                 assert timestamp == k * 20_000_000
                 assert msg.twist.twist.linear.x == pytest.approx(0.08)
-            elif conn.topic == "/planner/gait_state":
+            elif conn.topic == "/exoter_planner/gait_state":
                 assert msg.status[0].values[0].key == "step_index"
-    assert counts == {"/odom": N, "/joint_states": N, "/planner/gait_state": N}
+    assert counts == {"/odom": N, "/joint_states": N, "/exoter_planner/gait_state": N}
 
 
 def test_rosbags_rosbag2_reader_takes_metadata_v9_and_qos(bag: Path) -> None:
@@ -134,7 +134,7 @@ def test_rosbags_rosbag2_reader_takes_metadata_v9_and_qos(bag: Path) -> None:
         assert reader.message_count == 3 * N
         assert reader.duration == (N - 1) * 20_000_000 + 1000 + 1
         qos = {c.topic: c.ext.offered_qos_profiles[0] for c in reader.connections}
-        assert qos["/planner/gait_state"].durability.name == "TRANSIENT_LOCAL"
+        assert qos["/exoter_planner/gait_state"].durability.name == "TRANSIENT_LOCAL"
         assert qos["/odom"].reliability.name == "RELIABLE"
 
 

@@ -31,7 +31,7 @@ from exoter_cli.main import main
 pytestmark = [pytest.mark.graph, pytest.mark.timeout(120)]
 
 SIM_TOPICS = ["/clock", "/joint_states", "/odom", "/imu"]
-PLANNER_TOPICS = ["/joint_commands", "/planner/gait_state", "/planner/active_mode"]
+PLANNER_TOPICS = ["/joint_commands", "/exoter_planner/gait_state", "/exoter_planner/active_mode"]
 PERIOD_NS = 20_000_000  # the sim's control period (50 Hz)
 READER_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=5000,
                         reliability=ReliabilityPolicy.RELIABLE)
@@ -132,7 +132,7 @@ def test_recording_a_sim_and_planner_run(tmp_path: Path, ros_domain_id: int,
         assert [m.data for _t, m in messages["/test/mid_run"]] == [f"mid {i}" for i in range(20)]
         # latched, published once: recorded once (also if first subscribed before the
         # planner's publisher was known, then again transient local)
-        assert [m.data for _t, m in messages["/planner/active_mode"]] == ["normal_driving"]
+        assert [m.data for _t, m in messages["/exoter_planner/active_mode"]] == ["normal_driving"]
         # no tick lost: the sim's topics from t = 0 (the sim republishes a state while it
         # waits: duplicate stamps), the planner's from the match on
         for topic in ("/joint_states", "/odom", "/imu", "/joint_commands"):

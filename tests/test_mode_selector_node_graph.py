@@ -57,16 +57,16 @@ class Planner:
         self.decisions: list[tuple[int, dict[str, str]]] = []
         self.step_requests: list[float] = []  # the /clock time of each request
         self.clock_pub = n.create_publisher(Clock, "/clock", reliable(10))
-        self.active_pub = n.create_publisher(String, "/planner/active_mode", LATCHED_QOS)
-        self.estimate_pub = n.create_publisher(DiagnosticArray, "/slip_estimator/estimate",
+        self.active_pub = n.create_publisher(String, "/exoter_planner/active_mode", LATCHED_QOS)
+        self.estimate_pub = n.create_publisher(DiagnosticArray, "/exoter_slip_estimator/estimate",
                                                reliable(100))
         n.create_subscription(String, "/locomotion_mode", lambda m: self.modes.append(m.data),
                               LATCHED_QOS)
         self.decision_sub = n.create_subscription(
-            DiagnosticArray, "/mode_selector/decision",
+            DiagnosticArray, "/exoter_mode_selector/decision",
             lambda m: self.decisions.append((stamp_ns(m.header.stamp), parse_decision(m))),
             reliable(1000))
-        n.create_service(Trigger, "/planner/request_accelerated_step", self._on_step)
+        n.create_service(Trigger, "/exoter_planner/request_accelerated_step", self._on_step)
 
     def _on_step(self, request: Trigger.Request, response: Trigger.Response
                  ) -> Trigger.Response:
@@ -164,7 +164,7 @@ def test_stuck_normal_driving_switches_to_walking_and_requests_a_step(
     assert [(t, v) for t, v in decisions if t <= t_sw] == in_process
 
     # The planner walks: with no step estimate yet, the timer (on /clock) asks for one.
-    planner.spin_until(lambda: n.count_clients("/planner/request_accelerated_step") > 0,
+    planner.spin_until(lambda: n.count_clients("/exoter_planner/request_accelerated_step") > 0,
                        DISCOVERY_S, "the selector's step client")
     for _ in range(10):
         planner.advance()
@@ -192,7 +192,7 @@ def test_stuck_normal_driving_switches_to_walking_and_requests_a_step(
     # the log reaches the file after the messages (the node's output is not flushed per line)
     selector.wait_for_output(r"requesting an accelerated step", DISCOVERY_S)
     out = selector.output()
-    assert "ignored a malformed /slip_estimator/estimate message: estimate source = " \
+    assert "ignored a malformed /exoter_slip_estimator/estimate message: estimate source = " \
            "'flying'" in out, out
     assert "switch to WW" in out
     assert "Traceback" not in out and selector.poll() is None

@@ -58,7 +58,7 @@ def _check_bag(bag: Path, topics: set[str]) -> dict[str, set[int]]:
     return stamps
 
 
-STAMPLESS = {"/planner/active_mode", "/locomotion_mode", "/clock"}
+STAMPLESS = {"/exoter_planner/active_mode", "/locomotion_mode", "/clock"}
 
 
 @pytest.fixture(scope="module")
@@ -92,11 +92,11 @@ def test_short_scenario_leaves_logs_summary_and_bag(smoke_run) -> None:
     if RECORD:
         assert summary["bag"] == "bag"
         stamps = _check_bag(result.out_dir / "bag", {
-            "/odom", "/joint_states", "/joint_commands", "/planner/gait_state",
-            "/planner/active_mode", "/locomotion_mode"})
+            "/odom", "/joint_states", "/joint_commands", "/exoter_planner/gait_state",
+            "/exoter_planner/active_mode", "/locomotion_mode"})
         # every control period from t = 0 to the end, on the sim's and the planner's topics
         ticks = set(range(0, 3_000_000_001, 20_000_000))
-        for topic in ("/odom", "/joint_states", "/joint_commands", "/planner/gait_state"):
+        for topic in ("/odom", "/joint_states", "/joint_commands", "/exoter_planner/gait_state"):
             assert ticks <= stamps[topic], f"{topic}: {sorted(ticks - stamps[topic])[:5]}"
     else:
         assert summary["bag"] is None

@@ -429,7 +429,7 @@ def test_mode_selector_is_a_listener_started_before_the_sim() -> None:
     spec = NODES["exoter_mode_selector"]
     assert (spec.package, spec.executable, spec.params_file) == (
         "exoter_mode_selector", "exoter_mode_selector", "exoter_mode_selector.yaml")
-    assert spec.up_topics == ("/locomotion_mode", "/mode_selector/decision")
+    assert spec.up_topics == ("/locomotion_mode", "/exoter_mode_selector/decision")
     assert spec.defaults == {"use_sim_time": True} and not spec.drives_sim
     order = list(NODES)
     assert order.index("exoter_mode_selector") < order.index("exoter_sim_node")

@@ -56,15 +56,17 @@ class Operator:
         self.active_modes: list[str] = []
         self.commands: list[JointState] = []
         n.create_subscription(Odometry, "/odom", self._on_odom, READER_QOS)
-        n.create_subscription(DiagnosticArray, "/planner/gait_state", self._on_gait, READER_QOS)
+        n.create_subscription(DiagnosticArray, "/exoter_planner/gait_state", self._on_gait,
+                              READER_QOS)
         n.create_subscription(
-            String, "/planner/active_mode", lambda m: self.active_modes.append(m.data), LATCHED
+            String, "/exoter_planner/active_mode", lambda m: self.active_modes.append(m.data),
+            LATCHED
         )
         n.create_subscription(JointState, "/joint_commands", self.commands.append, READER_QOS)
         self.mode_pub = n.create_publisher(String, "/locomotion_mode", LATCHED)
         self.cmd_vel_pub = n.create_publisher(Twist, "/cmd_vel", RELIABLE_10)
         self.joint_states_pub = n.create_publisher(JointState, "/joint_states", RELIABLE_10)
-        self.trigger = n.create_client(Trigger, "/planner/request_accelerated_step")
+        self.trigger = n.create_client(Trigger, "/exoter_planner/request_accelerated_step")
 
     def _on_odom(self, msg: Odometry) -> None:
         self.odom[ns(msg.header.stamp)] = msg
@@ -101,9 +103,10 @@ class Operator:
         return future.result()
 
     def latest_gait(self, after_ns: int = -1) -> dict[str, str]:
-        """The newest /planner/gait_state, once one stamped after ``after_ns`` has arrived."""
+        """The newest /exoter_planner/gait_state, once one stamped after ``after_ns`` has
+        arrived."""
         self.node.spin_until(
-            lambda: self.gait and self.gait[-1][0] > after_ns, 10.0, "/planner/gait_state"
+            lambda: self.gait and self.gait[-1][0] > after_ns, 10.0, "/exoter_planner/gait_state"
         )
         return self.gait[-1][1]
 
@@ -186,10 +189,10 @@ def test_drive_then_walk_with_an_accelerated_step(start_node, operator: Operator
     assert last["last_step_index"] == acc["step_index"]
     assert float(last["last_step_start"]) < float(last["last_step_end"])
 
-    # A late joiner of /planner/active_mode gets the current value (transient local).
+    # A late joiner of /exoter_planner/active_mode gets the current value (transient local).
     late: list[str] = []
     operator.node.node.create_subscription(
-        String, "/planner/active_mode", lambda m: late.append(m.data), LATCHED
+        String, "/exoter_planner/active_mode", lambda m: late.append(m.data), LATCHED
     )
     operator.node.spin_until(lambda: late, 10.0, "the latched active mode")
     assert late == ["wheel_walking"]

@@ -59,8 +59,9 @@ class Observer:
         self.gait: list[tuple[int, dict[str, str]]] = []
         self.odom_ns = -1
         self.estimate_sub = n.create_subscription(
-            DiagnosticArray, "/slip_estimator/estimate", self._on_estimate, READER_QOS)
-        n.create_subscription(DiagnosticArray, "/planner/gait_state", self._on_gait, READER_QOS)
+            DiagnosticArray, "/exoter_slip_estimator/estimate", self._on_estimate, READER_QOS)
+        n.create_subscription(DiagnosticArray, "/exoter_planner/gait_state", self._on_gait,
+                              READER_QOS)
         n.create_subscription(Odometry, "/odom", self._on_odom, READER_QOS)
         self.mode_pub = n.create_publisher(String, "/locomotion_mode", LATCHED)
 
@@ -139,10 +140,10 @@ def test_estimates_in_the_graph_equal_the_in_process_run(start_node, observer: O
     observer.mode_pub.publish(String(data=WHEEL_WALKING))
     ww = lambda: observer.of("wheel_walking_step")  # noqa: E731
     observer.spin_until(lambda: len(ww()) >= 2, 40.0, "two accelerated-step estimates")
-    # A late joiner of /slip_estimator/last_valid gets the last valid estimate (a step's).
+    # A late joiner of /exoter_slip_estimator/last_valid gets the last valid estimate (a step's).
     late: list[DiagnosticArray] = []
     observer.node.node.create_subscription(
-        DiagnosticArray, "/slip_estimator/last_valid", late.append, LATCHED)
+        DiagnosticArray, "/exoter_slip_estimator/last_valid", late.append, LATCHED)
     observer.spin_until(lambda: late, 10.0, "the latched last valid estimate")
     latched = parse_estimate(late[0])
     assert latched["source"] == "wheel_walking_step" and latched["valid"] == "true"
@@ -217,9 +218,10 @@ def test_walking_from_the_start_gives_the_slip_campaigns_step_estimates(
     with frozen(sim, hold=True):
         planner = start_node("exoter_planner", {**PLANNER, "initial_mode": WHEEL_WALKING,
                                                 "accelerated_step_factor": k})
-        observer.spin_until(lambda: observer.node.node.count_publishers("/planner/gait_state"),
+        observer.spin_until(
+            lambda: observer.node.node.count_publishers("/exoter_planner/gait_state"),
                             20.0, "the planner's gait state publisher")
-        estimator.wait_for_output(r"matched /planner/gait_state: 1 publisher", 20.0)
+        estimator.wait_for_output(r"matched /exoter_planner/gait_state: 1 publisher", 20.0)
         settle_until = time.monotonic() + DISCOVERY_SETTLE_S
         while time.monotonic() < settle_until:
             observer.node.spin_once(0.05)
@@ -289,7 +291,7 @@ def test_faulty_input_gives_invalid_estimates_with_reasons(start_node, observer:
     estimator = start_node("exoter_slip_estimator", {"settle_s": 0.2, "nd_window_s": 1.0})
     n = observer.node.node
     pubs = {topic: n.create_publisher(msg_type, topic, WRITER_QOS) for topic, msg_type in (
-        ("/joint_states", JointState), ("/planner/gait_state", DiagnosticArray),
+        ("/joint_states", JointState), ("/exoter_planner/gait_state", DiagnosticArray),
         ("/odom", Odometry), ("/imu", Imu))}
     for pub in pubs.values():
         observer.spin_until(lambda pub=pub: pub.get_subscription_count() > 0, 20.0,
@@ -368,14 +370,15 @@ def test_faulty_input_gives_invalid_estimates_with_reasons(start_node, observer:
     assert float(steps[2]["sigma_eq20"]) == pytest.approx(2 / 3) and steps[2]["sigma"] == "nan"
 
     late: list[DiagnosticArray] = []
-    n.create_subscription(DiagnosticArray, "/slip_estimator/last_valid", late.append, LATCHED)
+    n.create_subscription(DiagnosticArray, "/exoter_slip_estimator/last_valid", late.append,
+                          LATCHED)
     observer.spin_until(lambda: late, 10.0, "the latched last valid estimate")
     assert parse_estimate(late[0]) == steps[1]
 
     # Time went back (a restarted simulation) after the warm-up: the estimator started over.
     out = estimator.output()
     assert "/joint_states went back in time (to 0 ns): restarting the estimator" in out
-    assert "unreadable /planner/gait_state: gait state has no key 'body_speed_mps'" in out
+    assert "unreadable /exoter_planner/gait_state: gait state has no key 'body_speed_mps'" in out
     assert "no slip estimate (step 4)" in out and "no slip estimate (normal_driving)" in out
     assert "Traceback" not in out and estimator.poll() is None
     assert estimator.stop() == 0, out

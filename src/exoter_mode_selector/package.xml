@@ -4,11 +4,11 @@
   <name>exoter_mode_selector</name>
   <version>0.1.0</version>
   <description>rclpy node around the ExoTeR mode selector: looks the slip estimator's estimates
-    (/slip_estimator/estimate) up in the best-locomotion-mode table (config/blm_table.yaml,
+    (/exoter_slip_estimator/estimate) up in the best-locomotion-mode table (config/blm_table.yaml,
     Eq. 23) and switches /locomotion_mode with hysteresis, confirmation and a minimum dwell;
     watches /odom for progress, asks the planner for accelerated steps
-    (/planner/request_accelerated_step) while wheel walking, and publishes every decision with
-    its reason on /mode_selector/decision.</description>
+    (/exoter_planner/request_accelerated_step) while wheel walking, and publishes every decision with
+    its reason on /exoter_mode_selector/decision.</description>
   <maintainer email="exoter-emulator@example.com">ExoTeR emulator developers</maintainer>
   <license>Apache-2.0</license>
 

@@ -5,7 +5,7 @@
   <version>0.1.0</version>
   <description>rclpy node around the ExoTeR motion planner: normal driving and wheel walking
     (with accelerated steps); takes /locomotion_mode, /cmd_vel and /joint_states, publishes
-    /joint_commands, /planner/active_mode and /planner/gait_state.</description>
+    /joint_commands, /exoter_planner/active_mode and /exoter_planner/gait_state.</description>
   <maintainer email="exoter-emulator@example.com">ExoTeR emulator developers</maintainer>
   <license>Apache-2.0</license>
 

@@ -6,8 +6,8 @@
   <description>rclpy node around the ExoTeR slip estimator: slip ratio in normal driving (Eq. 1,
     rolling resistance by Eq. 6, slope from the IMU) and from accelerated wheel-walking steps
     (Eqs. 18-20, corrected per speed factor; turning radius by Eqs. 21-22); takes /joint_states,
-    /odom, /imu and /planner/gait_state, publishes /slip_estimator/estimate and the latched
-    /slip_estimator/last_valid.</description>
+    /odom, /imu and /exoter_planner/gait_state, publishes /exoter_slip_estimator/estimate and the latched
+    /exoter_slip_estimator/last_valid.</description>
   <maintainer email="exoter-emulator@example.com">ExoTeR emulator developers</maintainer>
   <license>Apache-2.0</license>
 

@@ -142,10 +142,14 @@ def format_param_value(value: ParamValue) -> str:
 
 
 def ros_args(
-    params: Mapping[str, ParamValue] | None = None, params_file: str | Path | None = None
+    params: Mapping[str, ParamValue] | None = None, params_file: str | Path | None = None,
+    remaps: Mapping[str, str] | None = None,
 ) -> list[str]:
-    """The `--ros-args [--params-file F] -p name:=value ...` part of a node's command line."""
+    """The `--ros-args [-r from:=to ...] [--params-file F] -p name:=value ...` part of a
+    node's command line (``remaps`` may hold ``__ns`` and ``__node``)."""
     args = ["--ros-args"]
+    for source, target in (remaps or {}).items():
+        args += ["-r", f"{source}:={target}"]
     if params_file is not None:
         args += ["--params-file", str(params_file)]
     for name, value in (params or {}).items():
@@ -217,11 +221,13 @@ def start_ros2_run(
     log_path: str | Path,
     params_file: str | Path | None = None,
     extra_env: Mapping[str, str] | None = None,
+    remaps: Mapping[str, str] | None = None,
 ) -> NodeProcess:
     """Start ``ros2 run <package> <executable> --ros-args ...`` without the ros2 CLI.
 
     The executable is resolved by :func:`executable_path`; the environment is
-    :func:`ros_env` plus ``ROS_DOMAIN_ID`` (and ``extra_env``).
+    :func:`ros_env` plus ``ROS_DOMAIN_ID`` (and ``extra_env``); ``remaps`` become ``-r``
+    rules (a namespace: ``exoter_ros_common.topics.namespace_remaps``).
     """
     exe = executable_path(package, executable)
     env = dict(ros_env())
@@ -230,4 +236,5 @@ def start_ros2_run(
     # log lines reach the log at once: the orchestration waits for some of them
     env.setdefault("RCUTILS_LOGGING_BUFFERED_STREAM", "0")
     env.update(extra_env or {})
-    return NodeProcess([str(exe), *ros_args(params, params_file)], env, Path(log_path))
+    return NodeProcess([str(exe), *ros_args(params, params_file, remaps)], env,
+                       Path(log_path))

@@ -1,8 +1,8 @@
 """The traverse figures of a node-graph run (``exoter run`` with a course and baselines).
 
 Turns the orchestration's :class:`~exoter_bringup.orchestration.summary.RunResult` (what
-the orchestrating process heard on /odom, /motor_currents, /planner/active_mode,
-/slip_estimator/estimate and /mode_selector/decision) into
+the orchestrating process heard on /odom, /motor_currents, /exoter_planner/active_mode,
+/exoter_slip_estimator/estimate and /exoter_mode_selector/decision) into
 :class:`~exoter_cli.plots.traverse.TraverseTrace` objects and writes the PNGs of
 :mod:`exoter_cli.plots.traverse` into the run's folder.
 """

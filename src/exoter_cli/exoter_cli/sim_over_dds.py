@@ -129,6 +129,7 @@ class _Observer:
         from sensor_msgs.msg import JointState
         from std_msgs.msg import String
 
+        from exoter_ros_common import topics
         from exoter_ros_common.qos import LATCHED_QOS, reliable
         from exoter_ros_common.stamps import stamp_ns
         from exoter_sim_node.conversions import MOTOR_CURRENT_TOTAL
@@ -140,10 +141,10 @@ class _Observer:
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
         qos = reliable(50)
-        self.node.create_subscription(Odometry, "/odom", self._on_odom, qos)
-        self.node.create_subscription(JointState, "/joint_states", self._on_joints, qos)
-        self.node.create_subscription(JointState, "/motor_currents", self._on_currents, qos)
-        self._mode_pub = self.node.create_publisher(String, "/locomotion_mode", LATCHED_QOS)
+        self.node.create_subscription(Odometry, topics.ODOM, self._on_odom, qos)
+        self.node.create_subscription(JointState, topics.JOINT_STATES, self._on_joints, qos)
+        self.node.create_subscription(JointState, topics.MOTOR_CURRENTS, self._on_currents, qos)
+        self._mode_pub = self.node.create_publisher(String, topics.LOCOMOTION_MODE, LATCHED_QOS)
         self._mode_pub.publish(String(data=self.mode))
         return self
 

@@ -1,4 +1,4 @@
-"""The planner's gait state as the key/value text of /planner/gait_state (ROS-free).
+"""The planner's gait state as the key/value text of /exoter_planner/gait_state (ROS-free).
 
 The node wraps these pairs in a diagnostic_msgs/DiagnosticArray
 (``exoter_planner.conversions.gait_state_msg``); the in-process runs (``exoter traverse``,
@@ -78,7 +78,8 @@ def _last_step_values(step: StepRecord | None) -> dict[str, str]:
 
 
 def gait_state_values(state: GaitState) -> dict[str, str]:
-    """The /planner/gait_state key-value pairs of ``state``, in :data:`GAIT_STATE_KEYS` order."""
+    """The /exoter_planner/gait_state key-value pairs of ``state``, in :data:`GAIT_STATE_KEYS`
+    order."""
     values = {
         "requested_mode": state.requested_mode,
         "active_mode": state.active_mode,

@@ -50,7 +50,8 @@ _NAN = math.nan
 
 
 class GaitStateError(ValueError):
-    """A /planner/gait_state message the estimator cannot read (the message names the key)."""
+    """A /exoter_planner/gait_state message the estimator cannot read (the message names the
+    key)."""
 
 
 @dataclass(frozen=True)

@@ -1,8 +1,8 @@
 """Conversions between ROS 2 messages and the mode selector core's inputs / outputs.
 
-No node logic here. The keys of /mode_selector/decision are documented in
+No node logic here. The keys of /exoter_mode_selector/decision are documented in
 :mod:`exoter_mode_selector.selector_node` (:data:`DECISION_KEYS` is their order); the keys of
-/slip_estimator/estimate are the estimator's (:mod:`exoter_slip_estimator.conversions`).
+/exoter_slip_estimator/estimate are the estimator's (:mod:`exoter_slip_estimator.conversions`).
 """
 
 from __future__ import annotations
@@ -43,12 +43,12 @@ LOOKUP_KEYS = DECISION_KEYS[4:-1]
 
 
 class EstimateMessageError(ValueError):
-    """A /slip_estimator/estimate message the selector cannot read (the message says why)."""
+    """A /exoter_slip_estimator/estimate message the selector cannot read (the message says why)."""
 
 
 # -- inputs ------------------------------------------------------------------------------------
 def mode_estimate_of(msg: DiagnosticArray) -> ModeEstimate:
-    """The selector's view of one /slip_estimator/estimate message (t = its header stamp);
+    """The selector's view of one /exoter_slip_estimator/estimate message (t = its header stamp);
     :class:`EstimateMessageError` if it is malformed."""
     try:
         values = parse_estimate(msg)

@@ -1,10 +1,10 @@
 """exoter_mode_selector: the rclpy shell around exoter_core's mode selector.
 
 Subscribes:
-  /slip_estimator/estimate  diagnostic_msgs/DiagnosticArray  the slip estimator's estimates
+  /exoter_slip_estimator/estimate  diagnostic_msgs/DiagnosticArray  the slip estimator's estimates
                             (RELIABLE, KEEP_LAST 100, VOLATILE); the time of an estimate is its
                             header stamp
-  /planner/active_mode      std_msgs/String  the mode the planner executes (RELIABLE,
+  /exoter_planner/active_mode      std_msgs/String  the mode the planner executes (RELIABLE,
                             TRANSIENT_LOCAL, depth 1); taken at the node clock's time
   /odom                     nav_msgs/Odometry  the body pose, for the progress check (RELIABLE,
                             KEEP_LAST 50, VOLATILE); the time of a pose is its header stamp
@@ -12,10 +12,11 @@ Publishes:
   /locomotion_mode          std_msgs/String  the commanded mode: normal_driving |
                             wheel_walking | stop (RELIABLE, TRANSIENT_LOCAL, depth 1): the
                             initial mode at start, then on every switch
-  /mode_selector/decision   diagnostic_msgs/DiagnosticArray  every decision with its reason
+  /exoter_mode_selector/decision   diagnostic_msgs/DiagnosticArray  every decision with its reason
                             (RELIABLE, KEEP_LAST 100, VOLATILE); one at start ("initial mode")
 Calls:
-  /planner/request_accelerated_step  std_srvs/Trigger  asynchronously, when the selector wants
+  /exoter_planner/request_accelerated_step  std_srvs/Trigger  asynchronously, when the selector
+                            wants
                             a wheel-walking step estimate (none valid since walking began, or
                             none for ``stale_after_s``), at most every ``request_interval_s``;
                             not available: a (throttled) warning, never a block
@@ -40,8 +41,9 @@ can move. A bad table or an out-of-range parameter is a start-up error: one line
 exit code 2. Malformed input messages and an unknown active mode are logged (throttled) and
 ignored. The node never reads the simulation's terrain or soil parameters: only the table.
 
-/mode_selector/decision: a DiagnosticArray (header.stamp = the decision's time: the estimate's
-or pose's stamp, or the node clock's time for a timer decision) with one DiagnosticStatus,
+/exoter_mode_selector/decision: a DiagnosticArray (header.stamp = the decision's time: the
+estimate's or pose's stamp, or the node clock's time for a timer decision) with one
+DiagnosticStatus,
 name ``exoter_mode_selector``, hardware_id ``exoter``, level OK (WARN when the commanded mode
 is ``stop``), message = the reason, and these KeyValue pairs (strings; numbers as Python float
 text, "inf" for a mode that makes no progress; "" for the table keys of a decision without a
@@ -79,6 +81,7 @@ from exoter_core.config import ConfigError
 from exoter_core.mode_selection import Decision, ModeSelector, SelectorSettingsError
 from exoter_mode_selector import conversions
 from exoter_mode_selector.parameters import SelectorNodeSettings, declare_and_read, load_table
+from exoter_ros_common import topics
 from exoter_ros_common.matching import match_logging
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
@@ -89,12 +92,12 @@ LOG_THROTTLE_S = 2.0  # wall seconds between repeated warnings of one kind
 # An estimate stamped this far from the node clock while use_sim_time is false: the stamps are
 # simulation time and the node runs on wall time (the selector would ignore every estimate).
 CLOCK_MISMATCH_S = 3600.0
-ESTIMATE_TOPIC = "/slip_estimator/estimate"
-ACTIVE_MODE_TOPIC = "/planner/active_mode"
-ODOM_TOPIC = "/odom"
-MODE_TOPIC = "/locomotion_mode"
-DECISION_TOPIC = "/mode_selector/decision"
-STEP_SERVICE = "/planner/request_accelerated_step"
+ESTIMATE_TOPIC = topics.SLIP_ESTIMATE
+ACTIVE_MODE_TOPIC = topics.PLANNER_ACTIVE_MODE
+ODOM_TOPIC = topics.ODOM
+MODE_TOPIC = topics.LOCOMOTION_MODE
+DECISION_TOPIC = topics.private(topics.DECISION)
+STEP_SERVICE = topics.PLANNER_REQUEST_ACCELERATED_STEP
 ESTIMATE_QOS = reliable(100)
 ODOM_QOS = reliable(50)
 DECISION_QOS = reliable(100)

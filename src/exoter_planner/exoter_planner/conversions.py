@@ -1,6 +1,6 @@
 """Conversions between ROS 2 messages and exoter_core's planner inputs / outputs.
 
-The key list of the /planner/gait_state diagnostic is documented in
+The key list of the /exoter_planner/gait_state diagnostic is documented in
 :mod:`exoter_planner.planner_node`; its text is :mod:`exoter_core.gait_state_text`.
 """
 
@@ -64,6 +64,6 @@ def gait_state_msg(stamp: Time, state: GaitState) -> DiagnosticArray:
 
 
 def parse_gait_state(msg: DiagnosticArray) -> dict[str, str]:
-    """The key-value pairs of the ``exoter_planner/gait`` status of a /planner/gait_state message
-    (for readers: the estimator, a bag reader, tests). KeyError if the message has none."""
+    """The key-value pairs of the ``exoter_planner/gait`` status of a /exoter_planner/gait_state
+    message (for readers: the estimator, a bag reader, tests). KeyError if the message has none."""
     return status_values(msg, GAIT_STATUS_NAME)

@@ -37,7 +37,7 @@ DESCRIPTIONS: dict[str, tuple[int, str]] = {
     "accelerated_step_every": (
         INTEGER,
         "every n-th full wheel-walking step is accelerated; 0 = only on request "
-        "(/planner/request_accelerated_step); default wheel_walking.accelerated_step_every",
+        "(/exoter_planner/request_accelerated_step); default wheel_walking.accelerated_step_every",
     ),
     "accelerated_step_factor": (
         DOUBLE,

@@ -10,13 +10,14 @@ Subscribes:
 Publishes:
   /joint_commands   sensor_msgs/JointState velocity (rad/s) of every actuated joint, stamped
                                            with the /joint_states stamp it answers
-  /planner/active_mode std_msgs/String     the mode the planner executes (RELIABLE,
+  /exoter_planner/active_mode std_msgs/String     the mode the planner executes (RELIABLE,
                                            TRANSIENT_LOCAL, depth 1; on change)
-  /planner/gait_state  diagnostic_msgs/DiagnosticArray  one per planner update, i.e. per
+  /exoter_planner/gait_state  diagnostic_msgs/DiagnosticArray  one per planner update, i.e. per
                                            new /joint_states stamp (RELIABLE, depth 10;
                                            keys below)
 Service:
-  /planner/request_accelerated_step std_srvs/Trigger  make the next full wheel-walking step an
+  /exoter_planner/request_accelerated_step std_srvs/Trigger  make the next full wheel-walking
+                                           step an
                                            accelerated one; success false when not walking; the
                                            message names the simulation time of the request
 
@@ -32,7 +33,7 @@ negative or too high speed, leaves the previous request in force; a /joint_state
 missing joints, with non-finite angles or of the wrong shape is answered with all-zero
 velocities (the rover stops) for that stamp, so a lockstep simulation does not deadlock.
 
-/planner/gait_state: a DiagnosticArray (header.stamp = t, the answered /joint_states stamp)
+/exoter_planner/gait_state: a DiagnosticArray (header.stamp = t, the answered /joint_states stamp)
 with one DiagnosticStatus, name ``exoter_planner/gait``, level OK, message = active mode,
 hardware_id ``exoter``, and these KeyValue pairs (strings; "" where there is no step):
 
@@ -80,6 +81,7 @@ from exoter_core.gait import GaitPlanner, PlannerInputError
 from exoter_core.rover_model import joint_sets
 from exoter_planner import conversions
 from exoter_planner.parameters import PlannerNodeSettings, declare_and_read
+from exoter_ros_common import topics
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 
@@ -110,14 +112,18 @@ class PlannerNode(Node):
         self._published_mode: str | None = None
         self._warned_unsupported = False
 
-        self._command_pub = self.create_publisher(JointState, "/joint_commands", COMMAND_QOS)
-        self._mode_pub = self.create_publisher(String, "/planner/active_mode", LATCHED_QOS)
-        self._gait_pub = self.create_publisher(DiagnosticArray, "/planner/gait_state", STATE_QOS)
-        self.create_subscription(String, "/locomotion_mode", self._on_mode, LATCHED_QOS)
-        self.create_subscription(Twist, "/cmd_vel", self._on_cmd_vel, CMD_VEL_QOS)
-        self.create_subscription(JointState, "/joint_states", self._on_joint_states, STATE_QOS)
+        self._command_pub = self.create_publisher(JointState, topics.JOINT_COMMANDS, COMMAND_QOS)
+        self._mode_pub = self.create_publisher(
+            String, topics.private(topics.ACTIVE_MODE), LATCHED_QOS)
+        self._gait_pub = self.create_publisher(
+            DiagnosticArray, topics.private(topics.GAIT_STATE), STATE_QOS)
+        self.create_subscription(String, topics.LOCOMOTION_MODE, self._on_mode, LATCHED_QOS)
+        self.create_subscription(Twist, topics.CMD_VEL, self._on_cmd_vel, CMD_VEL_QOS)
+        self.create_subscription(JointState, topics.JOINT_STATES, self._on_joint_states,
+                                 STATE_QOS)
         self.create_service(
-            Trigger, "/planner/request_accelerated_step", self._on_accelerated_step_request
+            Trigger, topics.private(topics.REQUEST_ACCELERATED_STEP),
+            self._on_accelerated_step_request
         )
         self._publish_active_mode(self.planner.active_mode)
         ww = config.locomotion.wheel_walking

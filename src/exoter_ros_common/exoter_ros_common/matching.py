@@ -15,10 +15,12 @@ from rclpy.node import Node
 
 
 def match_logging(node: Node, topic: str) -> SubscriptionEventCallbacks:
-    """Event callbacks for a subscription on ``topic`` that log each new match."""
+    """Event callbacks for a subscription on ``topic`` that log each new match, with the
+    topic's resolved name (namespace and remappings applied: ``/rover1/joint_states``)."""
+    resolved = node.resolve_topic_name(topic)
 
     def on_matched(status: Any) -> None:  # rmw_matched_status_t
         if status.current_count_change > 0:
-            node.get_logger().info(f"matched {topic}: {status.current_count} publisher(s)")
+            node.get_logger().info(f"matched {resolved}: {status.current_count} publisher(s)")
 
     return SubscriptionEventCallbacks(matched=on_matched)

@@ -41,6 +41,7 @@ from sensor_msgs.msg import Imu, JointState
 from exoter_core.config import ConfigError, load_project_config
 from exoter_core.course import load_course
 from exoter_core.sim import CommandError, ExoterSim, SimSettings, SimState, SimulationDiverged
+from exoter_ros_common import topics
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import reliable
 from exoter_sim_node import conversions
@@ -74,12 +75,13 @@ class SimNode(Node):
         self._period = s.control_period_s
         self._state: SimState = self.sim.state()
         self._tick_ns: int | None = None  # lockstep: stamp of the command that releases t
-        self._joint_pub = self.create_publisher(JointState, "/joint_states", STATE_QOS)
-        self._odom_pub = self.create_publisher(Odometry, "/odom", STATE_QOS)
-        self._imu_pub = self.create_publisher(Imu, "/imu", STATE_QOS)
-        self._current_pub = self.create_publisher(JointState, "/motor_currents", STATE_QOS)
-        self._clock_pub = self.create_publisher(Clock, "/clock", CLOCK_QOS)
-        self.create_subscription(JointState, "/joint_commands", self._on_command, COMMAND_QOS)
+        self._joint_pub = self.create_publisher(JointState, topics.JOINT_STATES, STATE_QOS)
+        self._odom_pub = self.create_publisher(Odometry, topics.ODOM, STATE_QOS)
+        self._imu_pub = self.create_publisher(Imu, topics.IMU, STATE_QOS)
+        self._current_pub = self.create_publisher(JointState, topics.MOTOR_CURRENTS, STATE_QOS)
+        self._clock_pub = self.create_publisher(Clock, topics.CLOCK, CLOCK_QOS)
+        self.create_subscription(JointState, topics.JOINT_COMMANDS, self._on_command,
+                                 COMMAND_QOS)
         self.get_logger().info(
             f"terrain {s.terrain}, slope {s.slope_deg} deg, physics {s.physics_rate_hz} Hz, "
             f"publish {s.publish_rate_hz} Hz, real_time_factor {s.real_time_factor}, "

@@ -1,6 +1,6 @@
 """Conversions between ROS 2 messages and the estimator pipeline's inputs / outputs.
 
-The keys of /slip_estimator/estimate are documented in
+The keys of /exoter_slip_estimator/estimate are documented in
 :mod:`exoter_slip_estimator.estimator_node` (:data:`ESTIMATE_KEYS` is their order).
 """
 
@@ -74,7 +74,7 @@ def specific_force_of(msg: Imu) -> tuple[float, float, float]:
 
 
 def gait_sample_of(msg: DiagnosticArray) -> GaitSample:
-    """The mode, body speed and current step of a /planner/gait_state message."""
+    """The mode, body speed and current step of a /exoter_planner/gait_state message."""
     try:
         values = parse_gait_state(msg)
     except KeyError as exc:

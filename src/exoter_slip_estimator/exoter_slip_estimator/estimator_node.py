@@ -4,19 +4,19 @@ Subscribes (all RELIABLE, KEEP_LAST 50, VOLATILE):
   /joint_states        sensor_msgs/JointState  wheel angles and drive torques, walking joints
   /odom                nav_msgs/Odometry       the body pose (the stand-in for visual odometry)
   /imu                 sensor_msgs/Imu         specific force (slope)
-  /planner/gait_state  diagnostic_msgs/DiagnosticArray  active mode, body speed, current step
+  /exoter_planner/gait_state  diagnostic_msgs/DiagnosticArray  active mode, body speed, current step
 Publishes:
-  /slip_estimator/estimate    diagnostic_msgs/DiagnosticArray  every estimate (RELIABLE,
+  /exoter_slip_estimator/estimate    diagnostic_msgs/DiagnosticArray  every estimate (RELIABLE,
                               KEEP_LAST 50): one per tick in normal driving, one per finished
                               accelerated step in wheel walking; nothing in `stop`
-  /slip_estimator/last_valid  the same type: a copy of the last valid estimate (RELIABLE,
+  /exoter_slip_estimator/last_valid  the same type: a copy of the last valid estimate (RELIABLE,
                               TRANSIENT_LOCAL, depth 1: a late joiner such as the mode selector
                               gets it)
 
 Synchronization (:mod:`exoter_slip_estimator.sync`): the messages are grouped by header stamp
 (the simulation stamps /joint_states, /odom and /imu of a tick alike, the planner stamps its
 gait state with the /joint_states stamp it answers). A tick is processed, in stamp order, once
-its /joint_states and /planner/gait_state are there and /odom and /imu are there or known not
+its /joint_states and /exoter_planner/gait_state are there and /odom and /imu are there or known not
 to come; a missing /odom or /imu is passed on as missing, so the estimators report the gap.
 Repeated and older stamps are dropped; a topic going back in time (a restarted simulation)
 restarts the estimator.
@@ -29,7 +29,7 @@ Estimation (:mod:`exoter_core.slip_pipeline` over :mod:`exoter_core.slip_estimat
   emptied and takes no sample for ``settle_s``: meanwhile the estimate is invalid
   ("settling ..."), then valid once the window spans half its length;
 * active mode ``wheel_walking``: each accelerated full step (the planner's
-  ``accelerated_step_every`` or /planner/request_accelerated_step) gives, when it ends, the
+  ``accelerated_step_every`` or /exoter_planner/request_accelerated_step) gives, when it ends, the
   Eq. 20 slip (mean over the stepping legs) corrected by the line of its speed factor k in
   config/slip_correction.yaml (``use_correction``), and the turning radius of Eqs. 21-22 with
   the corrected slip; stamped with the step's end. Without a line for k the estimate is invalid
@@ -45,7 +45,7 @@ step boundary) is invalid. A gait state that cannot be read drops its tick (logg
 never reads the simulation's terrain or soil parameters: only rover.yaml and
 slip_correction.yaml.
 
-/slip_estimator/estimate: a DiagnosticArray (header.stamp = the tick's stamp for normal
+/exoter_slip_estimator/estimate: a DiagnosticArray (header.stamp = the tick's stamp for normal
 driving, the step's end for a step) with one DiagnosticStatus, name ``exoter_slip_estimator``,
 hardware_id ``exoter``, level OK when valid and WARN when not, message = "ok" (or a note, e.g.
 "Eq. 20, uncorrected (use_correction false)") when valid, else the reason, and these KeyValue
@@ -92,6 +92,7 @@ from exoter_core.slip_pipeline import (
     GaitStateError,
     SlipEstimate,
 )
+from exoter_ros_common import topics
 from exoter_ros_common.matching import match_logging
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
@@ -102,10 +103,10 @@ NODE_NAME = "exoter_slip_estimator"
 LOG_THROTTLE_S = 2.0  # wall seconds between repeated warnings of one kind
 FLUSH_PERIOD_S = 0.2  # wall seconds between checks for ticks that waited long enough
 TOPIC_NAMES = {
-    sync.JOINT_STATES: "/joint_states",
-    sync.GAIT_STATE: "/planner/gait_state",
-    sync.ODOM: "/odom",
-    sync.IMU: "/imu",
+    sync.JOINT_STATES: topics.JOINT_STATES,
+    sync.GAIT_STATE: topics.PLANNER_GAIT_STATE,
+    sync.ODOM: topics.ODOM,
+    sync.IMU: topics.IMU,
 }
 TOPIC_TYPES = {
     sync.JOINT_STATES: JointState,
@@ -131,9 +132,9 @@ class SlipEstimatorNode(Node):
         self._logged: dict[tuple[str, str], float] = {}  # wall time a kind was last logged
         self._first_input = True
         self._estimate_pub = self.create_publisher(
-            DiagnosticArray, "/slip_estimator/estimate", ESTIMATE_QOS)
+            DiagnosticArray, topics.private(topics.ESTIMATE), ESTIMATE_QOS)
         self._last_valid_pub = self.create_publisher(
-            DiagnosticArray, "/slip_estimator/last_valid", LATCHED_QOS)
+            DiagnosticArray, topics.private(topics.LAST_VALID), LATCHED_QOS)
         for key, topic in TOPIC_NAMES.items():
             self.create_subscription(
                 TOPIC_TYPES[key], topic, lambda msg, key=key: self._on_input(key, msg),
@@ -145,7 +146,8 @@ class SlipEstimatorNode(Node):
                  "k = " + ", ".join(f"{k:g}" for k in sorted(correction.lines)))
         self.get_logger().info(
             f"normal driving: window {s.nd_window_s} s, settle {s.settle_s} s; "
-            f"step correction lines: {lines}; waiting for /joint_states and /planner/gait_state"
+            f"step correction lines: {lines}; waiting for /joint_states and "
+            f"/exoter_planner/gait_state"
         )
 
     # -- input ------------------------------------------------------------------------------
@@ -180,7 +182,7 @@ class SlipEstimatorNode(Node):
                 tick.get(sync.ODOM), tick.get(sync.IMU))
         except GaitStateError as exc:
             self.get_logger().warning(
-                f"tick {tick.stamp_ns} ns dropped: unreadable /planner/gait_state: {exc}",
+                f"tick {tick.stamp_ns} ns dropped: unreadable /exoter_planner/gait_state: {exc}",
                 throttle_duration_sec=LOG_THROTTLE_S,
             )
             return

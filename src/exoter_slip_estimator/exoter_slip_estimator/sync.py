@@ -1,16 +1,16 @@
 """Synchronizing the estimator's four inputs by header stamp (ROS-free).
 
 The simulation publishes /joint_states, /odom and /imu with the same stamp each tick; the
-planner stamps /planner/gait_state with the /joint_states stamp it answers. Each topic
+planner stamps /exoter_planner/gait_state with the /joint_states stamp it answers. Each topic
 arrives in its own order, so :class:`TickBuffer` collects the messages of a stamp and hands
 the ticks out oldest first:
 
-* a tick is **due** once it has /joint_states and /planner/gait_state and, for /odom and
+* a tick is **due** once it has /joint_states and /exoter_planner/gait_state and, for /odom and
   /imu each, either the message or proof that it will not come: a later stamp already
   arrived on that topic (DDS keeps a writer's order), or ``max_wait_ticks`` newer ticks
   are due too (odometry stopped), or the tick has waited ``max_wait_wall_s`` of wall time
   (the stream stopped). A missing /odom or /imu is then None: the cores report the gap;
-* a tick without /joint_states or /planner/gait_state is **dropped** once the missing one
+* a tick without /joint_states or /exoter_planner/gait_state is **dropped** once the missing one
   cannot come any more (a later stamp arrived on its topic: e.g. the planner rejected that
   joint state and published no gait state for it) or ``max_wait_ticks`` newer ticks are
   due; never for wall time alone (a simulation waiting for the planner to start keeps its

@@ -1,12 +1,12 @@
 """The orchestrating process on the graph: it follows the run and sends the events.
 
-Subscribes to /odom (the simulation time and the rover's pose), /planner/active_mode (the
-mode switches) and /planner/gait_state (the simulation time of each switch: the planner
+Subscribes to /odom (the simulation time and the rover's pose), /exoter_planner/active_mode (the
+mode switches) and /exoter_planner/gait_state (the simulation time of each switch: the planner
 publishes both in the same control step, the gait state stamped with that step's time);
 for the figures and plots, /motor_currents (the ``total`` current and charge),
-/slip_estimator/estimate and /mode_selector/decision (their key/value pairs; empty when the
-node is not in the graph). Publishes /locomotion_mode (latched, as the planner subscribes)
-and /cmd_vel.
+/exoter_slip_estimator/estimate and /exoter_mode_selector/decision (their key/value pairs;
+empty when the node is not in the graph). Publishes /locomotion_mode (latched, as the planner
+subscribes) and /cmd_vel.
 """
 
 from __future__ import annotations
@@ -49,7 +49,7 @@ class StatusSample:
 
 @dataclass(frozen=True)
 class SelectorSwitch:
-    """A /mode_selector/decision with ``switched`` "true"."""
+    """A /exoter_mode_selector/decision with ``switched`` "true"."""
 
     t_ns: int
     mode: str
@@ -63,11 +63,11 @@ class Observer:
     def __init__(self, domain_id: int, name: str = "exoter_run_orchestrator") -> None:
         self.domain_id, self.name = domain_id, name
         self.poses: list[Pose] = []
-        self.active_modes: list[str] = []  # /planner/active_mode messages, in order
+        self.active_modes: list[str] = []  # /exoter_planner/active_mode messages, in order
         self.gait_switches: list[tuple[int, str]] = []  # (stamp, mode) where gait_state changed
         self.currents: list[CurrentSample] = []  # /motor_currents, increasing stamps
-        self.estimates: list[StatusSample] = []  # /slip_estimator/estimate, in arrival order
-        self.decisions: list[StatusSample] = []  # /mode_selector/decision, in arrival order
+        self.estimates: list[StatusSample] = []  # /exoter_slip_estimator/estimate, in arrival order
+        self.decisions: list[StatusSample] = []  # /exoter_mode_selector/decision, in arrival order
         self.selector_switches: list[SelectorSwitch] = []  # the decisions that switched
         self._gait_mode: str | None = None
 
@@ -87,6 +87,7 @@ class Observer:
 
         from exoter_mode_selector.conversions import parse_decision
         from exoter_planner.conversions import parse_gait_state
+        from exoter_ros_common import topics
         from exoter_ros_common.qos import LATCHED_QOS, reliable
         from exoter_ros_common.stamps import stamp_ns
         from exoter_sim_node.conversions import MOTOR_CURRENT_TOTAL
@@ -103,17 +104,17 @@ class Observer:
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
         n = self.node
-        n.create_subscription(Odometry, "/odom", self._on_odom, reliable(ODOM_DEPTH))
-        self._mode_pub = n.create_publisher(String, "/locomotion_mode", LATCHED_QOS)
-        self._cmd_vel_pub = n.create_publisher(Twist, "/cmd_vel", reliable(10))
-        n.create_subscription(String, "/planner/active_mode", self._on_active_mode, LATCHED_QOS)
-        n.create_subscription(DiagnosticArray, "/planner/gait_state", self._on_gait,
+        n.create_subscription(Odometry, topics.ODOM, self._on_odom, reliable(ODOM_DEPTH))
+        self._mode_pub = n.create_publisher(String, topics.LOCOMOTION_MODE, LATCHED_QOS)
+        self._cmd_vel_pub = n.create_publisher(Twist, topics.CMD_VEL, reliable(10))
+        n.create_subscription(String, topics.PLANNER_ACTIVE_MODE, self._on_active_mode, LATCHED_QOS)
+        n.create_subscription(DiagnosticArray, topics.PLANNER_GAIT_STATE, self._on_gait,
                               reliable(ODOM_DEPTH))
-        n.create_subscription(JointState, "/motor_currents", self._on_currents,
+        n.create_subscription(JointState, topics.MOTOR_CURRENTS, self._on_currents,
                               reliable(ODOM_DEPTH))
-        n.create_subscription(DiagnosticArray, "/slip_estimator/estimate", self._on_estimate,
+        n.create_subscription(DiagnosticArray, topics.SLIP_ESTIMATE, self._on_estimate,
                               reliable(ODOM_DEPTH))
-        n.create_subscription(DiagnosticArray, "/mode_selector/decision", self._on_decision,
+        n.create_subscription(DiagnosticArray, topics.MODE_DECISION, self._on_decision,
                               reliable(ODOM_DEPTH))
         return self
 

@@ -24,11 +24,12 @@ import yaml
 
 from exoter_bringup.processes import ParamValue
 from exoter_core.config import ConfigError
+from exoter_ros_common import topics
 
 SIM_NODE = "exoter_sim_node"
-PLANNER_NODE = "exoter_planner"
-SLIP_ESTIMATOR_NODE = "exoter_slip_estimator"
-MODE_SELECTOR_NODE = "exoter_mode_selector"
+PLANNER_NODE = topics.PLANNER_NODE
+SLIP_ESTIMATOR_NODE = topics.SLIP_ESTIMATOR_NODE
+MODE_SELECTOR_NODE = topics.MODE_SELECTOR_NODE
 BUILTIN_PARAMETERS: dict[str, ParamValue] = {"use_sim_time": False}
 
 
@@ -62,35 +63,43 @@ class NodeSpec:
     matches: tuple[str, ...] = ()
 
 
+def _root(*names: str) -> tuple[str, ...]:
+    """The absolute names of a run's topics: a scenario runs one rover, in the root
+    namespace."""
+    return tuple(topics.absolute(n) for n in names)
+
+
 NODES: dict[str, NodeSpec] = {
     spec.name: spec
     for spec in (
         NodeSpec(
             SLIP_ESTIMATOR_NODE, "exoter_slip_estimator", "exoter_slip_estimator",
             "exoter_slip_estimator.yaml",
-            up_topics=("/slip_estimator/estimate", "/slip_estimator/last_valid"),
+            up_topics=_root(topics.SLIP_ESTIMATE, topics.SLIP_LAST_VALID),
             defaults={"use_sim_time": True},
-            matches=("/joint_states", "/odom", "/imu", "/planner/gait_state"),
+            matches=_root(topics.JOINT_STATES, topics.ODOM, topics.IMU,
+                          topics.PLANNER_GAIT_STATE),
         ),
         # a listener (it commands /locomotion_mode, latched): up before the sim, so it hears
         # the run from t = 0 and the planner gets its mode when it starts
         NodeSpec(
             MODE_SELECTOR_NODE, "exoter_mode_selector", "exoter_mode_selector",
             "exoter_mode_selector.yaml",
-            up_topics=("/locomotion_mode", "/mode_selector/decision"),
+            up_topics=_root(topics.LOCOMOTION_MODE, topics.MODE_DECISION),
             defaults={"use_sim_time": True},
-            matches=("/slip_estimator/estimate", "/planner/active_mode", "/odom"),
+            matches=_root(topics.SLIP_ESTIMATE, topics.PLANNER_ACTIVE_MODE, topics.ODOM),
         ),
         NodeSpec(
             PLANNER_NODE, "exoter_planner", "exoter_planner", "exoter_planner.yaml",
-            up_topics=("/joint_commands", "/planner/active_mode", "/planner/gait_state"),
+            up_topics=_root(topics.JOINT_COMMANDS, topics.PLANNER_ACTIVE_MODE,
+                            topics.PLANNER_GAIT_STATE),
             defaults={"use_sim_time": True},
             drives_sim=True,
             event_params={"mode": "initial_mode", "speed_mps": "planned_speed_mps"},
         ),
         NodeSpec(
             SIM_NODE, "exoter_sim_node", "exoter_sim_node", "exoter_sim_node.yaml",
-            up_topics=("/clock", "/joint_states", "/odom", "/imu"),
+            up_topics=_root(topics.CLOCK, topics.JOINT_STATES, topics.ODOM, topics.IMU),
             # deterministic and as fast as possible (the sim is the clock: no use_sim_time)
             defaults={"lockstep": True, "real_time_factor": 0.0},
         ),

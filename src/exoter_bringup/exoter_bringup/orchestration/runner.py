@@ -278,7 +278,7 @@ class _Run:
             self._wait_for_matches(obs, [NODES[n] for n in sc.nodes])
             if any(spec.name == PLANNER_NODE for spec in drivers):
                 self._wait_for(obs, PLANNER_NODE, lambda: bool(obs.active_modes),
-                               f"no /planner/active_mode from {PLANNER_NODE} reached this "
+                               f"no /exoter_planner/active_mode from {PLANNER_NODE} reached this "
                                "process")
             for event in at_zero:
                 self._send(obs, event, wait_for_listener=bool(drivers or listeners))

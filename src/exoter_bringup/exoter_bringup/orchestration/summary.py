@@ -2,8 +2,8 @@
 
 For plots a :class:`RunResult` keeps what the run's observer heard within the run (up to
 the end of the run, ``duration_s`` or the stop condition): ``poses`` (/odom), ``currents``
-(/motor_currents total current and charge), ``estimates`` (/slip_estimator/estimate),
-``decisions`` and ``selector_switches`` (/mode_selector/decision), ``mode_timeline`` (the
+(/motor_currents total current and charge), ``estimates`` (/exoter_slip_estimator/estimate),
+``decisions`` and ``selector_switches`` (/exoter_mode_selector/decision), ``mode_timeline`` (the
 planner's active mode from t = 0 on) and, after a run with baselines, ``baselines`` (mode ->
 the baseline's RunResult).
 """
@@ -205,9 +205,9 @@ class RunResult:
 
 def mode_switches(active_modes: list[str], gait_switches: list[tuple[int, str]],
                   end_ns: int) -> tuple[str | None, list[ModeSwitch]]:
-    """The initial mode and the switches seen on /planner/active_mode up to ``end_ns``.
+    """The initial mode and the switches seen on /exoter_planner/active_mode up to ``end_ns``.
 
-    Each switch is timed by the first /planner/gait_state (stamped with the planner's step)
+    Each switch is timed by the first /exoter_planner/gait_state (stamped with the planner's step)
     that reports the new mode; the planner publishes both in the same step.
     """
     if not active_modes:

@@ -67,7 +67,7 @@ def bench_sim(config: ProjectConfig, duration: float, physics_rate: float, terra
 GRAPH_WARMUP_S = 1.0  # sim seconds before the measurement: wheel walking engaged
 GRAPH_STALL_S = 30.0  # wall seconds without sim progress: the graph is stuck
 SIM_TOPICS_PER_TICK = 4  # /clock, /joint_states, /odom, /imu
-PLANNER_TOPICS_PER_TICK = 2  # /joint_commands, /planner/gait_state
+PLANNER_TOPICS_PER_TICK = 2  # /joint_commands, /exoter_planner/gait_state
 
 
 class _GraphObserver:
@@ -83,6 +83,7 @@ class _GraphObserver:
         from sensor_msgs.msg import JointState
         from std_msgs.msg import String
 
+        from exoter_ros_common import topics
         from exoter_ros_common.qos import LATCHED_QOS, reliable
         from exoter_ros_common.stamps import stamp_ns
 
@@ -98,11 +99,11 @@ class _GraphObserver:
         self._stamp_ns = stamp_ns
         n = self.node
         # the clock only as the latest time (best effort, depth 1: cheap); every command
-        n.create_subscription(Clock, "/clock", self._on_clock, QoSProfile(
+        n.create_subscription(Clock, topics.CLOCK, self._on_clock, QoSProfile(
             history=HistoryPolicy.KEEP_LAST, depth=1, reliability=ReliabilityPolicy.BEST_EFFORT))
-        n.create_subscription(JointState, "/joint_commands", self._on_command, reliable(1000))
-        n.create_subscription(String, "/planner/active_mode", self._on_mode, LATCHED_QOS)
-        n.create_publisher(String, "/locomotion_mode", LATCHED_QOS).publish(String(data=mode))
+        n.create_subscription(JointState, topics.JOINT_COMMANDS, self._on_command, reliable(1000))
+        n.create_subscription(String, topics.PLANNER_ACTIVE_MODE, self._on_mode, LATCHED_QOS)
+        n.create_publisher(String, topics.LOCOMOTION_MODE, LATCHED_QOS).publish(String(data=mode))
 
     def _on_clock(self, msg: Any) -> None:  # rosgraph_msgs/Clock
         self.sim_ns = max(self.sim_ns, self._stamp_ns(msg.clock))

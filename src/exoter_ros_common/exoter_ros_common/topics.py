@@ -1,0 +1,80 @@
+"""The topic and service names of the ExoTeR graph, in one place (the graph's contract).
+
+Every name is relative, so a namespace moves a whole rover (``-r __ns:=/rover1``, or the
+launch files' ``namespace`` argument): ``joint_states`` is ``/rover1/joint_states``. What a
+node publishes about itself is private to it: the planner publishes ``~/gait_state``, which
+resolves to ``<namespace>/exoter_planner/gait_state``; the other nodes subscribe to that
+resolved name relative to their namespace (:data:`PLANNER_GAIT_STATE`);
+``tests/test_namespaces_graph.py`` checks that each private name and its relative counterpart
+resolve alike.
+
+``/clock`` is the exception: rclpy's time source listens on the absolute ``/clock``, as every
+ROS 2 tool does. Several rovers in one domain each remap it into their namespace (``-r
+/clock:=/rover1/clock``, :func:`namespace_remaps`), as multi-robot
+set-ups do.
+"""
+
+from __future__ import annotations
+
+PLANNER_NODE = "exoter_planner"
+SLIP_ESTIMATOR_NODE = "exoter_slip_estimator"
+MODE_SELECTOR_NODE = "exoter_mode_selector"
+
+CLOCK = "/clock"
+
+# the simulation (the rover's sensors and drives)
+JOINT_STATES = "joint_states"
+ODOM = "odom"
+IMU = "imu"
+MOTOR_CURRENTS = "motor_currents"
+JOINT_COMMANDS = "joint_commands"
+
+# the locomotion requests (the mode selector or a user -> the planner)
+LOCOMOTION_MODE = "locomotion_mode"
+CMD_VEL = "cmd_vel"
+
+# the planner's own: published as "~/<name>", read by the others as "exoter_planner/<name>"
+ACTIVE_MODE = "active_mode"
+GAIT_STATE = "gait_state"
+REQUEST_ACCELERATED_STEP = "request_accelerated_step"  # a service
+# the slip estimator's own
+ESTIMATE = "estimate"
+LAST_VALID = "last_valid"
+# the mode selector's own
+DECISION = "decision"
+
+
+def private(name: str) -> str:
+    """``~/<name>``: the name as the node that owns it creates it."""
+    return f"~/{name}"
+
+
+def of_node(node: str, name: str) -> str:
+    """``<node>/<name>``: a node's private name as the other nodes of its namespace use it."""
+    return f"{node}/{name}"
+
+
+PLANNER_ACTIVE_MODE = of_node(PLANNER_NODE, ACTIVE_MODE)
+PLANNER_GAIT_STATE = of_node(PLANNER_NODE, GAIT_STATE)
+PLANNER_REQUEST_ACCELERATED_STEP = of_node(PLANNER_NODE, REQUEST_ACCELERATED_STEP)
+SLIP_ESTIMATE = of_node(SLIP_ESTIMATOR_NODE, ESTIMATE)
+SLIP_LAST_VALID = of_node(SLIP_ESTIMATOR_NODE, LAST_VALID)
+MODE_DECISION = of_node(MODE_SELECTOR_NODE, DECISION)
+
+
+def absolute(name: str, namespace: str = "") -> str:
+    """The absolute name of a relative ``name`` in ``namespace`` ('' or '/' = the root), as
+    rcl resolves it for a node there (absolute names are returned unchanged)."""
+    if name.startswith("/"):
+        return name
+    ns = namespace.strip("/")
+    return f"/{ns}/{name}" if ns else f"/{name}"
+
+
+def namespace_remaps(namespace: str) -> dict[str, str]:
+    """The remappings that move a node into ``namespace`` with that namespace's own clock
+    (``__ns`` and ``/clock``); none for the root namespace."""
+    ns = namespace.strip("/")
+    if not ns:
+        return {}
+    return {"__ns": f"/{ns}", CLOCK: f"/{ns}/clock"}

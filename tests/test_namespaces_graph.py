@@ -1,0 +1,126 @@
+"""Two rovers in one ROS domain: a sim + planner pair under /rover1 and one under /rover2,
+each with its /clock remapped into its namespace (as multi-robot set-ups do). Every topic
+name of the nodes is relative, so the namespace moves the whole rover: no crosstalk, and
+one recorder in the root namespace records both."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from nav_msgs.msg import Odometry
+from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+from ros_helpers import TestNode
+
+from exoter_bag.storage.reader import open_bag
+from exoter_bringup.recorder_process import start_recorder, wait_matched
+from exoter_ros_common import topics
+
+pytestmark = [pytest.mark.graph, pytest.mark.timeout(180)]
+
+ROVERS = {"rover1": 1, "rover2": 6}  # namespace -> terrain (firm ground vs loose sand)
+SIM_S = 3.0
+READER_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1000,
+                        reliability=ReliabilityPolicy.RELIABLE)
+ROVER_TOPICS = (topics.CLOCK, topics.JOINT_STATES, topics.ODOM, topics.IMU,
+                topics.MOTOR_CURRENTS, topics.JOINT_COMMANDS, topics.PLANNER_GAIT_STATE,
+                topics.PLANNER_ACTIVE_MODE)
+
+
+def names_in(namespace: str) -> list[str]:
+    """The absolute names of a rover's topics (its /clock remapped into its namespace)."""
+    return [topics.absolute(t.lstrip("/"), namespace) for t in ROVER_TOPICS]
+
+
+def test_the_namespace_remap_rules() -> None:
+    assert topics.namespace_remaps("") == {}
+    assert topics.namespace_remaps("/rover1") == {"__ns": "/rover1", "/clock": "/rover1/clock"}
+    assert topics.absolute(topics.PLANNER_GAIT_STATE, "rover1") == (
+        "/rover1/exoter_planner/gait_state")
+    assert topics.absolute(topics.CLOCK, "rover1") == "/clock"
+
+
+@pytest.mark.parametrize(("owner", "name", "as_others_see_it"), [
+    (topics.PLANNER_NODE, topics.ACTIVE_MODE, topics.PLANNER_ACTIVE_MODE),
+    (topics.PLANNER_NODE, topics.GAIT_STATE, topics.PLANNER_GAIT_STATE),
+    (topics.PLANNER_NODE, topics.REQUEST_ACCELERATED_STEP,
+     topics.PLANNER_REQUEST_ACCELERATED_STEP),
+    (topics.SLIP_ESTIMATOR_NODE, topics.ESTIMATE, topics.SLIP_ESTIMATE),
+    (topics.SLIP_ESTIMATOR_NODE, topics.LAST_VALID, topics.SLIP_LAST_VALID),
+    (topics.MODE_SELECTOR_NODE, topics.DECISION, topics.MODE_DECISION),
+])
+def test_private_names_resolve_as_the_others_use_them(
+        ros_domain_id: int, owner: str, name: str, as_others_see_it: str) -> None:
+    import rclpy
+
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=ros_domain_id)
+    try:
+        own = rclpy.create_node(owner, namespace="/rover1", context=context)
+        other = rclpy.create_node("someone_else", namespace="/rover1", context=context)
+        resolved = own.resolve_topic_name(topics.private(name))
+        assert resolved == other.resolve_topic_name(as_others_see_it)
+        assert resolved == topics.absolute(as_others_see_it, "/rover1")
+    finally:
+        context.shutdown()
+
+
+def test_two_rovers_share_a_domain(start_node, ros_domain_id: int, tmp_path: Path) -> None:
+    bag_dir = tmp_path / "bag"
+    recorder = start_recorder(bag_dir, ros_domain_id, tmp_path / "recorder.log",
+                              time_source="wall")
+    sims = {}
+    try:
+        with TestNode("two_rover_observer", ros_domain_id) as observer:
+            odom: dict[str, list[Odometry]] = {ns: [] for ns in ROVERS}
+            for ns in ROVERS:
+                observer.node.create_subscription(
+                    Odometry, f"/{ns}/odom", odom[ns].append, READER_QOS)
+            for ns, terrain in ROVERS.items():
+                sims[ns] = start_node("exoter_sim_node", {
+                    "terrain": terrain, "lockstep": True, "real_time_factor": 0.0},
+                    remaps=topics.namespace_remaps(ns))
+            # Each sim holds t = 0 until its own planner answers: the recorder hears both
+            # from the start.
+            wait_matched(recorder, [f"/{ns}/joint_states" for ns in ROVERS]
+                         + [f"/{ns}/clock" for ns in ROVERS])
+            for ns in ROVERS:
+                start_node("exoter_planner", {"use_sim_time": True},
+                           remaps=topics.namespace_remaps(ns))
+            end_ns = int(SIM_S * 1e9)
+
+            def stamp(m: Odometry) -> int:
+                return m.header.stamp.sec * 1_000_000_000 + m.header.stamp.nanosec
+
+            observer.spin_until(
+                lambda: all(odom[ns] and stamp(odom[ns][-1]) >= end_ns for ns in ROVERS),
+                120.0, f"both rovers at {SIM_S} s of their own simulated time")
+            n = observer.node
+            for ns in ROVERS:
+                for name in names_in(ns):
+                    pubs = n.get_publishers_info_by_topic(name)
+                    assert [p.node_namespace for p in pubs] == [f"/{ns}"], (
+                        f"{name}: one publisher, the rover's own")
+                    # its readers: the rover's own nodes, and the recorder and this observer
+                    # in the root namespace
+                    readers = {s.node_namespace for s in n.get_subscriptions_info_by_topic(name)}
+                    assert readers <= {f"/{ns}", "/"}, (name, readers)
+            # nothing in the root namespace but the recorder and this observer
+            assert n.count_publishers("/clock") == 0
+            assert n.count_publishers("/joint_states") == 0
+            assert n.count_publishers("/joint_commands") == 0
+            # Each sim ran its own ground: firm terrain 1 goes farther than loose terrain 6.
+            x = {ns: odom[ns][-1].pose.pose.position.x - odom[ns][0].pose.pose.position.x
+                 for ns in ROVERS}
+            assert x["rover1"] > x["rover2"] > 0.0, x
+    finally:
+        for proc in sims.values():
+            proc.stop()
+        assert recorder.stop() == 0, recorder.output()
+    with open_bag(bag_dir) as bag:
+        recorded = set(bag.topic_names())
+        counts = {t.name: t.message_count for t in bag.metadata.topics}
+    for ns in ROVERS:
+        for name in names_in(ns):
+            assert name in recorded, f"{name} not recorded: {sorted(recorded)}"
+            assert counts[name] > 0, name
