@@ -9,8 +9,10 @@ from pathlib import Path
 
 import pytest
 
+from exoter_ros_common.environment import keep_dds_on_loopback
+
 # Every test process, and every process it starts, keeps DDS traffic on loopback.
-os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+keep_dds_on_loopback()
 os.environ.setdefault("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
 # rclpy's per-process log files go to a scratch folder, not ~/.ros/log.
 os.environ.setdefault("ROS_LOG_DIR", tempfile.mkdtemp(prefix="exoter-ros-log-"))

@@ -30,6 +30,8 @@ from collections.abc import Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import IO
 
+from exoter_ros_common.environment import keep_dds_on_loopback
+
 ParamValue = bool | int | float | str | Sequence[bool | int | float | str]
 
 DOMAIN_ID_MIN = 1
@@ -74,7 +76,7 @@ def ros_env() -> dict[str, str]:
                 key, _, value = item.decode(errors="replace").partition("=")
                 env[key] = value
     env.pop("ROS_DOMAIN_ID", None)
-    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    keep_dds_on_loopback(env)
     return env
 
 
@@ -232,7 +234,7 @@ def start_ros2_run(
     exe = executable_path(package, executable)
     env = dict(ros_env())
     env["ROS_DOMAIN_ID"] = str(domain_id)
-    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    keep_dds_on_loopback(env)
     # log lines reach the log at once: the orchestration waits for some of them
     env.setdefault("RCUTILS_LOGGING_BUFFERED_STREAM", "0")
     env.update(extra_env or {})

@@ -20,6 +20,7 @@ import numpy as np
 from exoter_bringup.processes import lease_domain_id, start_ros2_run
 from exoter_cli.report import print_run_report, run_report
 from exoter_core.config import ProjectConfig
+from exoter_ros_common.graph_client import GraphClient
 
 STARTUP_TIMEOUT_S = 60.0
 STALL_TIMEOUT_S = 30.0  # wall seconds without a new state: the graph is stuck
@@ -123,9 +124,7 @@ class _Observer:
         self.currents: dict[int, tuple[float, float]] = {}  # total current, total charge
 
     def __enter__(self) -> _Observer:
-        import rclpy
         from nav_msgs.msg import Odometry
-        from rclpy.executors import SingleThreadedExecutor
         from sensor_msgs.msg import JointState
         from std_msgs.msg import String
 
@@ -135,11 +134,8 @@ class _Observer:
         from exoter_sim_node.conversions import MOTOR_CURRENT_TOTAL
 
         self._stamp_ns, self._total = stamp_ns, MOTOR_CURRENT_TOTAL
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context, domain_id=self.domain_id)
-        self.node = rclpy.create_node("exoter_sim_demo_observer", context=self.context)
-        self.executor = SingleThreadedExecutor(context=self.context)
-        self.executor.add_node(self.node)
+        self.client = GraphClient("exoter_sim_over_dds_observer", self.domain_id)
+        self.node = self.client.node
         qos = reliable(50)
         self.node.create_subscription(Odometry, topics.ODOM, self._on_odom, qos)
         self.node.create_subscription(JointState, topics.JOINT_STATES, self._on_joints, qos)
@@ -149,9 +145,7 @@ class _Observer:
         return self
 
     def __exit__(self, *exc: object) -> None:
-        self.executor.shutdown()
-        self.node.destroy_node()
-        self.context.shutdown()
+        self.client.close()
 
     def _stamp(self, msg) -> int:
         return self._stamp_ns(msg.header.stamp)
@@ -173,7 +167,7 @@ class _Observer:
         """Spin until ``done()``; GraphFailure if a node exits or nothing new arrives."""
         last_progress, last_count = time.monotonic(), len(self.odom)
         while not (self.odom and done()):
-            self.executor.spin_once(timeout_sec=0.05)
+            self.client.spin_once()
             for proc in processes:
                 if proc.poll() is not None:
                     raise GraphFailure(f"{Path(proc.args[0]).name} exited with code "

@@ -19,7 +19,6 @@ take seconds, e.g. while a killed process's participant is still remembered by t
 
 from __future__ import annotations
 
-import os
 import signal
 import time
 from collections.abc import Iterator
@@ -31,6 +30,7 @@ from exoter_bag.storage import qos as qos_mod
 from exoter_bag.storage.errors import BagError
 from exoter_bag.storage.reader import Bag, open_bag
 from exoter_bag.transport.ros_io import CLOCK_TOPIC, message_class
+from exoter_ros_common.graph_client import GraphClient
 
 VOLATILE_DEPTH = 100
 LATCHED_DEPTH = 1
@@ -86,17 +86,12 @@ class _Publishers:
     """This process's rclpy node with one publisher per replayed topic (+ /clock)."""
 
     def __init__(self, bag: Bag, topics: list[str], opts: ReplayOptions) -> None:
-        import rclpy
         from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
-        from rclpy.signals import SignalHandlerOptions
         from rosgraph_msgs.msg import Clock
 
-        os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
-        self.context = rclpy.Context()
-        kwargs = {} if opts.domain_id is None else {"domain_id": opts.domain_id}
-        rclpy.init(context=self.context, signal_handler_options=SignalHandlerOptions.NO,
-                   **kwargs)
-        self.node = rclpy.create_node("exoter_replay", context=self.context)
+        # this process handles SIGINT and SIGTERM itself (a clean stop between messages)
+        self.client = GraphClient("exoter_replay", opts.domain_id, signal_handlers=False)
+        self.node = self.client.node
         self.pubs: dict[str, Any] = {}
         self.skipped: list[str] = []
         for topic in topics:
@@ -131,9 +126,7 @@ class _Publishers:
                 pub.wait_for_all_acked(Duration(seconds=ACK_TIMEOUT_S))
 
     def close(self) -> None:
-        self.node.destroy_node()
-        if self.context.ok():
-            self.context.shutdown()
+        self.client.close()
 
 
 def _sleep_until(due: float, stop: list[int]) -> None:

@@ -11,8 +11,6 @@ subscribes) and /cmd_vel.
 
 from __future__ import annotations
 
-import os
-import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -58,7 +56,8 @@ class SelectorSwitch:
 
 
 class Observer:
-    """An rclpy node in its own context on ``domain_id``; use as a context manager."""
+    """This process on the run's graph (a :class:`GraphClient` on ``domain_id``); use as a
+    context manager."""
 
     def __init__(self, domain_id: int, name: str = "exoter_run_orchestrator") -> None:
         self.domain_id, self.name = domain_id, name
@@ -77,33 +76,27 @@ class Observer:
         return self.poses[-1].t_ns if self.poses else -1
 
     def __enter__(self) -> Observer:
-        import rclpy
         from diagnostic_msgs.msg import DiagnosticArray
         from geometry_msgs.msg import Twist
         from nav_msgs.msg import Odometry
-        from rclpy.executors import SingleThreadedExecutor
         from sensor_msgs.msg import JointState
         from std_msgs.msg import String
 
         from exoter_mode_selector.conversions import parse_decision
         from exoter_planner.conversions import parse_gait_state
         from exoter_ros_common import topics
+        from exoter_ros_common.graph_client import GraphClient
         from exoter_ros_common.qos import LATCHED_QOS, reliable
         from exoter_ros_common.stamps import stamp_ns
         from exoter_sim_node.conversions import MOTOR_CURRENT_TOTAL
         from exoter_slip_estimator.conversions import parse_estimate
 
-        os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
         self._string, self._twist = String, Twist
         self._stamp_ns, self._total = stamp_ns, MOTOR_CURRENT_TOTAL
         self._parse_gait, self._parse_estimate, self._parse_decision = (
             parse_gait_state, parse_estimate, parse_decision)
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context, domain_id=self.domain_id)
-        self.node = rclpy.create_node(self.name, context=self.context)
-        self.executor = SingleThreadedExecutor(context=self.context)
-        self.executor.add_node(self.node)
-        n = self.node
+        self.client = GraphClient(self.name, self.domain_id)
+        self.node = n = self.client.node
         n.create_subscription(Odometry, topics.ODOM, self._on_odom, reliable(ODOM_DEPTH))
         self._mode_pub = n.create_publisher(String, topics.LOCOMOTION_MODE, LATCHED_QOS)
         self._cmd_vel_pub = n.create_publisher(Twist, topics.CMD_VEL, reliable(10))
@@ -119,13 +112,10 @@ class Observer:
         return self
 
     def __exit__(self, *exc: object) -> None:
-        self.executor.shutdown()
-        self.node.destroy_node()
-        if self.context.ok():
-            self.context.shutdown()
+        self.client.close()
 
     def spin_once(self, timeout: float = 0.02) -> None:
-        self.executor.spin_once(timeout_sec=timeout)
+        self.client.spin_once(timeout)
 
     # -- the graph -----------------------------------------------------------------------
     def missing(self, spec: NodeSpec) -> list[str]:
@@ -142,9 +132,7 @@ class Observer:
 
     def foreign_nodes(self, settle_s: float) -> list[str]:
         """Nodes of other processes on this domain, after ``settle_s`` of discovery."""
-        deadline = time.monotonic() + settle_s
-        while time.monotonic() < deadline:
-            self.spin_once(0.05)
+        self.client.spin_for(settle_s)
         return sorted(f"{ns.rstrip('/')}/{name}" for name, ns
                       in self.node.get_node_names_and_namespaces() if name != self.name)
 

@@ -24,6 +24,7 @@ from exoter_bringup.processes import NodeProcess, lease_domain_id, start_ros2_ru
 from exoter_cli.bench.sim_and_graph import machine_description
 from exoter_core.config import ProjectConfig
 from exoter_core.rover_model import joint_sets
+from exoter_ros_common.graph_client import GraphClient
 
 TOPICS = ("/joint_states", "/odom")
 SETTLE_S = 0.5  # wall seconds between matching and the first measured message
@@ -49,15 +50,12 @@ class _Publisher:
     """This process's node: the two synthetic publishers."""
 
     def __init__(self, domain_id: int, joint_names: tuple[str, ...]) -> None:
-        import rclpy
         from nav_msgs.msg import Odometry
         from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
         from sensor_msgs.msg import JointState
 
-        os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context, domain_id=domain_id)
-        self.node = rclpy.create_node("exoter_bench_record", context=self.context)
+        self.client = GraphClient("exoter_bench_record", domain_id)
+        self.node = self.client.node
         qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10,
                          reliability=ReliabilityPolicy.RELIABLE)
         self.joint_pub = self.node.create_publisher(JointState, TOPICS[0], qos)
@@ -87,9 +85,7 @@ class _Publisher:
         self.published[TOPICS[1]] += 1
 
     def close(self) -> None:
-        self.node.destroy_node()
-        if self.context.ok():
-            self.context.shutdown()
+        self.client.close()
 
 
 def _wait(what: str, done: Any, recorder: NodeProcess, timeout: float) -> None:

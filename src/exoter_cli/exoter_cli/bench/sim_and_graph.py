@@ -13,6 +13,7 @@ from typing import Any
 
 from exoter_bringup.processes import NodeProcess, lease_domain_id, start_ros2_run
 from exoter_core.config import ProjectConfig
+from exoter_ros_common.graph_client import GraphClient
 
 
 def machine_description() -> str:
@@ -76,8 +77,6 @@ class _GraphObserver:
     """
 
     def __init__(self, domain_id: int, mode: str) -> None:
-        import rclpy
-        from rclpy.executors import SingleThreadedExecutor
         from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
         from rosgraph_msgs.msg import Clock
         from sensor_msgs.msg import JointState
@@ -87,12 +86,8 @@ class _GraphObserver:
         from exoter_ros_common.qos import LATCHED_QOS, reliable
         from exoter_ros_common.stamps import stamp_ns
 
-        os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context, domain_id=domain_id)
-        self.node = rclpy.create_node("exoter_bench_graph", context=self.context)
-        self.executor = SingleThreadedExecutor(context=self.context)
-        self.executor.add_node(self.node)
+        self.client = GraphClient("exoter_bench_graph", domain_id)
+        self.node = self.client.node
         self.sim_ns = -1
         self.command_stamps: list[int] = []
         self.active_mode = ""
@@ -123,7 +118,7 @@ class _GraphObserver:
         ``timeout`` wall seconds."""
         last, last_wall = self.sim_ns, time.monotonic()
         while not done():
-            self.executor.spin_once(timeout_sec=0.05)
+            self.client.spin_once()
             for proc in processes:
                 if proc.poll() is not None:
                     raise RuntimeError(f"{Path(proc.args[0]).name} exited with code "
@@ -135,10 +130,7 @@ class _GraphObserver:
                                    f"(sim time {max(self.sim_ns, 0) * 1e-9:.2f} s)")
 
     def close(self) -> None:
-        self.executor.shutdown()
-        self.node.destroy_node()
-        if self.context.ok():
-            self.context.shutdown()
+        self.client.close()
 
 
 def bench_graph(config: ProjectConfig, duration: float, physics_rate: float, terrain: int,
