@@ -9,6 +9,7 @@ VENV := .venv
 # Stamps live inside what they stand for: deleting .venv or ros_ws/install redoes that step.
 STAMP_REQ := $(VENV)/.stamp-requirements
 STAMP_EDIT := $(VENV)/.stamp-editable
+STAMP_CMAKE := $(VENV)/.stamp-cmake-paths
 STAMP_COLCON := ros_ws/install/.stamp-colcon
 ROS_ENV := scripts/ros_env.sh
 PIP := $(VENV)/bin/pip
@@ -17,6 +18,11 @@ PIP := $(VENV)/bin/pip
 PKG_DIRS := $(patsubst %/setup.py,%,$(wildcard src/*/setup.py))
 PKG_FILES := $(wildcard $(addsuffix /setup.py,$(PKG_DIRS)) $(addsuffix /setup.cfg,$(PKG_DIRS)) \
 	$(addsuffix /package.xml,$(PKG_DIRS)) $(addsuffix /resource/*,$(PKG_DIRS)))
+# The ament_cmake interface package(s) under src/ (CMakeLists.txt, package.xml, msg files):
+# built by the same colcon build, against the venv's ROS wheels (DESIGN.md section 3).
+MSG_DIRS := $(patsubst %/CMakeLists.txt,%,$(wildcard src/*/CMakeLists.txt))
+MSG_FILES := $(wildcard $(addsuffix /CMakeLists.txt,$(MSG_DIRS)) $(addsuffix /package.xml,$(MSG_DIRS)) \
+	$(addsuffix /msg/*.msg,$(MSG_DIRS)))
 # exoter_core installs every YAML file under config/ (data_files, symlinked): a new or removed
 # file needs a rebuild, an edited one does not. CONFIG_LIST changes only with the set of names.
 CONFIG_FILES := $(shell find config -name '*.yaml' -o -name '*.yml' 2>/dev/null | sort)
@@ -49,18 +55,26 @@ $(STAMP_EDIT): $(STAMP_REQ) $(PKG_FILES)
 		--use-pep517 $(addprefix -e ,$(PKG_DIRS))
 	@touch $@
 
+# The wheels' exported CMake targets name the wheel builder's Python and numpy include
+# folders; rewrite them to this venv's once per install (a reinstall restores them).
+$(STAMP_CMAKE): $(STAMP_REQ) scripts/patch_cmake_paths.py
+	$(VENV)/bin/python scripts/patch_cmake_paths.py
+	@touch $@
+
 $(CONFIG_LIST): FORCE
 	@mkdir -p $(@D)
 	@echo '$(CONFIG_FILES)' | cmp -s - $@ || echo '$(CONFIG_FILES)' > $@
 
 # --symlink-install: Python sources and config files are symlinked, so edits need no rebuild;
-# package files (setup.py, ...) or a new config file do. Built with the venv's colcon and python
-# (the scripts' shebang), not with a previously sourced workspace.
-$(STAMP_COLCON): $(STAMP_EDIT) $(PKG_FILES) $(CONFIG_LIST)
+# package files (setup.py, ...), a message file or a new config file do. Built with the venv's
+# colcon and python (the scripts' shebang), not with a previously sourced workspace; the venv is
+# the only ament/CMake prefix (the interface package finds rosidl and its typesupports there).
+$(STAMP_COLCON): $(STAMP_EDIT) $(STAMP_CMAKE) $(PKG_FILES) $(MSG_FILES) $(CONFIG_LIST)
 	@# colcon leaves symlinks to removed sources behind: drop the dangling ones first
 	@find ros_ws/build ros_ws/install ros_ws/config -xtype l -delete 2>/dev/null || true
-	cd ros_ws && env -u AMENT_PREFIX_PATH -u COLCON_PREFIX_PATH -u CMAKE_PREFIX_PATH \
-		PATH="$(CURDIR)/$(VENV)/bin:$$PATH" \
+	cd ros_ws && env -u COLCON_PREFIX_PATH -u PYTHONPATH -u LD_LIBRARY_PATH \
+		AMENT_PREFIX_PATH="$(CURDIR)/$(VENV)" CMAKE_PREFIX_PATH="$(CURDIR)/$(VENV)" \
+		VIRTUAL_ENV="$(CURDIR)/$(VENV)" PATH="$(CURDIR)/$(VENV)/bin:$$PATH" \
 		colcon --log-base log build --symlink-install --event-handlers console_cohesion- summary-
 	@touch $@
 
