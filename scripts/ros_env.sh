@@ -7,7 +7,9 @@
 # - AMENT_PREFIX_PATH includes the venv prefix (the PyPI ROS wheels lay it out as an
 #   ament prefix; ament_index_python raises when AMENT_PREFIX_PATH is unset),
 # - the colcon workspace ros_ws/install sourced when it exists, so executables are
-#   found under ros_ws/install/<pkg>/lib/<pkg>/ as `ros2 run` finds them.
+#   found under ros_ws/install/<pkg>/lib/<pkg>/ as `ros2 run` finds them; its setup also
+#   puts the interface package exoter_msgs (ament_cmake) on PYTHONPATH (its Python classes)
+#   and LD_LIBRARY_PATH (its typesupport libraries) and on AMENT_PREFIX_PATH (its .msg files).
 # ROS_DOMAIN_ID is passed through (tests set their own per test).
 set -eo pipefail
 
@@ -34,6 +36,16 @@ if [[ -f "$repo_root/ros_ws/install/setup.bash" ]]; then
   # colcon's setup scripts reference unset variables; source them without -u.
   # shellcheck disable=SC1091
   COLCON_TRACE= . "$repo_root/ros_ws/install/setup.bash"
+  # ament's library_path hook leaves a trailing ':' when LD_LIBRARY_PATH was empty, and an
+  # empty entry means the current directory: drop empty entries.
+  for _var in LD_LIBRARY_PATH PYTHONPATH; do
+    _val="${!_var:-}"
+    while [[ "$_val" == *::* ]]; do _val="${_val//::/:}"; done
+    _val="${_val#:}"
+    _val="${_val%:}"
+    if [[ -n "$_val" ]]; then export "$_var=$_val"; else unset "$_var"; fi
+  done
+  unset _var _val
 fi
 
 if [[ $# -eq 0 ]]; then
