@@ -16,9 +16,9 @@ from ros_helpers import REPO_ROOT, TestNode
 from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
-from exoter_bringup.bag import qos as qos_mod
-from exoter_bringup.bag.msgdefs import DELIMITER, full_definition
-from exoter_bringup.bag.writer import BagWriter
+from exoter_bag.storage import qos as qos_mod
+from exoter_bag.storage.msgdefs import DELIMITER, full_definition
+from exoter_bag.storage.writer import BagWriter
 from exoter_msgs.msg import (
     GaitState,
     ModeDecision,
