@@ -2,8 +2,8 @@
 with a known slip, and accelerated wheel-walking steps of known geometry.
 
 Each tick is a :class:`SyntheticTick` of plain values; the unit tests turn it into the
-pipeline's :class:`TickInput`, the fault graph test into ROS messages. The gait state values
-are the planner's own (``exoter_core.gait_state_text.gait_state_values``).
+pipeline's :class:`TickInput`, the fault graph test into ROS messages. The gait state is
+the planner's own :class:`~exoter_core.gait.GaitState`.
 """
 
 from __future__ import annotations
@@ -13,10 +13,9 @@ from dataclasses import dataclass, replace
 
 from exoter_core.config import LEGS
 from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitState, StepRecord
-from exoter_core.gait_state_text import gait_state_values
 from exoter_core.rover_model import walking_joint, wheel_joint
 from exoter_core.slip_estimation import Pose2D
-from exoter_core.slip_pipeline import TickInput, gait_sample, joint_sample
+from exoter_core.slip_pipeline import TickInput, gait_sample_of_state, joint_sample
 
 PERIOD_S = 0.02
 WHEEL_RADIUS = 0.07  # config/rover.yaml
@@ -32,7 +31,7 @@ class SyntheticTick:
     efforts: list[float]
     pose: tuple[float, float, float] | None  # x, y, yaw
     force: tuple[float, float, float] | None
-    gait: dict[str, str]
+    gait: GaitState
 
     @property
     def t(self) -> float:
@@ -41,7 +40,8 @@ class SyntheticTick:
 
     def tick_input(self) -> TickInput:
         return TickInput(
-            self.t, gait_sample(self.gait), joint_sample(self.names, self.positions, self.efforts),
+            self.t, gait_sample_of_state(self.gait),
+            joint_sample(self.names, self.positions, self.efforts),
             Pose2D(*self.pose) if self.pose is not None else None, self.force)
 
 
@@ -49,9 +49,9 @@ def joint_names() -> list[str]:
     return [*(wheel_joint(leg) for leg in LEGS), *(walking_joint(leg) for leg in LEGS)]
 
 
-def gait_values(mode: str, step: StepRecord | None, speed: float = 0.08,
-                last: StepRecord | None = None) -> dict[str, str]:
-    return gait_state_values(GaitState(mode, mode, 1.0 if step else 0.0, 0.5, step, last, speed))
+def gait_state(mode: str, step: StepRecord | None, speed: float = 0.08,
+               last: StepRecord | None = None) -> GaitState:
+    return GaitState(mode, mode, 1.0 if step else 0.0, 0.5, step, last, speed)
 
 
 def nd_ticks(start_ns: int, n: int, sigma: float, x0: float = 0.0, wheel0: float = 0.0,
@@ -66,7 +66,7 @@ def nd_ticks(start_ns: int, n: int, sigma: float, x0: float = 0.0, wheel0: float
         out.append(SyntheticTick(
             start_ns + k * 20_000_000, names, [angle] * 6 + [0.0] * 6, [torque] * 6 + [0.0] * 6,
             (x0 + (1.0 - sigma) * wheel_speed * dt, 0.0, 0.0), (0.0, 0.0, G),
-            gait_values(NORMAL_DRIVING, None)))
+            gait_state(NORMAL_DRIVING, None)))
     return out
 
 
@@ -98,5 +98,5 @@ def accelerated_step(start_ns: int, index: int, factor: float, n: int = 30,
         out.append(SyntheticTick(
             t_ns, names, [positions[name] for name in names],
             [0.3] * len(names), (0.06 * u, 0.0, 0.0), (0.0, 0.0, G),
-            gait_values(WHEEL_WALKING, current, last=last)))
+            gait_state(WHEEL_WALKING, current, last=last)))
     return out

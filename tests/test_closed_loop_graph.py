@@ -40,7 +40,7 @@ def test_the_selector_switches_once_to_wheel_walking_on_the_loose_slope(tmp_path
     assert "terrain 5" in switch["reason"] or "terrains 4 and 5" in switch["reason"]
     assert [s.mode for s in result.selector_switches] == ["wheel_walking"]
     # in wheel walking the selector asked for accelerated steps and got estimates from them
-    assert any(d.values["request_step"] == "true" for d in result.decisions)
+    assert any(d.decision.request_step for d in result.decisions)
     assert result.final_pose.position[0] > switch["x_m"] + 0.1  # and the rover climbs on
     figures = write_traverse_figures(result)
     assert [p.name for p in figures] == ["traverse_path_modes.png", "traverse_slip.png",

@@ -42,9 +42,10 @@ EXPECTED_FIELDS = {
                      "speed_factor", "step_index", "step_start_s", "step_end_s", "d_min_m",
                      "d_max_m", "d_w_m", "stepping_side", "corrected"],
     "ModeDecision": ["header", "mode", "switched", "active_mode", "request_step", "reason",
-                     "has_lookup", "sigma", "slope_deg", "terrain_coord", "saturated",
-                     "nearest_terrain", "nearest_slope_deg", "av_nd_as_per_m", "av_ww_as_per_m",
-                     "blm_as_per_m"],
+                     "has_lookup", "sigma", "slope_deg", "slope_clamped", "terrain_coord",
+                     "saturated", "nearest_terrain", "nearest_slope_deg", "speed_nd_mps",
+                     "speed_ww_mps", "current_nd_a", "current_ww_a", "av_nd_as_per_m",
+                     "av_ww_as_per_m", "blm_as_per_m"],
     "MotorCurrents": ["header", "name", "current_a", "charge_as", "total_current_a",
                       "total_charge_as"],
 }

@@ -12,7 +12,6 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import pytest
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from ros_helpers import REPO_ROOT, NodeProcess, TestNode
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
@@ -20,12 +19,14 @@ from std_srvs.srv import Trigger
 
 from exoter_core.blm_table import BlmTable, TableLookup, load_blm_table
 from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING
-from exoter_core.mode_selection import ModeEstimate, ModeSelector, SelectorSettings
+from exoter_core.mode_selection import Decision, ModeEstimate, ModeSelector, SelectorSettings
 from exoter_core.slip_pipeline import SOURCE_ND, SlipEstimate
-from exoter_mode_selector.conversions import LOOKUP_KEYS, decision_values, parse_decision
+from exoter_msgs.msg import ModeDecision
+from exoter_msgs.msg import SlipEstimate as SlipEstimateMsg
+from exoter_ros_common.conversions.mode_decision import decision_of
+from exoter_ros_common.conversions.slip_estimate import slip_estimate_msg
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_ros_common.stamps import ns_to_stamp, stamp_ns, stamp_seconds
-from exoter_slip_estimator.conversions import estimate_msg
 
 pytestmark = [pytest.mark.graph, pytest.mark.timeout(90)]
 
@@ -54,17 +55,17 @@ class Planner:
         n = node.node
         self.t_ns = T0_NS
         self.modes: list[str] = []
-        self.decisions: list[tuple[int, dict[str, str]]] = []
+        self.decisions: list[tuple[int, Decision]] = []
         self.step_requests: list[float] = []  # the /clock time of each request
         self.clock_pub = n.create_publisher(Clock, "/clock", reliable(10))
         self.active_pub = n.create_publisher(String, "/exoter_planner/active_mode", LATCHED_QOS)
-        self.estimate_pub = n.create_publisher(DiagnosticArray, "/exoter_slip_estimator/estimate",
+        self.estimate_pub = n.create_publisher(SlipEstimateMsg, "/exoter_slip_estimator/estimate",
                                                reliable(100))
         n.create_subscription(String, "/locomotion_mode", lambda m: self.modes.append(m.data),
                               LATCHED_QOS)
         self.decision_sub = n.create_subscription(
-            DiagnosticArray, "/exoter_mode_selector/decision",
-            lambda m: self.decisions.append((stamp_ns(m.header.stamp), parse_decision(m))),
+            ModeDecision, "/exoter_mode_selector/decision",
+            lambda m: self.decisions.append((stamp_ns(m.header.stamp), decision_of(m))),
             reliable(1000))
         n.create_service(Trigger, "/exoter_planner/request_accelerated_step", self._on_step)
 
@@ -85,7 +86,7 @@ class Planner:
 
     def publish_estimate(self, sigma: float, slope_deg: float) -> None:
         est = SlipEstimate(self.t, SOURCE_ND, True, "", sigma, rho=0.25, slope_deg=slope_deg)
-        self.estimate_pub.publish(estimate_msg(ns_to_stamp(self.t_ns), est))
+        self.estimate_pub.publish(slip_estimate_msg(ns_to_stamp(self.t_ns), est))
 
     def spin_until(self, predicate: Callable[[], object], timeout: float, what: str) -> object:
         return self.node.spin_until(predicate, timeout, what)
@@ -120,13 +121,12 @@ def test_stuck_normal_driving_switches_to_walking_and_requests_a_step(
     # A malformed estimate is ignored with a warning; then steady ND estimates in a cell
     # where ND is stuck, until the selector switches.
     planner.advance()
-    planner.estimate_pub.publish(DiagnosticArray(status=[DiagnosticStatus(
-        name="exoter_slip_estimator", values=[KeyValue(key="source", value="flying")])]))
+    planner.estimate_pub.publish(SlipEstimateMsg(source="flying", valid=True))
     planner.active_pub.publish(String(data=NORMAL_DRIVING))
     sent: list[int] = []
 
     def estimate_until_switched() -> bool:
-        if any(v["switched"] == "true" for _, v in planner.decisions):
+        if any(d.switched for _, d in planner.decisions):
             return True
         planner.advance()
         planner.publish_estimate(sigma, slope)
@@ -137,30 +137,27 @@ def test_stuck_normal_driving_switches_to_walking_and_requests_a_step(
     planner.spin_until(lambda: planner.modes[-1] == WHEEL_WALKING, 10.0,
                        "wheel_walking on /locomotion_mode")
     assert planner.modes == [NORMAL_DRIVING, WHEEL_WALKING]
-    decisions = [(t, v) for t, v in planner.decisions if not v["reason"].startswith("initial")]
-    t_sw, sw = next((t, v) for t, v in decisions if v["switched"] == "true")
-    assert (sw["mode"], sw["active_mode"], sw["request_step"]) == (
-        WHEEL_WALKING, NORMAL_DRIVING, "false")
-    assert sw["reason"].startswith("switch to WW: ND makes no progress here")
-    assert look.describe(table.terrain_ids) in sw["reason"], sw["reason"]  # the cell
-    assert (sw["sigma"], sw["slope_deg"], sw["av_nd"], sw["nearest_terrain"]) == (
-        repr(sigma), repr(look.slope_deg), "inf", str(look.nearest_cell[0]))
-    assert float(sw["av_ww"]) == look.av_ww
+    decisions = [(t, d) for t, d in planner.decisions if not d.reason.startswith("initial")]
+    t_sw, sw = next((t, d) for t, d in decisions if d.switched)
+    assert (sw.mode, sw.active_mode, sw.request_step) == (WHEEL_WALKING, NORMAL_DRIVING, False)
+    assert sw.reason.startswith("switch to WW: ND makes no progress here")
+    assert look.describe(table.terrain_ids) in sw.reason, sw.reason  # the cell
+    assert sw.lookup == look  # every number of the table lookup, exactly
     # Before it: one "confirming" decision per estimate, over confirm_s of estimates (the
     # default of the parameter file, which the node was started with).
     before = [(t, v) for t, v in decisions if t < t_sw]
-    assert before and all(v["reason"].startswith("WW preferred, confirming")
-                          and v["switched"] == "false" for _, v in before)
+    assert before and all(d.reason.startswith("WW preferred, confirming") and not d.switched
+                          for _, d in before)
     assert t_sw - before[0][0] == round(SelectorSettings().confirm_s * 1e9)
     # The same estimates in-process (the selector saw the active mode before the first one
-    # it answered) give the same decisions, key for key.
+    # it answered) give the same decisions, field for field.
     core = ModeSelector(table)
     core.on_active_mode(0.0, NORMAL_DRIVING)
     in_process = []
     for t_ns in (t for t in sent if before[0][0] <= t <= t_sw):
         t = stamp_seconds(ns_to_stamp(t_ns))
         d = core.on_estimate(ModeEstimate(t, NORMAL_DRIVING, True, sigma, slope))
-        in_process.append((t_ns, decision_values(d)))
+        in_process.append((t_ns, d))
     assert [(t, v) for t, v in decisions if t <= t_sw] == in_process
 
     # The planner walks: with no step estimate yet, the timer (on /clock) asks for one.
@@ -173,18 +170,16 @@ def test_stuck_normal_driving_switches_to_walking_and_requests_a_step(
     planner.active_pub.publish(String(data=WHEEL_WALKING))
 
     def requested() -> bool:
-        if planner.step_requests and any(v["request_step"] == "true"
-                                         for _, v in planner.decisions):
+        if planner.step_requests and any(d.request_step for _, d in planner.decisions):
             return True
         planner.advance()
         return False
 
     planner.spin_until(requested, DISCOVERY_S, "an accelerated-step request")
-    t_req, req = next((t, v) for t, v in planner.decisions if v["request_step"] == "true")
-    assert (req["mode"], req["active_mode"], req["switched"]) == (
-        WHEEL_WALKING, WHEEL_WALKING, "false")
-    assert req["reason"].endswith(": requesting an accelerated step"), req["reason"]
-    assert all(req[k] == "" for k in LOOKUP_KEYS)
+    t_req, req = next((t, d) for t, d in planner.decisions if d.request_step)
+    assert (req.mode, req.active_mode, req.switched) == (WHEEL_WALKING, WHEEL_WALKING, False)
+    assert req.reason.endswith(": requesting an accelerated step"), req.reason
+    assert req.lookup is None
     # a timer decision on simulation time, between the walking report and the service call
     assert walking_since - 0.5 <= t_req / 1e9 <= planner.step_requests[0] + 1e-9
     assert planner.modes[-1] == WHEEL_WALKING

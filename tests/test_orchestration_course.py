@@ -136,9 +136,9 @@ def test_selector_in_the_graph_with_a_baseline(tmp_path: Path) -> None:
     assert summary["ended_by"] == "duration" and summary["completed"] is False
     assert summary["exit_codes"]["exoter_mode_selector"] == 0
     # estimates from t = 0 (invalid while settling), the selector's decisions on valid ones
-    assert result.estimates and result.estimates[-1].values["valid"] == "true"
+    assert result.estimates and result.estimates[-1].estimate.valid
     assert result.decisions, "no /exoter_mode_selector/decision reached the observer"
-    assert all(d.values["mode"] == "normal_driving" for d in result.decisions)
+    assert all(d.decision.mode == "normal_driving" for d in result.decisions)
     assert all(d.t_ns <= result.final_pose.t_ns for d in result.decisions + result.estimates)
     assert result.selector_switches == [] and summary["mode_switches"] == []
     base = result.baselines["normal_driving"]

@@ -9,8 +9,7 @@ from builtin_interfaces.msg import Time
 from sensor_msgs.msg import JointState
 
 from exoter_core.config import ConfigError, load_project_config
-from exoter_core.gait import WHEEL_WALKING, GaitPlanner, GaitState, PlannerInputError, StepRecord
-from exoter_core.gait_state_text import GAIT_STATE_KEYS, gait_state_values
+from exoter_core.gait import WHEEL_WALKING, GaitPlanner, PlannerInputError
 from exoter_core.rover_model import joint_sets
 from exoter_planner import conversions
 from exoter_planner.parameters import PlannerNodeSettings, planner_config, validate
@@ -19,40 +18,6 @@ from exoter_planner.parameters import PlannerNodeSettings, planner_config, valid
 @pytest.fixture(scope="module")
 def config():
     return load_project_config()
-
-
-def _state(step: StepRecord | None, last: StepRecord | None) -> GaitState:
-    return GaitState("wheel_walking", "wheel_walking", 1.0, 0.25, step, last, 0.08)
-
-
-def test_gait_state_keys_in_order_and_empty_without_a_step() -> None:
-    values = gait_state_values(
-        GaitState("normal_driving", "normal_driving", 0.0, 0.0, None, None, 0.08))
-    assert list(values) == list(GAIT_STATE_KEYS)
-    assert values["requested_mode"] == values["active_mode"] == "normal_driving"
-    assert values["body_speed_mps"] == "0.08" and values["gait_rate"] == "0"
-    for key in GAIT_STATE_KEYS[4:]:
-        assert values[key] == "", key
-
-
-def test_gait_state_of_an_accelerated_step_and_the_last_one() -> None:
-    step = StepRecord(index=5, bracing_side="right", stepping_side="left", start=3.02,
-                      accelerated=True, factor=2.0)
-    last = StepRecord(index=4, bracing_side="left", stepping_side="right", start=2.27,
-                      end=3.02)
-    msg = conversions.gait_state_msg(Time(sec=3, nanosec=500_000_000), _state(step, last))
-    assert (msg.header.stamp.sec, msg.header.stamp.nanosec) == (3, 500_000_000)
-    assert msg.status[0].name == "exoter_planner/gait"
-    values = conversions.parse_gait_state(msg)
-    assert values == {
-        "requested_mode": "wheel_walking", "active_mode": "wheel_walking", "gait_rate": "1",
-        "body_speed_mps": "0.08", "step_index": "5", "bracing_side": "right",
-        "stepping_side": "left", "step_phase": "0.25", "accelerated": "true",
-        "accel_factor": "2", "step_full": "true", "step_interrupted": "false",
-        "step_start": "3.020000000", "last_step_index": "4", "last_step_start": "2.270000000",
-        "last_step_end": "3.020000000", "last_step_accelerated": "false",
-        "last_step_interrupted": "false",
-    }
 
 
 def test_joint_positions_check_the_message_shape() -> None:

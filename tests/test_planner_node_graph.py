@@ -14,7 +14,6 @@ from collections.abc import Callable, Iterator
 from typing import Any
 
 import pytest
-from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from ros_helpers import NodeProcess, ParamValue, TestNode
@@ -23,11 +22,10 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
 from exoter_core.config import load_project_config
-from exoter_core.gait_state_text import GAIT_STATE_KEYS
 from exoter_core.rover_model import joint_sets
 from exoter_core.runs import run_planned
 from exoter_core.sim import SimSettings
-from exoter_planner.conversions import parse_gait_state
+from exoter_msgs.msg import GaitState
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_ros_common.stamps import ns_to_stamp, stamp_ns
 
@@ -52,11 +50,11 @@ class Operator:
         self.node = node
         n = node.node
         self.odom: dict[int, Odometry] = {}
-        self.gait: list[tuple[int, dict[str, str]]] = []
+        self.gait: list[tuple[int, GaitState]] = []
         self.active_modes: list[str] = []
         self.commands: list[JointState] = []
         n.create_subscription(Odometry, "/odom", self._on_odom, READER_QOS)
-        n.create_subscription(DiagnosticArray, "/exoter_planner/gait_state", self._on_gait,
+        n.create_subscription(GaitState, "/exoter_planner/gait_state", self._on_gait,
                               READER_QOS)
         n.create_subscription(
             String, "/exoter_planner/active_mode", lambda m: self.active_modes.append(m.data),
@@ -71,8 +69,8 @@ class Operator:
     def _on_odom(self, msg: Odometry) -> None:
         self.odom[ns(msg.header.stamp)] = msg
 
-    def _on_gait(self, msg: DiagnosticArray) -> None:
-        self.gait.append((ns(msg.header.stamp), parse_gait_state(msg)))
+    def _on_gait(self, msg: GaitState) -> None:
+        self.gait.append((ns(msg.header.stamp), msg))
 
     def sim_time_ns(self) -> int:
         return max(self.odom, default=-1)
@@ -102,7 +100,7 @@ class Operator:
         self.node.spin_until(future.done, 10.0, "the Trigger response")
         return future.result()
 
-    def latest_gait(self, after_ns: int = -1) -> dict[str, str]:
+    def latest_gait(self, after_ns: int = -1) -> GaitState:
         """The newest /exoter_planner/gait_state, once one stamped after ``after_ns`` has
         arrived."""
         self.node.spin_until(
@@ -144,9 +142,8 @@ def test_drive_then_walk_with_an_accelerated_step(start_node, operator: Operator
     steady = (odom_x(operator, 3.0) - odom_x(operator, 1.5)) / 1.5
     assert steady == pytest.approx(0.08, rel=0.05), f"steady ND speed {steady:.4f} m/s"
     gait = operator.latest_gait(after_ns=2_900_000_000)
-    assert list(gait) == list(GAIT_STATE_KEYS)
-    assert (gait["active_mode"], gait["step_index"], gait["accelerated"]) == (
-        "normal_driving", "", "")
+    assert (gait.active_mode, gait.in_step, gait.has_last_step) == (
+        "normal_driving", False, False)
 
     refused = operator.request_accelerated_step()
     assert not refused.success and "not walking" in refused.message
@@ -156,38 +153,38 @@ def test_drive_then_walk_with_an_accelerated_step(start_node, operator: Operator
         lambda: operator.active_modes[-1:] == ["wheel_walking"], 20.0, "active_mode walking"
     )
 
-    def full_steps() -> dict[int, dict[str, str]]:
-        return {int(g["step_index"]): g for _, g in operator.gait
-                if g["active_mode"] == "wheel_walking" and g["step_full"] == "true"}
+    def full_steps() -> dict[int, GaitState]:
+        return {g.step.index: g for _, g in operator.gait
+                if g.active_mode == "wheel_walking" and g.in_step and g.step.full}
 
     operator.node.spin_until(lambda: len(full_steps()) >= 3, 30.0, "three full steps")
     steps = full_steps()
     indices = sorted(steps)
     for a, b in zip(indices, indices[1:], strict=False):
         assert b == a + 1
-        assert steps[a]["bracing_side"] != steps[b]["bracing_side"], steps
+        assert steps[a].step.bracing_side != steps[b].step.bracing_side, steps
     for g in steps.values():
-        assert {g["bracing_side"], g["stepping_side"]} == {"left", "right"}
-    assert not any(g["accelerated"] == "true" for _, g in operator.gait)  # none requested yet
+        assert {g.step.bracing_side, g.step.stepping_side} == {"left", "right"}
+    assert not any(g.in_step and g.step.accelerated for _, g in operator.gait)  # none yet
 
     accepted = operator.request_accelerated_step()
     assert accepted.success, accepted.message
     t_request = float(re.search(r"requested at t = ([0-9.]+) s", accepted.message).group(1))
     operator.node.spin_until(
-        lambda: any(g["accelerated"] == "true" for _, g in operator.gait), 20.0,
+        lambda: any(g.in_step and g.step.accelerated for _, g in operator.gait), 20.0,
         "an accelerated step",
     )
-    t_acc, acc = next((t, g) for t, g in operator.gait if g["accelerated"] == "true")
-    assert t_request < float(acc["step_start"]) <= t_acc * 1e-9  # a later step
-    assert (acc["step_full"], acc["accel_factor"]) == ("true", "2")
+    t_acc, acc = next((t, g) for t, g in operator.gait if g.in_step and g.step.accelerated)
+    assert t_request < acc.step.start_time_s <= t_acc * 1e-9  # a later step
+    assert (acc.step.full, acc.step.accel_factor) == (True, 2.0)
     # After it: the completed step is reported as the last one, with its interval.
     operator.node.spin_until(
-        lambda: any(g["last_step_accelerated"] == "true" for _, g in operator.gait), 20.0,
-        "the accelerated step completed",
+        lambda: any(g.has_last_step and g.last_step.accelerated for _, g in operator.gait),
+        20.0, "the accelerated step completed",
     )
-    last = next(g for _, g in operator.gait if g["last_step_accelerated"] == "true")
-    assert last["last_step_index"] == acc["step_index"]
-    assert float(last["last_step_start"]) < float(last["last_step_end"])
+    last = next(g for _, g in operator.gait if g.has_last_step and g.last_step.accelerated)
+    assert last.last_step.index == acc.step.index
+    assert last.last_step.start_time_s < last.last_step.end_time_s
 
     # A late joiner of /exoter_planner/active_mode gets the current value (transient local).
     late: list[str] = []
@@ -221,10 +218,10 @@ def test_bad_requests_are_rejected_and_the_node_keeps_running(
     operator.send_cmd_vel(0.05, angular_z=0.3)
     # The planner keeps planning: its body speed ramps to the new request, mode unchanged.
     operator.node.spin_until(
-        lambda: operator.gait and operator.gait[-1][1]["body_speed_mps"] == "0.05", 20.0,
+        lambda: operator.gait and operator.gait[-1][1].body_speed_mps == 0.05, 20.0,
         "body speed 0.05 m/s",
     )
-    assert operator.gait[-1][1]["requested_mode"] == "normal_driving"
+    assert operator.gait[-1][1].requested_mode == "normal_driving"
     assert planner.output().count("only linear.x") == 1  # logged once
     assert planner.poll() is None and sim.poll() is None
     assert planner.stop() == 0, planner.output()

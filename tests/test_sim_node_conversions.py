@@ -93,24 +93,3 @@ def test_ros_args_formatting() -> None:
     assert ros_args({"slope_deg": 5.0, "lockstep": False}, "p.yaml") == [
         "--ros-args", "--params-file", "p.yaml", "-p", "slope_deg:=5.0", "-p", "lockstep:=false",
     ]  # fmt: skip
-
-
-def test_motor_currents_message() -> None:
-    """Currents by drive name plus the total; charge in position. Values by hand."""
-    import dataclasses
-
-    from exoter_core.config import load_project_config
-
-    rover = load_project_config().rover
-    # 1 N m at a wheel: 1 / (675.545 * 0.6 * 0.0109) = 0.22634 A; 2 N m at a walking joint:
-    # 2 / (1900 * 0.49 * 0.0109) = 0.19708 A
-    currents = np.array([rover.wheel_drive.current(1.0), rover.walking_drive.current(2.0)])
-    state = dataclasses.replace(_state(), drive_names=["fl_wheel_joint", "fl_walking_joint"],
-                                drive_current=currents, drive_charge=np.array([3.0, 4.5]))
-    msg = conversions.motor_currents_msg(state)
-    assert list(msg.name) == ["fl_wheel_joint", "fl_walking_joint", "total"]
-    assert msg.effort[0] == pytest.approx(0.22634, abs=1e-5)
-    assert msg.effort[1] == pytest.approx(0.19708, abs=1e-5)
-    assert msg.effort[2] == pytest.approx(0.22634 + 0.19708, abs=2e-5)
-    assert list(msg.position) == [3.0, 4.5, 7.5] and list(msg.velocity) == []
-    assert msg.header.stamp.sec == 1 and msg.header.stamp.nanosec == 250_000_000

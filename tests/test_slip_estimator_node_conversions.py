@@ -8,9 +8,7 @@ import math
 from pathlib import Path
 
 import pytest
-from builtin_interfaces.msg import Time
-from diagnostic_msgs.msg import DiagnosticStatus
-from slip_estimator_synthetic import accelerated_step, gait_values, nd_ticks
+from slip_estimator_synthetic import accelerated_step, gait_state, nd_ticks
 
 from exoter_core.config import ConfigError, load_project_config, with_accelerated_steps
 from exoter_core.gait import (
@@ -18,10 +16,7 @@ from exoter_core.gait import (
     STOP,
     WHEEL_WALKING,
     GaitPlanner,
-    GaitState,
-    StepRecord,
 )
-from exoter_core.gait_state_text import gait_state_values
 from exoter_core.sim import ExoterSim, SimSettings
 from exoter_core.slip_campaign import run_slip_estimation
 from exoter_core.slip_correction import CORRECTION_FILE, LinearCorrection, SlipCorrection
@@ -30,14 +25,12 @@ from exoter_core.slip_pipeline import (
     SOURCE_ND,
     SOURCE_WW,
     EstimatorPipeline,
-    GaitStateError,
     SlipEstimate,
     TickInput,
-    gait_sample,
+    gait_sample_of_state,
     joint_sample,
 )
-from exoter_planner.conversions import gait_state_msg
-from exoter_slip_estimator import conversions, sync
+from exoter_slip_estimator import sync
 from exoter_slip_estimator.parameters import EstimatorNodeSettings, load_inputs
 
 
@@ -51,69 +44,6 @@ def correction(config) -> SlipCorrection:
     return SlipCorrection.load(config.config_dir / CORRECTION_FILE)
 
 
-# -- gait state ------------------------------------------------------------------------------
-@pytest.mark.parametrize(
-    "step",
-    [
-        None,
-        StepRecord(index=7, bracing_side="left", stepping_side="right", start=3.02,
-                   accelerated=True, factor=1.25),
-        StepRecord(index=2, bracing_side="right", stepping_side="left", start=1.5,
-                   full=False),
-        StepRecord(index=9, bracing_side="left", stepping_side="right", start=12.34,
-                   accelerated=True, factor=2.0, interrupted=True),
-    ],
-    ids=["no-step", "accelerated", "half-step", "interrupted"],
-)
-def test_gait_state_round_trip_through_the_planners_message(step) -> None:
-    mode = NORMAL_DRIVING if step is None else WHEEL_WALKING
-    state = GaitState(WHEEL_WALKING, mode, 0.7, 0.3, step, None, 0.0612345678)
-    msg = gait_state_msg(Time(sec=3, nanosec=20_000_000), state)
-    sample = conversions.gait_sample_of(msg)
-    assert sample.active_mode == mode
-    assert sample.body_speed == pytest.approx(0.0612345678, abs=1e-12)
-    if step is None:
-        assert sample.step is None
-        return
-    got = sample.step
-    assert (got.index, got.bracing_side, got.stepping_side, got.accelerated, got.factor,
-            got.full, got.interrupted) == (step.index, step.bracing_side, step.stepping_side,
-                                           step.accelerated, step.factor, step.full,
-                                           step.interrupted)
-    assert got.start == pytest.approx(step.start, abs=1e-9) and math.isnan(got.end)
-
-
-@pytest.mark.parametrize(
-    ("change", "message"),
-    [
-        ({"active_mode": "fly"}, "active_mode = 'fly' is not one of"),
-        ({"body_speed_mps": "fast"}, "body_speed_mps = 'fast' is not a number"),
-        ({"body_speed_mps": "nan"}, "body_speed_mps = 'nan' is not finite"),
-        ({"accelerated": "yes"}, "accelerated = 'yes' is not true/false"),
-        ({"stepping_side": "up"}, "stepping_side = 'up' is not one of"),
-        ({"stepping_side": "left"}, "bracing and stepping side are both 'left'"),
-        ({"step_index": "x"}, "step_index = 'x' is not an integer"),
-        ({"accel_factor": "0"}, "accel_factor = 0.0 is not positive"),
-    ],
-)
-def test_bad_gait_state_values_name_the_key(change, message) -> None:
-    step = StepRecord(index=3, bracing_side="left", stepping_side="right", start=1.0,
-                      accelerated=True, factor=2.0)
-    values = gait_values(WHEEL_WALKING, step) | change
-    with pytest.raises(GaitStateError, match=message):
-        gait_sample(values)
-    del values["active_mode"]
-    with pytest.raises(GaitStateError, match="no key 'active_mode'"):
-        gait_sample(values)
-
-
-def test_gait_state_without_the_planners_status_is_an_error() -> None:
-    msg = gait_state_msg(Time(), GaitState(STOP, STOP, 0.0, 0.0, None, None, 0.0))
-    msg.status[0].name = "someone_else"
-    with pytest.raises(GaitStateError, match="no 'exoter_planner/gait' status"):
-        conversions.gait_sample_of(msg)
-
-
 # -- joint states ----------------------------------------------------------------------------
 def test_joint_sample_checks_the_shape() -> None:
     ok = joint_sample(["a", "b"], [0.1, 0.2], [1.0, 2.0])
@@ -123,47 +53,6 @@ def test_joint_sample_checks_the_shape() -> None:
     assert "2 names but 1 positions" in joint_sample(["a", "b"], [0.1], []).problem
     assert "2 names but 1 efforts" in joint_sample(["a", "b"], [0.1, 0.2], [1.0]).problem
     assert "name ['a'] twice" in joint_sample(["a", "a"], [0.1, 0.2], []).problem
-
-
-# -- estimate messages -----------------------------------------------------------------------
-def test_normal_driving_estimate_message() -> None:
-    est = SlipEstimate(4.0, SOURCE_ND, True, "", 0.47861234567891234, rho=0.2147,
-                       slope_deg=-0.01)
-    msg = conversions.estimate_msg(Time(sec=4), est)
-    assert (msg.header.stamp.sec, msg.header.stamp.nanosec) == (4, 0)
-    status = msg.status[0]
-    assert (status.name, status.level, status.message, status.hardware_id) == (
-        "exoter_slip_estimator", DiagnosticStatus.OK, "ok", "exoter")
-    values = conversions.parse_estimate(msg)
-    assert list(values) == list(conversions.ESTIMATE_KEYS)
-    assert float(values["sigma"]) == est.sigma  # read back exactly
-    assert (values["source"], values["valid"], values["reason"], values["rho"],
-            values["slope_deg"]) == ("normal_driving", "true", "", "0.2147", "-0.01")
-    for key in set(conversions.ESTIMATE_KEYS) - conversions.ND_KEYS:
-        assert values[key] == "", key
-    bad = dataclasses.replace(est, valid=False, reason="no odometry/IMU for 0.30 s",
-                              sigma=math.nan, rho=math.nan, slope_deg=math.nan)
-    status = conversions.estimate_msg(Time(sec=4), bad).status[0]
-    assert (status.level, status.message) == (DiagnosticStatus.WARN, bad.reason)
-    values = conversions.parse_estimate(conversions.estimate_msg(Time(sec=4), bad))
-    assert (values["valid"], values["sigma"], values["reason"]) == ("false", "nan", bad.reason)
-
-
-def test_wheel_walking_estimate_message() -> None:
-    est = SlipEstimate(7.54, SOURCE_WW, True, "", 0.4788, slope_deg=0.1, sigma_eq20=0.7797,
-                       turn_radius_m=math.inf, turn_radius_measured_m=0.59, speed_factor=1.0,
-                       step_index=9, stepping_side="left", step_start=6.78, step_end=7.54,
-                       d_min=0.06, d_max=0.25, d_w=0.1, corrected=True)
-    values = conversions.estimate_values(est)
-    assert values == {
-        "source": "wheel_walking_step", "sigma": "0.4788", "sigma_eq20": "0.7797", "rho": "",
-        "slope_deg": "0.1", "turn_radius_m": "inf", "turn_radius_measured_m": "0.59",
-        "speed_factor": "1.0", "step_index": "9", "step_start": "6.780000000",
-        "step_end": "7.540000000", "d_min": "0.06", "d_max": "0.25", "d_w": "0.1",
-        "valid": "true", "reason": "", "stepping_side": "left", "corrected": "true",
-    }
-    noted = dataclasses.replace(est, corrected=False, note="Eq. 20, uncorrected")
-    assert conversions.estimate_msg(Time(), noted).status[0].message == "Eq. 20, uncorrected"
 
 
 # -- the tick buffer -------------------------------------------------------------------------
@@ -263,7 +152,7 @@ def test_nd_settles_after_start_and_after_every_mode_change(config) -> None:
     assert out[60].valid and out[60].sigma == pytest.approx(0.25, abs=1e-9)
     assert out[-1].valid and abs(out[-1].slope_deg) < 1e-9
     # A stop and back: the window restarts, settles, then is valid again.
-    stop = [dataclasses.replace(t, gait=gait_values(STOP, None, 0.0))
+    stop = [dataclasses.replace(t, gait=gait_state(STOP, None, 0.0))
             for t in nd_ticks(2_000 * MS, 5, sigma=0.25, x0=0.12, wheel0=2.28)]
     assert _run(p, stop) == []  # nothing published while stopped
     again = _run(p, nd_ticks(2_100 * MS, 80, sigma=0.1, x0=0.121, wheel0=2.3))
@@ -340,7 +229,7 @@ def test_step_faults_give_no_estimate(config, correction) -> None:
     est = _run(p, ticks)[0]
     assert not est.valid and est.reason == "non-finite joint or odometry values"
     ticks = accelerated_step(5_000 * MS, index=12, factor=2.0)
-    ticks[-1] = dataclasses.replace(ticks[-1], gait=gait_values(NORMAL_DRIVING, None))
+    ticks[-1] = dataclasses.replace(ticks[-1], gait=gait_state(NORMAL_DRIVING, None))
     out = _run(p, ticks)
     assert [e.source for e in out] == [SOURCE_WW, SOURCE_ND]
     assert not out[0].valid and "mode change" in out[0].reason
@@ -390,7 +279,7 @@ def test_pipeline_matches_the_in_process_slip_campaign(config, correction) -> No
             jsample = joint_sample(s.joint_names, s.position.tolist(), s.effort.tolist())
             out = planner.update(s.t, jsample.positions)
             pose = Pose2D.from_pose(s.base_position, s.base_orientation_xyzw)
-            gait = gait_sample(gait_state_values(out.state))
+            gait = gait_sample_of_state(out.state)
             tick = TickInput(s.t, gait, jsample, pose,
                              tuple(float(v) for v in s.imu_linear_acceleration))
             steps += [e for e in pipeline.update(tick) if e.source == SOURCE_WW]

@@ -6,12 +6,12 @@ Every node is started as `ros2 run` would start it (`start_ros2_run`).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Callable, Iterator
 
 import pytest
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import Point, Quaternion
 from nav_msgs.msg import Odometry
 from ros_helpers import TestNode
@@ -22,16 +22,23 @@ from std_msgs.msg import String
 from exoter_bringup.orchestration.support import frozen
 from exoter_core.config import load_project_config, with_accelerated_steps
 from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitPlanner
-from exoter_core.gait_state_text import gait_state_values
 from exoter_core.sim import ExoterSim, SimSettings
 from exoter_core.slip_campaign import run_slip_estimation
 from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
 from exoter_core.slip_estimation import Pose2D, turning_radius_eq21
-from exoter_core.slip_pipeline import EstimatorPipeline, TickInput, gait_sample, joint_sample
-from exoter_planner.conversions import GAIT_STATUS_NAME, parse_gait_state
+from exoter_core.slip_pipeline import (
+    EstimatorPipeline,
+    SlipEstimate,
+    TickInput,
+    gait_sample_of_state,
+    joint_sample,
+)
+from exoter_msgs.msg import GaitState as GaitStateMsg
+from exoter_msgs.msg import SlipEstimate as SlipEstimateMsg
+from exoter_ros_common.conversions.gait_state import gait_state_msg
+from exoter_ros_common.conversions.slip_estimate import slip_estimate_msg, slip_estimate_of
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_ros_common.stamps import ns_to_seconds, ns_to_stamp, stamp_ns
-from exoter_slip_estimator.conversions import estimate_values, parse_estimate
 
 pytestmark = [pytest.mark.graph, pytest.mark.timeout(90)]
 
@@ -48,35 +55,41 @@ stamp = ns_to_stamp
 CONFIG = load_project_config()
 
 
+def key(est: SlipEstimate) -> tuple:
+    """An estimate's values with NaN made comparable (NaN != NaN)."""
+    return tuple("nan" if isinstance(v, float) and math.isnan(v) else v
+                 for v in dataclasses.astuple(est))
+
+
 class Observer:
     """The test side: the estimator's outputs, the planner's gait states, the mode request."""
 
     def __init__(self, node: TestNode) -> None:
         self.node = node
         n = node.node
-        self.estimates: list[tuple[int, dict[str, str]]] = []
-        self.messages: list[DiagnosticArray] = []
-        self.gait: list[tuple[int, dict[str, str]]] = []
+        self.estimates: list[tuple[int, SlipEstimate]] = []
+        self.messages: list[SlipEstimateMsg] = []
+        self.gait: list[tuple[int, GaitStateMsg]] = []
         self.odom_ns = -1
         self.estimate_sub = n.create_subscription(
-            DiagnosticArray, "/exoter_slip_estimator/estimate", self._on_estimate, READER_QOS)
-        n.create_subscription(DiagnosticArray, "/exoter_planner/gait_state", self._on_gait,
+            SlipEstimateMsg, "/exoter_slip_estimator/estimate", self._on_estimate, READER_QOS)
+        n.create_subscription(GaitStateMsg, "/exoter_planner/gait_state", self._on_gait,
                               READER_QOS)
         n.create_subscription(Odometry, "/odom", self._on_odom, READER_QOS)
         self.mode_pub = n.create_publisher(String, "/locomotion_mode", LATCHED)
 
-    def _on_estimate(self, msg: DiagnosticArray) -> None:
+    def _on_estimate(self, msg: SlipEstimateMsg) -> None:
         self.messages.append(msg)
-        self.estimates.append((ns(msg.header.stamp), parse_estimate(msg)))
+        self.estimates.append((ns(msg.header.stamp), slip_estimate_of(msg)))
 
-    def _on_gait(self, msg: DiagnosticArray) -> None:
-        self.gait.append((ns(msg.header.stamp), parse_gait_state(msg)))
+    def _on_gait(self, msg: GaitStateMsg) -> None:
+        self.gait.append((ns(msg.header.stamp), msg))
 
     def _on_odom(self, msg: Odometry) -> None:
         self.odom_ns = max(self.odom_ns, ns(msg.header.stamp))
 
-    def of(self, source: str) -> list[tuple[int, dict[str, str]]]:
-        return [(t, v) for t, v in self.estimates if v["source"] == source]
+    def of(self, source: str) -> list[tuple[int, SlipEstimate]]:
+        return [(t, v) for t, v in self.estimates if v.source == source]
 
     def spin_until(self, predicate: Callable[[], object], timeout: float, what: str) -> object:
         return self.node.spin_until(predicate, timeout, what)
@@ -91,17 +104,17 @@ def observer(ros_domain_id: int) -> Iterator[Observer]:
 
 
 def in_process_estimates(first_ns: int, last_ns: int, switch_ns: int
-                         ) -> list[tuple[int, dict[str, str]]]:
+                         ) -> list[tuple[int, SlipEstimate]]:
     """The same run without DDS: simulation, planner (walking requested at ``switch_ns``, where
     the DDS planner saw the request) and the estimator pipeline fed from ``first_ns`` on (the
     first tick the node processed). Times are read from the stamps (ns) as the nodes read them,
-    and the gait state goes through its key/value text, as over DDS."""
+    and each estimate goes through its message, as over DDS."""
     cfg = with_accelerated_steps(CONFIG, FACTOR, EVERY)
     planner = GaitPlanner(cfg, requested_mode=NORMAL_DRIVING)
     pipeline = EstimatorPipeline(cfg.rover, 2.0, 2.0,
                                  SlipCorrection.load(CONFIG.config_dir / CORRECTION_FILE))
     period = 1.0 / cfg.locomotion.planner.control_rate
-    out: list[tuple[int, dict[str, str]]] = []
+    out: list[tuple[int, SlipEstimate]] = []
     with ExoterSim(cfg, TERRAIN, 0.0, SimSettings(physics_rate_hz=500.0, seed=SEED)) as sim:
         while True:
             s = sim.state()
@@ -114,10 +127,11 @@ def in_process_estimates(first_ns: int, last_ns: int, switch_ns: int
             result = planner.update(ns_to_seconds(t_ns), joints.positions)
             if t_ns >= first_ns:
                 tick = TickInput(
-                    ns_to_seconds(t_ns), gait_sample(gait_state_values(result.state)), joints,
+                    ns_to_seconds(t_ns), gait_sample_of_state(result.state), joints,
                     Pose2D.from_pose(s.base_position, s.base_orientation_xyzw),
                     tuple(float(v) for v in s.imu_linear_acceleration))
-                out += [(t_ns, estimate_values(e)) for e in pipeline.update(tick)]
+                out += [(t_ns, slip_estimate_of(slip_estimate_msg(ns_to_stamp(t_ns), e)))
+                        for e in pipeline.update(tick)]
             sim.set_velocity_targets(result.targets)
             sim.advance(period)
 
@@ -141,13 +155,13 @@ def test_estimates_in_the_graph_equal_the_in_process_run(start_node, observer: O
     ww = lambda: observer.of("wheel_walking_step")  # noqa: E731
     observer.spin_until(lambda: len(ww()) >= 2, 40.0, "two accelerated-step estimates")
     # A late joiner of /exoter_slip_estimator/last_valid gets the last valid estimate (a step's).
-    late: list[DiagnosticArray] = []
+    late: list[SlipEstimateMsg] = []
     observer.node.node.create_subscription(
-        DiagnosticArray, "/exoter_slip_estimator/last_valid", late.append, LATCHED)
+        SlipEstimateMsg, "/exoter_slip_estimator/last_valid", late.append, LATCHED)
     observer.spin_until(lambda: late, 10.0, "the latched last valid estimate")
-    latched = parse_estimate(late[0])
-    assert latched["source"] == "wheel_walking_step" and latched["valid"] == "true"
-    assert latched in [v for _, v in ww()]
+    latched = slip_estimate_of(late[0])
+    assert latched.source == "wheel_walking_step" and latched.valid
+    assert key(latched) in [key(v) for _, v in ww()]
     assert estimator.stop() == 0, estimator.output()
     for _ in range(5):
         observer.node.spin_once(0.05)  # anything still in flight
@@ -159,34 +173,35 @@ def test_estimates_in_the_graph_equal_the_in_process_run(start_node, observer: O
     # has matched it). From there on it must see every tick.
     first_ns = observer.estimates[0][0]
     settle_end, window_full = first_ns + 2_000_000_000, first_ns + 4_000_000_000
-    switch_ns = next(t for t, g in observer.gait if g["requested_mode"] == WHEEL_WALKING)
+    switch_ns = next(t for t, g in observer.gait if g.requested_mode == WHEEL_WALKING)
     nd_est = nd()
     # One ND estimate per tick, without a gap, until walking began.
     stamps = [t for t, _ in nd_est]
     assert stamps == list(range(first_ns, stamps[-1] + 1, 20_000_000)), "ticks missing"
-    assert stamps[-1] == max(t for t, g in observer.gait if g["active_mode"] == NORMAL_DRIVING)
+    assert stamps[-1] == max(t for t, g in observer.gait if g.active_mode == NORMAL_DRIVING)
     for t, v in nd_est:
         if t < settle_end:
-            assert v["valid"] == "false" and v["reason"].startswith("settling after"), v
+            assert not v.valid and v.routine and v.reason.startswith("settling after"), v
         elif t >= window_full:
-            assert v["valid"] == "true", v
-            assert abs(float(v["sigma"]) - FLAT_SLIP) <= 0.03, (t, v["sigma"])
-            assert abs(float(v["slope_deg"])) < 0.5 and 0.1 < float(v["rho"]) < 0.4
+            assert v.valid, v
+            assert abs(v.sigma - FLAT_SLIP) <= 0.03, (t, v.sigma)
+            assert abs(v.slope_deg) < 0.5 and 0.1 < v.rho < 0.4
     ww_est = ww()
     for _, v in ww_est:
-        assert v["valid"] == "true", v
-        assert abs(float(v["sigma"]) - FLAT_SLIP) <= 0.05, v
-        assert (v["speed_factor"], v["corrected"], v["turn_radius_m"]) == ("1.0", "true", "inf")
-        assert float(v["sigma_eq20"]) > float(v["sigma"])  # the correction lowers Eq. 20
-        assert float(v["step_start"]) * 1e9 > switch_ns
+        assert v.valid, v
+        assert abs(v.sigma - FLAT_SLIP) <= 0.05, v
+        assert (v.speed_factor, v.corrected, v.turn_radius_m) == (1.0, True, math.inf)
+        assert v.sigma_eq20 > v.sigma  # the correction lowers Eq. 20
+        assert v.step_start * 1e9 > switch_ns
     for (t, v), msg in zip(ww_est, [m for m in observer.messages
-                                    if parse_estimate(m)["source"] == "wheel_walking_step"],
+                                    if m.source == "wheel_walking_step"],
                            strict=True):
-        assert t == round(float(v["step_end"]) * 1e9) and msg.status[0].message == "ok"
+        assert t == round(v.step_end * 1e9) and msg.valid and msg.note == ""
 
     # The DDS numbers are the in-process numbers, every key of every estimate.
     last_ns = observer.estimates[-1][0]
-    assert observer.estimates == in_process_estimates(first_ns, last_ns, switch_ns)
+    assert [(t, key(v)) for t, v in observer.estimates] == [
+        (t, key(v)) for t, v in in_process_estimates(first_ns, last_ns, switch_ns)]
 
 
 
@@ -232,7 +247,7 @@ def test_walking_from_the_start_gives_the_slip_campaigns_step_estimates(
     assert estimator.stop() == 0, estimator.output()
     planner.stop()
     sim.stop()
-    assert all(v["source"] == "wheel_walking_step" for _, v in observer.estimates)
+    assert all(v.source == "wheel_walking_step" for _, v in observer.estimates)
 
     campaign = run_slip_estimation(CONFIG, TERRAIN, k, duration, every=EVERY,
                                    settings=SimSettings(physics_rate_hz=500.0, seed=SEED))
@@ -240,35 +255,33 @@ def test_walking_from_the_start_gives_the_slip_campaigns_step_estimates(
     theirs = {s.step_index: s for s in campaign.steps}
     # If DDS discovery took longer than the first step's start, the node says so for that step.
     ours = observer.of("wheel_walking_step")
-    assert [int(v["step_index"]) for _, v in ours] == sorted(theirs)
-    missed = [v for _, v in ours if v["valid"] == "false"]
-    assert len(missed) <= 1 and all(v["reason"].startswith("the step's start at 2.280 s was "
+    assert [v.step_index for _, v in ours] == sorted(theirs)
+    missed = [v for _, v in ours if not v.valid]
+    assert len(missed) <= 1 and all(v.reason.startswith("the step's start at 2.280 s was "
                                                            "not observed") for v in missed)
-    ours = [(t, v) for t, v in ours if v["valid"] == "true"]
+    ours = [(t, v) for t, v in ours if v.valid]
     line = SlipCorrection.load(CONFIG.config_dir / CORRECTION_FILE).for_factor(k)
     for t, v in ours:
-        c = theirs[int(v["step_index"])]
-        assert c.valid and v["valid"] == "true" and v["stepping_side"] == c.stepping_side
-        assert t == round(c.t_end * 1e9) and float(v["step_start"]) == pytest.approx(
+        c = theirs[v.step_index]
+        assert c.valid and v.valid and v.stepping_side == c.stepping_side
+        assert t == round(c.t_end * 1e9) and v.step_start == pytest.approx(
             c.t_start, abs=1e-9)
-        for key, value in (("sigma_eq20", c.sigma), ("d_min", c.d_min), ("d_max", c.d_max),
-                           ("d_w", c.d_w), ("turn_radius_m", None),
-                           ("turn_radius_measured_m", c.turn_radius_measured),
-                           ("sigma", line.apply(c.sigma))):
+        for name, value in (("sigma_eq20", c.sigma), ("d_min", c.d_min), ("d_max", c.d_max),
+                            ("d_w", c.d_w), ("turn_radius_m", None),
+                            ("turn_radius_measured_m", c.turn_radius_measured),
+                            ("sigma", line.apply(c.sigma))):
             if value is None:  # Eqs. 21-22 with the corrected sigma (the campaign's: Eq. 20)
                 value = turning_radius_eq21(0.08, k, line.apply(c.sigma), CONFIG.rover.wheel_y)
-            assert float(v[key]) == pytest.approx(value, rel=1e-9, abs=1e-9), (key, v, c)
-        assert abs(float(v["sigma"]) - FLAT_SLIP) <= 0.05
-        assert 0.3 < float(v["turn_radius_m"]) < 2.0
+            assert getattr(v, name) == pytest.approx(value, rel=1e-9, abs=1e-9), (name, v, c)
+        assert abs(v.sigma - FLAT_SLIP) <= 0.05
+        assert 0.3 < v.turn_radius_m < 2.0
 
 
-def _messages(tick: SyntheticTick) -> tuple[JointState, DiagnosticArray, Odometry | None,
+def _messages(tick: SyntheticTick) -> tuple[JointState, GaitStateMsg, Odometry | None,
                                              Imu | None]:
     js = JointState(name=tick.names, position=tick.positions, effort=tick.efforts)
     js.header.stamp = stamp(tick.t_ns)
-    gs = DiagnosticArray(status=[DiagnosticStatus(
-        name=GAIT_STATUS_NAME, values=[KeyValue(key=k, value=v) for k, v in tick.gait.items()])])
-    gs.header.stamp = stamp(tick.t_ns)
+    gs = gait_state_msg(stamp(tick.t_ns), tick.gait)
     odom = None
     if tick.pose is not None:
         x, y, yaw = tick.pose
@@ -291,7 +304,7 @@ def test_faulty_input_gives_invalid_estimates_with_reasons(start_node, observer:
     estimator = start_node("exoter_slip_estimator", {"settle_s": 0.2, "nd_window_s": 1.0})
     n = observer.node.node
     pubs = {topic: n.create_publisher(msg_type, topic, WRITER_QOS) for topic, msg_type in (
-        ("/joint_states", JointState), ("/exoter_planner/gait_state", DiagnosticArray),
+        ("/joint_states", JointState), ("/exoter_planner/gait_state", GaitStateMsg),
         ("/odom", Odometry), ("/imu", Imu))}
     for pub in pubs.values():
         observer.spin_until(lambda pub=pub: pub.get_subscription_count() > 0, 20.0,
@@ -315,7 +328,7 @@ def test_faulty_input_gives_invalid_estimates_with_reasons(start_node, observer:
     for k in range(60, 75):  # odometry stops for 0.3 s
         ticks[k].pose = None
     ticks[120].positions[0] = math.nan  # fl_wheel_joint
-    del ticks[121].gait["body_speed_mps"]  # an unreadable gait state
+    ticks[121].gait = dataclasses.replace(ticks[121].gait, body_speed=math.nan)  # unusable
     ticks[122].efforts = ticks[122].efforts[:4]  # a joint state of the wrong shape
     no_odom_step = accelerated_step(3_000_000_000, index=4, factor=1.0)
     for k in range(5, 25):
@@ -340,45 +353,44 @@ def test_faulty_input_gives_invalid_estimates_with_reasons(start_node, observer:
     observer.spin_until(lambda: any(t == last_ns for t, _ in observer.estimates), 20.0,
                         "the last step's estimate")
 
-    by_stamp: dict[int, list[dict[str, str]]] = {}
+    by_stamp: dict[int, list[SlipEstimate]] = {}
     for t, v in observer.estimates:
         by_stamp.setdefault(t, []).append(v)
-    nd = {t: v[0] for t, v in by_stamp.items() if v[0]["source"] == "normal_driving"}
+    nd = {t: v[0] for t, v in by_stamp.items() if v[0].source == "normal_driving"}
     ms = 1_000_000
     assert set(nd) == {t.t_ns for t in ticks[:145]} - {121 * 20 * ms}, (  # all but 121
         sorted({t.t_ns for t in ticks[:145]} - set(nd)), estimator.output())
     good = [v for t, v in nd.items() if 720 * ms <= t < 1_200 * ms]  # 0.2 s + 0.5 s
-    assert good and all(v["valid"] == "true" for v in good)
-    assert all(float(v["sigma"]) == pytest.approx(0.25, abs=1e-9) for v in good)
-    assert nd[1_440 * ms]["valid"] == "false"
-    assert nd[1_440 * ms]["reason"] == "no odometry/IMU for 0.26 s"
-    assert nd[1_600 * ms]["reason"] == "odometry gap of 0.32 s in the window"
-    assert nd[2_360 * ms]["valid"] == "true"  # the gap has left the window
-    assert nd[2_400 * ms]["reason"] == "non-finite joint states: fl_wheel_joint position"
-    assert "12 names but 4 efforts" in nd[2_440 * ms]["reason"]
+    assert good and all(v.valid for v in good)
+    assert all(v.sigma == pytest.approx(0.25, abs=1e-9) for v in good)
+    assert not nd[1_440 * ms].valid
+    assert nd[1_440 * ms].reason == "no odometry/IMU for 0.26 s"
+    assert nd[1_600 * ms].reason == "odometry gap of 0.32 s in the window"
+    assert nd[2_360 * ms].valid  # the gap has left the window
+    assert nd[2_400 * ms].reason == "non-finite joint states: fl_wheel_joint position"
+    assert "12 names but 4 efforts" in nd[2_440 * ms].reason
     for t, v in nd.items():
-        assert (v["valid"] == "true") == (v["sigma"] != "nan"), (t, v)
+        assert v.valid == (not math.isnan(v.sigma)), (t, v)
 
-    steps = [v for t, vs in by_stamp.items() for v in vs if v["source"] == "wheel_walking_step"]
-    assert [(v["step_index"], v["valid"]) for v in steps] == [
-        ("4", "false"), ("6", "true"), ("8", "false")]
-    assert steps[0]["reason"].startswith("odometry missing for 0.42 s inside the step")
+    steps = [v for t, vs in by_stamp.items() for v in vs if v.source == "wheel_walking_step"]
+    assert [(v.step_index, v.valid) for v in steps] == [(4, False), (6, True), (8, False)]
+    assert steps[0].reason.startswith("odometry missing for 0.42 s inside the step")
     line = SlipCorrection.load(CONFIG.config_dir / CORRECTION_FILE).for_factor(1.0)
-    assert float(steps[1]["sigma_eq20"]) == pytest.approx(2 / 3)
-    assert float(steps[1]["sigma"]) == pytest.approx(line.apply(2 / 3))
-    assert steps[2]["reason"].startswith("no correction line for k = 2.5")
-    assert float(steps[2]["sigma_eq20"]) == pytest.approx(2 / 3) and steps[2]["sigma"] == "nan"
+    assert steps[1].sigma_eq20 == pytest.approx(2 / 3)
+    assert steps[1].sigma == pytest.approx(line.apply(2 / 3))
+    assert steps[2].reason.startswith("no correction line for k = 2.5")
+    assert steps[2].sigma_eq20 == pytest.approx(2 / 3) and math.isnan(steps[2].sigma)
 
-    late: list[DiagnosticArray] = []
-    n.create_subscription(DiagnosticArray, "/exoter_slip_estimator/last_valid", late.append,
+    late: list[SlipEstimateMsg] = []
+    n.create_subscription(SlipEstimateMsg, "/exoter_slip_estimator/last_valid", late.append,
                           LATCHED)
     observer.spin_until(lambda: late, 10.0, "the latched last valid estimate")
-    assert parse_estimate(late[0]) == steps[1]
+    assert key(slip_estimate_of(late[0])) == key(steps[1])
 
     # Time went back (a restarted simulation) after the warm-up: the estimator started over.
     out = estimator.output()
     assert "/joint_states went back in time (to 0 ns): restarting the estimator" in out
-    assert "unreadable /exoter_planner/gait_state: gait state has no key 'body_speed_mps'" in out
+    assert "unusable gait state: gait state body_speed_mps = nan is not a finite speed" in out
     assert "no slip estimate (step 4)" in out and "no slip estimate (normal_driving)" in out
     assert "Traceback" not in out and estimator.poll() is None
     assert estimator.stop() == 0, out

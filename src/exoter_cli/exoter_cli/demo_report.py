@@ -32,16 +32,10 @@ def trace_of_run(label: str, run: RunResult) -> TraverseTrace | None:
     t = np.array([p.t_ns * 1e-9 for p in run.poses])
     x = np.array([p.position[0] for p in run.poses])
     ct = np.array([c.t_ns * 1e-9 for c in run.currents])
-    estimates = []
-    for e in run.estimates:
-        v = e.values
-        mode = SOURCE_MODES.get(v.get("source", ""))
-        try:
-            sigma = float(v.get("sigma", "nan"))
-        except ValueError:
-            continue
-        if mode and v.get("valid") == "true" and math.isfinite(sigma):
-            estimates.append((e.t_ns * 1e-9, mode, sigma))
+    estimates = [(e.t_ns * 1e-9, SOURCE_MODES[e.estimate.source], e.estimate.sigma)
+                 for e in run.estimates
+                 if e.estimate.source in SOURCE_MODES and e.estimate.valid
+                 and math.isfinite(e.estimate.sigma)]
     switches = [(s.t_ns * 1e-9, s.mode) for s in run.selector_switches]
     return TraverseTrace(label, t, x, list(run.mode_timeline), ct,
                          np.array([c.current_a for c in run.currents]),

@@ -128,18 +128,19 @@ class _Observer:
         from sensor_msgs.msg import JointState
         from std_msgs.msg import String
 
+        from exoter_msgs.msg import MotorCurrents
         from exoter_ros_common import topics
         from exoter_ros_common.qos import LATCHED_QOS, reliable
         from exoter_ros_common.stamps import stamp_ns
-        from exoter_sim_node.conversions import MOTOR_CURRENT_TOTAL
 
-        self._stamp_ns, self._total = stamp_ns, MOTOR_CURRENT_TOTAL
+        self._stamp_ns = stamp_ns
         self.client = GraphClient("exoter_sim_over_dds_observer", self.domain_id)
         self.node = self.client.node
         qos = reliable(50)
         self.node.create_subscription(Odometry, topics.ODOM, self._on_odom, qos)
         self.node.create_subscription(JointState, topics.JOINT_STATES, self._on_joints, qos)
-        self.node.create_subscription(JointState, topics.MOTOR_CURRENTS, self._on_currents, qos)
+        self.node.create_subscription(MotorCurrents, topics.MOTOR_CURRENTS, self._on_currents,
+                                      qos)
         self._mode_pub = self.node.create_publisher(String, topics.LOCOMOTION_MODE, LATCHED_QOS)
         self._mode_pub.publish(String(data=self.mode))
         return self
@@ -160,8 +161,7 @@ class _Observer:
                                          [msg.effort[i] for i in idx])
 
     def _on_currents(self, msg) -> None:
-        i = list(msg.name).index(self._total)
-        self.currents[self._stamp(msg)] = (msg.effort[i], msg.position[i])
+        self.currents[self._stamp(msg)] = (msg.total_current_a, msg.total_charge_as)
 
     def wait(self, done, processes: list, what: str) -> None:
         """Spin until ``done()``; GraphFailure if a node exits or nothing new arrives."""

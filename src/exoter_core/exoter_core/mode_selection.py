@@ -41,6 +41,7 @@ from dataclasses import dataclass, field
 from exoter_core.blm_table import BlmTable, TableLookup
 from exoter_core.gait import MODES, NORMAL_DRIVING, STOP, WHEEL_WALKING
 from exoter_core.progress import ProgressWindow
+from exoter_core.slip_pipeline import SOURCE_MODES, SlipEstimate
 
 SHORT = {NORMAL_DRIVING: "ND", WHEEL_WALKING: "WW", STOP: "stop"}
 MIN_CONFIRM_ESTIMATES = 2
@@ -99,6 +100,13 @@ class ModeEstimate:
     sigma: float
     slope_deg: float
     reason: str = ""  # why it is invalid
+
+
+def mode_estimate_of(est: SlipEstimate) -> ModeEstimate:
+    """The selector's view of one slip estimate (the node reads the same from an
+    exoter_msgs/SlipEstimate)."""
+    return ModeEstimate(est.t, SOURCE_MODES[est.source], est.valid, est.sigma, est.slope_deg,
+                        est.reason)
 
 
 @dataclass(frozen=True)

@@ -28,7 +28,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
 from exoter_core.config import LEGS, RoverConfig
-from exoter_core.gait import MODES, NORMAL_DRIVING, SIDES, WHEEL_WALKING, StepRecord
+from exoter_core.gait import MODES, NORMAL_DRIVING, SIDES, WHEEL_WALKING, GaitState, StepRecord
 from exoter_core.rover_model import wheel_joint
 from exoter_core.slip_correction import SlipCorrection
 from exoter_core.slip_estimation import (
@@ -50,8 +50,7 @@ _NAN = math.nan
 
 
 class GaitStateError(ValueError):
-    """A /exoter_planner/gait_state message the estimator cannot read (the message names the
-    key)."""
+    """A gait state the estimator cannot use (the message names the field)."""
 
 
 @dataclass(frozen=True)
@@ -66,82 +65,39 @@ class GaitSample:
     last_step_end: float = _NAN
 
 
-def _value(values: Mapping[str, str], key: str) -> str:
-    try:
-        return values[key]
-    except KeyError:
-        raise GaitStateError(f"gait state has no key {key!r}") from None
+def check_gait_sample(sample: GaitSample) -> GaitSample:
+    """``sample`` if the estimator can use it; :class:`GaitStateError` naming the field
+    that is not (an unknown mode, a negative or non-finite speed, a step with a bad side or
+    factor)."""
+    if sample.active_mode not in MODES:
+        raise GaitStateError(f"gait state active_mode = {sample.active_mode!r} is not one of "
+                             f"{list(MODES)}")
+    if not math.isfinite(sample.body_speed) or sample.body_speed < 0.0:
+        raise GaitStateError(f"gait state body_speed_mps = {sample.body_speed} is not a "
+                             "finite speed >= 0")
+    step = sample.step
+    if step is None:
+        return sample
+    for key, side in (("bracing_side", step.bracing_side), ("stepping_side", step.stepping_side)):
+        if side not in SIDES:
+            raise GaitStateError(f"gait state step.{key} = {side!r} is not one of "
+                                 f"{sorted(SIDES)}")
+    if step.bracing_side == step.stepping_side:
+        raise GaitStateError(f"gait state: bracing and stepping side are both "
+                             f"{step.bracing_side!r}")
+    if not math.isfinite(step.factor) or step.factor <= 0.0:
+        raise GaitStateError(f"gait state step.accel_factor = {step.factor} is not positive")
+    return sample
 
 
-def _gait_float(values: Mapping[str, str], key: str, empty: float | None = None) -> float:
-    text = _value(values, key)
-    if text == "" and empty is not None:
-        return empty
-    try:
-        value = float(text)
-    except ValueError:
-        raise GaitStateError(f"gait state {key} = {text!r} is not a number") from None
-    if not math.isfinite(value):
-        raise GaitStateError(f"gait state {key} = {text!r} is not finite")
-    return value
-
-
-def _gait_bool(values: Mapping[str, str], key: str) -> bool:
-    text = _value(values, key)
-    if text not in ("true", "false"):
-        raise GaitStateError(f"gait state {key} = {text!r} is not true/false")
-    return text == "true"
-
-
-def _gait_int(values: Mapping[str, str], key: str) -> int | None:
-    text = _value(values, key)
-    if text == "":
-        return None
-    try:
-        return int(text)
-    except ValueError:
-        raise GaitStateError(f"gait state {key} = {text!r} is not an integer") from None
-
-
-def _gait_side(values: Mapping[str, str], key: str) -> str:
-    text = _value(values, key)
-    if text not in SIDES:
-        raise GaitStateError(f"gait state {key} = {text!r} is not one of {sorted(SIDES)}")
-    return text
-
-
-def gait_sample(values: Mapping[str, str]) -> GaitSample:
-    """The gait state's key/value pairs (``exoter_core.gait_state_text.gait_state_values``) read
-    back: active mode, body speed and the current step as a :class:`StepRecord` (its ``end``
-    is not known yet: NaN). :class:`GaitStateError` names a missing or malformed key."""
-    mode = _value(values, "active_mode")
-    if mode not in MODES:
-        raise GaitStateError(f"gait state active_mode = {mode!r} is not one of {list(MODES)}")
-    speed = _gait_float(values, "body_speed_mps")
-    if speed < 0.0:
-        raise GaitStateError(f"gait state body_speed_mps = {speed} is negative")
-    last_index = _gait_int(values, "last_step_index")
-    last_end = _gait_float(values, "last_step_end", empty=_NAN) if last_index is not None else _NAN
-    index = _gait_int(values, "step_index")
-    if index is None:
-        return GaitSample(mode, speed, None, last_index, last_end)
-    bracing, stepping = _gait_side(values, "bracing_side"), _gait_side(values, "stepping_side")
-    if bracing == stepping:
-        raise GaitStateError(f"gait state: bracing and stepping side are both {bracing!r}")
-    factor = _gait_float(values, "accel_factor")
-    if factor <= 0.0:
-        raise GaitStateError(f"gait state accel_factor = {factor} is not positive")
-    step = StepRecord(
-        index=index,
-        bracing_side=bracing,
-        stepping_side=stepping,
-        start=_gait_float(values, "step_start", empty=_NAN),
-        accelerated=_gait_bool(values, "accelerated"),
-        factor=factor,
-        full=_gait_bool(values, "step_full"),
-        interrupted=_gait_bool(values, "step_interrupted"),
-    )
-    return GaitSample(mode, speed, step, last_index, last_end)
+def gait_sample_of_state(state: GaitState) -> GaitSample:
+    """The estimator's view of the planner's state, in-process: the same values the node
+    reads from an exoter_msgs/GaitState (the current step's end is not known yet: NaN)."""
+    last = state.last_step
+    return check_gait_sample(GaitSample(
+        state.active_mode, state.body_speed,
+        None if state.step is None else replace(state.step, end=_NAN),
+        None if last is None else last.index, _NAN if last is None else last.end))
 
 
 @dataclass(frozen=True)

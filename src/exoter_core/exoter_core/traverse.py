@@ -22,19 +22,17 @@ from exoter_core.blm_table import BlmTable
 from exoter_core.config import ProjectConfig, with_accelerated_steps
 from exoter_core.course import Course
 from exoter_core.gait import NORMAL_DRIVING, STOP, WHEEL_WALKING, GaitPlanner, PlannerOutput
-from exoter_core.gait_state_text import gait_state_values
-from exoter_core.mode_selection import Decision, ModeEstimate, ModeSelector, SelectorSettings
+from exoter_core.mode_selection import Decision, ModeSelector, SelectorSettings, mode_estimate_of
 from exoter_core.progress import ProgressWindow
 from exoter_core.protocols import STUCK_SPEED_MPS
 from exoter_core.sim import ExoterSim, SimSettings, SimState
 from exoter_core.slip_correction import SlipCorrection
 from exoter_core.slip_estimation import Pose2D
 from exoter_core.slip_pipeline import (
-    SOURCE_MODES,
     EstimatorPipeline,
     SlipEstimate,
     TickInput,
-    gait_sample,
+    gait_sample_of_state,
     joint_sample,
 )
 
@@ -118,7 +116,7 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
             estimates.extend(new)
             if selector is not None:
                 selector.on_active_mode(s.t, out.state.active_mode)
-                made = [selector.on_estimate(_mode_estimate(e)) for e in new]
+                made = [selector.on_estimate(mode_estimate_of(e)) for e in new]
                 made += [selector.on_pose(s.t, pose.x, pose.y), selector.tick(s.t)]
                 for d in (d for d in made if d is not None):
                     decisions.append(d)
@@ -143,15 +141,11 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
 
 def tick_of(state: SimState, out: PlannerOutput) -> TickInput:
     """The estimator pipeline's input for one control tick, as the node graph delivers it:
-    the gait state through its message key/values, the joint states, the odometry pose and
-    the IMU's specific force."""
+    the gait state (the values of its exoter_msgs/GaitState), the joint states, the odometry
+    pose and the IMU's specific force."""
     pose = Pose2D.from_pose(state.base_position, state.base_orientation_xyzw)
-    return TickInput(state.t, gait_sample(gait_state_values(out.state)),
+    return TickInput(state.t, gait_sample_of_state(out.state),
                      joint_sample(state.joint_names, state.position.tolist(),
                                   state.effort.tolist()),
                      pose, tuple(float(a) for a in state.imu_linear_acceleration))
 
-
-def _mode_estimate(est: SlipEstimate) -> ModeEstimate:
-    return ModeEstimate(est.t, SOURCE_MODES[est.source], est.valid, est.sigma, est.slope_deg,
-                        est.reason)

@@ -1,25 +1,25 @@
 """exoter_mode_selector: the rclpy shell around exoter_core's mode selector.
 
-Subscribes:
-  /exoter_slip_estimator/estimate  diagnostic_msgs/DiagnosticArray  the slip estimator's estimates
+Subscribes (names relative, :mod:`exoter_ros_common.topics`):
+  exoter_slip_estimator/estimate  exoter_msgs/SlipEstimate  the slip estimator's estimates
                             (RELIABLE, KEEP_LAST 100, VOLATILE); the time of an estimate is its
                             header stamp
-  /exoter_planner/active_mode      std_msgs/String  the mode the planner executes (RELIABLE,
+  exoter_planner/active_mode      std_msgs/String  the mode the planner executes (RELIABLE,
                             TRANSIENT_LOCAL, depth 1); taken at the node clock's time
-  /odom                     nav_msgs/Odometry  the body pose, for the progress check (RELIABLE,
+  odom                      nav_msgs/Odometry  the body pose, for the progress check (RELIABLE,
                             KEEP_LAST 50, VOLATILE); the time of a pose is its header stamp
 Publishes:
-  /locomotion_mode          std_msgs/String  the commanded mode: normal_driving |
+  locomotion_mode           std_msgs/String  the commanded mode: normal_driving |
                             wheel_walking | stop (RELIABLE, TRANSIENT_LOCAL, depth 1): the
                             initial mode at start, then on every switch
-  /exoter_mode_selector/decision   diagnostic_msgs/DiagnosticArray  every decision with its reason
+  ~/decision                exoter_msgs/ModeDecision  every decision with its reason
                             (RELIABLE, KEEP_LAST 100, VOLATILE); one at start ("initial mode")
 Calls:
-  /exoter_planner/request_accelerated_step  std_srvs/Trigger  asynchronously, when the selector
-                            wants
-                            a wheel-walking step estimate (none valid since walking began, or
-                            none for ``stale_after_s``), at most every ``request_interval_s``;
-                            not available: a (throttled) warning, never a block
+  exoter_planner/request_accelerated_step  std_srvs/Trigger  asynchronously, when the
+                            selector wants a wheel-walking step estimate (none valid since
+                            walking began, or none for ``stale_after_s``), at most every
+                            ``request_interval_s``; not available: a (throttled) warning, never
+                            a block
 Parameters (read-only, config/exoter_mode_selector.yaml; :mod:`.parameters`):
   table_file          the BLM table; '' = <config_dir>/blm_table.yaml
   config_dir          '' = the default config folder (exoter_core.config.default_config_dir)
@@ -41,27 +41,16 @@ can move. A bad table or an out-of-range parameter is a start-up error: one line
 exit code 2. Malformed input messages and an unknown active mode are logged (throttled) and
 ignored. The node never reads the simulation's terrain or soil parameters: only the table.
 
-/exoter_mode_selector/decision: a DiagnosticArray (header.stamp = the decision's time: the
-estimate's or pose's stamp, or the node clock's time for a timer decision) with one
-DiagnosticStatus,
-name ``exoter_mode_selector``, hardware_id ``exoter``, level OK (WARN when the commanded mode
-is ``stop``), message = the reason, and these KeyValue pairs (strings; numbers as Python float
-text, "inf" for a mode that makes no progress; "" for the table keys of a decision without a
-table lookup: a timer request, a no-progress veto, the initial decision):
-
-  mode               the commanded mode after the decision
-  switched           true | false: the commanded mode changed now (then /locomotion_mode too)
-  active_mode        the planner's active mode as last reported ("" before the first)
-  request_step       true | false: an accelerated step is requested now
-  sigma              the slip looked up
-  slope_deg          the slope used (clamped to the table's range)
-  terrain_coord      u: the estimate's place along the table's terrains (0 = the first)
-  saturated          true | false: the slip is at or above the table's largest at the slope
-  nearest_terrain    terrain id of the nearest grid cell
-  nearest_slope_deg  slope of the nearest grid cell
-  av_nd, av_ww       each mode's interpolated AV (A s/m)
-  blm_as_per_m       Eq. 23, AV_WW - AV_ND (A s/m; nan when neither mode makes progress)
-  reason             why (the status message, repeated)
+/exoter_mode_selector/decision: an exoter_msgs/ModeDecision (header.stamp = the decision's
+time: the estimate's or pose's stamp, or the node clock's time for a timer decision): the
+commanded ``mode``, ``switched`` (then /locomotion_mode too), the planner's ``active_mode`` as
+last reported, ``request_step``, the ``reason`` in words, and with ``has_lookup`` the table
+lookup behind it: the slip and slope looked up, ``terrain_coord`` (the estimate's place along
+the table's terrains), ``saturated``, the nearest cell, each mode's interpolated speed and
+current, ``av_nd_as_per_m`` / ``av_ww_as_per_m`` (inf for a mode that makes no progress) and
+``blm_as_per_m`` (Eq. 23; nan when neither mode makes progress). A decision without a lookup
+(a timer request, a no-progress veto, the initial decision) has NaN there. Conversion:
+:mod:`exoter_ros_common.conversions.mode_decision`.
 """
 
 from __future__ import annotations
@@ -70,7 +59,6 @@ import math
 import sys
 from typing import Any
 
-from diagnostic_msgs.msg import DiagnosticArray
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
 from rclpy.task import Future
@@ -78,10 +66,21 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
 from exoter_core.config import ConfigError
-from exoter_core.mode_selection import Decision, ModeSelector, SelectorSettingsError
+from exoter_core.mode_selection import (
+    Decision,
+    ModeSelector,
+    SelectorSettingsError,
+    mode_estimate_of,
+)
 from exoter_mode_selector import conversions
 from exoter_mode_selector.parameters import SelectorNodeSettings, declare_and_read, load_table
+from exoter_msgs.msg import ModeDecision, SlipEstimate
 from exoter_ros_common import topics
+from exoter_ros_common.conversions.mode_decision import mode_decision_msg
+from exoter_ros_common.conversions.slip_estimate import (
+    EstimateMessageError,
+    checked_slip_estimate_of,
+)
 from exoter_ros_common.matching import match_logging
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
@@ -114,10 +113,10 @@ class ModeSelectorNode(Node):
         self.selector = ModeSelector(table, s.selector)
         self._clock_checked = False
         self._mode_pub = self.create_publisher(String, MODE_TOPIC, LATCHED_QOS)
-        self._decision_pub = self.create_publisher(DiagnosticArray, DECISION_TOPIC,
+        self._decision_pub = self.create_publisher(ModeDecision, DECISION_TOPIC,
                                                    DECISION_QOS)
         self._step_client = self.create_client(Trigger, STEP_SERVICE)
-        self.create_subscription(DiagnosticArray, ESTIMATE_TOPIC, self._on_estimate,
+        self.create_subscription(SlipEstimate, ESTIMATE_TOPIC, self._on_estimate,
                                  ESTIMATE_QOS,
                                  event_callbacks=match_logging(self, ESTIMATE_TOPIC))
         self.create_subscription(String, ACTIVE_MODE_TOPIC, self._on_active_mode, LATCHED_QOS,
@@ -141,7 +140,7 @@ class ModeSelectorNode(Node):
         decision = Decision(self._now(), mode, False,
                             f"initial mode {mode} (parameter initial_mode)",
                             self.selector.active_mode)
-        self._decision_pub.publish(conversions.decision_msg(decision))
+        self._decision_pub.publish(mode_decision_msg(decision))
         self.get_logger().info(f"initial mode {mode} on {MODE_TOPIC}")
 
     def _now(self) -> float:
@@ -149,10 +148,10 @@ class ModeSelectorNode(Node):
         return stamp_seconds(self.get_clock().now().to_msg())
 
     # -- inputs ----------------------------------------------------------------------------
-    def _on_estimate(self, msg: DiagnosticArray) -> None:
+    def _on_estimate(self, msg: SlipEstimate) -> None:
         try:
-            est = conversions.mode_estimate_of(msg)
-        except conversions.EstimateMessageError as exc:
+            est = mode_estimate_of(checked_slip_estimate_of(msg))
+        except EstimateMessageError as exc:
             self.get_logger().warning(f"ignored a malformed {ESTIMATE_TOPIC} message: {exc}",
                                       throttle_duration_sec=LOG_THROTTLE_S)
             return
@@ -196,7 +195,7 @@ class ModeSelectorNode(Node):
     def _handle(self, decision: Decision | None) -> None:
         if decision is None:
             return
-        self._decision_pub.publish(conversions.decision_msg(decision))
+        self._decision_pub.publish(mode_decision_msg(decision))
         if decision.switched:
             self._mode_pub.publish(String(data=decision.mode))
             self.get_logger().info(f"t = {decision.t:.3f} s: {decision.mode}: "

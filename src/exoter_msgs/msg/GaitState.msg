@@ -1,4 +1,4 @@
-# The gait planner's state (/planner gait state), one message per control step.
+# The gait planner's state (exoter_planner/gait_state), one message per control step.
 
 # Locomotion modes (requested_mode, active_mode)
 string NORMAL_DRIVING=normal_driving

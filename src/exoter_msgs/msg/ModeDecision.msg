@@ -1,4 +1,4 @@
-# A decision of the mode selector (/mode_selector/decision), with its reason and the
+# A decision of the mode selector (exoter_mode_selector/decision), with its reason and the
 # BLM-table lookup behind it (paper Eq. 23).
 
 std_msgs/Header header        # stamp = the decision's time (simulation time)
@@ -9,11 +9,16 @@ bool request_step             # the selector asks the planner for an accelerated
 string reason                 # the reason in words
 bool has_lookup               # a BLM-table lookup was made: the fields below hold it
 float64 sigma                 # the slip estimate looked up, slip ratio, 1
-float64 slope_deg             # the slope estimate looked up, deg
+float64 slope_deg             # the slope used, deg (the estimate, clamped to the table)
+bool slope_clamped            # the slope estimate lay outside the table's slopes
 float64 terrain_coord         # where sigma lies among the terrains' ND slips at that slope (a fractional terrain index)
-bool saturated                # the estimate lies outside the table (clamped)
+bool saturated                # the slip is at or above the table's largest at this slope
 int32 nearest_terrain         # the nearest table cell: terrain ...
 float64 nearest_slope_deg     # ... and slope, deg
+float64 speed_nd_mps          # normal driving's speed there (interpolated), m/s
+float64 speed_ww_mps          # wheel walking's speed there, m/s
+float64 current_nd_a          # normal driving's mean total current there, A
+float64 current_ww_a          # wheel walking's mean total current there, A
 float64 av_nd_as_per_m        # AV of normal driving: current / speed, A s/m (inf when it makes no progress)
 float64 av_ww_as_per_m        # AV of wheel walking, A s/m
 float64 blm_as_per_m          # Eq. 23: AV_WW - AV_ND, A s/m (positive: ND is better)

@@ -1,4 +1,4 @@
-# A slip estimate of the slip estimator (/slip_estimator/estimate).
+# A slip estimate of the slip estimator (exoter_slip_estimator/estimate).
 # ND: in normal driving, over a sliding window of ticks. WW: from one accelerated
 # wheel-walking step. Fields marked ND or WW hold their "n/a" value (NaN, -1, '')
 # in the other source.

@@ -1,7 +1,7 @@
-"""Conversions between ROS 2 messages and exoter_core's planner inputs / outputs.
+"""Conversions between the planner's ROS 2 messages and exoter_core's planner inputs / outputs.
 
-The key list of the /exoter_planner/gait_state diagnostic is documented in
-:mod:`exoter_planner.planner_node`; its text is :mod:`exoter_core.gait_state_text`.
+The gait state it publishes (exoter_msgs/GaitState) is converted where every reader finds
+it: :mod:`exoter_ros_common.conversions.gait_state`.
 """
 
 from __future__ import annotations
@@ -9,16 +9,10 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 
 from builtin_interfaces.msg import Time
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from sensor_msgs.msg import JointState
 
-from exoter_core.gait import GaitState, PlannerInputError
-from exoter_core.gait_state_text import gait_state_values
-from exoter_ros_common.diagnostics import status_array, status_values
+from exoter_core.gait import PlannerInputError
 from exoter_ros_common.stamps import stamp_ns, stamp_seconds  # noqa: F401 (re-exported)
-
-GAIT_STATUS_NAME = "exoter_planner/gait"
-HARDWARE_ID = "exoter"
 
 
 def joint_positions(msg: JointState) -> dict[str, float]:
@@ -55,15 +49,3 @@ def joint_command_msg(
 def zero_command_msg(stamp: Time, names: Sequence[str]) -> JointState:
     """All-zero velocities: the safe answer (the rover stops) to a state the planner rejects."""
     return joint_command_msg(stamp, names, dict.fromkeys(names, 0.0))
-
-
-def gait_state_msg(stamp: Time, state: GaitState) -> DiagnosticArray:
-    """One DiagnosticStatus ``exoter_planner/gait`` (level OK) stamped like the joint states."""
-    return status_array(stamp, GAIT_STATUS_NAME, DiagnosticStatus.OK, state.active_mode,
-                        HARDWARE_ID, gait_state_values(state))
-
-
-def parse_gait_state(msg: DiagnosticArray) -> dict[str, str]:
-    """The key-value pairs of the ``exoter_planner/gait`` status of a /exoter_planner/gait_state
-    message (for readers: the estimator, a bag reader, tests). KeyError if the message has none."""
-    return status_values(msg, GAIT_STATUS_NAME)

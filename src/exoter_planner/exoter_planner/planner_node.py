@@ -12,7 +12,7 @@ Publishes:
                                            with the /joint_states stamp it answers
   /exoter_planner/active_mode std_msgs/String     the mode the planner executes (RELIABLE,
                                            TRANSIENT_LOCAL, depth 1; on change)
-  /exoter_planner/gait_state  diagnostic_msgs/DiagnosticArray  one per planner update, i.e. per
+  /exoter_planner/gait_state  exoter_msgs/GaitState  one per planner update, i.e. per
                                            new /joint_states stamp (RELIABLE, depth 10;
                                            keys below)
 Service:
@@ -33,43 +33,23 @@ negative or too high speed, leaves the previous request in force; a /joint_state
 missing joints, with non-finite angles or of the wrong shape is answered with all-zero
 velocities (the rover stops) for that stamp, so a lockstep simulation does not deadlock.
 
-/exoter_planner/gait_state: a DiagnosticArray (header.stamp = t, the answered /joint_states stamp)
-with one DiagnosticStatus, name ``exoter_planner/gait``, level OK, message = active mode,
-hardware_id ``exoter``, and these KeyValue pairs (strings; "" where there is no step):
+/exoter_planner/gait_state: an exoter_msgs/GaitState (header.stamp = t, the answered
+/joint_states stamp): the requested and the active mode, the gait rate lambda, the commanded
+body speed, the current wheel-walking step (``in_step``, ``step``: index, bracing and stepping
+side, start time, accelerated, k, full, interrupted; ``step_phase``) and the last completed
+one (``has_last_step``, ``last_step`` with its end time). Conversion:
+:mod:`exoter_ros_common.conversions.gait_state`.
 
-  requested_mode         the mode last requested (normal_driving, wheel_walking, stop)
-  active_mode            the mode being executed (wheel_walking from the start of the gait
-                         entry until it has landed again after a switch back)
-  gait_rate              lambda in [0, 1]: engagement of the gait (ramps on entry and exit)
-  body_speed_mps         the commanded body speed (ramped; 0 on stop)
-  step_index             running index of the current wheel-walking step (entry and exit
-                         half-steps count)
-  bracing_side           left | right: the side whose wheels are locked and legs push
-  stepping_side          left | right: the side whose legs swing forward
-  step_phase             progress of the current step in [0, 1)
-  accelerated            true | false: the current step is an accelerated one (Section 3 of
-                         the paper: the stepping wheels at accel_factor x the planned rate)
-  accel_factor           k of the current step (1 if not accelerated)
-  step_full              true | false: a full step (false for the entry/exit half-steps)
-  step_interrupted       true | false: cut short by a stop
-  step_start             simulation time the current step started (s, 9 decimals)
-  last_step_index        the same for the last completed step ...
-  last_step_start        ... its start and end (s, 9 decimals) ...
-  last_step_end
-  last_step_accelerated  ... whether it was accelerated ...
-  last_step_interrupted  ... and whether a stop cut it short
-
-A sample (any topic) stamped t belongs to an accelerated step when the gait_state stamped t
-says ``accelerated == true``; once the step has ended, the gait_states after it carry its
-interval as [last_step_start, last_step_end) with ``last_step_accelerated == true``, so the
-estimator (Eqs. 18-20) and a bag reader can select the samples of a completed accelerated step.
+A sample (any topic) stamped t belongs to an accelerated step when the gait state stamped t
+has ``in_step`` and ``step.accelerated``; once the step has ended, the gait states after it
+carry its interval as [last_step.start_time_s, last_step.end_time_s), so the estimator
+(Eqs. 18-20) and a bag reader can select the samples of a completed accelerated step.
 """
 
 from __future__ import annotations
 
 import sys
 
-from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Twist
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
@@ -79,9 +59,11 @@ from std_srvs.srv import Trigger
 from exoter_core.config import ProjectConfig
 from exoter_core.gait import GaitPlanner, PlannerInputError
 from exoter_core.rover_model import joint_sets
+from exoter_msgs.msg import GaitState
 from exoter_planner import conversions
 from exoter_planner.parameters import PlannerNodeSettings, declare_and_read
 from exoter_ros_common import topics
+from exoter_ros_common.conversions.gait_state import gait_state_msg
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 
@@ -116,7 +98,7 @@ class PlannerNode(Node):
         self._mode_pub = self.create_publisher(
             String, topics.private(topics.ACTIVE_MODE), LATCHED_QOS)
         self._gait_pub = self.create_publisher(
-            DiagnosticArray, topics.private(topics.GAIT_STATE), STATE_QOS)
+            GaitState, topics.private(topics.GAIT_STATE), STATE_QOS)
         self.create_subscription(String, topics.LOCOMOTION_MODE, self._on_mode, LATCHED_QOS)
         self.create_subscription(Twist, topics.CMD_VEL, self._on_cmd_vel, CMD_VEL_QOS)
         self.create_subscription(JointState, topics.JOINT_STATES, self._on_joint_states,
@@ -212,7 +194,7 @@ class PlannerNode(Node):
         command = conversions.joint_command_msg(stamp, self._names, out.targets)
         self._command_pub.publish(command)
         self._last_ns, self._last_command = t_ns, command
-        self._gait_pub.publish(conversions.gait_state_msg(stamp, out.state))
+        self._gait_pub.publish(gait_state_msg(stamp, out.state))
         if out.state.active_mode != self._published_mode:
             self._publish_active_mode(out.state.active_mode)
 

@@ -69,25 +69,6 @@ def joint_state_msg(state: SimState) -> JointState:
     return msg
 
 
-MOTOR_CURRENT_TOTAL = "total"
-
-
-def motor_currents_msg(state: SimState) -> JointState:
-    """Motor currents as a JointState: per drive (named as in /joint_states) and ``total``.
-
-    ``effort`` = motor current I = |tau| / (G e k) in A (DESIGN.md section 6), ``position``
-    = charge integrated since the start, A s; ``velocity`` is empty.
-    """
-    msg = JointState()
-    msg.header.stamp = to_stamp(state.t)
-    msg.name = [*state.drive_names, MOTOR_CURRENT_TOTAL]
-    current = state.drive_current.astype(float).tolist()
-    charge = state.drive_charge.astype(float).tolist()
-    msg.effort = [*current, float(sum(current))]
-    msg.position = [*charge, float(sum(charge))]
-    return msg
-
-
 def odometry_msg(state: SimState) -> Odometry:
     """Ground-truth pose of base_link in odom; twist expressed in base_link (nav_msgs)."""
     msg = Odometry()

@@ -1,14 +1,14 @@
 """exoter_sim_node: the rclpy shell around :class:`exoter_core.sim.ExoterSim`.
 
-Publishes (stamps in simulation time):
-  /joint_states  sensor_msgs/JointState   every joint: position, velocity, effort
-  /odom          nav_msgs/Odometry        ground truth, odom -> base_link, twist in base_link
-  /imu           sensor_msgs/Imu          frame base_link
-  /motor_currents sensor_msgs/JointState  per drive and "total": effort = current (A),
-                                          position = integrated charge (A s)
-  /clock         rosgraph_msgs/Clock      simulation time
+Publishes (stamps in simulation time; names relative, :mod:`exoter_ros_common.topics`):
+  joint_states   sensor_msgs/JointState     every joint: position, velocity, effort
+  odom           nav_msgs/Odometry          ground truth, odom -> base_link, twist in base_link
+  imu            sensor_msgs/Imu            frame base_link
+  motor_currents exoter_msgs/MotorCurrents  per drive: current (A) and integrated charge
+                                            (A s), and their totals
+  /clock         rosgraph_msgs/Clock        simulation time (remap it into a namespace)
 Subscribes:
-  /joint_commands sensor_msgs/JointState  velocity targets (rad/s) by joint name
+  joint_commands sensor_msgs/JointState     velocity targets (rad/s) by joint name
 
 QoS: the state topics and /joint_commands are RELIABLE, KEEP_LAST 10, VOLATILE: lockstep
 must not lose a tick, and 10 periods of slack cover a slow subscriber. /clock is
@@ -41,7 +41,9 @@ from sensor_msgs.msg import Imu, JointState
 from exoter_core.config import ConfigError, load_project_config
 from exoter_core.course import load_course
 from exoter_core.sim import CommandError, ExoterSim, SimSettings, SimState, SimulationDiverged
+from exoter_msgs.msg import MotorCurrents
 from exoter_ros_common import topics
+from exoter_ros_common.conversions.motor_currents import motor_currents_msg
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import reliable
 from exoter_sim_node import conversions
@@ -78,7 +80,8 @@ class SimNode(Node):
         self._joint_pub = self.create_publisher(JointState, topics.JOINT_STATES, STATE_QOS)
         self._odom_pub = self.create_publisher(Odometry, topics.ODOM, STATE_QOS)
         self._imu_pub = self.create_publisher(Imu, topics.IMU, STATE_QOS)
-        self._current_pub = self.create_publisher(JointState, topics.MOTOR_CURRENTS, STATE_QOS)
+        self._current_pub = self.create_publisher(MotorCurrents, topics.MOTOR_CURRENTS,
+                                                   STATE_QOS)
         self._clock_pub = self.create_publisher(Clock, topics.CLOCK, CLOCK_QOS)
         self.create_subscription(JointState, topics.JOINT_COMMANDS, self._on_command,
                                  COMMAND_QOS)
@@ -112,7 +115,7 @@ class SimNode(Node):
         self._joint_pub.publish(conversions.joint_state_msg(st))
         self._odom_pub.publish(conversions.odometry_msg(st))
         self._imu_pub.publish(conversions.imu_msg(st))
-        self._current_pub.publish(conversions.motor_currents_msg(st))
+        self._current_pub.publish(motor_currents_msg(st))
 
     def _step(self) -> None:
         self.sim.advance(self._period)

@@ -1,17 +1,17 @@
 """exoter_slip_estimator: the rclpy shell around exoter_core's slip estimators.
 
-Subscribes (all RELIABLE, KEEP_LAST 50, VOLATILE):
-  /joint_states        sensor_msgs/JointState  wheel angles and drive torques, walking joints
-  /odom                nav_msgs/Odometry       the body pose (the stand-in for visual odometry)
-  /imu                 sensor_msgs/Imu         specific force (slope)
-  /exoter_planner/gait_state  diagnostic_msgs/DiagnosticArray  active mode, body speed, current step
+Subscribes (all RELIABLE, KEEP_LAST 50, VOLATILE; names relative):
+  joint_states              sensor_msgs/JointState  wheel angles and drive torques, walking joints
+  odom                      nav_msgs/Odometry       the body pose (the stand-in for visual
+                                                    odometry)
+  imu                       sensor_msgs/Imu         specific force (slope)
+  exoter_planner/gait_state exoter_msgs/GaitState   active mode, body speed, current step
 Publishes:
-  /exoter_slip_estimator/estimate    diagnostic_msgs/DiagnosticArray  every estimate (RELIABLE,
-                              KEEP_LAST 50): one per tick in normal driving, one per finished
-                              accelerated step in wheel walking; nothing in `stop`
-  /exoter_slip_estimator/last_valid  the same type: a copy of the last valid estimate (RELIABLE,
-                              TRANSIENT_LOCAL, depth 1: a late joiner such as the mode selector
-                              gets it)
+  ~/estimate    exoter_msgs/SlipEstimate  every estimate (RELIABLE, KEEP_LAST 50): one per tick
+                in normal driving, one per finished accelerated step in wheel walking; nothing
+                in `stop`
+  ~/last_valid  the same type: a copy of the last valid estimate (RELIABLE, TRANSIENT_LOCAL,
+                depth 1: a late joiner such as the mode selector gets it)
 
 Synchronization (:mod:`exoter_slip_estimator.sync`): the messages are grouped by header stamp
 (the simulation stamps /joint_states, /odom and /imu of a tick alike, the planner stamps its
@@ -45,32 +45,16 @@ step boundary) is invalid. A gait state that cannot be read drops its tick (logg
 never reads the simulation's terrain or soil parameters: only rover.yaml and
 slip_correction.yaml.
 
-/exoter_slip_estimator/estimate: a DiagnosticArray (header.stamp = the tick's stamp for normal
-driving, the step's end for a step) with one DiagnosticStatus, name ``exoter_slip_estimator``,
-hardware_id ``exoter``, level OK when valid and WARN when not, message = "ok" (or a note, e.g.
-"Eq. 20, uncorrected (use_correction false)") when valid, else the reason, and these KeyValue
-pairs (strings; numbers as Python float text, "nan" where not available, "inf" for a straight
-path; "" where a key does not apply to the source):
-
-  source                  normal_driving | wheel_walking_step
-  sigma                   the slip estimate: Eq. 1 over the window (ND), the corrected step
-                          estimate (WW); "nan" when invalid
-  sigma_eq20              WW: the step's Eq. 20 slip before the correction
-  rho                     ND: rolling resistance, Eq. 6 solved for rho
-  slope_deg               slope from the IMU's mean specific force over the window (ND) or the
-                          step (WW), deg, uphill positive
-  turn_radius_m           WW: Eqs. 21-22 with the corrected sigma (inf when k = 1)
-  turn_radius_measured_m  WW: odometry arc length / heading change over the step
-  speed_factor            WW: k of the step
-  step_index              WW: the planner's step index
-  step_start, step_end    WW: simulation times of the step's first tick and of the tick that
-                          ended it (s, 9 decimals)
-  d_min, d_max, d_w       WW: Eq. 18, Eq. 19 and the wheel's measured advance (m, means over
-                          the stepping legs)
-  valid                   true | false
-  reason                  why the estimate is invalid ("" when valid)
-  stepping_side           WW: left | right, the side whose wheels rolled
-  corrected               WW: true when sigma went through the correction line
+/exoter_slip_estimator/estimate: an exoter_msgs/SlipEstimate (header.stamp = the tick's
+stamp for normal driving, the step's end for a step): ``source`` (normal_driving |
+wheel_walking_step), ``valid``, ``reason`` (why not), ``routine`` (invalid for a routine
+cause: settling, the window filling), ``note``; the slip ``sigma`` (Eq. 1 over the window in
+ND, the corrected step estimate in WW), ``sigma_eq20``, ``rho`` (ND, Eq. 6 solved for rho),
+``slope_deg`` (IMU), ``turn_radius_m`` (Eqs. 21-22) and ``turn_radius_measured_m``,
+``speed_factor`` k, ``step_index``, ``step_start_s`` / ``step_end_s``, ``d_min_m`` /
+``d_max_m`` / ``d_w_m`` (Eqs. 18-19 and the wheels' advance), ``stepping_side``,
+``corrected``; NaN where a value is not available or does not apply to the source (see the
+message definition). Conversion: :mod:`exoter_ros_common.conversions.slip_estimate`.
 """
 
 from __future__ import annotations
@@ -81,7 +65,6 @@ import sys
 import time
 from typing import Any
 
-from diagnostic_msgs.msg import DiagnosticArray
 from nav_msgs.msg import Odometry
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
@@ -92,7 +75,10 @@ from exoter_core.slip_pipeline import (
     GaitStateError,
     SlipEstimate,
 )
+from exoter_msgs.msg import GaitState
+from exoter_msgs.msg import SlipEstimate as SlipEstimateMsg
 from exoter_ros_common import topics
+from exoter_ros_common.conversions.slip_estimate import slip_estimate_msg
 from exoter_ros_common.matching import match_logging
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
@@ -110,7 +96,7 @@ TOPIC_NAMES = {
 }
 TOPIC_TYPES = {
     sync.JOINT_STATES: JointState,
-    sync.GAIT_STATE: DiagnosticArray,
+    sync.GAIT_STATE: GaitState,
     sync.ODOM: Odometry,
     sync.IMU: Imu,
 }
@@ -132,9 +118,9 @@ class SlipEstimatorNode(Node):
         self._logged: dict[tuple[str, str], float] = {}  # wall time a kind was last logged
         self._first_input = True
         self._estimate_pub = self.create_publisher(
-            DiagnosticArray, topics.private(topics.ESTIMATE), ESTIMATE_QOS)
+            SlipEstimateMsg, topics.private(topics.ESTIMATE), ESTIMATE_QOS)
         self._last_valid_pub = self.create_publisher(
-            DiagnosticArray, topics.private(topics.LAST_VALID), LATCHED_QOS)
+            SlipEstimateMsg, topics.private(topics.LAST_VALID), LATCHED_QOS)
         for key, topic in TOPIC_NAMES.items():
             self.create_subscription(
                 TOPIC_TYPES[key], topic, lambda msg, key=key: self._on_input(key, msg),
@@ -182,13 +168,13 @@ class SlipEstimatorNode(Node):
                 tick.get(sync.ODOM), tick.get(sync.IMU))
         except GaitStateError as exc:
             self.get_logger().warning(
-                f"tick {tick.stamp_ns} ns dropped: unreadable /exoter_planner/gait_state: {exc}",
+                f"tick {tick.stamp_ns} ns dropped: unusable gait state: {exc}",
                 throttle_duration_sec=LOG_THROTTLE_S,
             )
             return
         stamp = conversions.ns_to_stamp(tick.stamp_ns)
         for est in self.pipeline.update(inputs):
-            msg = conversions.estimate_msg(stamp, est)
+            msg = slip_estimate_msg(stamp, est)
             self._estimate_pub.publish(msg)
             if est.valid:
                 self._last_valid_pub.publish(msg)

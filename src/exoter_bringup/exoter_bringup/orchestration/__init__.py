@@ -10,12 +10,19 @@
 * :mod:`.support`: an empty ROS domain, the out folder, stopping and freezing processes.
 
 After a run, for plots, a :class:`RunResult` holds ``poses`` (:class:`Pose`), ``currents``
-(:class:`CurrentSample`), ``estimates`` and ``decisions`` (:class:`StatusSample`),
+(:class:`CurrentSample`), ``estimates`` (:class:`EstimateSample`) and ``decisions``
+(:class:`DecisionSample`),
 ``selector_switches`` (:class:`SelectorSwitch`), ``mode_switches`` (:class:`ModeSwitch`),
 ``mode_timeline`` ((t_s, mode) pairs) and ``baselines`` (mode -> :class:`RunResult`).
 """
 
-from exoter_bringup.orchestration.observer import CurrentSample, Pose, SelectorSwitch, StatusSample
+from exoter_bringup.orchestration.observer import (
+    CurrentSample,
+    DecisionSample,
+    EstimateSample,
+    Pose,
+    SelectorSwitch,
+)
 from exoter_bringup.orchestration.runner import run_scenario
 from exoter_bringup.orchestration.scenario import (
     Event,
@@ -31,6 +38,8 @@ from exoter_bringup.orchestration.support import OrchestrationError
 
 __all__ = [
     "CurrentSample",
+    "DecisionSample",
+    "EstimateSample",
     "Event",
     "ModeSwitch",
     "OrchestrationError",
@@ -39,7 +48,6 @@ __all__ = [
     "Scenario",
     "ScenarioError",
     "SelectorSwitch",
-    "StatusSample",
     "StopWhen",
     "baseline_scenario",
     "load_scenario",

@@ -3,20 +3,23 @@
 Subscribes to /odom (the simulation time and the rover's pose), /exoter_planner/active_mode (the
 mode switches) and /exoter_planner/gait_state (the simulation time of each switch: the planner
 publishes both in the same control step, the gait state stamped with that step's time);
-for the figures and plots, /motor_currents (the ``total`` current and charge),
-/exoter_slip_estimator/estimate and /exoter_mode_selector/decision (their key/value pairs;
-empty when the node is not in the graph). Publishes /locomotion_mode (latched, as the planner
-subscribes) and /cmd_vel.
+for the figures and plots, /motor_currents (the total current and charge),
+/exoter_slip_estimator/estimate and /exoter_mode_selector/decision (as exoter_core's
+SlipEstimate and Decision; empty when the node is not in the graph). Publishes
+/locomotion_mode (latched, as the planner subscribes) and /cmd_vel.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from exoter_bringup.orchestration.registry import NodeSpec
 from exoter_bringup.orchestration.scenario import Event
+
+if TYPE_CHECKING:
+    from exoter_core.mode_selection import Decision
+    from exoter_core.slip_pipeline import SlipEstimate
 
 ODOM_DEPTH = 200  # the observer must not lose /odom while busy (it shares the CPU)
 
@@ -38,21 +41,29 @@ class CurrentSample:
 
 
 @dataclass(frozen=True)
-class StatusSample:
-    """The key/value pairs of one estimate or decision (DiagnosticArray), by its stamp."""
+class EstimateSample:
+    """One /exoter_slip_estimator/estimate, by its stamp."""
 
     t_ns: int
-    values: dict[str, str]
+    estimate: SlipEstimate
+
+
+@dataclass(frozen=True)
+class DecisionSample:
+    """One /exoter_mode_selector/decision, by its stamp."""
+
+    t_ns: int
+    decision: Decision
 
 
 @dataclass(frozen=True)
 class SelectorSwitch:
-    """A /exoter_mode_selector/decision with ``switched`` "true"."""
+    """A /exoter_mode_selector/decision that switched the commanded mode."""
 
     t_ns: int
     mode: str
     reason: str
-    values: dict[str, str]
+    decision: Decision
 
 
 class Observer:
@@ -65,8 +76,8 @@ class Observer:
         self.active_modes: list[str] = []  # /exoter_planner/active_mode messages, in order
         self.gait_switches: list[tuple[int, str]] = []  # (stamp, mode) where gait_state changed
         self.currents: list[CurrentSample] = []  # /motor_currents, increasing stamps
-        self.estimates: list[StatusSample] = []  # /exoter_slip_estimator/estimate, in arrival order
-        self.decisions: list[StatusSample] = []  # /exoter_mode_selector/decision, in arrival order
+        self.estimates: list[EstimateSample] = []  # the estimator's, in arrival order
+        self.decisions: list[DecisionSample] = []  # the selector's, in arrival order
         self.selector_switches: list[SelectorSwitch] = []  # the decisions that switched
         self._gait_mode: str | None = None
 
@@ -76,38 +87,34 @@ class Observer:
         return self.poses[-1].t_ns if self.poses else -1
 
     def __enter__(self) -> Observer:
-        from diagnostic_msgs.msg import DiagnosticArray
         from geometry_msgs.msg import Twist
         from nav_msgs.msg import Odometry
-        from sensor_msgs.msg import JointState
         from std_msgs.msg import String
 
-        from exoter_mode_selector.conversions import parse_decision
-        from exoter_planner.conversions import parse_gait_state
+        from exoter_msgs.msg import GaitState, ModeDecision, MotorCurrents, SlipEstimate
         from exoter_ros_common import topics
+        from exoter_ros_common.conversions.mode_decision import decision_of
+        from exoter_ros_common.conversions.slip_estimate import slip_estimate_of
         from exoter_ros_common.graph_client import GraphClient
         from exoter_ros_common.qos import LATCHED_QOS, reliable
         from exoter_ros_common.stamps import stamp_ns
-        from exoter_sim_node.conversions import MOTOR_CURRENT_TOTAL
-        from exoter_slip_estimator.conversions import parse_estimate
 
         self._string, self._twist = String, Twist
-        self._stamp_ns, self._total = stamp_ns, MOTOR_CURRENT_TOTAL
-        self._parse_gait, self._parse_estimate, self._parse_decision = (
-            parse_gait_state, parse_estimate, parse_decision)
+        self._stamp_ns = stamp_ns
+        self._estimate_of, self._decision_of = slip_estimate_of, decision_of
         self.client = GraphClient(self.name, self.domain_id)
         self.node = n = self.client.node
         n.create_subscription(Odometry, topics.ODOM, self._on_odom, reliable(ODOM_DEPTH))
         self._mode_pub = n.create_publisher(String, topics.LOCOMOTION_MODE, LATCHED_QOS)
         self._cmd_vel_pub = n.create_publisher(Twist, topics.CMD_VEL, reliable(10))
         n.create_subscription(String, topics.PLANNER_ACTIVE_MODE, self._on_active_mode, LATCHED_QOS)
-        n.create_subscription(DiagnosticArray, topics.PLANNER_GAIT_STATE, self._on_gait,
+        n.create_subscription(GaitState, topics.PLANNER_GAIT_STATE, self._on_gait,
                               reliable(ODOM_DEPTH))
-        n.create_subscription(JointState, topics.MOTOR_CURRENTS, self._on_currents,
+        n.create_subscription(MotorCurrents, topics.MOTOR_CURRENTS, self._on_currents,
                               reliable(ODOM_DEPTH))
-        n.create_subscription(DiagnosticArray, topics.SLIP_ESTIMATE, self._on_estimate,
+        n.create_subscription(SlipEstimate, topics.SLIP_ESTIMATE, self._on_estimate,
                               reliable(ODOM_DEPTH))
-        n.create_subscription(DiagnosticArray, topics.MODE_DECISION, self._on_decision,
+        n.create_subscription(ModeDecision, topics.MODE_DECISION, self._on_decision,
                               reliable(ODOM_DEPTH))
         return self
 
@@ -164,44 +171,26 @@ class Observer:
         if not self.active_modes or self.active_modes[-1] != msg.data:
             self.active_modes.append(msg.data)
 
-    def _on_gait(self, msg: Any) -> None:  # diagnostic_msgs/DiagnosticArray
-        try:
-            mode = self._parse_gait(msg).get("active_mode")
-        except KeyError:
-            return  # no gait status in it
-        if mode is not None and mode != self._gait_mode:
+    def _on_gait(self, msg: Any) -> None:  # exoter_msgs/GaitState
+        mode = msg.active_mode
+        if mode != self._gait_mode:
             self.gait_switches.append((self._stamp_ns(msg.header.stamp), mode))
             self._gait_mode = mode
 
-    def _on_currents(self, msg: Any) -> None:  # sensor_msgs/JointState
+    def _on_currents(self, msg: Any) -> None:  # exoter_msgs/MotorCurrents
         t_ns = self._stamp_ns(msg.header.stamp)
         if self.currents and t_ns <= self.currents[-1].t_ns:
             return  # the lockstep sim republishes while it waits
-        try:
-            i = list(msg.name).index(self._total)
-            current, charge = float(msg.effort[i]), float(msg.position[i])
-        except (ValueError, IndexError):
-            return  # no total in it
-        self.currents.append(CurrentSample(t_ns, current, charge))
+        self.currents.append(CurrentSample(t_ns, float(msg.total_current_a),
+                                           float(msg.total_charge_as)))
 
-    def _status(self, msg: Any, parse: Callable[[Any], dict[str, str]]) -> StatusSample | None:
-        try:
-            values = parse(msg)
-        except KeyError:
-            return None
-        return StatusSample(self._stamp_ns(msg.header.stamp), values)
+    def _on_estimate(self, msg: Any) -> None:  # exoter_msgs/SlipEstimate
+        self.estimates.append(EstimateSample(self._stamp_ns(msg.header.stamp),
+                                             self._estimate_of(msg)))
 
-    def _on_estimate(self, msg: Any) -> None:  # diagnostic_msgs/DiagnosticArray
-        sample = self._status(msg, self._parse_estimate)
-        if sample is not None:
-            self.estimates.append(sample)
-
-    def _on_decision(self, msg: Any) -> None:  # diagnostic_msgs/DiagnosticArray
-        sample = self._status(msg, self._parse_decision)
-        if sample is None:
-            return
+    def _on_decision(self, msg: Any) -> None:  # exoter_msgs/ModeDecision
+        sample = DecisionSample(self._stamp_ns(msg.header.stamp), self._decision_of(msg))
         self.decisions.append(sample)
-        if sample.values.get("switched") == "true":
-            self.selector_switches.append(SelectorSwitch(
-                sample.t_ns, sample.values.get("mode", ""), sample.values.get("reason", ""),
-                sample.values))
+        d = sample.decision
+        if d.switched:
+            self.selector_switches.append(SelectorSwitch(sample.t_ns, d.mode, d.reason, d))

@@ -18,7 +18,13 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from exoter_bringup.orchestration.observer import CurrentSample, Pose, SelectorSwitch, StatusSample
+from exoter_bringup.orchestration.observer import (
+    CurrentSample,
+    DecisionSample,
+    EstimateSample,
+    Pose,
+    SelectorSwitch,
+)
 from exoter_bringup.orchestration.scenario import Event, Scenario
 from exoter_core.slip_estimation import yaw_of
 
@@ -97,8 +103,8 @@ class RunResult:
     # what the observer heard within the run, for plots
     poses: list[Pose] = field(default_factory=list)
     currents: list[CurrentSample] = field(default_factory=list)
-    estimates: list[StatusSample] = field(default_factory=list)
-    decisions: list[StatusSample] = field(default_factory=list)
+    estimates: list[EstimateSample] = field(default_factory=list)
+    decisions: list[DecisionSample] = field(default_factory=list)
     selector_switches: list[SelectorSwitch] = field(default_factory=list)
     baselines: dict[str, RunResult] = field(default_factory=dict)  # mode -> its run
 

@@ -1,0 +1,12 @@
+"""Conversions between exoter_core's values and the exoter_msgs messages, one module per
+message, used by every node that publishes or reads it and by every tool that observes it:
+
+* :mod:`.gait_state`: ``exoter_msgs/GaitState`` <-> the planner's ``GaitState`` / the
+  estimator's ``GaitSample``;
+* :mod:`.slip_estimate`: ``exoter_msgs/SlipEstimate`` <-> ``SlipEstimate``;
+* :mod:`.mode_decision`: ``exoter_msgs/ModeDecision`` <-> the selector's ``Decision``;
+* :mod:`.motor_currents`: ``exoter_msgs/MotorCurrents`` from the simulation's state.
+
+A message that cannot be read raises the core's error type for it (the message says which
+field and why); a node logs it and drops the message.
+"""

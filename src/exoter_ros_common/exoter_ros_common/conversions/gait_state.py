@@ -1,0 +1,66 @@
+"""``exoter_msgs/GaitState`` (the planner's ``~/gait_state``) <-> exoter_core's gait state.
+
+The planner publishes :func:`gait_state_msg` of its :class:`~exoter_core.gait.GaitState`; the
+slip estimator reads :func:`gait_sample_of`, which gives exactly what the in-process path
+(:func:`exoter_core.slip_pipeline.gait_sample_of_state`) gives for the same state: the
+numbers travel as float64, unrounded.
+"""
+
+from __future__ import annotations
+
+import math
+
+from builtin_interfaces.msg import Time
+
+from exoter_core.gait import GaitState, StepRecord
+from exoter_core.slip_pipeline import GaitSample, check_gait_sample
+from exoter_msgs.msg import GaitState as GaitStateMsg
+from exoter_msgs.msg import WheelWalkingStep
+
+_NAN = math.nan
+
+
+def _step_msg(step: StepRecord) -> WheelWalkingStep:
+    return WheelWalkingStep(
+        index=int(step.index), bracing_side=step.bracing_side, stepping_side=step.stepping_side,
+        start_time_s=float(step.start), end_time_s=float(step.end),
+        accelerated=bool(step.accelerated), accel_factor=float(step.factor),
+        full=bool(step.full), interrupted=bool(step.interrupted))
+
+
+def _step_of(msg: WheelWalkingStep) -> StepRecord:
+    return StepRecord(index=int(msg.index), bracing_side=msg.bracing_side,
+                      stepping_side=msg.stepping_side, start=float(msg.start_time_s),
+                      end=float(msg.end_time_s), accelerated=bool(msg.accelerated),
+                      factor=float(msg.accel_factor), full=bool(msg.full),
+                      interrupted=bool(msg.interrupted))
+
+
+def gait_state_msg(stamp: Time, state: GaitState) -> GaitStateMsg:
+    """The planner's state at the control step stamped ``stamp`` (the /joint_states it
+    answered)."""
+    msg = GaitStateMsg(requested_mode=state.requested_mode, active_mode=state.active_mode,
+                       gait_rate=float(state.gait_rate), body_speed_mps=float(state.body_speed),
+                       in_step=state.step is not None, has_last_step=state.last_step is not None,
+                       step_phase=float(state.phase) if state.step is not None else _NAN)
+    msg.header.stamp = stamp
+    if state.step is not None:
+        msg.step = _step_msg(state.step)
+    if state.last_step is not None:
+        msg.last_step = _step_msg(state.last_step)
+    return msg
+
+
+def gait_sample_of(msg: GaitStateMsg) -> GaitSample:
+    """What the estimator takes from a gait state: the mode, the body speed, the current
+    step (its end not known yet: NaN) and the last step's index and end.
+    :class:`~exoter_core.slip_pipeline.GaitStateError` names a field it cannot use."""
+    step = None
+    if msg.in_step:
+        step = _step_of(msg.step)
+        step = StepRecord(step.index, step.bracing_side, step.stepping_side, step.start, _NAN,
+                          step.accelerated, step.factor, step.full, step.interrupted)
+    last = _step_of(msg.last_step) if msg.has_last_step else None
+    return check_gait_sample(GaitSample(
+        msg.active_mode, float(msg.body_speed_mps), step,
+        None if last is None else last.index, _NAN if last is None else last.end))

@@ -1,0 +1,270 @@
+"""The conversions between exoter_core's values and the exoter_msgs messages (no DDS):
+every message reads back to the value it was made of, the node and the in-process path see
+the same gait state, and a message a reader cannot use is refused with the field named."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+from builtin_interfaces.msg import Time
+from rclpy.serialization import deserialize_message, serialize_message
+
+from exoter_core.blm_table import BlmTable
+from exoter_core.config import load_project_config
+from exoter_core.gait import (
+    NORMAL_DRIVING,
+    STOP,
+    WHEEL_WALKING,
+    GaitPlanner,
+    GaitState,
+    StepRecord,
+)
+from exoter_core.mode_selection import (
+    Decision,
+    ModeEstimate,
+    ModeSelector,
+    SelectorSettings,
+    mode_estimate_of,
+)
+from exoter_core.slip_pipeline import (
+    SOURCE_ND,
+    SOURCE_WW,
+    GaitStateError,
+    SlipEstimate,
+    gait_sample_of_state,
+)
+from exoter_msgs.msg import GaitState as GaitStateMsg
+from exoter_msgs.msg import ModeDecision
+from exoter_ros_common.conversions.gait_state import gait_sample_of, gait_state_msg
+from exoter_ros_common.conversions.mode_decision import decision_of, mode_decision_msg
+from exoter_ros_common.conversions.motor_currents import motor_currents_msg
+from exoter_ros_common.conversions.slip_estimate import (
+    EstimateMessageError,
+    checked_slip_estimate_of,
+    slip_estimate_msg,
+    slip_estimate_of,
+)
+
+
+def _through_cdr(msg):
+    """The message as a subscriber receives it: serialized and read back."""
+    return deserialize_message(serialize_message(msg), type(msg))
+
+
+def _same(a: object, b: object) -> bool:
+    """Dataclass equality with NaN equal to NaN."""
+    for f in dataclasses.fields(a):
+        x, y = getattr(a, f.name), getattr(b, f.name)
+        if dataclasses.is_dataclass(x) and x is not None:
+            if not _same(x, y):
+                return False
+        elif isinstance(x, float) and math.isnan(x):
+            if not (isinstance(y, float) and math.isnan(y)):
+                return False
+        elif x != y:
+            return False
+    return True
+
+
+# -- gait state --------------------------------------------------------------------------------
+@pytest.mark.parametrize(
+    "step",
+    [
+        None,
+        StepRecord(index=7, bracing_side="left", stepping_side="right", start=3.02,
+                   accelerated=True, factor=1.25),
+        StepRecord(index=2, bracing_side="right", stepping_side="left", start=1.5, full=False),
+        StepRecord(index=9, bracing_side="left", stepping_side="right", start=12.34,
+                   accelerated=True, factor=2.0, interrupted=True),
+    ],
+    ids=["no-step", "accelerated", "half-step", "interrupted"],
+)
+def test_gait_state_reads_back_as_the_in_process_path_sees_it(step) -> None:
+    mode = NORMAL_DRIVING if step is None else WHEEL_WALKING
+    last = StepRecord(index=1, bracing_side="right", stepping_side="left", start=0.52,
+                      end=1.02)
+    state = GaitState(WHEEL_WALKING, mode, 0.7, 0.3, step, last, 0.0612345678901)
+    msg = _through_cdr(gait_state_msg(Time(sec=3, nanosec=20_000_000), state))
+    assert (msg.header.stamp.sec, msg.header.stamp.nanosec) == (3, 20_000_000)
+    assert (msg.requested_mode, msg.active_mode, msg.gait_rate) == (WHEEL_WALKING, mode, 0.7)
+    assert msg.body_speed_mps == 0.0612345678901  # float64: not rounded
+    assert msg.in_step == (step is not None) and msg.has_last_step
+    assert (msg.last_step.index, msg.last_step.end_time_s) == (1, 1.02)
+    sample = gait_sample_of(msg)
+    assert _same(sample, gait_sample_of_state(state))
+    if step is None:
+        assert sample.step is None and math.isnan(msg.step_phase)
+    else:
+        assert math.isnan(sample.step.end) and sample.step.start == step.start
+
+
+def test_gait_states_of_a_planner_run_read_back_exactly() -> None:
+    """Every state a real planner produces (the entry into WW, accelerated steps)."""
+    from exoter_core.config import with_accelerated_steps
+    from exoter_core.rover_model import joint_sets
+
+    config = with_accelerated_steps(load_project_config(), every=2, factor=2.0)
+    planner = GaitPlanner(config, requested_mode=WHEEL_WALKING)
+    angles = dict.fromkeys(joint_sets(config.rover).all, 0.0)
+    seen_steps = 0
+    for k in range(600):
+        t_ns = k * 20_000_000
+        out = planner.update(t_ns / 1e9, angles)
+        msg = _through_cdr(gait_state_msg(Time(sec=t_ns // 10**9, nanosec=t_ns % 10**9),
+                                          out.state))
+        assert _same(gait_sample_of(msg), gait_sample_of_state(out.state)), k
+        seen_steps += out.state.step is not None and out.state.step.accelerated
+    assert seen_steps > 0  # the run had accelerated steps
+
+
+def _walking_msg(**change: object) -> GaitStateMsg:
+    step = StepRecord(index=3, bracing_side="left", stepping_side="right", start=1.0,
+                      accelerated=True, factor=2.0)
+    msg = gait_state_msg(Time(sec=1), GaitState(WHEEL_WALKING, WHEEL_WALKING, 1.0, 0.5, step,
+                                                None, 0.08))
+    for name, value in change.items():
+        target = msg.step if name.startswith("step.") else msg
+        setattr(target, name.removeprefix("step."), value)
+    return msg
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ({"active_mode": "fly"}, "active_mode = 'fly' is not one of"),
+        ({"body_speed_mps": math.nan}, "body_speed_mps = nan is not a finite speed"),
+        ({"body_speed_mps": -0.1}, "body_speed_mps = -0.1 is not a finite speed"),
+        ({"step.stepping_side": "up"}, "step.stepping_side = 'up' is not one of"),
+        ({"step.stepping_side": "left"}, "bracing and stepping side are both 'left'"),
+        ({"step.accel_factor": 0.0}, "step.accel_factor = 0.0 is not positive"),
+    ],
+)
+def test_a_gait_state_the_estimator_cannot_use_names_the_field(change, message) -> None:
+    assert gait_sample_of(_walking_msg()).step is not None
+    with pytest.raises(GaitStateError, match=message):
+        gait_sample_of(_walking_msg(**change))
+
+
+# -- slip estimates ----------------------------------------------------------------------------
+ND_ESTIMATE = SlipEstimate(4.0, SOURCE_ND, True, "", 0.47861234567891234, rho=0.2147,
+                           slope_deg=-0.01)
+WW_ESTIMATE = SlipEstimate(7.54, SOURCE_WW, True, "", 0.4788, slope_deg=0.1, sigma_eq20=0.7797,
+                           turn_radius_m=math.inf, turn_radius_measured_m=0.59,
+                           speed_factor=1.0, step_index=9, stepping_side="left",
+                           step_start=6.78, step_end=7.54, d_min=0.06, d_max=0.25, d_w=0.1,
+                           corrected=True, note="")
+
+
+@pytest.mark.parametrize("est", [
+    ND_ESTIMATE,
+    WW_ESTIMATE,
+    dataclasses.replace(ND_ESTIMATE, valid=False, reason="settling (2.0 s after a mode change)",
+                        sigma=math.nan, rho=math.nan, slope_deg=math.nan, routine=True),
+    dataclasses.replace(WW_ESTIMATE, corrected=False, note="Eq. 20, uncorrected"),
+], ids=["nd", "ww", "nd-invalid-routine", "ww-uncorrected"])
+def test_slip_estimate_reads_back(est: SlipEstimate) -> None:
+    stamp = Time(sec=int(est.t), nanosec=round((est.t % 1) * 1e9))
+    msg = _through_cdr(slip_estimate_msg(stamp, est))
+    assert msg.source == est.source and msg.valid == est.valid
+    assert _same(slip_estimate_of(msg), est)
+    if est.source == SOURCE_ND:
+        assert msg.step_index == -1 and math.isnan(msg.step_start_s)
+        assert math.isnan(msg.speed_factor) and math.isnan(msg.sigma_eq20)
+
+
+def test_the_selector_reads_an_estimate_as_the_in_process_path_does() -> None:
+    for est in (ND_ESTIMATE, WW_ESTIMATE):
+        stamp = Time(sec=int(est.t), nanosec=round((est.t % 1) * 1e9))
+        got = mode_estimate_of(checked_slip_estimate_of(slip_estimate_msg(stamp, est)))
+        assert got == mode_estimate_of(est)
+    assert mode_estimate_of(WW_ESTIMATE) == ModeEstimate(7.54, WHEEL_WALKING, True, 0.4788, 0.1)
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ({"source": "flying"}, "source = 'flying' is not one of"),
+        ({"sigma": math.nan}, "valid estimate with sigma = nan"),
+        ({"slope_deg": math.inf}, "slope_deg = inf"),
+    ],
+)
+def test_an_estimate_the_selector_cannot_use_is_refused(change, message) -> None:
+    msg = slip_estimate_msg(Time(sec=4), ND_ESTIMATE)
+    for name, value in change.items():
+        setattr(msg, name, value)
+    with pytest.raises(EstimateMessageError, match=message):
+        checked_slip_estimate_of(msg)
+    invalid = slip_estimate_msg(Time(sec=4), dataclasses.replace(
+        ND_ESTIMATE, valid=False, reason="no odometry", sigma=math.nan))
+    assert checked_slip_estimate_of(invalid).reason == "no odometry"  # invalid, but readable
+
+
+# -- mode decisions ----------------------------------------------------------------------------
+def _small_table() -> BlmTable:
+    """Two terrains x two slopes: terrain 2 stops normal driving, wheel walking still moves."""
+    return BlmTable(
+        terrain_ids=(1, 2), slopes_deg=(0.0, 10.0),
+        nd_slip=np.array([[0.1, 0.2], [0.6, 0.99]]),
+        speed_nd=np.array([[0.08, 0.07], [0.03, 0.0]]),
+        speed_ww=np.array([[0.07, 0.06], [0.04, 0.02]]),
+        current_nd=np.array([[2.0, 3.0], [4.0, 5.0]]),
+        current_ww=np.array([[4.0, 5.0], [5.0, 6.0]]),
+        stuck_speed=0.002)
+
+
+def _switch_decision() -> Decision:
+    """A real switch by the core: ND stuck in the small table's terrain 2 at 10 deg."""
+    sel = ModeSelector(_small_table(), SelectorSettings(confirm_s=0.5))
+    sel.on_active_mode(0.0, NORMAL_DRIVING)
+    decisions = [sel.on_estimate(ModeEstimate(t, NORMAL_DRIVING, True, 0.995, 10.0))
+                 for t in (1.0, 1.25, 1.5)]
+    assert [d.switched for d in decisions] == [False, False, True]
+    return decisions[-1]
+
+
+def test_a_decision_with_its_table_lookup_reads_back() -> None:
+    d = _switch_decision()
+    msg = _through_cdr(mode_decision_msg(d))
+    assert (msg.header.stamp.sec, msg.header.stamp.nanosec) == (1, 500_000_000)
+    assert (msg.mode, msg.switched, msg.active_mode, msg.request_step, msg.has_lookup) == (
+        WHEEL_WALKING, True, NORMAL_DRIVING, False, True)
+    assert msg.reason.startswith("switch to WW: ND makes no progress here")
+    assert (msg.saturated, msg.nearest_terrain, msg.av_nd_as_per_m) == (True, 2, math.inf)
+    assert msg.blm_as_per_m == -math.inf  # AV_WW - inf
+    assert decision_of(msg) == d
+
+
+def test_a_decision_without_lookup_reads_back() -> None:
+    request = Decision(20.0, WHEEL_WALKING, False, "no step estimate yet in WW: requesting an "
+                       "accelerated step", WHEEL_WALKING, None, request_step=True)
+    msg = _through_cdr(mode_decision_msg(request))
+    assert not msg.has_lookup and math.isnan(msg.sigma) and math.isnan(msg.blm_as_per_m)
+    assert decision_of(msg) == request
+    stop = Decision(30.0, STOP, True, "neither mode makes progress here", WHEEL_WALKING)
+    assert decision_of(_through_cdr(mode_decision_msg(stop))) == stop
+    assert isinstance(mode_decision_msg(stop), ModeDecision)
+
+
+# -- motor currents ----------------------------------------------------------------------------
+def test_motor_currents_message() -> None:
+    """Currents by drive name and their total; charges likewise. Values by hand."""
+    from exoter_core.sim import SimState
+
+    rover = load_project_config().rover
+    # 1 N m at a wheel: 1 / (675.545 * 0.6 * 0.0109) = 0.22634 A; 2 N m at a walking joint:
+    # 2 / (1900 * 0.49 * 0.0109) = 0.19708 A
+    currents = np.array([rover.wheel_drive.current(1.0), rover.walking_drive.current(2.0)])
+    zeros, q = np.zeros(3), np.array([0.0, 0.0, 0.0, 1.0])
+    state = SimState(1.25, [], np.zeros(0), np.zeros(0), np.zeros(0), zeros, q, zeros, zeros,
+                     q, zeros, zeros, drive_names=["fl_wheel_joint", "fl_walking_joint"],
+                     drive_current=currents, drive_charge=np.array([3.0, 4.5]))
+    msg = _through_cdr(motor_currents_msg(state))
+    assert list(msg.name) == ["fl_wheel_joint", "fl_walking_joint"]
+    assert msg.current_a[0] == pytest.approx(0.22634, abs=1e-5)
+    assert msg.current_a[1] == pytest.approx(0.19708, abs=1e-5)
+    assert msg.total_current_a == pytest.approx(0.22634 + 0.19708, abs=2e-5)
+    assert list(msg.charge_as) == [3.0, 4.5] and msg.total_charge_as == 7.5
+    assert (msg.header.stamp.sec, msg.header.stamp.nanosec) == (1, 250_000_000)
