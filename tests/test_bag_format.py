@@ -15,8 +15,8 @@ from rosbags.highlevel import AnyReader
 from rosbags.rosbag2 import Reader as Rosbag2Reader
 from rosbags.typesys import Stores, get_typestore
 
-from exoter_bag.storage import qos as qos_mod
 from exoter_bag.recover import recover
+from exoter_bag.storage import qos as qos_mod
 from exoter_bag.storage.logclock import LogClock, clock_ns_from_cdr
 from exoter_bag.storage.mcap_writer import MAGIC
 from exoter_bag.storage.metadata import read_metadata
