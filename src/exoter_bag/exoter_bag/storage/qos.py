@@ -55,7 +55,8 @@ def make_profile(history: str = "unknown", depth: int = 0, reliability: str = "r
 
 
 def from_rclpy(qos: Any) -> Profile:
-    """The dict of an rclpy QoSProfile (e.g. a publisher's offered profile)."""
+    """The dict of an rclpy QoSProfile (e.g. a publisher's offered profile); read by
+    attribute, so this module needs no rclpy (the reverse is transport.ros_io.qos_to_rclpy)."""
     return make_profile(
         history=qos.history.name.lower(), depth=qos.depth,
         reliability=qos.reliability.name.lower(), durability=qos.durability.name.lower(),
@@ -74,7 +75,7 @@ def _policy(name: str, value: Any) -> str:
     raise ValueError(f"bad QoS {name}: {value!r}")
 
 
-def _duration_ns(value: Any) -> int:
+def duration_ns(value: Any) -> int:
     if not isinstance(value, dict):
         return INFINITE_NS
     ns = int(value.get("sec", 0)) * 1_000_000_000 + int(value.get("nsec", 0))
@@ -106,9 +107,9 @@ def parse_profiles(value: Any) -> list[Profile]:
                 reliability=_policy("reliability", p.get("reliability", "reliable")),
                 durability=_policy("durability", p.get("durability", "volatile")),
                 liveliness=_policy("liveliness", p.get("liveliness", "automatic")),
-                deadline_ns=_duration_ns(p.get("deadline")),
-                lifespan_ns=_duration_ns(p.get("lifespan")),
-                lease_ns=_duration_ns(p.get("liveliness_lease_duration")),
+                deadline_ns=duration_ns(p.get("deadline")),
+                lifespan_ns=duration_ns(p.get("lifespan")),
+                lease_ns=duration_ns(p.get("liveliness_lease_duration")),
                 avoid_ros_namespace_conventions=bool(
                     p.get("avoid_ros_namespace_conventions", False))))
         except (TypeError, ValueError) as exc:
@@ -138,8 +139,8 @@ def request_for_offers(offers: list[Profile]) -> tuple[bool, bool]:
 
 
 def _compatibility_key(p: Profile) -> tuple:
-    return (p["reliability"], p["durability"], _duration_ns(p["deadline"]), p["liveliness"],
-            _duration_ns(p["liveliness_lease_duration"]))
+    return (p["reliability"], p["durability"], duration_ns(p["deadline"]), p["liveliness"],
+            duration_ns(p["liveliness_lease_duration"]))
 
 
 def replay_offer(recorded: list[Profile]) -> Profile | None:
@@ -152,34 +153,6 @@ def replay_offer(recorded: list[Profile]) -> Profile | None:
     if all(_compatibility_key(p) == first for p in recorded[1:]):
         return recorded[0]
     return None
-
-
-def to_rclpy(profile: Profile | None, depth: int) -> Any:
-    """An rclpy QoSProfile (KEEP_LAST ``depth``) with the profile's compatibility policies;
-    unknown or system-default policies become reliable / volatile / automatic."""
-    from rclpy.duration import Duration
-    from rclpy.qos import (
-        DurabilityPolicy,
-        HistoryPolicy,
-        LivelinessPolicy,
-        QoSProfile,
-        ReliabilityPolicy,
-    )
-
-    p = profile or make_profile()
-    reliability = (ReliabilityPolicy.BEST_EFFORT if p["reliability"] == "best_effort"
-                   else ReliabilityPolicy.RELIABLE)
-    durability = (DurabilityPolicy.TRANSIENT_LOCAL if p["durability"] == "transient_local"
-                  else DurabilityPolicy.VOLATILE)
-    liveliness = (LivelinessPolicy.MANUAL_BY_TOPIC if p["liveliness"] == "manual_by_topic"
-                  else LivelinessPolicy.AUTOMATIC)
-    qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=depth, reliability=reliability,
-                     durability=durability, liveliness=liveliness)
-    for key in DURATIONS:
-        ns = _duration_ns(p[key])
-        if 0 < ns < INFINITE_NS:
-            setattr(qos, key, Duration(nanoseconds=ns))
-    return qos
 
 
 def describe(reliable: bool, transient_local: bool) -> str:

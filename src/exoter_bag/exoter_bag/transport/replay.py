@@ -30,7 +30,7 @@ from typing import Any
 from exoter_bag.storage import qos as qos_mod
 from exoter_bag.storage.errors import BagError
 from exoter_bag.storage.reader import Bag, open_bag
-from exoter_bag.transport.ros_io import CLOCK_TOPIC, message_class
+from exoter_bag.transport.ros_io import CLOCK_TOPIC, message_class, qos_to_rclpy
 
 VOLATILE_DEPTH = 100
 LATCHED_DEPTH = 1
@@ -109,7 +109,7 @@ class _Publishers:
                 continue
             offer = qos_mod.replay_offer(info.offered_qos_profiles)
             latched = offer is not None and offer["durability"] == "transient_local"
-            qos = qos_mod.to_rclpy(offer, LATCHED_DEPTH if latched else VOLATILE_DEPTH)
+            qos = qos_to_rclpy(offer, LATCHED_DEPTH if latched else VOLATILE_DEPTH)
             self.pubs[topic] = self.node.create_publisher(msg_type, topic, qos)
         self.clock_pub = None
         self.clock_msg = Clock()

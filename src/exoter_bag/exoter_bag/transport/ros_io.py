@@ -1,10 +1,13 @@
-"""Small rclpy helpers of the recorder and the replay (rclpy is imported by the callers)."""
+"""Small rclpy helpers of the recorder and the replay (rclpy is imported by the callers, or
+lazily here), and the rclpy side of storage.qos (which stays ROS-free)."""
 
 from __future__ import annotations
 
 import importlib
 import time
 from typing import TYPE_CHECKING, Any
+
+from exoter_bag.storage import qos as qos_mod
 
 if TYPE_CHECKING:
     from rclpy.subscription import Subscription
@@ -32,3 +35,31 @@ def take_raw(sub: Subscription) -> tuple[bytes, dict[str, Any]] | None:
 def received_ns(info: dict[str, Any]) -> int:
     """The DDS reception time of a message (wall ns), or now if the rmw gives none."""
     return int(info.get("received_timestamp") or 0) or time.time_ns()
+
+
+def qos_to_rclpy(profile: qos_mod.Profile | None, depth: int) -> Any:
+    """An rclpy QoSProfile (KEEP_LAST ``depth``) with the profile's compatibility policies;
+    unknown or system-default policies become reliable / volatile / automatic."""
+    from rclpy.duration import Duration
+    from rclpy.qos import (
+        DurabilityPolicy,
+        HistoryPolicy,
+        LivelinessPolicy,
+        QoSProfile,
+        ReliabilityPolicy,
+    )
+
+    p = profile or qos_mod.make_profile()
+    reliability = (ReliabilityPolicy.BEST_EFFORT if p["reliability"] == "best_effort"
+                   else ReliabilityPolicy.RELIABLE)
+    durability = (DurabilityPolicy.TRANSIENT_LOCAL if p["durability"] == "transient_local"
+                  else DurabilityPolicy.VOLATILE)
+    liveliness = (LivelinessPolicy.MANUAL_BY_TOPIC if p["liveliness"] == "manual_by_topic"
+                  else LivelinessPolicy.AUTOMATIC)
+    qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=depth, reliability=reliability,
+                     durability=durability, liveliness=liveliness)
+    for key in qos_mod.DURATIONS:
+        ns = qos_mod.duration_ns(p[key])
+        if 0 < ns < qos_mod.INFINITE_NS:
+            setattr(qos, key, Duration(nanoseconds=ns))
+    return qos
