@@ -3,25 +3,28 @@
 <package format="3">
   <name>exoter_bringup</name>
   <version>0.1.0</version>
-  <description>Orchestration of the ExoTeR emulator: the `exoter` command (scenarios, the node
-    graph as separate processes, recording and replay).</description>
+  <description>Orchestration of the ExoTeR emulator: scenarios, the node graph as separate
+    processes (the runner), and the launch files.</description>
   <maintainer email="exoter-emulator@example.com">ExoTeR emulator developers</maintainer>
   <license>Apache-2.0</license>
 
   <exec_depend>exoter_core</exec_depend>
+  <exec_depend>exoter_ros_common</exec_depend>
+  <!-- the nodes a scenario starts (and whose conversions the observer reads) -->
   <exec_depend>exoter_sim_node</exec_depend>
   <exec_depend>exoter_planner</exec_depend>
+  <exec_depend>exoter_slip_estimator</exec_depend>
+  <exec_depend>exoter_mode_selector</exec_depend>
+  <!-- the recorder (exoter_recorder), started as a process -->
+  <exec_depend>exoter_bag</exec_depend>
   <exec_depend>rclpy</exec_depend>
+  <exec_depend>ament_index_python</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
-  <exec_depend>rcl_interfaces</exec_depend>
-  <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>
-  <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
-  <exec_depend>python3-zstandard</exec_depend>
-  <exec_depend>python3-lz4</exec_depend>
-  <!-- recording: mcap (pip, requirements.txt); tests: rosbags (pip) -->
 
   <test_depend>python3-pytest</test_depend>
 

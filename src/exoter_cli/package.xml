@@ -12,8 +12,16 @@
   <exec_depend>exoter_ros_common</exec_depend>
   <exec_depend>exoter_bag</exec_depend>
   <exec_depend>exoter_bringup</exec_depend>
+  <!-- exoter sim over DDS and the benchmarks read the sim node's topics -->
+  <exec_depend>exoter_sim_node</exec_depend>
+  <exec_depend>rclpy</exec_depend>
+  <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
+  <!-- optional, for the campaigns' scheduler option: dask's distributed (pip, no rosdep key) -->
 
   <test_depend>python3-pytest</test_depend>
 
