@@ -5,7 +5,8 @@
   <version>0.1.0</version>
   <description>ROS-free core of the ExoTeR locomotion emulator: rover and terrain configuration,
     pybullet simulation, wheel-soil model, planners and estimators (plain Python + numpy).
-    Also installs the project's config/ tree into share/exoter_core/config.</description>
+    Also installs the project's data in config/ (rover, terrains, courses, scenarios, tables)
+    into share/exoter_core/config; each node package installs its own parameter file.</description>
   <maintainer email="exoter-emulator@example.com">ExoTeR emulator developers</maintainer>
   <license>Apache-2.0</license>
 

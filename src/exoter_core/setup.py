@@ -1,4 +1,10 @@
-"""ament_python package of the ROS-free ExoTeR core; also installs the repo's config/ tree."""
+"""ament_python package of the ROS-free ExoTeR core; also installs the project's data in config/.
+
+The project data is the repo's config/ tree (rover, terrains, locomotion, courses, scenarios,
+the BLM and slip-correction tables) into share/exoter_core/config. A node's parameter file
+config/<package>.yaml, named after a package under src/, is installed by that package into its
+own share/<package>/config, not here.
+"""
 
 from pathlib import Path
 
@@ -7,17 +13,25 @@ from setuptools import find_packages, setup
 PACKAGE = "exoter_core"
 HERE = Path(__file__).resolve().parent
 CONFIG_ROOT = HERE.parent.parent / "config"
+# the packages next to this one: config/<name>.yaml of one of them is its parameter file
+SIBLING_PACKAGES = {p.parent.name for p in HERE.parent.glob("*/package.xml")}
+
+
+def is_parameter_file(path: Path) -> bool:
+    """config/<package>.yaml of a package under src/ (that package installs it)."""
+    return path.parent == CONFIG_ROOT and path.stem in SIBLING_PACKAGES
 
 
 def config_data_files() -> list[tuple[str, list[str]]]:
-    """Every YAML file under the repo's config/ as share/exoter_core/config/<subdir> entries.
+    """Every YAML file under the repo's config/ but the node parameter files, as
+    share/exoter_core/config/<subdir> entries.
 
     Source paths are relative to this setup.py's directory (setuptools requires relative
     data_files paths), so they read ../../config/...
     """
     by_dir: dict[str, list[str]] = {}
     for path in sorted(CONFIG_ROOT.rglob("*")):
-        if path.is_file() and path.suffix in (".yaml", ".yml"):
+        if path.is_file() and path.suffix in (".yaml", ".yml") and not is_parameter_file(path):
             rel_dir = path.parent.relative_to(CONFIG_ROOT).as_posix()
             dest = f"share/{PACKAGE}/config" + ("" if rel_dir == "." else f"/{rel_dir}")
             by_dir.setdefault(dest, []).append(

@@ -11,6 +11,9 @@ setup(
     data_files=[
         ("share/ament_index/resource_index/packages", [f"resource/{PACKAGE}"]),
         (f"share/{PACKAGE}", ["package.xml"]),
+        # the node's parameter file: config/<package>.yaml of the checkout (setuptools wants
+        # a path relative to this file), as get_package_share_directory(PACKAGE)/config/
+        (f"share/{PACKAGE}/config", [f"../../config/{PACKAGE}.yaml"]),
     ],
     install_requires=["setuptools"],
     zip_safe=True,
