@@ -1,6 +1,7 @@
 # Parameters of exoter_mode_selector (ros2 run exoter_mode_selector exoter_mode_selector
 # --ros-args --params-file config/exoter_mode_selector.yaml). All are read once at start-up.
-exoter_mode_selector:
+# /**/: the node in any namespace (a plain name matches the root namespace only)
+/**/exoter_mode_selector:
   ros__parameters:
     table_file: ""              # BLM table; "" = <config_dir>/blm_table.yaml
     config_dir: ""              # "" = default config folder (only blm_table.yaml is read)

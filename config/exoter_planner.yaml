@@ -1,7 +1,8 @@
 # Parameters of exoter_planner (ros2 run exoter_planner exoter_planner --ros-args
 # --params-file config/exoter_planner.yaml). All are read once at start-up; the locomotion
 # values below are those of config/locomotion.yaml (a parameter overrides them for this node).
-exoter_planner:
+# /**/: the node in any namespace (a plain name matches the root namespace only)
+/**/exoter_planner:
   ros__parameters:
     planned_speed_mps: 0.08        # body speed at start-up; /cmd_vel linear.x changes it
     accelerated_step_every: 0      # every n-th full wheel-walking step accelerated; 0 = on request

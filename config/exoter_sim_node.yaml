@@ -1,6 +1,7 @@
 # Parameters of exoter_sim_node (ros2 run exoter_sim_node exoter_sim_node --ros-args
 # --params-file config/exoter_sim_node.yaml). All are read once at start-up.
-exoter_sim_node:
+# /**/: the node in any namespace (a plain name matches the root namespace only)
+/**/exoter_sim_node:
   ros__parameters:
     terrain: 1                 # terrain id in config/terrains.yaml
     slope_deg: 0.0             # ground slope (deg), uphill along +x positive, |slope| <= 30

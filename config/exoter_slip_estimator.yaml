@@ -1,6 +1,7 @@
 # Parameters of exoter_slip_estimator (ros2 run exoter_slip_estimator exoter_slip_estimator
 # --ros-args --params-file config/exoter_slip_estimator.yaml). All are read once at start-up.
-exoter_slip_estimator:
+# /**/: the node in any namespace (a plain name matches the root namespace only)
+/**/exoter_slip_estimator:
   ros__parameters:
     nd_window_s: 2.0        # normal driving: sliding window of Eq. 1 / Eq. 6 / IMU slope (s)
     settle_s: 2.0           # after a mode change (and at start): no sample enters the window (s)

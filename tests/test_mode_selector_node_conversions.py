@@ -176,7 +176,7 @@ def test_parameter_defaults_are_the_cores_and_the_yaml_files() -> None:
     assert settings.selector == SelectorSettings()
     assert (settings.table_file, settings.config_dir, settings.tick_rate_hz) == ("", "", 2.0)
     text = (REPO_ROOT / "config" / "exoter_mode_selector.yaml").read_text()
-    listed = yaml.safe_load(text)["exoter_mode_selector"]["ros__parameters"]
+    listed = yaml.safe_load(text)["/**/exoter_mode_selector"]["ros__parameters"]
     assert listed == _defaults()
     for name in PARAMETERS:  # every line has a comment
         line = next(ln for ln in text.splitlines() if ln.strip().startswith(f"{name}:"))

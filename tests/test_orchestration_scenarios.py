@@ -304,7 +304,7 @@ def test_every_parameter_of_the_node_files_is_known() -> None:
     for spec in NODES.values():
         assert spec.params_file is not None
         node_file = yaml.safe_load((cdir / spec.params_file).read_text())
-        params = node_file[spec.name]["ros__parameters"]
+        params = node_file[f"/**/{spec.name}"]["ros__parameters"]
         assert set(params) | {"use_sim_time"} == set(known_parameters(spec, cdir))
 
 

@@ -105,6 +105,13 @@ class ParameterFileError(ConfigError):
     """A node's parameter file is missing or malformed."""
 
 
+def node_keys(name: str) -> tuple[str, ...]:
+    """The keys of a parameter file that hold node ``name``'s parameters, the one the
+    project's files use first: ``/**/name`` (the node in any namespace), ``name`` (the node
+    in the root namespace only) and ``/**`` (every node)."""
+    return (f"/**/{name}", name, f"/{name}", "/**")
+
+
 def known_parameters(spec: NodeSpec, config_dir: Path) -> dict[str, ParamValue]:
     """The parameters of ``spec`` with their values in its parameter file (and built-ins)."""
     params: dict[str, ParamValue] = dict(BUILTIN_PARAMETERS)
@@ -118,9 +125,11 @@ def known_parameters(spec: NodeSpec, config_dir: Path) -> dict[str, ParamValue]:
                                  f"{exc.strerror}") from None
     except yaml.YAMLError as exc:
         raise ParameterFileError(f"{path}: not valid YAML: {exc}") from None
-    section = data.get(spec.name, data.get("/**")) if isinstance(data, dict) else None
+    section = None
+    if isinstance(data, dict):  # as rcl matches a node in any namespace: /**/name, name, /**
+        section = next((data[key] for key in node_keys(spec.name) if key in data), None)
     values = section.get("ros__parameters") if isinstance(section, dict) else None
     if not isinstance(values, dict):
-        raise ParameterFileError(f"{path}: no '{spec.name}: ros__parameters:' mapping")
+        raise ParameterFileError(f"{path}: no '/**/{spec.name}: ros__parameters:' mapping")
     params.update(values)
     return params
