@@ -18,9 +18,11 @@ PKG_DIRS := $(patsubst %/setup.py,%,$(wildcard src/*/setup.py))
 PKG_FILES := $(wildcard $(addsuffix /setup.py,$(PKG_DIRS)) $(addsuffix /setup.cfg,$(PKG_DIRS)) \
 	$(addsuffix /package.xml,$(PKG_DIRS)) $(addsuffix /resource/*,$(PKG_DIRS)))
 # exoter_core installs the YAML files under config/ (data_files, symlinked), each node package
-# its own parameter file config/<package>.yaml into share/<package>/config: a new or removed
-# file needs a rebuild, an edited one does not. CONFIG_LIST changes only with the set of names.
-CONFIG_FILES := $(shell find config -name '*.yaml' -o -name '*.yml' 2>/dev/null | sort)
+# its own parameter file config/<package>.yaml into share/<package>/config, exoter_bringup its
+# launch files: a new or removed file needs a rebuild, an edited one does not. CONFIG_LIST
+# changes only with the set of names.
+CONFIG_FILES := $(shell find config -name '*.yaml' -o -name '*.yml' 2>/dev/null | sort) \
+	$(sort $(wildcard src/*/launch/*.launch.py))
 CONFIG_LIST := ros_ws/build/.config-files
 
 PYTEST_ARGS ?=

@@ -1,8 +1,13 @@
 """ament_python package of the ExoTeR emulator's orchestration: scenarios, processes, launch."""
 
+from pathlib import Path
+
 from setuptools import find_packages, setup
 
 PACKAGE = "exoter_bringup"
+HERE = Path(__file__).resolve().parent
+# `ros2 launch exoter_bringup <file>`: sim.launch.py, traverse.launch.py (paths relative to here)
+LAUNCH_FILES = sorted(f"launch/{p.name}" for p in (HERE / "launch").glob("*.launch.py"))
 
 setup(
     name=PACKAGE,
@@ -11,6 +16,7 @@ setup(
     data_files=[
         ("share/ament_index/resource_index/packages", [f"resource/{PACKAGE}"]),
         (f"share/{PACKAGE}", ["package.xml"]),
+        (f"share/{PACKAGE}/launch", LAUNCH_FILES),
     ],
     install_requires=["setuptools"],
     zip_safe=True,

@@ -1,0 +1,57 @@
+"""The simulation and the planner, as `exoter run` starts them (registry.NODES).
+
+    ros2 launch exoter_bringup sim.launch.py [course:=demo] [namespace:=rover1]
+        [use_sim_time:=true]
+
+Each node reads its installed parameter file (share/<package>/config/<package>.yaml, keyed
+``/**/<node>`` so it applies in any namespace) and, on top, the scenario runner's defaults
+(registry NodeSpec.defaults): the simulation in lockstep (it advances a control period only
+once the planner answered) and as fast as possible (real_time_factor 0); the planner on the
+simulation's clock. The simulation is the clock, so it gets no use_sim_time. /clock is
+remapped into the namespace, so two rovers can share a ROS domain. Unlike `exoter run`, the
+nodes start together (the lockstep simulation holds t = 0 until the planner answers).
+"""
+
+import os
+
+from ament_index_python.packages import get_package_share_directory
+from launch import LaunchDescription
+from launch.actions import DeclareLaunchArgument
+from launch.substitutions import LaunchConfiguration
+from launch_ros.actions import Node
+from launch_ros.parameter_descriptions import ParameterValue
+
+
+def generate_launch_description():
+    namespace = LaunchConfiguration("namespace")
+    use_sim_time = ParameterValue(LaunchConfiguration("use_sim_time"), value_type=bool)
+    clock_in_namespace = [("/clock", "clock")]  # relative: <namespace>/clock
+    sim_params = os.path.join(get_package_share_directory("exoter_sim_node"), "config",
+                              "exoter_sim_node.yaml")
+    planner_params = os.path.join(get_package_share_directory("exoter_planner"), "config",
+                                  "exoter_planner.yaml")
+    return LaunchDescription([
+        DeclareLaunchArgument("course", default_value="",
+                              description="the sim's course: a file or a name in "
+                                          "config/courses ('' = one terrain and one slope)"),
+        DeclareLaunchArgument("namespace", default_value="",
+                              description="namespace of every node ('' = none)"),
+        DeclareLaunchArgument("use_sim_time", default_value="true",
+                              description="the nodes but the sim run on its /clock"),
+        Node(
+            package="exoter_sim_node", executable="exoter_sim_node", name="exoter_sim_node",
+            namespace=namespace, output="screen",
+            parameters=[sim_params, {
+                "lockstep": True,
+                "real_time_factor": 0.0,
+                "course": ParameterValue(LaunchConfiguration("course"), value_type=str),
+            }],
+            remappings=clock_in_namespace,
+        ),
+        Node(
+            package="exoter_planner", executable="exoter_planner", name="exoter_planner",
+            namespace=namespace, output="screen",
+            parameters=[planner_params, {"use_sim_time": use_sim_time}],
+            remappings=clock_in_namespace,
+        ),
+    ])

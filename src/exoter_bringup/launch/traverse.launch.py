@@ -1,0 +1,94 @@
+"""The whole graph, as `exoter run` starts it (registry.NODES and registry.RECORDER): the
+simulation, the planner, the slip estimator, the mode selector, and the recorder when
+``record`` is true.
+
+    ros2 launch exoter_bringup traverse.launch.py [course:=demo] [namespace:=rover1]
+        [use_sim_time:=true] [record:=true] [bag_dir:=out/bags/run1]
+
+Each node reads its installed parameter file (share/<package>/config/<package>.yaml, keyed
+``/**/<node>`` so it applies in any namespace) and, on top, the scenario runner's defaults
+(registry NodeSpec.defaults): the simulation in lockstep and as fast as possible
+(real_time_factor 0), the other nodes on the simulation's clock (the simulation is the clock,
+so it gets no use_sim_time). The recorder gets only ``bag_dir``, as from the runner ('' = a
+rosbag2_<date> folder in the working directory). /clock is remapped into the namespace, so two
+rovers can share a ROS domain. Unlike `exoter run`, the processes start together: the lockstep
+simulation holds t = 0 until the planner answers, but nothing waits for DDS discovery, so
+the bag and the listeners may miss the first messages.
+"""
+
+import os
+
+from ament_index_python.packages import get_package_share_directory
+from launch import LaunchDescription
+from launch.actions import DeclareLaunchArgument
+from launch.conditions import IfCondition
+from launch.substitutions import LaunchConfiguration
+from launch_ros.actions import Node
+from launch_ros.parameter_descriptions import ParameterValue
+
+
+def generate_launch_description():
+    namespace = LaunchConfiguration("namespace")
+    use_sim_time = ParameterValue(LaunchConfiguration("use_sim_time"), value_type=bool)
+    clock_in_namespace = [("/clock", "clock")]  # relative: <namespace>/clock
+    estimator_params = os.path.join(get_package_share_directory("exoter_slip_estimator"), "config",
+                                    "exoter_slip_estimator.yaml")
+    selector_params = os.path.join(get_package_share_directory("exoter_mode_selector"), "config",
+                                   "exoter_mode_selector.yaml")
+    sim_params = os.path.join(get_package_share_directory("exoter_sim_node"), "config",
+                              "exoter_sim_node.yaml")
+    planner_params = os.path.join(get_package_share_directory("exoter_planner"), "config",
+                                  "exoter_planner.yaml")
+    # in the runner's start order: the recorder, the listeners, the sim, the planner
+    return LaunchDescription([
+        DeclareLaunchArgument("course", default_value="demo",
+                              description="the sim's course: a file or a name in "
+                                          "config/courses ('' = one terrain and one slope)"),
+        DeclareLaunchArgument("namespace", default_value="",
+                              description="namespace of every node ('' = none)"),
+        DeclareLaunchArgument("use_sim_time", default_value="true",
+                              description="the nodes but the sim run on its /clock"),
+        DeclareLaunchArgument("record", default_value="false",
+                              description="also start the recorder (exoter_bag)"),
+        DeclareLaunchArgument("bag_dir", default_value="",
+                              description="the recorder's bag folder ('' = rosbag2_<date>)"),
+        Node(
+            package="exoter_bag", executable="exoter_recorder", name="exoter_recorder",
+            namespace=namespace, output="screen",
+            condition=IfCondition(LaunchConfiguration("record")),
+            parameters=[{
+                "bag_dir": ParameterValue(LaunchConfiguration("bag_dir"), value_type=str),
+            }],
+            remappings=clock_in_namespace,
+        ),
+        Node(
+            package="exoter_slip_estimator", executable="exoter_slip_estimator",
+            name="exoter_slip_estimator",
+            namespace=namespace, output="screen",
+            parameters=[estimator_params, {"use_sim_time": use_sim_time}],
+            remappings=clock_in_namespace,
+        ),
+        Node(
+            package="exoter_mode_selector", executable="exoter_mode_selector",
+            name="exoter_mode_selector",
+            namespace=namespace, output="screen",
+            parameters=[selector_params, {"use_sim_time": use_sim_time}],
+            remappings=clock_in_namespace,
+        ),
+        Node(
+            package="exoter_sim_node", executable="exoter_sim_node", name="exoter_sim_node",
+            namespace=namespace, output="screen",
+            parameters=[sim_params, {
+                "lockstep": True,
+                "real_time_factor": 0.0,
+                "course": ParameterValue(LaunchConfiguration("course"), value_type=str),
+            }],
+            remappings=clock_in_namespace,
+        ),
+        Node(
+            package="exoter_planner", executable="exoter_planner", name="exoter_planner",
+            namespace=namespace, output="screen",
+            parameters=[planner_params, {"use_sim_time": use_sim_time}],
+            remappings=clock_in_namespace,
+        ),
+    ])

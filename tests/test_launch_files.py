@@ -1,0 +1,329 @@
+"""The launch files (src/exoter_bringup/launch/*.launch.py) start what `exoter run` starts.
+
+ROS 2's `launch` and `launch_ros` are not installable here, so the files are read with ``ast``
+(never imported) and checked against the scenario runner's registry: each ``Node(...)`` is a
+registry node (or the recorder) with its package, executable and node name, reads its own
+package's parameter file (share/<package>/config/<package>.yaml), and gets the runner's
+defaults (NodeSpec.defaults) as overrides; the sim gets no use_sim_time (it is the clock),
+every other registry node use_sim_time from the argument; every node takes the namespace
+argument and remaps /clock into it; every LaunchConfiguration used is declared.
+"""
+
+from __future__ import annotations
+
+import ast
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import pytest
+import yaml
+
+from exoter_bringup.orchestration.registry import (
+    NODES,
+    PLANNER_NODE,
+    RECORDER,
+    SIM_NODE,
+    NodeSpec,
+    node_keys,
+)
+
+REPO_ROOT = Path(__file__).resolve().parents[1]
+LAUNCH_DIR = REPO_ROOT / "src" / "exoter_bringup" / "launch"
+INSTALL = REPO_ROOT / "ros_ws" / "install"
+SPECS: dict[tuple[str, str], NodeSpec] = {
+    (s.package, s.executable): s for s in [*NODES.values(), RECORDER]}
+# what each launch file starts: sim.launch.py the runner's sim + planner (`exoter sim --ros`,
+# the smallest scenario), traverse.launch.py every registry node and the recorder
+EXPECTED = {
+    "sim.launch.py": {SIM_NODE, PLANNER_NODE},
+    "traverse.launch.py": set(NODES) | {RECORDER.name},
+}
+REQUIRED_ARGUMENTS = {
+    "sim.launch.py": {"course", "namespace", "use_sim_time"},
+    "traverse.launch.py": {"course", "namespace", "use_sim_time", "record", "bag_dir"},
+}
+
+
+def call_name(node: ast.AST) -> str | None:
+    if isinstance(node, ast.Call):
+        func = node.func
+        if isinstance(func, ast.Name):
+            return func.id
+        if isinstance(func, ast.Attribute):
+            return func.attr
+    return None
+
+
+@dataclass
+class LaunchNode:
+    line: int
+    kwargs: dict[str, ast.expr]
+
+    def text(self, key: str) -> str | None:
+        value = self.kwargs.get(key)
+        return value.value if isinstance(value, ast.Constant) else None
+
+
+@dataclass
+class LaunchFile:
+    """What one launch file declares and starts, read with ast."""
+
+    path: Path
+    tree: ast.Module
+    names: dict[str, ast.expr] = field(default_factory=dict)  # simple `x = ...` assignments
+    arguments: dict[str, Any] = field(default_factory=dict)  # declared name -> default
+    nodes: list[LaunchNode] = field(default_factory=list)
+
+    @classmethod
+    def read(cls, path: Path) -> LaunchFile:
+        lf = cls(path, ast.parse(path.read_text(), filename=str(path)))
+        for node in ast.walk(lf.tree):
+            if (isinstance(node, ast.Assign) and len(node.targets) == 1
+                    and isinstance(node.targets[0], ast.Name)):
+                assert node.targets[0].id not in lf.names, f"{path}: {node.targets[0].id} " \
+                    "assigned twice (the test resolves simple names only)"
+                lf.names[node.targets[0].id] = node.value
+        for node in ast.walk(lf.tree):
+            name = call_name(node)
+            if name == "DeclareLaunchArgument":
+                assert isinstance(node, ast.Call)
+                arg = node.args[0] if node.args else _kw(node, "name")
+                assert isinstance(arg, ast.Constant), f"{path}:{node.lineno}: argument name"
+                default = _kw(node, "default_value")
+                lf.arguments[arg.value] = (default.value if isinstance(default, ast.Constant)
+                                           else None)
+            elif name == "Node":
+                assert isinstance(node, ast.Call)
+                lf.nodes.append(LaunchNode(
+                    node.lineno, {k.arg: lf.resolve(k.value) for k in node.keywords if k.arg}))
+        return lf
+
+    def resolve(self, expr: ast.expr) -> ast.expr:
+        """``expr`` with a name bound by a simple assignment in the file replaced by its value
+        (recursively into lists, tuples and dicts)."""
+        if isinstance(expr, ast.Name) and expr.id in self.names:
+            return self.resolve(self.names[expr.id])
+        if isinstance(expr, ast.List | ast.Tuple):
+            return type(expr)(elts=[self.resolve(e) for e in expr.elts], ctx=expr.ctx)
+        if isinstance(expr, ast.Dict):
+            return ast.Dict(keys=expr.keys, values=[self.resolve(v) for v in expr.values])
+        return expr
+
+    def used_configurations(self) -> list[tuple[int, str]]:
+        out = []
+        for node in ast.walk(self.tree):
+            if call_name(node) == "LaunchConfiguration":
+                assert isinstance(node, ast.Call)
+                arg = node.args[0] if node.args else _kw(node, "variable_name")
+                assert isinstance(arg, ast.Constant), f"{self.path}:{node.lineno}"
+                out.append((node.lineno, arg.value))
+        return out
+
+
+def _kw(call: ast.Call, name: str) -> ast.expr | None:
+    return next((k.value for k in call.keywords if k.arg == name), None)
+
+
+def configuration_of(expr: ast.expr) -> str | None:
+    """``LaunchConfiguration('x')`` or ``ParameterValue(LaunchConfiguration('x'), ...)`` -> x."""
+    if call_name(expr) == "ParameterValue":
+        assert isinstance(expr, ast.Call)
+        expr = expr.args[0]
+    if call_name(expr) == "LaunchConfiguration":
+        assert isinstance(expr, ast.Call)
+        arg = expr.args[0]
+        return arg.value if isinstance(arg, ast.Constant) else None
+    return None
+
+
+def overrides(node: LaunchNode) -> dict[str, ast.expr]:
+    """The parameter dicts of the node's ``parameters=[...]``, merged (later ones win)."""
+    params = node.kwargs.get("parameters")
+    assert isinstance(params, ast.List), f"line {node.line}: parameters must be a list"
+    out: dict[str, ast.expr] = {}
+    for item in params.elts:
+        if isinstance(item, ast.Dict):
+            for key, value in zip(item.keys, item.values, strict=True):
+                assert isinstance(key, ast.Constant), f"line {node.line}: parameter name"
+                out[key.value] = value
+    return out
+
+
+def parameter_files(node: LaunchNode) -> list[tuple[str | None, ...]]:
+    """Each non-dict entry of ``parameters`` as a path: ``os.path.join(
+    get_package_share_directory(P), "a", "b")`` -> (P, "a", "b"); anything else -> (None,)."""
+    params = node.kwargs.get("parameters")
+    assert isinstance(params, ast.List)
+    out: list[tuple[str | None, ...]] = []
+    for item in params.elts:
+        if isinstance(item, ast.Dict):
+            continue
+        if (call_name(item) == "join" and isinstance(item, ast.Call) and item.args
+                and call_name(item.args[0]) == "get_package_share_directory"):
+            share = item.args[0]
+            assert isinstance(share, ast.Call)
+            parts = [share.args[0], *item.args[1:]]
+            if all(isinstance(p, ast.Constant) for p in parts):
+                out.append(tuple(p.value for p in parts))  # type: ignore[attr-defined]
+                continue
+        out.append((None,))
+    return out
+
+
+def launch_files() -> list[Path]:
+    return sorted(LAUNCH_DIR.glob("*.launch.py"))
+
+
+@pytest.fixture(scope="module", params=sorted(EXPECTED))
+def launch_file(request: pytest.FixtureRequest) -> LaunchFile:
+    return LaunchFile.read(LAUNCH_DIR / request.param)
+
+
+def spec_of(node: LaunchNode, lf: LaunchFile) -> NodeSpec:
+    key = (node.text("package"), node.text("executable"))
+    assert key in SPECS, (f"{lf.path.name}:{node.line}: Node{key} is not a registry node "
+                          f"nor the recorder: {sorted(SPECS)}")
+    return SPECS[key]
+
+
+def test_the_launch_files_are_those_expected() -> None:
+    assert [p.name for p in launch_files()] == sorted(EXPECTED)
+    for path in launch_files():
+        tree = ast.parse(path.read_text())
+        assert any(isinstance(n, ast.FunctionDef) and n.name == "generate_launch_description"
+                   for n in tree.body), f"{path.name}: no generate_launch_description()"
+
+
+def test_nodes_are_registry_nodes_with_their_names(launch_file: LaunchFile) -> None:
+    started = []
+    for node in launch_file.nodes:
+        spec = spec_of(node, launch_file)
+        assert node.text("name") == spec.name, f"{launch_file.path.name}:{node.line}"
+        started.append(spec.name)
+    assert len(started) == len(set(started)), f"{launch_file.path.name}: a node twice"
+    assert set(started) == EXPECTED[launch_file.path.name]
+
+
+def test_each_node_reads_its_own_parameter_file(launch_file: LaunchFile) -> None:
+    for node in launch_file.nodes:
+        spec = spec_of(node, launch_file)
+        files = parameter_files(node)
+        where = f"{launch_file.path.name}:{node.line} ({spec.name})"
+        if spec.params_file is None:
+            assert files == [], f"{where}: has no parameter file in the registry"
+            continue
+        assert files == [(spec.package, "config", spec.params_file)], (
+            f"{where}: one parameter file, os.path.join(get_package_share_directory("
+            f"{spec.package!r}), 'config', {spec.params_file!r}), then the overrides; got "
+            f"{files}")
+        # the file comes first: the overrides win over it
+        params = node.kwargs["parameters"]
+        assert isinstance(params, ast.List) and not isinstance(params.elts[0], ast.Dict)
+
+
+def test_the_runner_defaults_are_the_overrides(launch_file: LaunchFile) -> None:
+    for node in launch_file.nodes:
+        spec = spec_of(node, launch_file)
+        where = f"{launch_file.path.name}:{node.line} ({spec.name})"
+        given = overrides(node)
+        for name, value in spec.defaults.items():
+            assert name in given, f"{where}: the runner's default {name} = {value!r} missing"
+            expr = given[name]
+            if isinstance(expr, ast.Constant):
+                assert (type(expr.value), expr.value) == (type(value), value), where
+            else:  # from a launch argument whose default is the runner's
+                arg = configuration_of(expr)
+                assert arg in launch_file.arguments, f"{where}: {name}: {ast.dump(expr)}"
+                default = yaml.safe_load(launch_file.arguments[arg])
+                assert (type(default), default) == (type(value), value), (
+                    f"{where}: {name} from argument {arg} (default {default!r}), the runner "
+                    f"gives {value!r}")
+        if spec.name == SIM_NODE:
+            assert "use_sim_time" not in given, f"{where}: the sim is the clock"
+            assert configuration_of(given["course"]) == "course", where
+        elif spec is not RECORDER:
+            assert configuration_of(given["use_sim_time"]) == "use_sim_time", where
+
+
+def test_every_node_takes_the_namespace_and_remaps_the_clock(launch_file: LaunchFile) -> None:
+    for node in launch_file.nodes:
+        where = f"{launch_file.path.name}:{node.line}"
+        assert configuration_of(node.kwargs["namespace"]) == "namespace", where
+        remaps = node.kwargs.get("remappings")
+        assert isinstance(remaps, ast.List), where
+        pairs = [tuple(e.value for e in r.elts) for r in remaps.elts
+                 if isinstance(r, ast.Tuple) and all(isinstance(e, ast.Constant) for e in r.elts)]
+        assert ("/clock", "clock") in pairs, f"{where}: /clock not remapped into the namespace"
+
+
+def test_the_recorder_is_started_only_when_recording() -> None:
+    lf = LaunchFile.read(LAUNCH_DIR / "traverse.launch.py")
+    (rec,) = [n for n in lf.nodes if spec_of(n, lf) is RECORDER]
+    condition = rec.kwargs.get("condition")
+    assert call_name(condition) == "IfCondition"
+    assert isinstance(condition, ast.Call)
+    assert configuration_of(condition.args[0]) == "record"
+    assert configuration_of(overrides(rec)["bag_dir"]) == "bag_dir"
+    assert lf.arguments["record"] in ("true", "false")
+
+
+def test_launch_configurations_are_declared(launch_file: LaunchFile) -> None:
+    name = launch_file.path.name
+    assert REQUIRED_ARGUMENTS[name] <= set(launch_file.arguments), name
+    assert yaml.safe_load(launch_file.arguments["use_sim_time"]) is True
+    assert launch_file.arguments["namespace"] == ""
+    for line, arg in launch_file.used_configurations():
+        assert arg in launch_file.arguments, f"{name}:{line}: LaunchConfiguration({arg!r}) " \
+            "is not declared with DeclareLaunchArgument"
+    # every declared argument is used
+    assert set(launch_file.arguments) == {a for _, a in launch_file.used_configurations()}
+
+
+def test_traverse_course_default_is_a_shipped_course() -> None:
+    lf = LaunchFile.read(LAUNCH_DIR / "traverse.launch.py")
+    assert (REPO_ROOT / "config" / "courses" / f"{lf.arguments['course']}.yaml").is_file()
+    assert LaunchFile.read(LAUNCH_DIR / "sim.launch.py").arguments["course"] == ""
+
+
+@pytest.mark.skipif(not INSTALL.is_dir(), reason="no colcon workspace ros_ws/install: run "
+                    "'make setup' to check what colcon installs")
+def test_colcon_installed_the_launch_files() -> None:
+    share = INSTALL / "exoter_bringup" / "share" / "exoter_bringup" / "launch"
+    for path in launch_files():
+        installed = share / path.name
+        assert installed.is_file(), f"{installed} missing: run 'make setup'"
+        assert installed.read_text() == path.read_text()
+
+
+# -- the parameter files apply to a node in a namespace ---------------------------------------
+@pytest.mark.graph
+@pytest.mark.parametrize("spec", list(NODES.values()), ids=lambda s: s.name)
+def test_parameter_file_applies_in_a_namespace(spec: NodeSpec) -> None:
+    """rcl matches a parameter file's node key against the node's fully qualified name: the
+    files' ``/**/<node>`` key reaches /rover1/<node> as it does /<node> (a plain ``<node>:``
+    would reach the root namespace only, and launch with namespace:=rover1 would silently
+    drop the file)."""
+    import rclpy
+    from rclpy.node import Node
+
+    assert spec.params_file is not None
+    path = REPO_ROOT / "config" / spec.params_file
+    data = yaml.safe_load(path.read_text())
+    assert next(iter(data)) == node_keys(spec.name)[0]
+    values = data[f"/**/{spec.name}"]["ros__parameters"]
+    for namespace in ("", "/rover1"):
+        args = ["--ros-args", "--params-file", str(path)]
+        args += ["-r", f"__ns:={namespace}"] if namespace else []
+        context = rclpy.Context()
+        rclpy.init(args=args, context=context)
+        try:
+            node = Node(spec.name, context=context,
+                        automatically_declare_parameters_from_overrides=True)
+            got = {name: node.get_parameter(name).value for name in values
+                   if node.has_parameter(name)}
+            assert node.get_fully_qualified_name() == f"{namespace}/{spec.name}"
+            assert got == values, f"{path} did not reach {namespace}/{spec.name}"
+            node.destroy_node()
+        finally:
+            rclpy.shutdown(context=context)
