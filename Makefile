@@ -23,9 +23,12 @@ PKG_FILES := $(wildcard $(addsuffix /setup.py,$(PKG_DIRS)) $(addsuffix /setup.cf
 MSG_DIRS := $(patsubst %/CMakeLists.txt,%,$(wildcard src/*/CMakeLists.txt))
 MSG_FILES := $(wildcard $(addsuffix /CMakeLists.txt,$(MSG_DIRS)) $(addsuffix /package.xml,$(MSG_DIRS)) \
 	$(addsuffix /msg/*.msg,$(MSG_DIRS)))
-# exoter_core installs every YAML file under config/ (data_files, symlinked): a new or removed
-# file needs a rebuild, an edited one does not. CONFIG_LIST changes only with the set of names.
-CONFIG_FILES := $(shell find config -name '*.yaml' -o -name '*.yml' 2>/dev/null | sort)
+# exoter_core installs the YAML files under config/ (data_files, symlinked), each node package
+# its own parameter file config/<package>.yaml into share/<package>/config, exoter_bringup its
+# launch files: a new or removed file needs a rebuild, an edited one does not. CONFIG_LIST
+# changes only with the set of names.
+CONFIG_FILES := $(shell find config -name '*.yaml' -o -name '*.yml' 2>/dev/null | sort) \
+	$(sort $(wildcard src/*/launch/*.launch.py))
 CONFIG_LIST := ros_ws/build/.config-files
 
 PYTEST_ARGS ?=
