@@ -78,12 +78,7 @@ PIP_ONLY: dict[str, str] = {
 # Known node-to-node imports, (importing package, imported module) -> why it is tolerated.
 # Removed by the typed-messages change: the estimate and the gait state then travel as typed
 # messages, and these two imports (and this allow-list) go. Nothing else belongs here.
-KNOWN_NODE_TO_NODE: dict[tuple[str, str], str] = {
-    ("exoter_slip_estimator", "exoter_planner.conversions"):
-        "parse_gait_state; removed by the typed-messages change",
-    ("exoter_mode_selector", "exoter_slip_estimator.conversions"):
-        "parse_estimate; removed by the typed-messages change",
-}
+KNOWN_NODE_TO_NODE: dict[tuple[str, str], str] = {}
 
 
 @dataclass(frozen=True)

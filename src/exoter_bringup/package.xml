@@ -8,6 +8,7 @@
   <maintainer email="exoter-emulator@example.com">ExoTeR emulator developers</maintainer>
   <license>Apache-2.0</license>
 
+  <exec_depend>exoter_msgs</exec_depend>
   <exec_depend>exoter_core</exec_depend>
   <exec_depend>exoter_ros_common</exec_depend>
   <!-- the nodes a scenario starts (and whose conversions the observer reads) -->
@@ -19,7 +20,6 @@
   <exec_depend>exoter_bag</exec_depend>
   <exec_depend>rclpy</exec_depend>
   <exec_depend>ament_index_python</exec_depend>
-  <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>

@@ -8,6 +8,7 @@
   <maintainer email="exoter-emulator@example.com">ExoTeR emulator developers</maintainer>
   <license>Apache-2.0</license>
 
+  <exec_depend>exoter_msgs</exec_depend>
   <exec_depend>exoter_core</exec_depend>
   <exec_depend>exoter_ros_common</exec_depend>
   <exec_depend>exoter_bag</exec_depend>

@@ -3,11 +3,12 @@
 <package format="3">
   <name>exoter_sim_node</name>
   <version>0.1.0</version>
-  <description>rclpy node around the ExoTeR pybullet simulation: publishes /joint_states, /odom,
-    /imu and /clock, takes velocity commands on /joint_commands.</description>
+  <description>rclpy node around the ExoTeR pybullet simulation: publishes joint_states, odom,
+    imu, motor_currents and /clock, takes velocity commands on joint_commands.</description>
   <maintainer email="exoter-emulator@example.com">ExoTeR emulator developers</maintainer>
   <license>Apache-2.0</license>
 
+  <exec_depend>exoter_msgs</exec_depend>
   <exec_depend>exoter_core</exec_depend>
   <exec_depend>exoter_ros_common</exec_depend>
   <exec_depend>rclpy</exec_depend>

@@ -11,15 +11,14 @@
   <maintainer email="exoter-emulator@example.com">ExoTeR emulator developers</maintainer>
   <license>Apache-2.0</license>
 
+  <exec_depend>exoter_msgs</exec_depend>
   <exec_depend>exoter_core</exec_depend>
   <exec_depend>exoter_ros_common</exec_depend>
-  <exec_depend>exoter_planner</exec_depend>
   <exec_depend>rclpy</exec_depend>
   <exec_depend>builtin_interfaces</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
-  <exec_depend>diagnostic_msgs</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 
