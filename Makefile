@@ -82,7 +82,7 @@ bench: setup
 	$(ROS_ENV) exoter bench graph
 	$(ROS_ENV) exoter bench record
 	@echo "== the full mode-comparison campaign (paper protocol, 300 runs): wall time and real-time factor"
-	$(ROS_ENV) exoter campaign modes --out out/bench-campaign-modes --no-write
+	$(ROS_ENV) exoter campaign modes --out out/bench-campaign-modes
 
 clean:
 	rm -rf $(VENV) ros_ws/build ros_ws/install ros_ws/log ros_ws/config

@@ -34,7 +34,7 @@ def test_calibrate_writes_json_and_config(tmp_path, config_copy):
     lines[j] = "    fitted: {bekker_modulus: 1.0e+3, shear_strength_coeff: 0.1}\n"
     (config_copy / "terrains.yaml").write_text("".join(lines))
     out = tmp_path / "cal"
-    res = exoter("calibrate", "--out", str(out), "--terrains", "3", "--config-dir",
+    res = exoter("calibrate", "--out", str(out), "--terrains", "3", "--write", "--config-dir",
                  str(config_copy))
     assert res.returncode == 0, res.stdout + res.stderr
     report = json.loads((out / "calibration.json").read_text())
@@ -49,9 +49,9 @@ def test_calibrate_writes_json_and_config(tmp_path, config_copy):
     assert cfg.terrains[2] == load_project_config().terrains[2]  # others untouched
 
 
-def test_calibrate_no_write_leaves_config_alone(tmp_path, config_copy):
+def test_calibrate_without_write_leaves_config_alone(tmp_path, config_copy):
     before = (config_copy / "terrains.yaml").read_text()
-    res = exoter("calibrate", "--out", str(tmp_path / "c"), "--terrains", "1", "--no-write",
+    res = exoter("calibrate", "--out", str(tmp_path / "c"), "--terrains", "1",
                  "--config-dir", str(config_copy))
     assert res.returncode == 0, res.stderr
     assert (config_copy / "terrains.yaml").read_text() == before

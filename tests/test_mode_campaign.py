@@ -52,7 +52,7 @@ def test_a_crashed_task_is_reported_and_the_rest_finish(workers):
 def _campaign(out: Path, *extra: str) -> subprocess.CompletedProcess[str]:
     return subprocess.run([sys.executable, "-m", "exoter_bringup.cli", "campaign", "modes",
                            "--out", str(out), "--terrains", "3", "--slopes", "0", "6",
-                           "--reps", "2", "--duration", "3", "--no-write", *extra],
+                           "--reps", "2", "--duration", "3", *extra],
                           capture_output=True, text=True, timeout=300)
 
 
@@ -101,11 +101,11 @@ def test_bad_input_is_a_clear_error_before_any_work(tmp_path: Path, args, messag
 def test_ros_transport_gives_the_same_numbers_as_in_process(tmp_path: Path):
     ros = subprocess.run([sys.executable, "-m", "exoter_bringup.cli", "campaign", "modes",
                           "--out", str(tmp_path / "ros"), "--terrains", "2", "--slopes", "3",
-                          "--reps", "1", "--duration", "2", "--no-write", "--workers", "1",
+                          "--reps", "1", "--duration", "2", "--workers", "1",
                           "--transport", "ros"], capture_output=True, text=True, timeout=300)
     local = subprocess.run([sys.executable, "-m", "exoter_bringup.cli", "campaign", "modes",
                             "--out", str(tmp_path / "local"), "--terrains", "2", "--slopes",
-                            "3", "--reps", "1", "--duration", "2", "--no-write", "--workers",
+                            "3", "--reps", "1", "--duration", "2", "--workers",
                             "1"], capture_output=True, text=True, timeout=300)
     assert ros.returncode == 0, ros.stderr
     assert local.returncode == 0, local.stderr

@@ -61,7 +61,7 @@ def test_campaign_slip_writes_the_table_and_figures(tmp_path: Path):
     out = tmp_path / "slip"
     res = subprocess.run([sys.executable, "-m", "exoter_bringup.cli", "campaign", "slip",
                           "--out", str(out), "--terrains", "2", "4", "6", "--factors", "1", "2",
-                          "--duration", "6", "--no-write", "--workers", "2"],
+                          "--duration", "6", "--workers", "2"],
                          capture_output=True, text=True, timeout=300)
     assert res.returncode == 0, res.stderr
     with open(out / "slip_estimation.csv") as f:

@@ -15,7 +15,17 @@ from pathlib import Path
 
 from exoter_core.config import load_project_config
 
-from .cli_args import UsageError, add_common, finite, no_repeats
+from .cli_args import (
+    PHYSICS_RATE_HZ,
+    UsageError,
+    add_common,
+    finite,
+    no_repeats,
+    refuse_partial_write,
+    shown,
+)
+
+SLIP_EVERY = 3  # the shipped config/slip_correction.yaml's accelerated step: sides alternate
 
 
 def _commit() -> str:
@@ -47,6 +57,24 @@ def cmd_campaign_slip(args: argparse.Namespace) -> int:
     no_repeats("--factors", args.factors)
     if len(terrains) < 3:
         raise UsageError("the leave-one-terrain-out correction needs at least 3 terrains")
+    if args.write:
+        from exoter_core.protocols import SLIP_RUN_S, SLIP_SPEED_FACTORS
+
+        # What config/slip_correction.yaml was made with (see its provenance). Every option
+        # that changes the fitted lines must be the paper's; --workers only schedules.
+        partial = []
+        if sorted(terrains) != sorted(config.terrains):  # the lines are fitted on all terrains
+            partial.append(f"--terrains {shown(terrains)} (full: {shown(sorted(config.terrains))})")
+        if sorted(args.factors) != sorted(SLIP_SPEED_FACTORS):  # one line per speed factor
+            partial.append(f"--factors {shown(args.factors)} (full: {shown(SLIP_SPEED_FACTORS)})")
+        if args.duration != SLIP_RUN_S:  # the run's length sets its number of steps
+            partial.append(f"--duration {args.duration:g} (full: {SLIP_RUN_S:g})")
+        if args.every != SLIP_EVERY:  # which steps are accelerated changes every estimate
+            partial.append(f"--every {args.every} (full: {SLIP_EVERY})")
+        if args.physics_rate != PHYSICS_RATE_HZ:  # the slip tasks ignore it and run at 500 Hz:
+            # a table asked for at another rate would not be what it claims
+            partial.append(f"--physics-rate {args.physics_rate:g} (full: {PHYSICS_RATE_HZ:g})")
+        refuse_partial_write(f"{config.config_dir / CORRECTION_FILE}", partial)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     slips = run_tasks(true_slip_task, (config,), terrains, args.workers,
@@ -105,22 +133,34 @@ def cmd_campaign_slip(args: argparse.Namespace) -> int:
                            "factors": args.factors, "terrains": terrains}
     (out / "slip_summary.json").write_text(json.dumps(summary, indent=2, default=float) + "\n")
     figs = plot_slip_figures(out, rows, rows_eq20, args.factors)
-    if not args.no_write:
-        SlipCorrection(lines, {
-            "date": datetime.date.today().isoformat(), "commit": _commit(),
-            "protocol": "flat wheel walking, accelerated step every "
-                        f"{args.every} full steps, {args.duration} s per run",
-            "terrains": terrains}).save(config.config_dir / CORRECTION_FILE)
-        print(f"wrote {config.config_dir / CORRECTION_FILE}")
+    correction = SlipCorrection(lines, {
+        "date": datetime.date.today().isoformat(), "commit": _commit(),
+        "protocol": "flat wheel walking, accelerated step every "
+                    f"{args.every} full steps, {args.duration} s per run",
+        "terrains": terrains})
+    correction.save(out / CORRECTION_FILE)  # to inspect, or to install by hand
+    installed = config.config_dir / CORRECTION_FILE
+    if args.write:
+        correction.save(installed)
     for label, s in summary.items():
         if label in ("corrected_loo", "eq20"):
             print(f"{label}: best speed factor x{s['best_factor']:g}: max error "
                   f"{s['best_max_error'] * 100:.2f} %, turning radius (Eqs. 21-22) "
                   f"{s['best_turn_radius_m']:.2f} m")
     for p in (out / "slip_estimation.csv", out / "slip_estimation_eq20.csv",
-              out / "slip_summary.json", *figs):
+              out / "slip_summary.json", *figs, out / CORRECTION_FILE):
         print(f"wrote {p}")
+    _print_install(installed, out / CORRECTION_FILE, args.write)
     return 0
+
+
+def _print_install(installed: Path, made: Path, written: bool) -> None:
+    """Say whether the config file was replaced, and if not how to install the result."""
+    if written:
+        print(f"wrote {installed} (installed into the config folder)")
+    else:
+        print(f"{installed.parent} left as it is; to install the result there, re-run the "
+              f"full protocol with --write (or copy {made} by hand)")
 
 
 def _factors(text: str) -> float:
@@ -141,11 +181,13 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
                    help="speed increments k (default: the paper's x1 ... x5)")
     s.add_argument("--duration", type=finite(float, 2.0, 600.0), default=PAPER_RUN_S,
                    help=f"s per run (default {PAPER_RUN_S}, the paper's)")
-    s.add_argument("--every", type=finite(int, 1, 100), default=3,
+    s.add_argument("--every", type=finite(int, 1, 100), default=SLIP_EVERY,
                    help="accelerated step every n-th full step (default 3: sides alternate)")
     s.add_argument("--workers", type=finite(int, 1, 64), default=2)
-    s.add_argument("--no-write", action="store_true",
-                   help="do not write config/slip_correction.yaml")
+    s.add_argument("--write", action="store_true",
+                   help="also install the correction as config/slip_correction.yaml (only "
+                        "with the full protocol: all terrains, the paper's factors and "
+                        "duration, --every 3); without it only --out is written")
     s.set_defaults(func=cmd_campaign_slip)
     add_mode_commands(kinds)
 
@@ -204,6 +246,24 @@ def cmd_campaign_modes(args: argparse.Namespace) -> int:
     no_repeats("--terrains", terrains)
     no_repeats("--slopes", args.slopes)
     args.slopes = sorted(args.slopes)  # the table's slope axis ascends
+    if args.write:
+        from exoter_core.protocols import MODE_REPS, MODE_RUN_S, MODE_SLOPES_DEG
+
+        # What config/blm_table.yaml was made with (see its provenance). Allowed as they are:
+        # --transport (ros gives the same CSVs as in-process), --workers and --scheduler
+        # (they only place the tasks; same seeds give byte-identical results).
+        partial = []
+        if sorted(terrains) != sorted(config.terrains):  # the table's slip axis
+            partial.append(f"--terrains {shown(terrains)} (full: {shown(sorted(config.terrains))})")
+        if args.slopes != sorted(MODE_SLOPES_DEG):  # the table's slope axis
+            partial.append(f"--slopes {shown(args.slopes)} (full: {shown(MODE_SLOPES_DEG)})")
+        if args.reps != MODE_REPS:  # the cells average over the repetitions
+            partial.append(f"--reps {args.reps} (full: {MODE_REPS})")
+        if args.duration != MODE_RUN_S:  # speed, current and stuck are measured over the run
+            partial.append(f"--duration {args.duration:g} (full: {MODE_RUN_S:g})")
+        if args.physics_rate != PHYSICS_RATE_HZ:  # the nodes run the physics at 500 Hz
+            partial.append(f"--physics-rate {args.physics_rate:g} (full: {PHYSICS_RATE_HZ:g})")
+        refuse_partial_write(f"{config.config_dir / BLM_TABLE_FILE}", partial)
     out = Path(args.out)
     tasks = campaign_tasks(terrains, args.slopes, args.reps, args.duration, args.physics_rate)
     fn = _mode_task_over_ros if args.transport == "ros" else _mode_task_in_process
@@ -234,8 +294,11 @@ def cmd_campaign_modes(args: argparse.Namespace) -> int:
           "worker(s)")
     for f in failed:
         print(f"error: task {f.task} crashed: {f.error}", file=sys.stderr)
-    if not args.no_write and not failed:
-        path = config.config_dir / BLM_TABLE_FILE
+    installed = config.config_dir / BLM_TABLE_FILE
+    tables = []
+    if not failed:  # a table with holes is no table: neither in --out nor in config/
+        tables = [out / BLM_TABLE_FILE, *([installed] if args.write else [])]
+    for path in tables:
         save_blm_table(
             path,
             {"date": datetime.date.today().isoformat(), "commit": _commit(),
@@ -243,12 +306,17 @@ def cmd_campaign_modes(args: argparse.Namespace) -> int:
             [{"id": t, "sigma": config.terrains[t].sigma_paper,
               "rho": config.terrains[t].rho_paper} for t in terrains],
             args.slopes, cells)
-        print(f"wrote {path}")
     (out / "campaign_modes.json").write_text(json.dumps(
         {"protocol": protocol, "wall_s": wall, "runs": len(ok), "failed": len(failed),
          "real_time_factor": simulated / wall if wall > 0 else None}, indent=2) + "\n")
-    for p in (out / "modes.csv", out / "blm.csv", *figs):
+    for p in (out / "modes.csv", out / "blm.csv", *figs, out / "campaign_modes.json",
+              *tables[:1]):
         print(f"wrote {p}")
+    if failed:
+        print(f"no BLM table written ({len(failed)} run(s) crashed); {installed.parent} left "
+              "as it is")
+    else:
+        _print_install(installed, out / BLM_TABLE_FILE, args.write)
     return 1 if failed else 0
 
 
@@ -271,6 +339,8 @@ def add_mode_commands(kinds: argparse._SubParsersAction) -> None:
                    help="address of a Dask distributed scheduler to run the tasks on")
     m.add_argument("--transport", choices=["inprocess", "ros"], default="inprocess",
                    help="ros: every task through the node graph (processes over DDS)")
-    m.add_argument("--no-write", action="store_true",
-                   help="do not write config/blm_table.yaml")
+    m.add_argument("--write", action="store_true",
+                   help="also install the table as config/blm_table.yaml (only with the full "
+                        "protocol: all terrains, the paper's slopes, reps and duration); "
+                        "without it only --out is written")
     m.set_defaults(func=cmd_campaign_modes)

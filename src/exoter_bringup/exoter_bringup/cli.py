@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shutil
 import sys
 import time
 from pathlib import Path
@@ -17,7 +18,7 @@ import numpy as np
 from exoter_core.config import ConfigError, load_project_config
 
 from . import bag_cli, campaign_cli, run_cli, traverse_cli
-from .cli_args import UsageError, add_common, finite
+from .cli_args import PHYSICS_RATE_HZ, UsageError, add_common, finite, refuse_partial_write
 
 
 def cmd_sim(args: argparse.Namespace) -> int:
@@ -67,6 +68,15 @@ def cmd_calibrate(args: argparse.Namespace) -> int:
     ids = args.terrains or sorted(config.terrains)
     for tid in ids:
         config.terrain(tid)
+    installed = config.config_dir / "terrains.yaml"
+    if args.write:
+        # A subset of --terrains is not partial: write_fitted_params rewrites only the given
+        # terrains' `fitted:` lines and leaves the others as they are.
+        partial = []
+        if args.physics_rate != PHYSICS_RATE_HZ:  # the nodes run the physics at 500 Hz:
+            # parameters fitted at another rate are not the ones that reproduce Table 4 there
+            partial.append(f"--physics-rate {args.physics_rate:g} (full: {PHYSICS_RATE_HZ:g})")
+        refuse_partial_write(str(installed), partial)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     settings = SimSettings(physics_rate_hz=args.physics_rate)
@@ -84,13 +94,14 @@ def cmd_calibrate(args: argparse.Namespace) -> int:
         },
     }
     (out / "calibration.json").write_text(json.dumps(report, indent=2) + "\n")
-    if not args.no_write:
-        path = config.config_dir / "terrains.yaml"
-        write_fitted_params(
-            path, {r.terrain_id: (r.bekker_modulus, r.shear_strength_coeff) for r in results}
-        )
+    fitted = {r.terrain_id: (r.bekker_modulus, r.shear_strength_coeff) for r in results}
+    # the config's terrains.yaml with the fitted lines replaced, by the same writer: to
+    # inspect (diff it with the config's) or to install by hand
+    shutil.copyfile(installed, out / "terrains.yaml")
+    write_fitted_params(out / "terrains.yaml", fitted)
+    if args.write:
+        write_fitted_params(installed, fitted)
         load_project_config(config.config_dir)  # the written file must load
-        print(f"wrote fitted soil parameters to {path}")
     print(f"{'terrain':>7} {'sigma':>8} {'paper':>8} {'rho':>8} {'paper':>8}  accepted")
     for r in results:
         print(
@@ -98,6 +109,14 @@ def cmd_calibrate(args: argparse.Namespace) -> int:
             f"{r.measured.rho:8.4f} {r.rho_paper:8.4f}  {'yes' if r.accepted else 'NO'}"
         )
     print(f"wrote {out / 'calibration.json'}")
+    print(f"wrote {out / 'terrains.yaml'} (the config's, with the fitted parameters of "
+          f"terrain(s) {' '.join(str(t) for t in ids)})")
+    if args.write:
+        print(f"wrote the fitted soil parameters of terrain(s) {' '.join(str(t) for t in ids)} "
+              f"into {installed}")
+    else:
+        print(f"{installed.parent} left as it is; to install the fitted parameters there, "
+              f"re-run with --write (or copy {out / 'terrains.yaml'} by hand)")
     return 0 if all(r.accepted for r in results) else 1
 
 
@@ -162,9 +181,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="folder for calibration.json")
     p.add_argument("--terrains", type=finite(int, 1), nargs="+", default=None)
     p.add_argument(
-        "--no-write",
+        "--write",
         action="store_true",
-        help="do not write the fitted parameters into config/terrains.yaml",
+        help="also write the fitted parameters into config/terrains.yaml (a subset of "
+        "--terrains is allowed: only their `fitted:` lines change; not with a --physics-rate "
+        "other than 500); without it only --out is written",
     )
     p.set_defaults(func=cmd_calibrate)
 

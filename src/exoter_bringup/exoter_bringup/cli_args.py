@@ -7,6 +7,10 @@ import math
 from collections.abc import Sequence
 from typing import Any
 
+# the physics rate the project runs at, and the shipped tables and fitted parameters were
+# made at (config/exoter_sim_node.yaml)
+PHYSICS_RATE_HZ = 500.0
+
 
 class UsageError(Exception):
     """A mistake in what the user asked for."""
@@ -32,8 +36,8 @@ def add_common(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--physics-rate",
         type=finite(float, 100.0, 20000.0),
-        default=500.0,
-        help="physics rate in Hz (default 500)",
+        default=PHYSICS_RATE_HZ,
+        help=f"physics rate in Hz (default {PHYSICS_RATE_HZ:g})",
     )
 
 
@@ -43,3 +47,16 @@ def no_repeats(option: str, values: Sequence[Any]) -> None:
     if repeated:
         shown = ", ".join(f"{v:g}" if isinstance(v, float) else str(v) for v in repeated)
         raise UsageError(f"{option} lists {shown} twice")
+
+
+def refuse_partial_write(target: str, deviations: Sequence[str]) -> None:
+    """UsageError if ``--write`` would put a partial protocol's result into ``target``."""
+    if deviations:
+        raise UsageError(f"--write refuses to replace {target} with a result of a partial "
+                         f"protocol: {'; '.join(deviations)} (run the full protocol, or drop "
+                         "--write to write only --out)")
+
+
+def shown(values: Sequence[Any]) -> str:
+    """A list of option values as the user would type them."""
+    return " ".join(f"{v:g}" if isinstance(v, float) else str(v) for v in values)
