@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import shutil
 import tempfile
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -22,6 +23,27 @@ from ros_helpers import (  # noqa: E402
     lease_domain_id,
     start_ros2_run,
 )
+
+
+@pytest.fixture
+def config_copy(tmp_path: Path) -> Path:
+    """A copy of the project's config folder: what a test may write into (never config/)."""
+    from exoter_core.config import default_config_dir
+
+    dst = tmp_path / "config"
+    shutil.copytree(default_config_dir(), dst)
+    return dst
+
+
+@pytest.fixture
+def folder_bytes() -> Callable[[Path], dict[str, bytes]]:
+    """``folder_bytes(folder)``: every file under it and its bytes (equal snapshots: the
+    folder is byte-identical)."""
+    def snapshot(folder: Path) -> dict[str, bytes]:
+        return {str(p.relative_to(folder)): p.read_bytes()
+                for p in sorted(folder.rglob("*")) if p.is_file()}
+
+    return snapshot
 
 
 @pytest.fixture

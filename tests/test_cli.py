@@ -3,26 +3,19 @@
 from __future__ import annotations
 
 import json
-import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
 
-from exoter_core.config import default_config_dir, load_project_config
+from exoter_bringup.cli import main
+from exoter_core.config import load_project_config
 
 
 def exoter(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
     return subprocess.run([sys.executable, "-m", "exoter_bringup.cli", *args],
                           capture_output=True, text=True, cwd=cwd, timeout=300)
-
-
-@pytest.fixture
-def config_copy(tmp_path: Path) -> Path:
-    dst = tmp_path / "config"
-    shutil.copytree(default_config_dir(), dst)
-    return dst
 
 
 def test_calibrate_writes_json_and_config(tmp_path, config_copy):
@@ -49,12 +42,71 @@ def test_calibrate_writes_json_and_config(tmp_path, config_copy):
     assert cfg.terrains[2] == load_project_config().terrains[2]  # others untouched
 
 
-def test_calibrate_without_write_leaves_config_alone(tmp_path, config_copy):
-    before = (config_copy / "terrains.yaml").read_text()
-    res = exoter("calibrate", "--out", str(tmp_path / "c"), "--terrains", "1",
-                 "--config-dir", str(config_copy))
-    assert res.returncode == 0, res.stderr
-    assert (config_copy / "terrains.yaml").read_text() == before
+@pytest.fixture
+def fake_calibration(monkeypatch):
+    """calibrate_terrain without a simulation: made-up fitted values, accepted; the
+    terrains it was asked for are listed in the returned list."""
+    import exoter_core.calibration as calibration
+    from exoter_core.metrics import DrivingFigures
+
+    asked = []
+
+    def fake(config, tid, settings, log=print):
+        asked.append(tid)
+        t = config.terrains[tid]
+        return calibration.TerrainCalibration(
+            tid, 1.234e6 * tid, 0.5, DrivingFigures(0.08, 0.08, t.sigma_paper, t.rho_paper,
+                                                    1.0, 1.0), t.sigma_paper, t.rho_paper, 1)
+
+    monkeypatch.setattr(calibration, "calibrate_terrain", fake)
+    return asked
+
+
+def _changed_lines(a: Path, b: Path) -> list[str]:
+    return [y for x, y in zip(a.read_text().splitlines(), b.read_text().splitlines(),
+                              strict=True) if x != y]
+
+
+def test_calibrate_without_write_leaves_config_alone(tmp_path, config_copy, folder_bytes,
+                                                     fake_calibration, capsys):
+    before, out = folder_bytes(config_copy), tmp_path / "c"
+    assert main(["calibrate", "--out", str(out), "--terrains", "3", "5",
+                 "--config-dir", str(config_copy)]) == 0
+    assert fake_calibration == [3, 5]
+    assert folder_bytes(config_copy) == before
+    # the fitted parameters are in OUT: the config's terrains.yaml with their lines replaced
+    assert _changed_lines(config_copy / "terrains.yaml", out / "terrains.yaml") == [
+        "    fitted: {bekker_modulus: 3.702000e+06, shear_strength_coeff: 0.500000}",
+        "    fitted: {bekker_modulus: 6.170000e+06, shear_strength_coeff: 0.500000}"]
+    assert (out / "calibration.json").exists()
+    stdout = capsys.readouterr().out
+    assert f"{config_copy} left as it is" in stdout and "--write" in stdout
+
+
+def test_calibrate_write_with_a_subset_changes_only_those_terrains(
+        tmp_path, config_copy, folder_bytes, fake_calibration, capsys):
+    before, out = folder_bytes(config_copy), tmp_path / "c"
+    assert main(["calibrate", "--out", str(out), "--terrains", "4", "--write",
+                 "--config-dir", str(config_copy)]) == 0
+    after = folder_bytes(config_copy)
+    assert {k for k in after if after[k] != before.get(k)} == {"terrains.yaml"}
+    assert after["terrains.yaml"] == (out / "terrains.yaml").read_bytes()
+    new, old = load_project_config(config_copy).terrains, load_project_config().terrains
+    assert new[4].bekker_modulus == pytest.approx(4.936e6)
+    assert all(new[t] == old[t] for t in old if t != 4)
+    assert f"into {config_copy / 'terrains.yaml'}" in capsys.readouterr().out
+
+
+def test_calibrate_write_refuses_another_physics_rate_before_any_run(
+        tmp_path, config_copy, folder_bytes, fake_calibration, capsys):
+    before = folder_bytes(config_copy)
+    assert main(["calibrate", "--out", str(tmp_path / "c"), "--write", "--physics-rate",
+                 "1000", "--config-dir", str(config_copy)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: --write refuses") and err.count("\n") == 1
+    assert "--physics-rate 1000 (full: 500)" in err
+    assert fake_calibration == [] and not (tmp_path / "c").exists()
+    assert folder_bytes(config_copy) == before
 
 
 def test_sim_prints_measurements():

@@ -111,3 +111,83 @@ def test_ros_transport_gives_the_same_numbers_as_in_process(tmp_path: Path):
     assert local.returncode == 0, local.stderr
     assert (tmp_path / "ros" / "modes.csv").read_text() == (
         tmp_path / "local" / "modes.csv").read_text()
+
+
+class _Ran(Exception):
+    """run_tasks was reached: every check before the campaign's tasks passed."""
+
+
+def _no_tasks(*args, **kwargs):
+    raise _Ran
+
+
+@pytest.mark.parametrize(("args", "named"), [
+    (["--terrains", "1"], "--terrains 1 (full: 1 2 3 4 5 6)"),
+    (["--terrains", "1", "2", "3", "4", "5"], "--terrains 1 2 3 4 5 (full: 1 2 3 4 5 6)"),
+    (["--slopes", "0"], "--slopes 0 (full: 0 3 6 9 12)"),
+    (["--reps", "1"], "--reps 1 (full: 5)"),
+    (["--duration", "3"], "--duration 3 (full: 17)"),
+    (["--physics-rate", "1000"], "--physics-rate 1000 (full: 500)"),
+])
+def test_write_refuses_a_partial_protocol_before_any_task(
+        tmp_path, config_copy, folder_bytes, monkeypatch, capsys, args, named):
+    from exoter_bringup import campaign_exec
+    from exoter_bringup.cli import main
+
+    monkeypatch.setattr(campaign_exec, "run_tasks", _no_tasks)
+    before = folder_bytes(config_copy)
+    assert main(["campaign", "modes", "--out", str(tmp_path / "o"), "--config-dir",
+                 str(config_copy), "--write", *args]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: --write refuses") and err.count("\n") == 1, err
+    assert named in err and str(config_copy / "blm_table.yaml") in err
+    assert not (tmp_path / "o").exists() and folder_bytes(config_copy) == before
+
+
+@pytest.mark.parametrize("args", [
+    [],
+    ["--slopes", "12", "0", "9", "3", "6", "--terrains", "6", "5", "4", "3", "2", "1"],
+    # the same table: ros gives the in-process CSVs; workers and scheduler only place tasks
+    ["--transport", "ros", "--workers", "3", "--scheduler", "tcp://127.0.0.1:9"],
+])
+def test_write_accepts_the_full_protocol(tmp_path, config_copy, monkeypatch, args):
+    from exoter_bringup import campaign_exec
+    from exoter_bringup.cli import main
+
+    monkeypatch.setattr(campaign_exec, "run_tasks", _no_tasks)
+    with pytest.raises(_Ran):
+        main(["campaign", "modes", "--out", str(tmp_path / "o"), "--config-dir",
+              str(config_copy), "--write", *args])
+
+
+def test_without_write_the_config_is_untouched_and_out_holds_the_table(
+        tmp_path, config_copy, folder_bytes):
+    before, out = folder_bytes(config_copy), tmp_path / "o"
+    res = subprocess.run([sys.executable, "-m", "exoter_bringup.cli", "campaign", "modes",
+                          "--out", str(out), "--terrains", "3", "--slopes", "0", "--reps", "1",
+                          "--duration", "1", "--workers", "1", "--config-dir",
+                          str(config_copy)], capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr
+    assert folder_bytes(config_copy) == before
+    table = (out / "blm_table.yaml").read_text()
+    assert table.startswith("# Best-locomotion-mode table") and "reps: 1" in table
+    assert f"wrote {out / 'blm_table.yaml'}" in res.stdout
+    assert f"{config_copy} left as it is" in res.stdout and "--write" in res.stdout
+
+
+def test_write_installs_the_table_of_the_full_protocol(tmp_path, config_copy, folder_bytes,
+                                                       monkeypatch, capsys):
+    import exoter_core.protocols as protocols
+    from exoter_bringup.cli import main
+
+    # a tiny "paper protocol", so that the full protocol runs in seconds
+    monkeypatch.setattr(protocols, "MODE_SLOPES_DEG", (0.0, 6.0))
+    monkeypatch.setattr(protocols, "MODE_REPS", 1)
+    monkeypatch.setattr(protocols, "MODE_RUN_S", 1.0)
+    before, out = folder_bytes(config_copy), tmp_path / "o"
+    assert main(["campaign", "modes", "--out", str(out), "--config-dir", str(config_copy),
+                 "--write", "--workers", "1"]) == 0
+    after = folder_bytes(config_copy)
+    assert {k for k in after if after[k] != before.get(k)} == {"blm_table.yaml"}
+    assert after["blm_table.yaml"] == (out / "blm_table.yaml").read_bytes()
+    assert f"wrote {config_copy / 'blm_table.yaml'}" in capsys.readouterr().out

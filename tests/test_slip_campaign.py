@@ -57,13 +57,17 @@ def test_a_malformed_correction_file_names_the_key(tmp_path: Path, text: str, me
     assert str(err.value).startswith(str(path)) and message in str(err.value)
 
 
-def test_campaign_slip_writes_the_table_and_figures(tmp_path: Path):
-    out = tmp_path / "slip"
+def test_campaign_slip_writes_the_table_and_figures(tmp_path: Path, config_copy, folder_bytes):
+    out, before = tmp_path / "slip", folder_bytes(config_copy)
     res = subprocess.run([sys.executable, "-m", "exoter_bringup.cli", "campaign", "slip",
                           "--out", str(out), "--terrains", "2", "4", "6", "--factors", "1", "2",
-                          "--duration", "6", "--workers", "2"],
+                          "--duration", "6", "--workers", "2", "--config-dir", str(config_copy)],
                          capture_output=True, text=True, timeout=300)
     assert res.returncode == 0, res.stderr
+    # without --write the config is byte-identical; the correction is in --out
+    assert folder_bytes(config_copy) == before
+    assert sorted(SlipCorrection.load(out / "slip_correction.yaml").lines) == [1.0, 2.0]
+    assert f"{config_copy} left as it is" in res.stdout and "--write" in res.stdout
     with open(out / "slip_estimation.csv") as f:
         rows = list(csv.DictReader(f))
     assert list(rows[0]) == ["terrain", "speed_factor", "sigma_true", "sigma_est", "error",
@@ -93,3 +97,63 @@ def test_campaign_slip_bad_input(tmp_path: Path, args, message):
                           "--out", str(tmp_path / "o"), *args], capture_output=True, text=True,
                          timeout=60)
     assert res.returncode == 2 and message in res.stderr and "Traceback" not in res.stderr
+
+
+@pytest.fixture
+def fake_slip_tasks(monkeypatch):
+    """campaign_exec.run_tasks without a simulation: made-up true slips and estimates; the
+    tasks it was given are listed in the returned list."""
+    from types import SimpleNamespace
+
+    from exoter_bringup import campaign_exec
+    from exoter_core.slip_campaign import true_slip_task
+
+    given = []
+
+    def fake(fn, common, tasks, workers, scheduler=None, label=""):
+        given.extend(tasks)
+        if fn is true_slip_task:
+            return [0.15 * t for t in tasks]
+        return [SimpleNamespace(terrain=t, speed_factor=k, sigma_est=0.3 + 0.1 * t + 0.01 * k,
+                                turn_radius_measured=1.0 / k) for t, k in tasks]
+
+    monkeypatch.setattr(campaign_exec, "run_tasks", fake)
+    return given
+
+
+@pytest.mark.parametrize(("args", "named"), [
+    (["--terrains", "1", "2", "3"], "--terrains 1 2 3 (full: 1 2 3 4 5 6)"),
+    (["--factors", "1", "2"], "--factors 1 2 (full: 1 1.25 1.5 1.75 2 3 4 5)"),
+    (["--duration", "6"], "--duration 6 (full: 20.6)"),
+    (["--every", "2"], "--every 2 (full: 3)"),
+    (["--physics-rate", "1000"], "--physics-rate 1000 (full: 500)"),
+])
+def test_write_refuses_a_partial_protocol_before_any_task(
+        tmp_path, config_copy, folder_bytes, fake_slip_tasks, capsys, args, named):
+    from exoter_bringup.cli import main
+
+    before = folder_bytes(config_copy)
+    assert main(["campaign", "slip", "--out", str(tmp_path / "o"), "--config-dir",
+                 str(config_copy), "--write", *args]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: --write refuses") and err.count("\n") == 1, err
+    assert named in err and str(config_copy / "slip_correction.yaml") in err
+    assert fake_slip_tasks == [] and not (tmp_path / "o").exists()
+    assert folder_bytes(config_copy) == before
+
+
+def test_write_installs_the_correction_of_the_full_protocol(
+        tmp_path, config_copy, folder_bytes, fake_slip_tasks, capsys):
+    from exoter_bringup.cli import main
+
+    before, out = folder_bytes(config_copy), tmp_path / "o"
+    # the paper's factors in another order and --workers are still the full protocol
+    assert main(["campaign", "slip", "--out", str(out), "--config-dir", str(config_copy),
+                 "--write", "--workers", "1", "--factors", "5", "4", "3", "2", "1.75", "1.5",
+                 "1.25", "1"]) == 0
+    assert len(fake_slip_tasks) == 6 + 6 * 8
+    after = folder_bytes(config_copy)
+    assert {k for k in after if after[k] != before.get(k)} == {"slip_correction.yaml"}
+    assert after["slip_correction.yaml"] == (out / "slip_correction.yaml").read_bytes()
+    assert len(SlipCorrection.load(config_copy / "slip_correction.yaml").lines) == 8
+    assert f"wrote {config_copy / 'slip_correction.yaml'}" in capsys.readouterr().out
