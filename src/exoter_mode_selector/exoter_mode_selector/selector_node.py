@@ -112,6 +112,10 @@ class ModeSelectorNode(Node):
         table, path = load_table(s)
         self.selector = ModeSelector(table, s.selector)
         self._clock_checked = False
+        # the names as resolved in this node's namespace, for the log
+        self.shown = {name: self.resolve_topic_name(name) for name in (
+            ESTIMATE_TOPIC, ACTIVE_MODE_TOPIC, ODOM_TOPIC, MODE_TOPIC)}
+        self.shown[STEP_SERVICE] = self.resolve_service_name(STEP_SERVICE)
         self._mode_pub = self.create_publisher(String, MODE_TOPIC, LATCHED_QOS)
         self._decision_pub = self.create_publisher(ModeDecision, DECISION_TOPIC,
                                                    DECISION_QOS)
@@ -141,7 +145,7 @@ class ModeSelectorNode(Node):
                             f"initial mode {mode} (parameter initial_mode)",
                             self.selector.active_mode)
         self._decision_pub.publish(mode_decision_msg(decision))
-        self.get_logger().info(f"initial mode {mode} on {MODE_TOPIC}")
+        self.get_logger().info(f"initial mode {mode} on {self.shown[MODE_TOPIC]}")
 
     def _now(self) -> float:
         """The node clock's time in seconds, read like a stamp (sec + nanosec / 1e9)."""
@@ -152,8 +156,9 @@ class ModeSelectorNode(Node):
         try:
             est = mode_estimate_of(checked_slip_estimate_of(msg))
         except EstimateMessageError as exc:
-            self.get_logger().warning(f"ignored a malformed {ESTIMATE_TOPIC} message: {exc}",
-                                      throttle_duration_sec=LOG_THROTTLE_S)
+            self.get_logger().warning(
+                f"ignored a malformed {self.shown[ESTIMATE_TOPIC]} message: {exc}",
+                throttle_duration_sec=LOG_THROTTLE_S)
             return
         if not self._clock_checked:
             self._clock_checked = True
@@ -165,8 +170,8 @@ class ModeSelectorNode(Node):
         if (abs(now - t) > CLOCK_MISMATCH_S
                 and not self.get_parameter("use_sim_time").value):
             self.get_logger().warning(
-                f"{ESTIMATE_TOPIC} is stamped t = {t:.3f} s but the node clock reads "
-                f"{now:.3f} s: estimates older than the planner's active mode are ignored; "
+                f"{self.shown[ESTIMATE_TOPIC]} is stamped t = {t:.3f} s but the node clock "
+                f"reads {now:.3f} s: estimates older than the planner's active mode are ignored; "
                 "run with use_sim_time:=true in a simulation")
 
     def _on_active_mode(self, msg: String) -> None:
@@ -174,7 +179,7 @@ class ModeSelectorNode(Node):
         try:
             self.selector.on_active_mode(self._now(), msg.data)
         except ValueError as exc:
-            self.get_logger().warning(f"ignored {ACTIVE_MODE_TOPIC}: {exc}",
+            self.get_logger().warning(f"ignored {self.shown[ACTIVE_MODE_TOPIC]}: {exc}",
                                       throttle_duration_sec=LOG_THROTTLE_S)
             return
         if self.selector.active_mode != previous:
@@ -183,8 +188,9 @@ class ModeSelectorNode(Node):
     def _on_odom(self, msg: Odometry) -> None:
         t, x, y = conversions.pose_of(msg)
         if not (math.isfinite(x) and math.isfinite(y)):
-            self.get_logger().warning(f"ignored {ODOM_TOPIC} with a non-finite position",
-                                      throttle_duration_sec=LOG_THROTTLE_S)
+            self.get_logger().warning(
+                f"ignored {self.shown[ODOM_TOPIC]} with a non-finite position",
+                throttle_duration_sec=LOG_THROTTLE_S)
             return
         self._handle(self.selector.on_pose(t, x, y))
 
@@ -206,8 +212,8 @@ class ModeSelectorNode(Node):
     def _request_step(self, decision: Decision) -> None:
         if not self._step_client.service_is_ready():
             self.get_logger().warning(
-                f"{STEP_SERVICE} is not available: no accelerated step requested "
-                f"(t = {decision.t:.3f} s)", throttle_duration_sec=LOG_THROTTLE_S)
+                f"{self.shown[STEP_SERVICE]} is not available: no accelerated step "
+                f"requested (t = {decision.t:.3f} s)", throttle_duration_sec=LOG_THROTTLE_S)
             return
         future = self._step_client.call_async(Trigger.Request())
         future.add_done_callback(lambda f, t=decision.t: self._on_step_response(f, t))
@@ -218,8 +224,9 @@ class ModeSelectorNode(Node):
         result: Any = None if exc is not None else future.result()
         if result is None or not result.success:
             why = exc if exc is not None else (result.message if result else "no response")
-            self.get_logger().warning(f"{STEP_SERVICE} (requested at t = {t:.3f} s) refused: "
-                                      f"{why}", throttle_duration_sec=LOG_THROTTLE_S)
+            self.get_logger().warning(
+                f"{self.shown[STEP_SERVICE]} (requested at t = {t:.3f} s) refused: {why}",
+                throttle_duration_sec=LOG_THROTTLE_S)
 
 
 def main(args: list[str] | None = None) -> int:

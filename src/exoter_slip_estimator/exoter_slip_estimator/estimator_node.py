@@ -117,6 +117,8 @@ class SlipEstimatorNode(Node):
         self._valid: dict[str, bool] = {}  # per source: was the last estimate valid
         self._logged: dict[tuple[str, str], float] = {}  # wall time a kind was last logged
         self._first_input = True
+        # the input names as resolved in this node's namespace, for the log
+        self.shown = {key: self.resolve_topic_name(name) for key, name in TOPIC_NAMES.items()}
         self._estimate_pub = self.create_publisher(
             SlipEstimateMsg, topics.private(topics.ESTIMATE), ESTIMATE_QOS)
         self._last_valid_pub = self.create_publisher(
@@ -132,8 +134,8 @@ class SlipEstimatorNode(Node):
                  "k = " + ", ".join(f"{k:g}" for k in sorted(correction.lines)))
         self.get_logger().info(
             f"normal driving: window {s.nd_window_s} s, settle {s.settle_s} s; "
-            f"step correction lines: {lines}; waiting for /joint_states and "
-            f"/exoter_planner/gait_state"
+            f"step correction lines: {lines}; waiting for {self.shown[sync.JOINT_STATES]} and "
+            f"{self.shown[sync.GAIT_STATE]}"
         )
 
     # -- input ------------------------------------------------------------------------------
@@ -141,11 +143,13 @@ class SlipEstimatorNode(Node):
         t_ns = conversions.stamp_ns(msg.header.stamp)
         if self._first_input and key == sync.JOINT_STATES:
             self._first_input = False
-            self.get_logger().info(f"first /joint_states, stamped {t_ns / 1e9:.3f} s")
+            self.get_logger().info(f"first {self.shown[sync.JOINT_STATES]}, stamped "
+                                   f"{t_ns / 1e9:.3f} s")
         result = self.buffer.add(key, t_ns, msg, time.monotonic())
         if result == sync.RESTART:
             self.get_logger().warning(
-                f"{TOPIC_NAMES[key]} went back in time (to {t_ns} ns): restarting the estimator")
+                f"{self.shown[key]} went back in time (to {t_ns} ns): restarting the "
+                "estimator")
             self.pipeline.reset()
             self._valid.clear()
         self._drain()
