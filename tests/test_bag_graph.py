@@ -270,3 +270,32 @@ def test_replay_reproduces_the_recorded_timing(tmp_path: Path, ros_domain_id: in
         passes = re.search(r"stopped: published (\d+) messages in (\d+) passes", out)
         assert passes and int(passes[1]) > n and int(passes[2]) >= 1, out
         assert "Traceback" not in out
+
+        # The same replay as a node, as `ros2 run exoter_bag exoter_replay` starts it: to the
+        # end of the bag, then it exits 0
+        got: list[String] = []
+        tn.node.create_subscription(String, "/test/steady", got.append, READER_QOS)
+        node = start_ros2_run("exoter_bag", "exoter_replay", {
+            "bag": str(bag), "topics": ["/test/steady"], "wait_for": ["/test/steady"],
+            "delay_s": 0.3, "rate": 5.0}, d, tmp_path / "replay_node.log")
+        with node:
+            tn.spin_until(lambda: len(got) >= n and node.poll() is not None, 30,
+                          "the replay node's messages and its exit")
+        assert node.returncode == 0, node.output()
+        assert [m.data for m in got] == [str(k) for k in range(n)]
+        assert f"done: published {n} messages" in node.output()
+
+
+@pytest.mark.parametrize(("params", "message"), [
+    ({}, r"error: bag: the bag folder to replay is required"),
+    ({"bag": "/nonexistent/bag"}, r"error: .*/nonexistent/bag"),
+    ({"bag": "/nonexistent/bag", "rate": 0.0}, r"error: rate must be in \[0.01, 1000.0\]"),
+], ids=["no-bag", "missing-bag", "rate"])
+def test_replay_node_bad_parameter_exits_2_with_one_line(
+        tmp_path: Path, ros_domain_id: int, params, message) -> None:
+    node = start_ros2_run("exoter_bag", "exoter_replay", params, ros_domain_id,
+                          tmp_path / "replay.log")
+    assert node.wait(20.0) == 2, node.output()
+    out = node.output()
+    assert re.search(message, out), out
+    assert "Traceback" not in out and len(out.strip().splitlines()) == 1, out

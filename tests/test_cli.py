@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from exoter_bringup.cli import main
+from exoter_cli.main import main
 from exoter_core.config import load_project_config
 
 

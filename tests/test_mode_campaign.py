@@ -131,8 +131,8 @@ def _no_tasks(*args, **kwargs):
 ])
 def test_write_refuses_a_partial_protocol_before_any_task(
         tmp_path, config_copy, folder_bytes, monkeypatch, capsys, args, named):
-    from exoter_bringup import campaign_exec
-    from exoter_bringup.cli import main
+    from exoter_cli import campaign_exec
+    from exoter_cli.main import main
 
     monkeypatch.setattr(campaign_exec, "run_tasks", _no_tasks)
     before = folder_bytes(config_copy)
@@ -151,8 +151,8 @@ def test_write_refuses_a_partial_protocol_before_any_task(
     ["--transport", "ros", "--workers", "3", "--scheduler", "tcp://127.0.0.1:9"],
 ])
 def test_write_accepts_the_full_protocol(tmp_path, config_copy, monkeypatch, args):
-    from exoter_bringup import campaign_exec
-    from exoter_bringup.cli import main
+    from exoter_cli import campaign_exec
+    from exoter_cli.main import main
 
     monkeypatch.setattr(campaign_exec, "run_tasks", _no_tasks)
     with pytest.raises(_Ran):
@@ -163,7 +163,7 @@ def test_write_accepts_the_full_protocol(tmp_path, config_copy, monkeypatch, arg
 def test_without_write_the_config_is_untouched_and_out_holds_the_table(
         tmp_path, config_copy, folder_bytes):
     before, out = folder_bytes(config_copy), tmp_path / "o"
-    res = subprocess.run([sys.executable, "-m", "exoter_bringup.cli", "campaign", "modes",
+    res = subprocess.run([sys.executable, "-m", "exoter_cli.main", "campaign", "modes",
                           "--out", str(out), "--terrains", "3", "--slopes", "0", "--reps", "1",
                           "--duration", "1", "--workers", "1", "--config-dir",
                           str(config_copy)], capture_output=True, text=True, timeout=300)
@@ -178,7 +178,7 @@ def test_without_write_the_config_is_untouched_and_out_holds_the_table(
 def test_write_installs_the_table_of_the_full_protocol(tmp_path, config_copy, folder_bytes,
                                                        monkeypatch, capsys):
     import exoter_core.protocols as protocols
-    from exoter_bringup.cli import main
+    from exoter_cli.main import main
 
     # a tiny "paper protocol", so that the full protocol runs in seconds
     monkeypatch.setattr(protocols, "MODE_SLOPES_DEG", (0.0, 6.0))

@@ -105,7 +105,7 @@ def fake_slip_tasks(monkeypatch):
     tasks it was given are listed in the returned list."""
     from types import SimpleNamespace
 
-    from exoter_bringup import campaign_exec
+    from exoter_cli import campaign_exec
     from exoter_core.slip_campaign import true_slip_task
 
     given = []
@@ -130,7 +130,7 @@ def fake_slip_tasks(monkeypatch):
 ])
 def test_write_refuses_a_partial_protocol_before_any_task(
         tmp_path, config_copy, folder_bytes, fake_slip_tasks, capsys, args, named):
-    from exoter_bringup.cli import main
+    from exoter_cli.main import main
 
     before = folder_bytes(config_copy)
     assert main(["campaign", "slip", "--out", str(tmp_path / "o"), "--config-dir",
@@ -144,7 +144,7 @@ def test_write_refuses_a_partial_protocol_before_any_task(
 
 def test_write_installs_the_correction_of_the_full_protocol(
         tmp_path, config_copy, folder_bytes, fake_slip_tasks, capsys):
-    from exoter_bringup.cli import main
+    from exoter_cli.main import main
 
     before, out = folder_bytes(config_copy), tmp_path / "o"
     # the paper's factors in another order and --workers are still the full protocol

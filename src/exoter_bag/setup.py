@@ -22,6 +22,7 @@ setup(
     entry_points={
         "console_scripts": [
             "exoter_recorder = exoter_bag.transport.recorder:main",
+            "exoter_replay = exoter_bag.transport.replay:main",
         ],
     },
 )

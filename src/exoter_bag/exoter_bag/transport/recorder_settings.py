@@ -58,7 +58,7 @@ def _normalize_topic(name: str) -> str:
     return name if name.startswith("/") else "/" + name
 
 
-def _number(name: str, value: Any, kind: type, lo: float, hi: float) -> Any:
+def number(name: str, value: Any, kind: type, lo: float, hi: float) -> Any:
     if isinstance(value, bool) or not isinstance(value, int | float) or \
             (kind is int and isinstance(value, float) and not value.is_integer()):
         raise SettingsError(f"{name} must be a {'whole ' if kind is int else ''}number, "
@@ -66,6 +66,18 @@ def _number(name: str, value: Any, kind: type, lo: float, hi: float) -> Any:
     if not (math.isfinite(value) and lo <= value <= hi):
         raise SettingsError(f"{name} must be in [{lo}, {hi}], got {value}")
     return kind(value)
+
+
+def topic_names(name: str, value: Any) -> tuple[str, ...]:
+    """A list-of-names parameter (one name alone is fine; None: none), each made absolute."""
+    if value is None:
+        value = []
+    elif isinstance(value, str):
+        value = [value]
+    elif not isinstance(value, list) or not all(isinstance(t, str) for t in value):
+        raise SettingsError(f"{name} must be a list of names, e.g. {name}:=[/a,/b]; "
+                            f"got {value!r}")
+    return tuple(_normalize_topic(t) for t in value)
 
 
 def _choice(name: str, value: Any, choices: tuple[str, ...]) -> str:
@@ -89,25 +101,17 @@ def declare_and_read(node: Node) -> RecorderSettings:
                           ("scan_period_s", d.scan_period_s), ("queue_depth", d.queue_depth),
                           ("topics", None)):
         raw[name] = node.declare_parameter(name, default, dynamic).value
-    topics = raw["topics"]
-    if topics is None:
-        topics = []
-    elif isinstance(topics, str):
-        topics = [topics]
-    elif not isinstance(topics, list) or not all(isinstance(t, str) for t in topics):
-        raise SettingsError(f"topics must be a list of names, e.g. topics:=[/a,/b]; "
-                            f"got {topics!r}")
     bag_dir = raw["bag_dir"]
     if not isinstance(bag_dir, str):
         raise SettingsError(f"bag_dir must be a folder name, got {bag_dir!r}")
     return RecorderSettings(
         bag_dir=Path(bag_dir) if bag_dir else default_bag_dir(),
         compression=_choice("compression", raw["compression"], COMPRESSIONS),
-        topics=tuple(_normalize_topic(t) for t in topics),
+        topics=topic_names("topics", raw["topics"]),
         time_source=_choice("time_source", raw["time_source"], TIME_SOURCES),
-        clock_wait_s=_number("clock_wait_s", raw["clock_wait_s"], float, 0.0, 3600.0),
-        chunk_size=_number("chunk_size", raw["chunk_size"], int, 1024, 1 << 30),
-        chunk_interval_s=_number("chunk_interval_s", raw["chunk_interval_s"], float, 0.01,
+        clock_wait_s=number("clock_wait_s", raw["clock_wait_s"], float, 0.0, 3600.0),
+        chunk_size=number("chunk_size", raw["chunk_size"], int, 1024, 1 << 30),
+        chunk_interval_s=number("chunk_interval_s", raw["chunk_interval_s"], float, 0.01,
                                  3600.0),
-        scan_period_s=_number("scan_period_s", raw["scan_period_s"], float, 0.01, 60.0),
-        queue_depth=_number("queue_depth", raw["queue_depth"], int, 1, 1_000_000))
+        scan_period_s=number("scan_period_s", raw["scan_period_s"], float, 0.01, 60.0),
+        queue_depth=number("queue_depth", raw["queue_depth"], int, 1, 1_000_000))

@@ -21,33 +21,27 @@ from __future__ import annotations
 
 import signal
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from rclpy.node import Node
+
 from exoter_bag.storage import qos as qos_mod
 from exoter_bag.storage.errors import BagError
 from exoter_bag.storage.reader import Bag, open_bag
+from exoter_bag.transport.recorder_settings import SettingsError
+from exoter_bag.transport.replay_settings import ReplayOptions, declare_and_read
 from exoter_bag.transport.ros_io import CLOCK_TOPIC, message_class, qos_to_rclpy
 from exoter_ros_common.graph_client import GraphClient
+from exoter_ros_common.node_main import StopSignals, run_node
 
+NODE_NAME = "exoter_replay"
 VOLATILE_DEPTH = 100
 LATCHED_DEPTH = 1
 ACK_TIMEOUT_S = 2.0
 WAIT_FOR_TIMEOUT_S = 30.0
-
-
-@dataclass(frozen=True)
-class ReplayOptions:
-    rate: float = 1.0
-    loop: bool = False
-    topics: tuple[str, ...] = ()
-    start_offset_s: float = 0.0
-    clock: bool = False
-    domain_id: int | None = None
-    delay_s: float = 1.0
-    wait_for: tuple[str, ...] = ()
 
 
 @dataclass
@@ -83,15 +77,13 @@ class _Interrupted(Exception):
 
 
 class _Publishers:
-    """This process's rclpy node with one publisher per replayed topic (+ /clock)."""
+    """One publisher per replayed topic (+ /clock) on ``node``."""
 
-    def __init__(self, bag: Bag, topics: list[str], opts: ReplayOptions) -> None:
+    def __init__(self, node: Any, bag: Bag, topics: list[str], opts: ReplayOptions) -> None:
         from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
         from rosgraph_msgs.msg import Clock
 
-        # this process handles SIGINT and SIGTERM itself (a clean stop between messages)
-        self.client = GraphClient("exoter_replay", opts.domain_id, signal_handlers=False)
-        self.node = self.client.node
+        self.node = node
         self.pubs: dict[str, Any] = {}
         self.skipped: list[str] = []
         for topic in topics:
@@ -125,13 +117,11 @@ class _Publishers:
             if pub is not None:
                 pub.wait_for_all_acked(Duration(seconds=ACK_TIMEOUT_S))
 
-    def close(self) -> None:
-        self.client.close()
 
 
-def _sleep_until(due: float, stop: list[int]) -> None:
+def _sleep_until(due: float, stop: Callable[[], bool]) -> None:
     while True:
-        if stop:
+        if stop():
             raise _Interrupted
         delay = due - time.monotonic()
         if delay <= 0:
@@ -139,7 +129,8 @@ def _sleep_until(due: float, stop: list[int]) -> None:
         time.sleep(min(delay, 0.1))
 
 
-def _wait_for_subscribers(pubs: _Publishers, topics: tuple[str, ...], stop: list[int]) -> None:
+def _wait_for_subscribers(pubs: _Publishers, topics: tuple[str, ...],
+                          stop: Callable[[], bool]) -> None:
     deadline = time.monotonic() + WAIT_FOR_TIMEOUT_S
     while True:
         waiting = [t for t in topics if t in pubs.pubs and
@@ -165,43 +156,92 @@ def _messages(bag: Bag, topics: list[str], start_ns: int, loop: bool,
             return
 
 
-def replay(path: str | Path, opts: ReplayOptions, log: Any = print) -> ReplayStats:
-    """Replay the bag at ``path``; see the module docstring. BagError on bad input."""
+def play(bag: Bag, node: Any, opts: ReplayOptions, stop: Callable[[], bool],
+         log: Any = print) -> ReplayStats:
+    """Publish ``bag`` on ``node`` as ``opts`` says until the end (or, with ``loop``, until
+    ``stop()``); BagError for a selection the bag cannot satisfy."""
     stats = ReplayStats()
+    topics = _select_topics(bag, opts)
+    start_ns = _start_ns(bag, opts.start_offset_s)
+    pubs = _Publishers(node, bag, topics, opts)
+    stats.skipped_topics = tuple(pubs.skipped)
+    if pubs.skipped:
+        log(f"not replaying {', '.join(pubs.skipped)}: message type not installed here")
+    log(f"replaying {bag.path}: {len(pubs.pubs)} topics at rate {opts.rate:g}"
+        f"{', publishing /clock' if opts.clock else ''}"
+        f"{', looping' if opts.loop else ''} (Ctrl-C stops)")
+    try:
+        _wait_for_subscribers(pubs, opts.wait_for, stop)
+        _sleep_until(time.monotonic() + opts.delay_s, stop)
+        wall0, log0, last_clock = 0.0, 0, None
+        for first, m in _messages(bag, list(pubs.pubs), start_ns, opts.loop, stats):
+            if first:
+                wall0, log0 = time.monotonic(), m.log_time
+            _sleep_until(wall0 + (m.log_time - log0) / 1e9 / opts.rate, stop)
+            if pubs.clock_pub is not None and m.log_time != last_clock:
+                pubs.publish_clock(m.log_time)
+                last_clock = m.log_time
+            pubs.pubs[m.topic].publish(m.data)
+            stats.published += 1
+        pubs.wait_acked()
+    except _Interrupted:
+        stats.interrupted = True
+    return stats
+
+
+def replay(path: str | Path, opts: ReplayOptions, log: Any = print) -> ReplayStats:
+    """``exoter replay``: replay the bag at ``path`` from this process (a graph client on
+    ``opts.domain_id``); SIGINT or SIGTERM stops it between two messages. BagError on bad
+    input."""
     with open_bag(path) as bag:
-        topics = _select_topics(bag, opts)
-        start_ns = _start_ns(bag, opts.start_offset_s)
-        stop: list[int] = []
-
-        def on_signal(signum: int, _frame: object) -> None:
-            stop.append(signum)
-
-        previous = {s: signal.signal(s, on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
-        pubs = _Publishers(bag, topics, opts)
-        stats.skipped_topics = tuple(pubs.skipped)
-        if pubs.skipped:
-            log(f"not replaying {', '.join(pubs.skipped)}: message type not installed here")
+        _select_topics(bag, opts)  # a bad selection fails before joining the graph
+        _start_ns(bag, opts.start_offset_s)
+        signals: list[int] = []
+        previous = {s: signal.signal(s, lambda signum, _frame: signals.append(signum))
+                    for s in (signal.SIGINT, signal.SIGTERM)}
+        # this process handles SIGINT and SIGTERM itself (a clean stop between messages)
+        client = GraphClient(NODE_NAME, opts.domain_id, signal_handlers=False)
         try:
-            log(f"replaying {bag.path}: {len(pubs.pubs)} topics at rate {opts.rate:g}"
-                f"{', publishing /clock' if opts.clock else ''}"
-                f"{', looping' if opts.loop else ''} (Ctrl-C stops)")
-            _wait_for_subscribers(pubs, opts.wait_for, stop)
-            _sleep_until(time.monotonic() + opts.delay_s, stop)
-            wall0, log0, last_clock = 0.0, 0, None
-            for first, m in _messages(bag, list(pubs.pubs), start_ns, opts.loop, stats):
-                if first:
-                    wall0, log0 = time.monotonic(), m.log_time
-                _sleep_until(wall0 + (m.log_time - log0) / 1e9 / opts.rate, stop)
-                if pubs.clock_pub is not None and m.log_time != last_clock:
-                    pubs.publish_clock(m.log_time)
-                    last_clock = m.log_time
-                pubs.pubs[m.topic].publish(m.data)
-                stats.published += 1
-            pubs.wait_acked()
-        except _Interrupted:
-            stats.interrupted = True
+            return play(bag, client.node, opts, lambda: bool(signals), log)
         finally:
-            pubs.close()
+            client.close()
             for s, handler in previous.items():
                 signal.signal(s, handler)
-    return stats
+
+
+class ReplayNode(Node):
+    """``ros2 run exoter_bag exoter_replay --ros-args -p bag:=DIR ...``: the replay as a node
+    (its parameters: :mod:`exoter_bag.transport.replay_settings`). A bad parameter, a
+    missing or damaged bag and a selection it cannot satisfy are start-up errors."""
+
+    def __init__(self) -> None:
+        super().__init__(NODE_NAME)
+        self.settings = declare_and_read(self)
+        self.bag = open_bag(self.settings.bag)
+        try:
+            _select_topics(self.bag, self.settings.options)
+            _start_ns(self.bag, self.settings.options.start_offset_s)
+        except BagError:
+            self.bag.close()
+            raise
+
+    def play(self, stop: Callable[[], bool]) -> ReplayStats:
+        return play(self.bag, self, self.settings.options, stop,
+                    log=lambda m: self.get_logger().info(m))
+
+    def close(self) -> None:
+        self.bag.close()
+
+
+def _spin_replay(node: ReplayNode, executor: Any, stop: StopSignals) -> int:
+    stats = node.play(stop.is_set)
+    how = "stopped" if stats.interrupted else "done"
+    node.get_logger().info(f"{how}: published {stats.published} messages")
+    return 0
+
+
+def main(args: list[str] | None = None) -> int:
+    """Replay until the end of the bag (or SIGINT/SIGTERM); 0 when done, 2 on a bad
+    parameter or bag."""
+    return run_node(NODE_NAME, ReplayNode, args, spin=_spin_replay,
+                    startup_errors=(SettingsError, BagError))
