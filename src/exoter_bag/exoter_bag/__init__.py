@@ -1,11 +1,14 @@
-"""Recording, inspecting and replaying rosbag2-style MCAP bags of the ExoTeR graph.
+"""Recording, inspecting and replaying rosbag2-style MCAP bags of the ExoTeR graph, split as
+rosbag2 is:
 
-* the bag format, ROS-free (a folder with ``metadata.yaml`` and one ``.mcap``):
-  :mod:`.writer`, :mod:`.mcap_writer`, :mod:`.mcap_scan`, :mod:`.metadata`, :mod:`.msgdefs`,
-  :mod:`.qos`;
-* :mod:`.recorder_node`: the ``exoter_recorder`` node (console script), with
-  :mod:`.recorder_settings`, :mod:`.logclock` and :mod:`.ros_io`; :mod:`.launch` starts it as
-  a process and waits for it;
-* :mod:`.reader`, :mod:`.info`, :mod:`.replay`, :mod:`.recover`: ``exoter info``,
-  ``exoter replay``, ``exoter bag recover``; :mod:`.bench_record`: ``exoter bench record``.
+* :mod:`.storage`: the bag format, ROS-free (a folder with ``metadata.yaml`` and one
+  ``.mcap``): writer, MCAP writer and scanner, reader, metadata, message definitions for the
+  ``ros2msg`` schemas, QoS profiles, the log clock;
+* :mod:`.transport`: the nodes, ``exoter_recorder`` (:mod:`.transport.recorder`) and
+  ``exoter_replay`` (:mod:`.transport.replay`, also what ``exoter replay`` runs), with their
+  parameters;
+* :mod:`.info` and :mod:`.recover`: what ``exoter info`` and ``exoter bag recover`` call.
+
+Starting the recorder as a process and waiting for it is the orchestration's
+(``exoter_bringup.recorder_process``).
 """
