@@ -1,42 +1,43 @@
-"""`exoter sim --ros`: the simulation node and the planner node as their own processes.
+"""`exoter sim --ros` (and `campaign modes --transport ros`): the sim and planner nodes as
+their own processes, started by the scenario runner, and the figures of that run.
 
-Both are started as `ros2 run` would start them, on a leased ROS_DOMAIN_ID, the sim in
-lockstep (so the run is deterministic) and as fast as possible. This process joins the
-graph as an observer: it latches the requested mode on /locomotion_mode, records /odom,
-/joint_states and /motor_currents until the sim time reaches the duration, stops both
-nodes and prints the same figures as the in-process `exoter sim` (exoter_cli.report).
+The graph is started, followed and stopped by :func:`run_scenario` (the one way to start
+it): a scenario of exoter_sim_node (lockstep, as fast as possible, so the run is
+deterministic) and exoter_planner (its mode and speed as start-up parameters), recorded into
+an out folder. The report is computed from what the run recorded, one sample per control
+tick (t = 0 included, the stamps that all three sources hold): the poses (/odom) and the
+total current and charge (/motor_currents) from the :class:`RunResult` (the runner's
+observer keeps them), the wheel angles and efforts from the bag's /joint_states.
+
+Why the bag and not one more subscription in the runner's observer: the bag is the run's
+record (the report says what the recorded run holds, and can be computed again from the out
+folder), and the observer, which shares the CPU with the nodes in every scenario run, does
+not take every joint's state at the control rate in the runs that do not need it.
 """
 
 from __future__ import annotations
 
-import contextlib
 import tempfile
-import time
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from exoter_bringup.processes import lease_domain_id, start_ros2_run
+from exoter_bringup.orchestration import RunResult, Scenario, parse_scenario, run_scenario
+from exoter_bringup.orchestration.registry import PLANNER_NODE, SIM_NODE
 from exoter_cli.report import print_run_report, run_report
 from exoter_core.config import ProjectConfig
-from exoter_ros_common.graph_client import GraphClient
-
-STARTUP_TIMEOUT_S = 60.0
-STALL_TIMEOUT_S = 30.0  # wall seconds without a new state: the graph is stuck
 
 
 class GraphFailure(RuntimeError):
-    """A node died or the graph stopped making progress."""
+    """The run failed (a node died, the graph stalled) or left no usable record."""
 
 
 @dataclass
 class GraphRun:
-    """Samples of a run of the node graph, one per control tick (t = 0 included)."""
+    """A run of the node graph: the runner's result and its samples, one per control tick."""
 
-    domain_id: int
-    wall_s: float
-    logs: Path
+    result: RunResult
     t: np.ndarray
     position: np.ndarray
     orientation: np.ndarray
@@ -46,145 +47,114 @@ class GraphRun:
     charge: np.ndarray  # cumulative total charge, A s
 
 
+def graph_scenario(config: ProjectConfig, terrain: int, slope: float, speed: float,
+                   duration: float, physics_rate: float, seed: int, mode: str) -> Scenario:
+    """The scenario of one sim + planner run, recorded (validated as a scenario file is)."""
+    cdir = str(config.config_dir)
+    return parse_scenario({
+        "name": "sim_over_dds",
+        "duration_s": float(duration),
+        "record": True,
+        "nodes": {
+            SIM_NODE: {"terrain": terrain, "slope_deg": float(slope),
+                       "physics_rate_hz": float(physics_rate),
+                       "publish_rate_hz": float(config.locomotion.planner.control_rate),
+                       "seed": seed, "config_dir": cdir},
+            PLANNER_NODE: {"initial_mode": mode, "planned_speed_mps": float(speed),
+                           "config_dir": cdir},
+        },
+    }, source="exoter sim --ros", config_dir=config.config_dir)
+
+
 def run_graph(config: ProjectConfig, terrain: int, slope: float, speed: float,
               duration: float, physics_rate: float, seed: int, domain_id: int | None,
-              mode: str) -> GraphRun:
-    """Run sim + planner as processes in lockstep for ``duration`` s of sim time.
+              mode: str, out_dir: str | Path) -> GraphRun:
+    """Run sim + planner through the scenario runner for ``duration`` s of sim time, the run
+    (bag, logs, summary.json) in ``out_dir``.
 
-    Raises :class:`GraphFailure` when a node dies or the graph stops making progress.
+    Raises :class:`GraphFailure` when the run fails or its bag cannot be read; a mistake
+    found before anything starts raises as in :func:`run_scenario` (a ConfigError).
     """
-    with contextlib.ExitStack() as stack:
-        if domain_id is None:
-            domain_id = stack.enter_context(lease_domain_id())
-        logs = Path(tempfile.mkdtemp(prefix="exoter-graph-run-"))
-        observer = stack.enter_context(_Observer(domain_id, mode))
+    scenario = graph_scenario(config, terrain, slope, speed, duration, physics_rate, seed,
+                              mode)
+    result = run_scenario(scenario, out_dir, domain_id=domain_id)
+    logs = Path(out_dir) / "logs"
+    if not result.ok:
+        raise GraphFailure(f"{result.error} (node logs in {logs})")
+    return GraphRun(result, *samples_of(result))
 
-        def start_sim():
-            return stack.enter_context(start_ros2_run(
-                "exoter_sim_node", "exoter_sim_node",
-                {"terrain": terrain, "slope_deg": float(slope),
-                 "physics_rate_hz": float(physics_rate), "lockstep": True,
-                 "real_time_factor": 0.0, "seed": seed, "config_dir": str(config.config_dir)},
-                domain_id, logs / "exoter_sim_node.log"))
 
-        def start_planner():
-            return stack.enter_context(start_ros2_run(
-                "exoter_planner", "exoter_planner",
-                {"planned_speed_mps": float(speed), "initial_mode": mode,
-                 "config_dir": str(config.config_dir)},
-                domain_id, logs / "exoter_planner.log"))
+def samples_of(result: RunResult) -> tuple[np.ndarray, ...]:
+    """(t, position, orientation, wheel angles, wheel efforts, total current, charge) at
+    the stamps that /odom, /motor_currents (from ``result``) and the bag's /joint_states
+    all hold."""
+    joints = _wheel_joint_states(result.bag_dir)
+    poses = {p.t_ns: p for p in result.poses}
+    currents = {c.t_ns: c for c in result.currents}
+    stamps = sorted(s for s in poses if s in joints and s in currents)
+    if len(stamps) < 2:
+        raise GraphFailure(f"the run recorded {len(stamps)} control tick(s) on /odom, "
+                           f"/motor_currents and /joint_states alike (out folder "
+                           f"{result.out_dir})")
+    return (np.array(stamps) * 1e-9,
+            np.array([poses[s].position for s in stamps]),
+            np.array([poses[s].orientation_xyzw for s in stamps]),
+            np.array([joints[s][0] for s in stamps]),
+            np.array([joints[s][1] for s in stamps]),
+            np.array([currents[s].current_a for s in stamps]),
+            np.array([currents[s].charge_as for s in stamps]))
 
-        t0 = time.perf_counter()
-        try:
-            # the observer listens before the sim starts; the sim holds t = 0 (lockstep)
-            # until the planner answers, so no tick is missed
-            procs = [start_sim()]
-            observer.wait(lambda: all(0 in d for d in (observer.odom, observer.joints,
-                                                        observer.currents)),
-                          procs, "the sim's first state on every topic")
-            procs.append(start_planner())
-            end_ns = int(round(duration * 1e9))
-            observer.wait(lambda: all(max(d, default=-1) >= end_ns for d in (
-                observer.odom, observer.joints, observer.currents)),
-                procs, f"{duration} s of simulated time")
-        except GraphFailure as exc:
-            raise GraphFailure(f"{exc} (node logs in {logs})") from exc
-        wall = time.perf_counter() - t0
-        return GraphRun(domain_id, wall, logs, *observer.samples(end_ns))
+
+def _wheel_joint_states(bag_dir: Path | None) -> dict[int, tuple[list[float], list[float]]]:
+    """Stamp -> (wheel angles, wheel efforts) of the bag's /joint_states (the first message
+    of a stamp: the lockstep sim republishes its state while it waits)."""
+    from rclpy.serialization import deserialize_message
+    from sensor_msgs.msg import JointState
+
+    from exoter_bag.storage.errors import BagError
+    from exoter_bag.storage.reader import open_bag
+    from exoter_ros_common import topics
+    from exoter_ros_common.stamps import stamp_ns
+
+    if bag_dir is None:
+        raise GraphFailure("the run was not recorded (no bag to read /joint_states from)")
+    topic = topics.absolute(topics.JOINT_STATES)
+    out: dict[int, tuple[list[float], list[float]]] = {}
+    try:
+        with open_bag(bag_dir) as bag:
+            for m in bag.messages(bag.check_topics([topic])):
+                msg = deserialize_message(m.data, JointState)
+                t_ns = stamp_ns(msg.header.stamp)
+                if t_ns in out:
+                    continue
+                idx = [i for i, n in enumerate(msg.name) if n.endswith("_wheel_joint")]
+                out[t_ns] = ([msg.position[i] for i in idx], [msg.effort[i] for i in idx])
+    except BagError as exc:
+        raise GraphFailure(f"cannot read the run's bag: {exc}") from None
+    return out
 
 
 def run_sim_over_dds(config: ProjectConfig, terrain: int, slope: float, speed: float,
                      duration: float, physics_rate: float, seed: int,
-                     domain_id: int | None, mode: str) -> int:
-    """`exoter sim --ros`: run the graph and print the same report as in-process."""
+                     domain_id: int | None, mode: str, out: str | None = None) -> int:
+    """`exoter sim --ros`: run the graph, recorded into ``out`` (default a new temporary
+    folder), and print the same report as in-process."""
+    out_dir = Path(out) if out else Path(tempfile.mkdtemp(prefix="exoter-sim-ros-"))
     try:
         run = run_graph(config, terrain, slope, speed, duration, physics_rate, seed,
-                        domain_id, mode)
+                        domain_id, mode, out_dir)
     except GraphFailure as exc:
         print(f"error: {exc}")
         return 1
+    res = run.result
     span = float(run.t[-1] - run.t[0])
-    print(f"ExoTeR over DDS (exoter_sim_node + exoter_planner as processes, lockstep, domain "
-          f"{run.domain_id}): {mode} at {speed} m/s on terrain {terrain}, slope {slope} deg; "
-          f"{span:.1f} s simulated in {run.wall_s:.1f} s wall (real-time factor "
-          f"{span / run.wall_s:.1f}, start-up included); node logs in {run.logs}")
+    rtf = "?" if res.real_time_factor is None else f"{res.real_time_factor:.1f}"
+    print(f"ExoTeR over DDS (exoter_sim_node + exoter_planner as processes, started by the "
+          f"scenario runner, lockstep, domain {res.domain_id}): {mode} at {speed} m/s on "
+          f"terrain {terrain}, slope {slope} deg; {span:.1f} s simulated, real-time factor "
+          f"{rtf} while the simulation ran ({res.wall_time_s:.1f} s wall with start and "
+          f"stop); run recorded in {out_dir}")
     print_run_report(run_report(config, run.t, run.position, run.orientation, run.wheel_angles,
                                 run.wheel_efforts, run.total_current,
                                 float(run.charge[-1] - run.charge[0])))
     return 0
-
-
-class _Observer:
-    """This process's rclpy node: latches the mode, records /odom and /joint_states."""
-
-    def __init__(self, domain_id: int, mode: str) -> None:
-        self.domain_id, self.mode = domain_id, mode
-        self.odom: dict[int, tuple] = {}
-        self.joints: dict[int, tuple] = {}
-        self.currents: dict[int, tuple[float, float]] = {}  # total current, total charge
-
-    def __enter__(self) -> _Observer:
-        from nav_msgs.msg import Odometry
-        from sensor_msgs.msg import JointState
-        from std_msgs.msg import String
-
-        from exoter_msgs.msg import MotorCurrents
-        from exoter_ros_common import topics
-        from exoter_ros_common.qos import LATCHED_QOS, reliable
-        from exoter_ros_common.stamps import stamp_ns
-
-        self._stamp_ns = stamp_ns
-        self.client = GraphClient("exoter_sim_over_dds_observer", self.domain_id)
-        self.node = self.client.node
-        qos = reliable(50)
-        self.node.create_subscription(Odometry, topics.ODOM, self._on_odom, qos)
-        self.node.create_subscription(JointState, topics.JOINT_STATES, self._on_joints, qos)
-        self.node.create_subscription(MotorCurrents, topics.MOTOR_CURRENTS, self._on_currents,
-                                      qos)
-        self._mode_pub = self.node.create_publisher(String, topics.LOCOMOTION_MODE, LATCHED_QOS)
-        self._mode_pub.publish(String(data=self.mode))
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.client.close()
-
-    def _stamp(self, msg) -> int:
-        return self._stamp_ns(msg.header.stamp)
-
-    def _on_odom(self, msg) -> None:
-        p, q = msg.pose.pose.position, msg.pose.pose.orientation
-        self.odom[self._stamp(msg)] = ((p.x, p.y, p.z), (q.x, q.y, q.z, q.w))
-
-    def _on_joints(self, msg) -> None:
-        idx = [i for i, n in enumerate(msg.name) if n.endswith("_wheel_joint")]
-        self.joints[self._stamp(msg)] = ([msg.position[i] for i in idx],
-                                         [msg.effort[i] for i in idx])
-
-    def _on_currents(self, msg) -> None:
-        self.currents[self._stamp(msg)] = (msg.total_current_a, msg.total_charge_as)
-
-    def wait(self, done, processes: list, what: str) -> None:
-        """Spin until ``done()``; GraphFailure if a node exits or nothing new arrives."""
-        last_progress, last_count = time.monotonic(), len(self.odom)
-        while not (self.odom and done()):
-            self.client.spin_once()
-            for proc in processes:
-                if proc.poll() is not None:
-                    raise GraphFailure(f"{Path(proc.args[0]).name} exited with code "
-                                       f"{proc.returncode}: {proc.output().strip()[-500:]}")
-            if len(self.odom) != last_count:
-                last_count, last_progress = len(self.odom), time.monotonic()
-            limit = STALL_TIMEOUT_S if self.odom else STARTUP_TIMEOUT_S
-            if time.monotonic() - last_progress > limit:
-                raise GraphFailure(f"no new /odom for {limit:.0f} s while waiting for {what}")
-
-    def samples(self, end_ns: int) -> tuple:
-        stamps = sorted(s for s in self.odom
-                        if s in self.joints and s in self.currents and s <= end_ns)
-        return (np.array(stamps) * 1e-9,
-                np.array([self.odom[s][0] for s in stamps]),
-                np.array([self.odom[s][1] for s in stamps]),
-                np.array([self.joints[s][0] for s in stamps]),
-                np.array([self.joints[s][1] for s in stamps]),
-                np.array([self.currents[s][0] for s in stamps]),
-                np.array([self.currents[s][1] for s in stamps]))

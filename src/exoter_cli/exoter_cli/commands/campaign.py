@@ -163,12 +163,19 @@ def _mode_task_in_process(config, task):
 
 
 def _mode_task_over_ros(config, task):
-    """One task through the real node graph: sim + planner as processes, own domain."""
+    """One task through the real node graph: sim + planner as processes started by the
+    scenario runner, own domain, recorded into a temporary folder (removed once the figures
+    are out; a failed run's folder stays, its name in the error)."""
+    import shutil
+    import tempfile
+
     from exoter_cli.sim_over_dds import run_graph
     from exoter_core.mode_campaign import mode_result
 
+    out = Path(tempfile.mkdtemp(prefix="exoter-mode-task-"))
     run = run_graph(config, task.terrain, task.slope_deg, config.locomotion.planned_body_speed,
-                    task.duration_s, task.physics_rate_hz, task.rep, None, task.mode)
+                    task.duration_s, task.physics_rate_hz, task.rep, None, task.mode, out)
+    shutil.rmtree(out, ignore_errors=True)
     return mode_result(task, run.t, run.position, run.total_current, run.charge,
                        run.wheel_angles, config.rover.wheel_radius)
 

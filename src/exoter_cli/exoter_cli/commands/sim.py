@@ -14,6 +14,8 @@ from exoter_core.config import load_project_config
 def cmd_sim(args: argparse.Namespace) -> int:
     config = load_project_config(args.config_dir)
     config.terrain(args.terrain)  # check before importing the simulator
+    if args.out is not None and not args.ros:
+        raise UsageError("--out needs --ros (the in-process run records nothing)")
 
     from exoter_cli.report import print_run_report, run_report
     from exoter_core.gait import PlannerInputError
@@ -25,7 +27,8 @@ def cmd_sim(args: argparse.Namespace) -> int:
         from exoter_cli.sim_over_dds import run_sim_over_dds
 
         return run_sim_over_dds(config, args.terrain, args.slope, speed, args.duration,
-                                args.physics_rate, args.seed, args.domain_id, args.mode)
+                                args.physics_rate, args.seed, args.domain_id, args.mode,
+                                args.out)
     settings = SimSettings(physics_rate_hz=args.physics_rate, seed=args.seed)
     t0 = time.perf_counter()
     try:
@@ -67,7 +70,11 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--ros",
         action="store_true",
-        help="run the simulation node as its own process over DDS (lockstep)",
+        help="run the simulation and planner nodes as their own processes over DDS "
+             "(lockstep), started by the scenario runner",
     )
     p.add_argument("--domain-id", type=finite(int, 0, 232), default=None)
+    p.add_argument("--out", default=None,
+                   help="--ros: folder for the run (bag, logs, summary.json; default: a new "
+                        "temporary folder)")
     p.set_defaults(func=cmd_sim)
