@@ -2,18 +2,13 @@
 
 from __future__ import annotations
 
-import contextlib
 import os
 import platform
 import tempfile
 import time
-from collections.abc import Callable
 from pathlib import Path
-from typing import Any
 
-from exoter_bringup.processes import NodeProcess, lease_domain_id, start_ros2_run
 from exoter_core.config import ProjectConfig
-from exoter_ros_common.graph_client import GraphClient
 
 
 def machine_description() -> str:
@@ -65,132 +60,73 @@ def bench_sim(config: ProjectConfig, duration: float, physics_rate: float, terra
     return 0
 
 
-GRAPH_WARMUP_S = 1.0  # sim seconds before the measurement: wheel walking engaged
-GRAPH_STALL_S = 30.0  # wall seconds without sim progress: the graph is stuck
-SIM_TOPICS_PER_TICK = 4  # /clock, /joint_states, /odom, /imu
+SIM_TOPICS_PER_TICK = 5  # /clock, /joint_states, /odom, /imu, /motor_currents
 PLANNER_TOPICS_PER_TICK = 2  # /joint_commands, /exoter_planner/gait_state
-
-
-class _GraphObserver:
-    """This process on the graph: latches the mode, follows /clock, records the stamps of
-    /joint_commands. It subscribes to little (it shares the CPU with the nodes it measures).
-    """
-
-    def __init__(self, domain_id: int, mode: str) -> None:
-        from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
-        from rosgraph_msgs.msg import Clock
-        from sensor_msgs.msg import JointState
-        from std_msgs.msg import String
-
-        from exoter_ros_common import topics
-        from exoter_ros_common.qos import LATCHED_QOS, reliable
-        from exoter_ros_common.stamps import stamp_ns
-
-        self.client = GraphClient("exoter_bench_graph", domain_id)
-        self.node = self.client.node
-        self.sim_ns = -1
-        self.command_stamps: list[int] = []
-        self.active_mode = ""
-        self._stamp_ns = stamp_ns
-        n = self.node
-        # the clock only as the latest time (best effort, depth 1: cheap); every command
-        n.create_subscription(Clock, topics.CLOCK, self._on_clock, QoSProfile(
-            history=HistoryPolicy.KEEP_LAST, depth=1, reliability=ReliabilityPolicy.BEST_EFFORT))
-        n.create_subscription(JointState, topics.JOINT_COMMANDS, self._on_command, reliable(1000))
-        n.create_subscription(String, topics.PLANNER_ACTIVE_MODE, self._on_mode, LATCHED_QOS)
-        n.create_publisher(String, topics.LOCOMOTION_MODE, LATCHED_QOS).publish(String(data=mode))
-
-    def _on_clock(self, msg: Any) -> None:  # rosgraph_msgs/Clock
-        self.sim_ns = max(self.sim_ns, self._stamp_ns(msg.clock))
-
-    def _on_command(self, msg: Any) -> None:  # sensor_msgs/JointState
-        self.command_stamps.append(self._stamp_ns(msg.header.stamp))
-
-    def _on_mode(self, msg: Any) -> None:  # std_msgs/String
-        self.active_mode = msg.data
-
-    def last_command_ns(self) -> int:
-        return max(self.command_stamps, default=-1)
-
-    def spin_until(self, done: Callable[[], Any], processes: list[NodeProcess],
-                   timeout: float) -> None:
-        """Spin until ``done()``; RuntimeError if a node dies or the sim time stalls for
-        ``timeout`` wall seconds."""
-        last, last_wall = self.sim_ns, time.monotonic()
-        while not done():
-            self.client.spin_once()
-            for proc in processes:
-                if proc.poll() is not None:
-                    raise RuntimeError(f"{Path(proc.args[0]).name} exited with code "
-                                       f"{proc.returncode}: {proc.output().strip()[-500:]}")
-            if self.sim_ns != last:
-                last, last_wall = self.sim_ns, time.monotonic()
-            elif time.monotonic() - last_wall > timeout:
-                raise RuntimeError(f"no sim progress for {timeout:.0f} s "
-                                   f"(sim time {max(self.sim_ns, 0) * 1e-9:.2f} s)")
-
-    def close(self) -> None:
-        self.client.close()
+RUNNER_OBSERVER = ("the runner's observer follows /odom, /motor_currents, the planner's mode "
+                   "and gait state and the estimator's and selector's topics (reliable), "
+                   "more than the former bench observer (the latest /clock, /joint_commands, "
+                   "the planner's mode): it shares the CPU with the nodes, the figures are "
+                   "as measured")
 
 
 def bench_graph(config: ProjectConfig, duration: float, physics_rate: float, terrain: int,
                 domain_id: int | None = None) -> int:
     """Real-time factor of the whole loop over DDS: sim node (lockstep, as fast as possible)
-    and planner node as separate processes, in wheel walking."""
+    and planner node (wheel walking from its start) as separate processes, started by the
+    scenario runner (no recording) for ``duration`` s of simulated time.
+
+    The real-time factor is the runner's (RunResult.real_time_factor): simulated time over
+    the wall time from the release of the held sim to the last /odom of the run, so start-up
+    and stop are out but the first simulated second (the gait engaging) is in. Control ticks
+    per second: the ticks of the simulated time over that wall time; messages per second:
+    that times the topics the two nodes publish per tick. In lockstep the sim steps once per
+    /joint_commands, so the /odom stamps this process heard count the commands the sim took.
+    The runner's observer subscribes to more than the former bench observer did (see
+    RUNNER_OBSERVER, printed with the figures): more load on the machine it measures, not
+    corrected for.
+    """
+    from exoter_bringup.orchestration import parse_scenario, run_scenario
+    from exoter_bringup.orchestration.registry import PLANNER_NODE, SIM_NODE
     from exoter_core.gait import WHEEL_WALKING
 
-    logs = Path(tempfile.mkdtemp(prefix="exoter-bench-graph-"))
-    with contextlib.ExitStack() as stack:
-        if domain_id is None:
-            domain_id = stack.enter_context(lease_domain_id())
-        observer = _GraphObserver(domain_id, WHEEL_WALKING)
-        stack.callback(observer.close)
-        t_start = time.perf_counter()
-        sim = stack.enter_context(start_ros2_run(
-            "exoter_sim_node", "exoter_sim_node",
-            {"terrain": terrain, "physics_rate_hz": float(physics_rate),
-             "publish_rate_hz": float(config.locomotion.planner.control_rate), "lockstep": True,
-             "real_time_factor": 0.0, "config_dir": str(config.config_dir)},
-            domain_id, logs / "exoter_sim_node.log"))
-        planner = stack.enter_context(start_ros2_run(
-            "exoter_planner", "exoter_planner", {"config_dir": str(config.config_dir)},
-            domain_id, logs / "exoter_planner.log"))
-        procs = [sim, planner]
-        try:
-            # Warm-up: the planner walks and this observer hears it (discovery is complete).
-            observer.spin_until(
-                lambda: observer.sim_ns >= GRAPH_WARMUP_S * 1e9 and observer.command_stamps
-                and observer.active_mode == WHEEL_WALKING, procs, GRAPH_STALL_S * 2)
-            startup = time.perf_counter() - t_start
-            sim0, wall0 = observer.sim_ns, time.perf_counter()
-            observer.spin_until(lambda: observer.sim_ns >= sim0 + duration * 1e9, procs,
-                                GRAPH_STALL_S)
-            sim1, wall = observer.sim_ns, time.perf_counter() - wall0
-            # One writer, one reader: in order, so once sim1's command is in, all before it are.
-            observer.spin_until(lambda: observer.last_command_ns() >= sim1, procs,
-                                GRAPH_STALL_S)
-        except RuntimeError as exc:
-            print(f"error: {exc} (node logs in {logs})")
-            return 1
-        simulated = (sim1 - sim0) * 1e-9
-        commands = sum(1 for s in observer.command_stamps if sim0 <= s < sim1)
-        mode = observer.active_mode
-    period = 1.0 / config.locomotion.planner.control_rate
+    out = Path(tempfile.mkdtemp(prefix="exoter-bench-graph-"))
+    control = config.locomotion.planner.control_rate
+    cdir = str(config.config_dir)
+    scenario = parse_scenario({
+        "name": "bench_graph", "duration_s": float(duration), "record": False,
+        "nodes": {
+            SIM_NODE: {"terrain": terrain, "physics_rate_hz": float(physics_rate),
+                       "publish_rate_hz": float(control), "config_dir": cdir},
+            PLANNER_NODE: {"initial_mode": WHEEL_WALKING, "config_dir": cdir},
+        },
+    }, source="exoter bench graph", config_dir=config.config_dir)
+    res = run_scenario(scenario, out, domain_id=domain_id)
+    if not res.ok or not res.real_time_factor:
+        print(f"error: {res.error or 'the run measured no real-time factor'} "
+              f"(node logs in {out / 'logs'})")
+        return 1
+    simulated, rtf = res.simulated_s, res.real_time_factor
+    wall = simulated / rtf
+    period = 1.0 / control
     n_ticks = round(simulated / period)
     ticks = n_ticks / wall
+    seen = sum(1 for p in res.poses if p.t_ns > 0)
+    timeline = res.mode_timeline
+    mode = timeline[-1][1] if timeline else "?"
     per_tick = SIM_TOPICS_PER_TICK + PLANNER_TOPICS_PER_TICK
     print(f"machine: {machine_description()}")
-    print(f"node graph over DDS (exoter_sim_node in lockstep, real_time_factor 0, and "
-          f"exoter_planner as processes, domain {domain_id}), terrain {terrain}, "
-          f"{WHEEL_WALKING} (planner reports {mode or '?'}), physics {physics_rate:.0f} Hz, "
-          f"control {1 / period:.0f} Hz:")
-    print(f"  {simulated:.1f} s simulated in {wall:.2f} s wall: real-time factor "
-          f"{simulated / wall:.1f} (start-up and warm-up excluded: {startup:.1f} s wall, "
-          f"{sim0 * 1e-9:.1f} s sim)")
+    print(f"node graph over DDS, started by the scenario runner (exoter_sim_node in lockstep, "
+          f"real_time_factor 0, and exoter_planner as processes, domain {res.domain_id}), "
+          f"terrain {terrain}, {WHEEL_WALKING} (planner reports {mode}), physics "
+          f"{physics_rate:.0f} Hz, control {control:.0f} Hz:")
+    print(f"  {simulated:.1f} s simulated in {wall:.2f} s wall: real-time factor {rtf:.1f} "
+          f"(the runner's, from t = 0 while the simulation ran; start-up and stop excluded: "
+          f"{res.wall_time_s - wall:.1f} s wall)")
     print(f"  loop: {ticks:.0f} control ticks/s, {1e3 / ticks:.2f} ms per tick (physics "
           f"period + state out + planner update + command back)")
     print(f"  messages: {ticks * per_tick:.0f} /s on the graph ({SIM_TOPICS_PER_TICK} sim + "
-          f"{PLANNER_TOPICS_PER_TICK} planner topics per tick); /joint_commands seen here: "
-          f"{commands} for {n_ticks} ticks")
-    print(f"  node logs in {logs}")
+          f"{PLANNER_TOPICS_PER_TICK} planner topics per tick); /odom seen here: {seen} for "
+          f"{n_ticks} ticks (lockstep: one tick per /joint_commands)")
+    print(f"  observer: {RUNNER_OBSERVER}")
+    print(f"  node logs in {out / 'logs'}")
     return 0
