@@ -1,10 +1,11 @@
 """A process that joins a running graph: one rclpy node in its own context.
 
-The orchestration (``exoter run``'s observer), ``exoter sim --ros``, ``exoter bench``,
-``exoter replay`` and the graph tests all take part in a graph they did not start through
-this class: its own :class:`rclpy.Context` on a given ``ROS_DOMAIN_ID`` (so several clients,
-on several domains, live in one process), DDS on loopback, one single-threaded executor,
-and waits that end on a condition with a deadline, never on a fixed sleep::
+The orchestration (the scenario runner's observer: ``exoter run``, ``exoter sim --ros``,
+``exoter bench graph``), ``exoter bench record``, ``exoter replay`` and the graph tests
+all take part in a graph they did not start through this class: its own
+:class:`rclpy.Context` on a given ``ROS_DOMAIN_ID`` (so several clients, on several domains,
+live in one process), DDS on loopback, one single-threaded executor, and waits that end on
+a condition with a deadline, never on a fixed sleep::
 
     with GraphClient("my_observer", domain_id) as client:
         sub = client.node.create_subscription(Odometry, "odom", on_odom, qos)
