@@ -241,7 +241,7 @@ def test_rosbags_computes_the_same_type_hash_from_the_msg_files() -> None:
 
 def test_bag_with_gait_states_reads_back_with_rosbags(tmp_path: Path) -> None:
     bag = tmp_path / "gait"
-    topic, type_name = "/planner/gait_state", "exoter_msgs/msg/GaitState"
+    topic, type_name = "/exoter_planner/gait_state", "exoter_msgs/msg/GaitState"
     writer = BagWriter(bag)
     writer.add_topic(topic, type_name, [qos_mod.make_profile(durability="transient_local")],
                      _ros_type_hash("GaitState"))

@@ -77,3 +77,21 @@ def test_colcon_installed_the_parameter_file(package: str) -> None:
     assert installed_file.is_file(), f"{installed_file} missing: run 'make setup'"
     assert installed_file.read_text() == (CONFIG / f"{package}.yaml").read_text()
     assert (INSTALL / "exoter_core" / "share" / "exoter_core" / "config" / "rover.yaml").is_file()
+
+
+@pytest.mark.parametrize("name", sorted(NODES))
+def test_a_config_folder_without_parameter_files_falls_back_to_the_installed_ones(
+        name: str, tmp_path: Path) -> None:
+    """A config folder of the user's (or share/exoter_core/config of an installed workspace)
+    holds no node parameter file: the node's own installed copy is used."""
+    from exoter_bringup.orchestration.registry import known_parameters, parameter_file
+
+    if not (INSTALL / NODES[name].package).is_dir():
+        pytest.skip("ros_ws/install not built (make setup)")
+    spec = NODES[name]
+    assert parameter_file(spec, CONFIG) == CONFIG / spec.params_file  # the source tree first
+    found = parameter_file(spec, tmp_path)
+    assert found is not None and found.is_file() and found.parent.name == "config"
+    assert found.resolve() == (CONFIG / spec.params_file).resolve()  # symlinked install
+    assert "share" in found.parts and spec.package in found.parts
+    assert known_parameters(spec, tmp_path) == known_parameters(spec, CONFIG)

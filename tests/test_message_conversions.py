@@ -38,7 +38,11 @@ from exoter_core.slip_pipeline import (
 )
 from exoter_msgs.msg import GaitState as GaitStateMsg
 from exoter_msgs.msg import ModeDecision
-from exoter_ros_common.conversions.gait_state import gait_sample_of, gait_state_msg
+from exoter_ros_common.conversions.gait_state import (
+    gait_sample_of,
+    gait_state_msg,
+    gait_state_of,
+)
 from exoter_ros_common.conversions.mode_decision import decision_of, mode_decision_msg
 from exoter_ros_common.conversions.motor_currents import motor_currents_msg
 from exoter_ros_common.conversions.slip_estimate import (
@@ -93,12 +97,14 @@ def test_gait_state_reads_back_as_the_in_process_path_sees_it(step) -> None:
     assert msg.body_speed_mps == 0.0612345678901  # float64: not rounded
     assert msg.in_step == (step is not None) and msg.has_last_step
     assert (msg.last_step.index, msg.last_step.end_time_s) == (1, 1.02)
+    assert _same(gait_state_of(msg), state)  # every field, the last step's whole record too
     sample = gait_sample_of(msg)
     assert _same(sample, gait_sample_of_state(state))
     if step is None:
-        assert sample.step is None and math.isnan(msg.step_phase)
+        assert sample.step is None
     else:
         assert math.isnan(sample.step.end) and sample.step.start == step.start
+        assert msg.step_phase == 0.3
 
 
 def test_gait_states_of_a_planner_run_read_back_exactly() -> None:
@@ -115,6 +121,7 @@ def test_gait_states_of_a_planner_run_read_back_exactly() -> None:
         out = planner.update(t_ns / 1e9, angles)
         msg = _through_cdr(gait_state_msg(Time(sec=t_ns // 10**9, nanosec=t_ns % 10**9),
                                           out.state))
+        assert _same(gait_state_of(msg), out.state), k
         assert _same(gait_sample_of(msg), gait_sample_of_state(out.state)), k
         seen_steps += out.state.step is not None and out.state.step.accelerated
     assert seen_steps > 0  # the run had accelerated steps
@@ -164,7 +171,9 @@ WW_ESTIMATE = SlipEstimate(7.54, SOURCE_WW, True, "", 0.4788, slope_deg=0.1, sig
     dataclasses.replace(ND_ESTIMATE, valid=False, reason="settling (2.0 s after a mode change)",
                         sigma=math.nan, rho=math.nan, slope_deg=math.nan, routine=True),
     dataclasses.replace(WW_ESTIMATE, corrected=False, note="Eq. 20, uncorrected"),
-], ids=["nd", "ww", "nd-invalid-routine", "ww-uncorrected"])
+    dataclasses.replace(WW_ESTIMATE, valid=False, reason="odometry missing inside the step",
+                        sigma=math.nan, turn_radius_m=math.nan, corrected=False),
+], ids=["nd", "ww", "nd-invalid-routine", "ww-uncorrected", "ww-invalid"])
 def test_slip_estimate_reads_back(est: SlipEstimate) -> None:
     stamp = Time(sec=int(est.t), nanosec=round((est.t % 1) * 1e9))
     msg = _through_cdr(slip_estimate_msg(stamp, est))
@@ -173,6 +182,9 @@ def test_slip_estimate_reads_back(est: SlipEstimate) -> None:
     if est.source == SOURCE_ND:
         assert msg.step_index == -1 and math.isnan(msg.step_start_s)
         assert math.isnan(msg.speed_factor) and math.isnan(msg.sigma_eq20)
+        assert slip_estimate_of(msg).corrected is None  # does not apply in ND
+    else:
+        assert math.isnan(msg.rho)  # does not apply in WW
 
 
 def test_the_selector_reads_an_estimate_as_the_in_process_path_does() -> None:
@@ -242,6 +254,7 @@ def test_a_decision_without_lookup_reads_back() -> None:
                        "accelerated step", WHEEL_WALKING, None, request_step=True)
     msg = _through_cdr(mode_decision_msg(request))
     assert not msg.has_lookup and math.isnan(msg.sigma) and math.isnan(msg.blm_as_per_m)
+    assert msg.nearest_terrain == -1  # no cell (0 could read as a terrain id)
     assert decision_of(msg) == request
     stop = Decision(30.0, STOP, True, "neither mode makes progress here", WHEEL_WALKING)
     assert decision_of(_through_cdr(mode_decision_msg(stop))) == stop
@@ -268,3 +281,30 @@ def test_motor_currents_message() -> None:
     assert msg.total_current_a == pytest.approx(0.22634 + 0.19708, abs=2e-5)
     assert list(msg.charge_as) == [3.0, 4.5] and msg.total_charge_as == 7.5
     assert (msg.header.stamp.sec, msg.header.stamp.nanosec) == (1, 250_000_000)
+
+
+def test_every_step_estimate_of_the_core_reads_back_exactly() -> None:
+    """Valid, invalid and unobserved step estimates of the real pipeline, through the message:
+    the node path gives the estimates the in-process path gives, field for field."""
+    from slip_estimator_synthetic import accelerated_step
+
+    from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
+    from exoter_core.slip_pipeline import EstimatorPipeline
+    from exoter_ros_common.stamps import ns_to_stamp
+
+    config = load_project_config()
+    pipeline = EstimatorPipeline(config.rover, 2.0, 2.0,
+                                 SlipCorrection.load(config.config_dir / CORRECTION_FILE))
+    ticks = accelerated_step(1_000_000_000, index=4, factor=1.0)
+    for k in range(5, 25):
+        ticks[k].pose = None  # odometry lost inside the step: invalid
+    ticks += accelerated_step(2_000_000_000, index=6, factor=1.0)  # valid
+    ticks += accelerated_step(3_000_000_000, index=8, factor=2.5)  # no correction line
+    late = accelerated_step(4_000_000_000, index=10, factor=1.0)[10:]  # start not observed
+    estimates = [e for tick in ticks + late for e in pipeline.update(tick.tick_input())]
+    assert {e.valid for e in estimates} == {True, False} and len(estimates) >= 4
+    for est in estimates:
+        assert est.source == SOURCE_WW and isinstance(est.corrected, bool), est
+        back = slip_estimate_of(_through_cdr(slip_estimate_msg(ns_to_stamp(round(est.t * 1e9)),
+                                                                est)))
+        assert _same(back, est), (back, est)

@@ -10,8 +10,9 @@ from pathlib import Path
 import pytest
 from nav_msgs.msg import Odometry
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
-from ros_helpers import TestNode
+from ros_helpers import TestNode, start_ros2_run
 
+from exoter_bag.info import TIME_SOURCE_KEY
 from exoter_bag.storage.reader import open_bag
 from exoter_bringup.recorder_process import start_recorder, wait_matched
 from exoter_ros_common import topics
@@ -69,6 +70,11 @@ def test_two_rovers_share_a_domain(start_node, ros_domain_id: int, tmp_path: Pat
     bag_dir = tmp_path / "bag"
     recorder = start_recorder(bag_dir, ros_domain_id, tmp_path / "recorder.log",
                               time_source="wall")
+    # rover1's own recorder, in its namespace: its topics only, on its clock (sim time)
+    rover1_bag = tmp_path / "rover1_bag"
+    rover1_recorder = start_ros2_run(
+        "exoter_bag", "exoter_recorder", {"bag_dir": str(rover1_bag)}, ros_domain_id,
+        tmp_path / "rover1_recorder.log", remaps=topics.namespace_remaps("rover1"))
     sims = {}
     try:
         with TestNode("two_rover_observer", ros_domain_id) as observer:
@@ -84,6 +90,7 @@ def test_two_rovers_share_a_domain(start_node, ros_domain_id: int, tmp_path: Pat
             # from the start.
             wait_matched(recorder, [f"/{ns}/joint_states" for ns in ROVERS]
                          + [f"/{ns}/clock" for ns in ROVERS])
+            wait_matched(rover1_recorder, ["/rover1/joint_states", "/rover1/clock"])
             for ns in ROVERS:
                 start_node("exoter_planner", {"use_sim_time": True},
                            remaps=topics.namespace_remaps(ns))
@@ -117,6 +124,11 @@ def test_two_rovers_share_a_domain(start_node, ros_domain_id: int, tmp_path: Pat
         for proc in sims.values():
             proc.stop()
         assert recorder.stop() == 0, recorder.output()
+        assert rover1_recorder.stop() == 0, rover1_recorder.output()
+    with open_bag(rover1_bag) as bag:
+        own = set(bag.topic_names())
+        assert (bag.metadata.custom_data or {}).get(TIME_SOURCE_KEY) == "sim"
+    assert set(names_in("rover1")) <= own and all(t.startswith("/rover1/") for t in own), own
     with open_bag(bag_dir) as bag:
         recorded = set(bag.topic_names())
         counts = {t.name: t.message_count for t in bag.metadata.topics}

@@ -36,7 +36,7 @@ from exoter_core.slip_pipeline import (
 from exoter_msgs.msg import GaitState as GaitStateMsg
 from exoter_msgs.msg import SlipEstimate as SlipEstimateMsg
 from exoter_ros_common.conversions.gait_state import gait_state_msg
-from exoter_ros_common.conversions.slip_estimate import slip_estimate_msg, slip_estimate_of
+from exoter_ros_common.conversions.slip_estimate import slip_estimate_of
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_ros_common.stamps import ns_to_seconds, ns_to_stamp, stamp_ns
 
@@ -107,8 +107,8 @@ def in_process_estimates(first_ns: int, last_ns: int, switch_ns: int
                          ) -> list[tuple[int, SlipEstimate]]:
     """The same run without DDS: simulation, planner (walking requested at ``switch_ns``, where
     the DDS planner saw the request) and the estimator pipeline fed from ``first_ns`` on (the
-    first tick the node processed). Times are read from the stamps (ns) as the nodes read them,
-    and each estimate goes through its message, as over DDS."""
+    first tick the node processed). Times are read from the stamps (ns) as the nodes read them.
+    The core's estimates themselves: over DDS they must arrive as they are."""
     cfg = with_accelerated_steps(CONFIG, FACTOR, EVERY)
     planner = GaitPlanner(cfg, requested_mode=NORMAL_DRIVING)
     pipeline = EstimatorPipeline(cfg.rover, 2.0, 2.0,
@@ -130,8 +130,7 @@ def in_process_estimates(first_ns: int, last_ns: int, switch_ns: int
                     ns_to_seconds(t_ns), gait_sample_of_state(result.state), joints,
                     Pose2D.from_pose(s.base_position, s.base_orientation_xyzw),
                     tuple(float(v) for v in s.imu_linear_acceleration))
-                out += [(t_ns, slip_estimate_of(slip_estimate_msg(ns_to_stamp(t_ns), e)))
-                        for e in pipeline.update(tick)]
+                out += [(t_ns, e) for e in pipeline.update(tick)]
             sim.set_velocity_targets(result.targets)
             sim.advance(period)
 

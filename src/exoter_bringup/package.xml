@@ -11,7 +11,7 @@
   <exec_depend>exoter_msgs</exec_depend>
   <exec_depend>exoter_core</exec_depend>
   <exec_depend>exoter_ros_common</exec_depend>
-  <!-- the nodes a scenario starts (and whose conversions the observer reads) -->
+  <!-- the nodes a scenario starts -->
   <exec_depend>exoter_sim_node</exec_depend>
   <exec_depend>exoter_planner</exec_depend>
   <exec_depend>exoter_slip_estimator</exec_depend>
@@ -22,7 +22,6 @@
   <exec_depend>ament_index_python</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
-  <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <!-- the launch files (launch/*.launch.py) -->

@@ -18,7 +18,7 @@ import numpy as np
 from exoter_core.calibration import measure_flat_nd
 from exoter_core.config import ProjectConfig, with_accelerated_steps
 from exoter_core.gait import WHEEL_WALKING
-from exoter_core.protocols import SLIP_RUN_S, SLIP_SPEED_FACTORS
+from exoter_core.protocols import SLIP_ACCELERATED_EVERY, SLIP_RUN_S, SLIP_SPEED_FACTORS
 from exoter_core.runs import run_planned
 from exoter_core.sim import SimSettings
 from exoter_core.slip_correction import LinearCorrection, fit_line, leave_one_out
@@ -60,7 +60,7 @@ class SlipRun:
 
 
 def run_slip_estimation(config: ProjectConfig, terrain: int, factor: float,
-                        duration: float = PAPER_RUN_S, every: int = 3,
+                        duration: float = PAPER_RUN_S, every: int = SLIP_ACCELERATED_EVERY,
                         settings: SimSettings | None = None) -> SlipRun:
     """One wheel-walking run with accelerated steps, the estimator fed every control tick
     (it only reads the run, so it runs over the recorded ticks)."""

@@ -164,7 +164,7 @@ class SlipEstimate:
     d_min: float = _NAN  # Eq. 18, m
     d_max: float = _NAN  # Eq. 19, m
     d_w: float = _NAN  # m
-    corrected: bool | None = None  # WW: sigma went through the correction line
+    corrected: bool | None = None  # WW: sigma went through the correction line (None in ND)
     note: str = ""  # remark on a valid estimate (e.g. "uncorrected")
     # invalid as part of normal operation (settling after start or a mode change, the window
     # filling), not a fault: the node does not warn about it
@@ -242,7 +242,8 @@ class EstimatorPipeline:
                 tick.t, SOURCE_WW, False,
                 f"the step's start at {missed.start:.3f} s was not observed (first tick at "
                 f"{first:.3f} s)", _NAN, speed_factor=missed.factor, step_index=missed.index,
-                stepping_side=missed.stepping_side, step_start=missed.start, step_end=tick.t))
+                stepping_side=missed.stepping_side, step_start=missed.start, step_end=tick.t,
+                corrected=False))
         est = self._tracker.update(tick.t, tracked, tick.joints.positions, pose,
                                    tick.gait.body_speed)
         if est is not None:
@@ -317,7 +318,8 @@ class EstimatorPipeline:
             "d_max": est.d_max, "d_w": est.d_w,
         }
         if not est.valid:
-            return SlipEstimate(valid=False, reason=est.reason, sigma=_NAN, **common)
+            return SlipEstimate(valid=False, reason=est.reason, sigma=_NAN, corrected=False,
+                                **common)
         if self.correction is None:
             sigma, corrected, note = est.sigma, False, "Eq. 20, uncorrected (use_correction false)"
         else:

@@ -12,6 +12,6 @@ float64 gait_rate             # lambda in [0, 1], 1 (dimensionless): engagement 
 float64 body_speed_mps        # commanded body speed (ramped; 0 on stop), m/s
 bool in_step                  # a wheel-walking step is running: step and step_phase hold it
 WheelWalkingStep step         # the running step (meaningful only when in_step)
-float64 step_phase            # progress of the current step in [0, 1), 1 (NaN when not in_step)
+float64 step_phase            # progress of the current step in [0, 1), 1 (meaningful only when in_step)
 bool has_last_step            # a step has been completed: last_step holds it
 WheelWalkingStep last_step    # the last completed step (meaningful only when has_last_step)

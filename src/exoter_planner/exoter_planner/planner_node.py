@@ -1,25 +1,26 @@
 """exoter_planner: the rclpy shell around :class:`exoter_core.gait.GaitPlanner`.
 
-Subscribes:
+Subscribes (names relative, :mod:`exoter_ros_common.topics`; the root namespace shown):
   /locomotion_mode  std_msgs/String        normal_driving | wheel_walking | stop
                                            (RELIABLE, TRANSIENT_LOCAL, depth 1: a late joiner
                                            gets the last request)
   /cmd_vel          geometry_msgs/Twist    linear.x = planned body speed (m/s); the other
                                            components are ignored (logged once if non-zero)
-  /joint_states     sensor_msgs/JointState the simulation's joint angles (RELIABLE, depth 10)
+  /joint_states     sensor_msgs/JointState the simulation's joint angles (RELIABLE, depth 100)
 Publishes:
   /joint_commands   sensor_msgs/JointState velocity (rad/s) of every actuated joint, stamped
-                                           with the /joint_states stamp it answers
-  /exoter_planner/active_mode std_msgs/String     the mode the planner executes (RELIABLE,
+                                           with the /joint_states stamp it answers (RELIABLE,
+                                           depth 100)
+  ~/active_mode     std_msgs/String        the mode the planner executes (RELIABLE,
                                            TRANSIENT_LOCAL, depth 1; on change)
-  /exoter_planner/gait_state  exoter_msgs/GaitState  one per planner update, i.e. per
-                                           new /joint_states stamp (RELIABLE, depth 10;
-                                           keys below)
+  ~/gait_state      exoter_msgs/GaitState  one per planner update, i.e. per new /joint_states
+                                           stamp (RELIABLE, depth 100; below)
 Service:
-  /exoter_planner/request_accelerated_step std_srvs/Trigger  make the next full wheel-walking
-                                           step an
+  ~/request_accelerated_step  std_srvs/Trigger  make the next full wheel-walking step an
                                            accelerated one; success false when not walking; the
                                            message names the simulation time of the request
+
+``~/`` is the node's own name: /exoter_planner/gait_state in the root namespace.
 
 Timing: purely reactive. Each /joint_states message stamped t is answered by
 ``planner.update(t, positions)`` and one /joint_commands stamped t, so the node works with the
@@ -94,6 +95,9 @@ class PlannerNode(Node):
         self._published_mode: str | None = None
         self._warned_unsupported = False
 
+        # the names as resolved in this node's namespace, for the log
+        self.shown = {name: self.resolve_topic_name(name) for name in (
+            topics.LOCOMOTION_MODE, topics.CMD_VEL, topics.JOINT_STATES)}
         self._command_pub = self.create_publisher(JointState, topics.JOINT_COMMANDS, COMMAND_QOS)
         self._mode_pub = self.create_publisher(
             String, topics.private(topics.ACTIVE_MODE), LATCHED_QOS)
@@ -124,7 +128,7 @@ class PlannerNode(Node):
             self.planner.request_mode(msg.data)
         except PlannerInputError as exc:
             self.get_logger().warning(
-                f"rejected /locomotion_mode: {exc}; still {previous}"
+                f"rejected {self.shown[topics.LOCOMOTION_MODE]}: {exc}; still {previous}"
             )
             return
         if msg.data != previous:
@@ -135,14 +139,15 @@ class PlannerNode(Node):
         if not self._warned_unsupported and any(v != 0.0 for v in ignored):
             self._warned_unsupported = True
             self.get_logger().warning(
-                "/cmd_vel: only linear.x (forward body speed) is supported; linear.y/z and "
-                "angular are ignored (logged once)"
+                f"{self.shown[topics.CMD_VEL]}: only linear.x (forward body speed) is supported; "
+                "linear.y/z and angular are ignored (logged once)"
             )
         previous = self.planner.speed
         try:
             self.planner.set_speed(msg.linear.x)
         except PlannerInputError as exc:
-            self.get_logger().warning(f"rejected /cmd_vel: {exc}; still {previous} m/s")
+            self.get_logger().warning(
+                f"rejected {self.shown[topics.CMD_VEL]}: {exc}; still {previous} m/s")
             return
         if self.planner.speed != previous:
             self.get_logger().info(f"planned body speed {self.planner.speed} m/s (was {previous})")
@@ -174,7 +179,8 @@ class PlannerNode(Node):
             return
         if self._last_ns is not None and t_ns < self._last_ns:
             self.get_logger().warning(
-                f"/joint_states went back in time ({self._last_ns} ns -> {t_ns} ns): "
+                f"{self.shown[topics.JOINT_STATES]} went back in time ({self._last_ns} ns -> "
+                f"{t_ns} ns): "
                 "restarting the planner (mode and speed requests kept)"
             )
             self.planner.restart()
@@ -184,7 +190,8 @@ class PlannerNode(Node):
             out = self.planner.update(conversions.stamp_seconds(stamp), positions)
         except PlannerInputError as exc:
             self.get_logger().warning(
-                f"rejected /joint_states stamped {t_ns} ns: {exc}; commanding zero velocities "
+                f"rejected {self.shown[topics.JOINT_STATES]} stamped {t_ns} ns: {exc}; commanding "
+                "zero velocities "
                 "(rover stopped) for that stamp",
                 throttle_duration_sec=REJECT_LOG_THROTTLE_S,
             )

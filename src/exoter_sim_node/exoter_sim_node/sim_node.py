@@ -77,6 +77,7 @@ class SimNode(Node):
         self._period = s.control_period_s
         self._state: SimState = self.sim.state()
         self._tick_ns: int | None = None  # lockstep: stamp of the command that releases t
+        self._commands_name = self.resolve_topic_name(topics.JOINT_COMMANDS)  # for the log
         self._joint_pub = self.create_publisher(JointState, topics.JOINT_STATES, STATE_QOS)
         self._odom_pub = self.create_publisher(Odometry, topics.ODOM, STATE_QOS)
         self._imu_pub = self.create_publisher(Imu, topics.IMU, STATE_QOS)
@@ -97,13 +98,14 @@ class SimNode(Node):
         now_ns = conversions.seconds_to_ns(self._state.t)
         if self.settings.lockstep and stamp_ns != now_ns:
             self.get_logger().debug(
-                f"lockstep: ignoring /joint_commands stamped {stamp_ns} ns, sim is at {now_ns} ns"
+                f"lockstep: ignoring {self._commands_name} stamped {stamp_ns} ns, sim is at "
+                f"{now_ns} ns"
             )
             return
         try:
             self.sim.set_velocity_targets(conversions.velocity_targets(msg))
         except CommandError as exc:
-            self.get_logger().warning(f"rejected /joint_commands: {exc}")
+            self.get_logger().warning(f"rejected {self._commands_name}: {exc}")
             return
         if self.settings.lockstep:
             self._tick_ns = stamp_ns

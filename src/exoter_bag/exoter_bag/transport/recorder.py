@@ -11,15 +11,20 @@
   volatile at once and adapted when its publishers show up. Messages are taken serialized
   (``raw=True``), in batches, never deserialized.
 * Time: see logclock.py (simulation time from /clock when the graph has one).
+* Namespace: in the root namespace the recorder records the whole graph. In a namespace
+  (``-r __ns:=/rover1``, one recorder per rover) it records that namespace's topics only, and
+  its clock is ``/clock`` as remapped for the node (``-r /clock:=/rover1/clock``, as the
+  launch files do), so each rover's bag has its own simulation time.
 * Output: ``DIR/metadata.yaml`` and ``DIR/<DIR name>_0.mcap``; chunks are written every
   ``chunk_size`` bytes and every ``chunk_interval_s``, so a SIGKILL loses at most that much
   (``exoter bag recover DIR`` finalizes what is on disk).
 * Stop: SIGINT or SIGTERM: stop scanning, take what DDS still holds, finalize the MCAP file,
   write metadata.yaml, exit 0. A second signal skips the draining.
 
-Log lines a launcher can wait for (see launch.py): ``recording to DIR``, ``recording TOPIC
-[TYPE] (...)`` (subscribed), ``matched TOPIC: N publisher(s)`` (DDS matched that many
-publishers: from now on their messages are recorded), ``wrote DIR: N messages on K topics``.
+Log lines a launcher can wait for (exoter_bringup.recorder_process reads them): ``recording
+to DIR``, ``recording TOPIC [TYPE] (...)`` (subscribed), ``matched TOPIC: N publisher(s)``
+(DDS matched that many publishers: from now on their messages are recorded), ``wrote DIR: N
+messages on K topics``.
 """
 
 from __future__ import annotations
@@ -78,6 +83,10 @@ class RecorderNode(Node):
         self._skipped: set[str] = set()
         self._held: list[tuple[str, bytes, int]] = []
         self.received = 0
+        # /clock as remapped for this node; in a namespace only that namespace is recorded
+        self.clock_topic = self.resolve_topic_name(CLOCK_TOPIC)
+        ns = self.get_namespace().rstrip("/")
+        self.prefix = f"{ns}/" if ns else "/"
         self.get_logger().info(
             f"recording to {s.bag_dir.resolve()} ({s.compression}, time source {s.time_source}, "
             f"topics {', '.join(s.topics) if s.topics else 'all'})")
@@ -86,7 +95,8 @@ class RecorderNode(Node):
     def _wanted(self, topic: str) -> bool:
         if self.settings.topics:
             return topic in self.settings.topics
-        return not is_hidden(topic)
+        return (topic == self.clock_topic or topic.startswith(self.prefix)) and \
+            not is_hidden(topic)
 
     def scan(self) -> None:
         """Subscribe to every wanted topic of the graph.
@@ -202,14 +212,14 @@ class RecorderNode(Node):
     def _take_clock(self) -> None:
         """Record the /clock messages DDS already holds, so that a message is stamped with
         the latest simulation time received before it."""
-        self._drain(CLOCK_TOPIC)
+        self._drain(self.clock_topic)
 
     def poll(self) -> int:
         """Take what every subscription holds (/clock first); the number of messages."""
         before = self.received
         self._take_clock()
         for topic in list(self._topics):
-            if topic != CLOCK_TOPIC:
+            if topic != self.clock_topic:
                 self._drain(topic)
         return self.received - before
 
@@ -227,7 +237,7 @@ class RecorderNode(Node):
                 return
         if not self.writer.has_topic(topic):  # a message before its publisher was seen
             self._register(topic, self._topics[topic], self.get_publishers_info_by_topic(topic))
-        if topic == CLOCK_TOPIC:
+        if topic == self.clock_topic:
             try:
                 decided = self.clock.on_clock(clock_ns_from_cdr(data), recv_ns)
             except ValueError:
@@ -248,7 +258,7 @@ class RecorderNode(Node):
 
     def housekeeping(self) -> None:
         """Decide wall time if no /clock is coming (auto mode)."""
-        clock_publishers = bool(self.count_publishers(CLOCK_TOPIC))
+        clock_publishers = bool(self.count_publishers(self.clock_topic))
         if self.clock.maybe_decide_wall(time.time_ns(), clock_publishers, len(self._held)):
             self.get_logger().info("no /clock in the graph: log times are wall time")
             self._write_held()

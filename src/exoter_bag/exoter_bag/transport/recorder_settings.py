@@ -51,13 +51,6 @@ def default_bag_dir() -> Path:
     return Path(time.strftime("rosbag2_%Y_%m_%d-%H_%M_%S"))
 
 
-def _normalize_topic(name: str) -> str:
-    name = name.strip()
-    if not name:
-        raise SettingsError("topics: empty topic name")
-    return name if name.startswith("/") else "/" + name
-
-
 def number(name: str, value: Any, kind: type, lo: float, hi: float) -> Any:
     if isinstance(value, bool) or not isinstance(value, int | float) or \
             (kind is int and isinstance(value, float) and not value.is_integer()):
@@ -68,8 +61,9 @@ def number(name: str, value: Any, kind: type, lo: float, hi: float) -> Any:
     return kind(value)
 
 
-def topic_names(name: str, value: Any) -> tuple[str, ...]:
-    """A list-of-names parameter (one name alone is fine; None: none), each made absolute."""
+def topic_names(name: str, value: Any, node: Node) -> tuple[str, ...]:
+    """A list-of-names parameter (one name alone is fine; None: none), each resolved as
+    ``node`` resolves it (a relative name in the node's namespace, remappings applied)."""
     if value is None:
         value = []
     elif isinstance(value, str):
@@ -77,7 +71,15 @@ def topic_names(name: str, value: Any) -> tuple[str, ...]:
     elif not isinstance(value, list) or not all(isinstance(t, str) for t in value):
         raise SettingsError(f"{name} must be a list of names, e.g. {name}:=[/a,/b]; "
                             f"got {value!r}")
-    return tuple(_normalize_topic(t) for t in value)
+    out = []
+    for topic in (t.strip() for t in value):
+        if not topic:
+            raise SettingsError(f"{name}: empty topic name")
+        try:
+            out.append(node.resolve_topic_name(topic))
+        except Exception as exc:  # noqa: BLE001 - rclpy's invalid-name errors
+            raise SettingsError(f"{name}: {topic!r} is not a valid topic name ({exc})") from None
+    return tuple(out)
 
 
 def _choice(name: str, value: Any, choices: tuple[str, ...]) -> str:
@@ -107,7 +109,7 @@ def declare_and_read(node: Node) -> RecorderSettings:
     return RecorderSettings(
         bag_dir=Path(bag_dir) if bag_dir else default_bag_dir(),
         compression=_choice("compression", raw["compression"], COMPRESSIONS),
-        topics=topic_names("topics", raw["topics"]),
+        topics=topic_names("topics", raw["topics"], node),
         time_source=_choice("time_source", raw["time_source"], TIME_SOURCES),
         clock_wait_s=number("clock_wait_s", raw["clock_wait_s"], float, 0.0, 3600.0),
         chunk_size=number("chunk_size", raw["chunk_size"], int, 1024, 1 << 30),

@@ -61,8 +61,8 @@ def declare_and_read(node: Node) -> ReplaySettings:
     return ReplaySettings(Path(raw["bag"]), ReplayOptions(
         rate=number("rate", raw["rate"], float, 0.01, 1000.0),
         loop=raw["loop"],
-        topics=topic_names("topics", raw["topics"]),
+        topics=topic_names("topics", raw["topics"], node),
         start_offset_s=number("start_offset_s", raw["start_offset_s"], float, 0.0, 1e9),
         clock=raw["clock"],
         delay_s=number("delay_s", raw["delay_s"], float, 0.0, 600.0),
-        wait_for=topic_names("wait_for", raw["wait_for"])))
+        wait_for=topic_names("wait_for", raw["wait_for"], node)))

@@ -121,12 +121,30 @@ def node_keys(name: str) -> tuple[str, ...]:
     return (f"/**/{name}", name, f"/{name}", "/**")
 
 
+def parameter_file(spec: NodeSpec, config_dir: Path) -> Path | None:
+    """Where ``spec``'s parameter file is: ``config_dir/<file>`` (the source tree's config/,
+    or a config folder of the user's), else the one its package installed in
+    ``share/<package>/config`` (a workspace without the sources); None: it has none."""
+    if spec.params_file is None:
+        return None
+    path = config_dir / spec.params_file
+    if path.is_file():
+        return path
+    try:
+        from ament_index_python.packages import get_package_share_directory
+
+        installed = Path(get_package_share_directory(spec.package)) / "config" / spec.params_file
+    except Exception:  # noqa: BLE001 - not installed, or no ament index: the first place
+        return path
+    return installed if installed.is_file() else path
+
+
 def known_parameters(spec: NodeSpec, config_dir: Path) -> dict[str, ParamValue]:
     """The parameters of ``spec`` with their values in its parameter file (and built-ins)."""
     params: dict[str, ParamValue] = dict(BUILTIN_PARAMETERS)
-    if spec.params_file is None:
+    path = parameter_file(spec, config_dir)
+    if path is None:
         return params
-    path = config_dir / spec.params_file
     try:
         data: Any = yaml.safe_load(path.read_text())
     except OSError as exc:

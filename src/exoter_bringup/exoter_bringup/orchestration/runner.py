@@ -28,7 +28,14 @@ from collections.abc import Callable
 from pathlib import Path
 
 from exoter_bringup.orchestration.observer import Observer, Pose
-from exoter_bringup.orchestration.registry import NODES, PLANNER_NODE, RECORDER, SIM_NODE, NodeSpec
+from exoter_bringup.orchestration.registry import (
+    NODES,
+    PLANNER_NODE,
+    RECORDER,
+    SIM_NODE,
+    NodeSpec,
+    parameter_file,
+)
 from exoter_bringup.orchestration.scenario import (
     Event,
     Scenario,
@@ -338,8 +345,7 @@ class _Run:
                 self._fail_withlog_tail(name, f"{failure} within {UP_TIMEOUT_S:.0f} s")
 
     def _start(self, spec: NodeSpec, params: dict[str, ParamValue]) -> None:
-        params_file = (self.scenario.config_dir / spec.params_file
-                       if spec.params_file else None)
+        params_file = parameter_file(spec, self.scenario.config_dir)
         rec = self.result.nodes[spec.name]
         rec.params, log_path = dict(params), rec.log
         proc = start_ros2_run(spec.package, spec.executable, params, self.domain_id,

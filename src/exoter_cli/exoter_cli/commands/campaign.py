@@ -23,8 +23,7 @@ from exoter_cli.args import (
     shown,
 )
 from exoter_core.config import load_project_config
-
-SLIP_EVERY = 3  # the shipped config/slip_correction.yaml's accelerated step: sides alternate
+from exoter_core.protocols import SLIP_ACCELERATED_EVERY
 
 
 def _commit() -> str:
@@ -66,8 +65,8 @@ def cmd_campaign_slip(args: argparse.Namespace) -> int:
             partial.append(f"--factors {shown(args.factors)} (full: {shown(SLIP_SPEED_FACTORS)})")
         if args.duration != SLIP_RUN_S:  # the run's length sets its number of steps
             partial.append(f"--duration {args.duration:g} (full: {SLIP_RUN_S:g})")
-        if args.every != SLIP_EVERY:  # which steps are accelerated changes every estimate
-            partial.append(f"--every {args.every} (full: {SLIP_EVERY})")
+        if args.every != SLIP_ACCELERATED_EVERY:  # which steps are accelerated: every estimate
+            partial.append(f"--every {args.every} (full: {SLIP_ACCELERATED_EVERY})")
         if args.physics_rate != PHYSICS_RATE_HZ:  # the slip tasks ignore it and run at 500 Hz:
             # a table asked for at another rate would not be what it claims
             partial.append(f"--physics-rate {args.physics_rate:g} (full: {PHYSICS_RATE_HZ:g})")
@@ -145,7 +144,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
                    help="speed increments k (default: the paper's x1 ... x5)")
     s.add_argument("--duration", type=finite(float, 2.0, 600.0), default=PAPER_RUN_S,
                    help=f"s per run (default {PAPER_RUN_S}, the paper's)")
-    s.add_argument("--every", type=finite(int, 1, 100), default=SLIP_EVERY,
+    s.add_argument("--every", type=finite(int, 1, 100), default=SLIP_ACCELERATED_EVERY,
                    help="accelerated step every n-th full step (default 3: sides alternate)")
     s.add_argument("--workers", type=finite(int, 1, 64), default=2)
     s.add_argument("--write", action="store_true",

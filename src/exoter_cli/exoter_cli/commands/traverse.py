@@ -48,7 +48,12 @@ def add_commands(sub: Any) -> None:
 
 def selector_settings(config_dir: Path, **overrides: float | None) -> Any:
     """The selector settings of config/exoter_mode_selector.yaml, with ``overrides``."""
-    from exoter_bringup.orchestration.registry import MODE_SELECTOR_NODE, NODES, known_parameters
+    from exoter_bringup.orchestration.registry import (
+        MODE_SELECTOR_NODE,
+        NODES,
+        known_parameters,
+        parameter_file,
+    )
     from exoter_core.mode_selection import SelectorSettings, SelectorSettingsError
 
     params = known_parameters(NODES[MODE_SELECTOR_NODE], config_dir)
@@ -56,7 +61,7 @@ def selector_settings(config_dir: Path, **overrides: float | None) -> Any:
     try:
         return SelectorSettings.from_parameters(params)
     except SelectorSettingsError as exc:
-        raise UsageError(f"{config_dir / NODES[MODE_SELECTOR_NODE].params_file}: {exc}"
+        raise UsageError(f"{parameter_file(NODES[MODE_SELECTOR_NODE], config_dir)}: {exc}"
                          ) from None
 
 

@@ -8,16 +8,12 @@ numbers travel as float64, unrounded.
 
 from __future__ import annotations
 
-import math
-
 from builtin_interfaces.msg import Time
 
 from exoter_core.gait import GaitState, StepRecord
-from exoter_core.slip_pipeline import GaitSample, check_gait_sample
+from exoter_core.slip_pipeline import GaitSample, gait_sample_of_state
 from exoter_msgs.msg import GaitState as GaitStateMsg
 from exoter_msgs.msg import WheelWalkingStep
-
-_NAN = math.nan
 
 
 def _step_msg(step: StepRecord) -> WheelWalkingStep:
@@ -42,7 +38,7 @@ def gait_state_msg(stamp: Time, state: GaitState) -> GaitStateMsg:
     msg = GaitStateMsg(requested_mode=state.requested_mode, active_mode=state.active_mode,
                        gait_rate=float(state.gait_rate), body_speed_mps=float(state.body_speed),
                        in_step=state.step is not None, has_last_step=state.last_step is not None,
-                       step_phase=float(state.phase) if state.step is not None else _NAN)
+                       step_phase=float(state.phase))
     msg.header.stamp = stamp
     if state.step is not None:
         msg.step = _step_msg(state.step)
@@ -51,16 +47,18 @@ def gait_state_msg(stamp: Time, state: GaitState) -> GaitStateMsg:
     return msg
 
 
+def gait_state_of(msg: GaitStateMsg) -> GaitState:
+    """The planner's state a message carries (what :func:`gait_state_msg` was given)."""
+    return GaitState(
+        requested_mode=msg.requested_mode, active_mode=msg.active_mode,
+        gait_rate=float(msg.gait_rate), phase=float(msg.step_phase),
+        step=_step_of(msg.step) if msg.in_step else None,
+        last_step=_step_of(msg.last_step) if msg.has_last_step else None,
+        body_speed=float(msg.body_speed_mps))
+
+
 def gait_sample_of(msg: GaitStateMsg) -> GaitSample:
-    """What the estimator takes from a gait state: the mode, the body speed, the current
-    step (its end not known yet: NaN) and the last step's index and end.
+    """What the estimator takes from a gait state, exactly as the in-process path takes it
+    from the planner's state (:func:`exoter_core.slip_pipeline.gait_sample_of_state`);
     :class:`~exoter_core.slip_pipeline.GaitStateError` names a field it cannot use."""
-    step = None
-    if msg.in_step:
-        step = _step_of(msg.step)
-        step = StepRecord(step.index, step.bracing_side, step.stepping_side, step.start, _NAN,
-                          step.accelerated, step.factor, step.full, step.interrupted)
-    last = _step_of(msg.last_step) if msg.has_last_step else None
-    return check_gait_sample(GaitSample(
-        msg.active_mode, float(msg.body_speed_mps), step,
-        None if last is None else last.index, _NAN if last is None else last.end))
+    return gait_sample_of_state(gait_state_of(msg))

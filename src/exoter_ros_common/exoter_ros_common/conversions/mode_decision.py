@@ -14,6 +14,7 @@ from exoter_msgs.msg import ModeDecision
 from exoter_ros_common.stamps import stamp_seconds, to_stamp
 
 _NAN = math.nan
+NO_TERRAIN = -1  # nearest_terrain of a decision without a lookup
 
 
 def mode_decision_msg(decision: Decision) -> ModeDecision:
@@ -29,6 +30,7 @@ def mode_decision_msg(decision: Decision) -> ModeDecision:
                      "speed_ww_mps", "current_nd_a", "current_ww_a", "av_nd_as_per_m",
                      "av_ww_as_per_m", "blm_as_per_m"):
             setattr(msg, name, _NAN)
+        msg.nearest_terrain = NO_TERRAIN
         return msg
     msg.sigma, msg.slope_deg = float(look.sigma), float(look.slope_deg)
     msg.slope_clamped, msg.terrain_coord = bool(look.slope_clamped), float(look.terrain_coord)
