@@ -14,7 +14,7 @@
   <exec_depend>exoter_bag</exec_depend>
   <exec_depend>exoter_bringup</exec_depend>
   <!-- exoter sim over DDS and the benchmarks read the sim node's topics -->
-  <!-- the nodes exoter sim --ros, bench graph and campaign modes --transport ros start -->
+  <!-- the nodes that exoter sim (over DDS), bench graph and the ros transport of campaign modes start -->
   <exec_depend>exoter_sim_node</exec_depend>
   <exec_depend>exoter_planner</exec_depend>
   <exec_depend>rclpy</exec_depend>
