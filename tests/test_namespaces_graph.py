@@ -16,6 +16,7 @@ from exoter_bag.info import TIME_SOURCE_KEY
 from exoter_bag.storage.reader import open_bag
 from exoter_bringup.recorder_process import start_recorder, wait_matched
 from exoter_ros_common import topics
+from exoter_ros_common.graph_client import GraphClient
 
 pytestmark = [pytest.mark.graph, pytest.mark.timeout(180)]
 
@@ -52,18 +53,11 @@ def test_the_namespace_remap_rules() -> None:
 ])
 def test_private_names_resolve_as_the_others_use_them(
         ros_domain_id: int, owner: str, name: str, as_others_see_it: str) -> None:
-    import rclpy
-
-    context = rclpy.Context()
-    rclpy.init(context=context, domain_id=ros_domain_id)
-    try:
-        own = rclpy.create_node(owner, namespace="/rover1", context=context)
-        other = rclpy.create_node("someone_else", namespace="/rover1", context=context)
-        resolved = own.resolve_topic_name(topics.private(name))
-        assert resolved == other.resolve_topic_name(as_others_see_it)
+    with GraphClient(owner, ros_domain_id, namespace="/rover1") as own, \
+            GraphClient("someone_else", ros_domain_id, namespace="/rover1") as other:
+        resolved = own.node.resolve_topic_name(topics.private(name))
+        assert resolved == other.node.resolve_topic_name(as_others_see_it)
         assert resolved == topics.absolute(as_others_see_it, "/rover1")
-    finally:
-        context.shutdown()
 
 
 def test_two_rovers_share_a_domain(start_node, ros_domain_id: int, tmp_path: Path) -> None:

@@ -118,7 +118,6 @@ class _Publishers:
                 pub.wait_for_all_acked(Duration(seconds=ACK_TIMEOUT_S))
 
 
-
 def _sleep_until(due: float, stop: Callable[[], bool]) -> None:
     while True:
         if stop():
