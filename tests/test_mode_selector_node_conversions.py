@@ -5,13 +5,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
 import pytest
 import yaml
 from builtin_interfaces.msg import Time
 from nav_msgs.msg import Odometry
 
-from exoter_core.blm_table import BlmTable, BlmTableError, blm_table_path
+from exoter_core.blm_table import BlmTableError, blm_table_path
 from exoter_core.config import ConfigError
 from exoter_core.mode_selection import (
     SelectorSettings,
@@ -28,19 +27,7 @@ from exoter_mode_selector.parameters import (
 REPO_ROOT = Path(__file__).resolve().parent.parent
 
 
-def small_table() -> BlmTable:
-    """Two terrains x two slopes: terrain 2 stops normal driving, wheel walking still moves."""
-    return BlmTable(
-        terrain_ids=(1, 2), slopes_deg=(0.0, 10.0),
-        nd_slip=np.array([[0.1, 0.2], [0.6, 0.99]]),
-        speed_nd=np.array([[0.08, 0.07], [0.03, 0.0]]),
-        speed_ww=np.array([[0.07, 0.06], [0.04, 0.02]]),
-        current_nd=np.array([[2.0, 3.0], [4.0, 5.0]]),
-        current_ww=np.array([[4.0, 5.0], [5.0, 6.0]]),
-        stuck_speed=0.002)
-
-
-# -- estimates ---------------------------------------------------------------------------------
+# -- odometry ----------------------------------------------------------------------------------
 def test_pose_of_odometry() -> None:
     msg = Odometry()
     msg.header.stamp = Time(sec=5, nanosec=20_000_000)
