@@ -34,7 +34,7 @@ from exoter_bringup.orchestration.summary import (
 from exoter_cli.commands.run import baseline_table
 from exoter_cli.demo_report import aim_check
 from exoter_cli.main import main
-from exoter_core.config import default_config_dir, load_project_config
+from exoter_core.config import ConfigError, default_config_dir, load_project_config
 from exoter_core.course import load_course
 from exoter_core.protocols import STUCK_SPEED_MPS
 
@@ -641,3 +641,19 @@ def test_a_failed_baseline_fails_the_command(tmp_path: Path, capsys: pytest.Capt
     assert err.strip() == "error: the wheel_walking baseline run(s) failed (see the table above)"
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert summary["aim"]["met"] is None and summary["figures"]
+
+
+def test_parameter_file_sections_merge_as_rcl_reads_them(tmp_path: Path) -> None:
+    """Every section that matches the node applies, a later one over an earlier one (a
+    ``/**`` section shared by all nodes and the node's own)."""
+    spec = NODES["exoter_planner"]
+    (tmp_path / spec.params_file).write_text(
+        "/**:\n  ros__parameters:\n    initial_mode: wheel_walking\n    extra_shared: 1\n"
+        "/**/exoter_planner:\n  ros__parameters:\n    initial_mode: stop\n"
+        "someone_else:\n  ros__parameters:\n    not_ours: 2\n")
+    params = known_parameters(spec, tmp_path)
+    assert params["initial_mode"] == "stop" and params["extra_shared"] == 1
+    assert "not_ours" not in params
+    (tmp_path / spec.params_file).write_text("someone_else:\n  ros__parameters: {}\n")
+    with pytest.raises(ConfigError, match="no '/\\*\\*/exoter_planner: ros__parameters:'"):
+        known_parameters(spec, tmp_path)

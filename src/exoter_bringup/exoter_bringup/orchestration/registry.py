@@ -115,9 +115,9 @@ class ParameterFileError(ConfigError):
 
 
 def node_keys(name: str) -> tuple[str, ...]:
-    """The keys of a parameter file that hold node ``name``'s parameters, the one the
-    project's files use first: ``/**/name`` (the node in any namespace), ``name`` (the node
-    in the root namespace only) and ``/**`` (every node)."""
+    """The keys of a parameter file that hold node ``name``'s parameters (in the root
+    namespace): ``/**/name`` (the node in any namespace, as the project's files write it),
+    ``name`` and ``/name`` (the node in the root namespace), ``/**`` (every node)."""
     return (f"/**/{name}", name, f"/{name}", "/**")
 
 
@@ -152,11 +152,14 @@ def known_parameters(spec: NodeSpec, config_dir: Path) -> dict[str, ParamValue]:
                                  f"{exc.strerror}") from None
     except yaml.YAMLError as exc:
         raise ParameterFileError(f"{path}: not valid YAML: {exc}") from None
-    section = None
-    if isinstance(data, dict):  # as rcl matches a node in any namespace: /**/name, name, /**
-        section = next((data[key] for key in node_keys(spec.name) if key in data), None)
-    values = section.get("ros__parameters") if isinstance(section, dict) else None
-    if not isinstance(values, dict):
+    # as rcl reads a parameter file: every section whose key matches the node (/**/name,
+    # name, /name, /**) applies, a later one over an earlier one
+    keys = set(node_keys(spec.name))
+    sections = [section for key, section in data.items() if key in keys] \
+        if isinstance(data, dict) else []
+    found = [s.get("ros__parameters") for s in sections if isinstance(s, dict)]
+    if not found or not all(isinstance(v, dict) for v in found):
         raise ParameterFileError(f"{path}: no '/**/{spec.name}: ros__parameters:' mapping")
-    params.update(values)
+    for values in found:
+        params.update(values)
     return params
