@@ -85,6 +85,11 @@ def test_two_rovers_share_a_domain(start_node, ros_domain_id: int, tmp_path: Pat
             wait_matched(recorder, [f"/{ns}/joint_states" for ns in ROVERS]
                          + [f"/{ns}/clock" for ns in ROVERS])
             wait_matched(rover1_recorder, ["/rover1/joint_states", "/rover1/clock"])
+            # this observer hears each sim's held state at t = 0 (it republishes while it waits)
+            observer.spin_until(lambda: all(odom[ns] for ns in ROVERS), 60.0,
+                                "both sims' odometry at t = 0")
+            assert all(odom[ns][0].header.stamp.sec == 0 and odom[ns][0].header.stamp.nanosec
+                       == 0 for ns in ROVERS)
             for ns in ROVERS:
                 start_node("exoter_planner", {"use_sim_time": True},
                            remaps=topics.namespace_remaps(ns))
