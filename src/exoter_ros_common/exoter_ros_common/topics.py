@@ -35,12 +35,21 @@ IMU = "imu"  # gyro and accelerometer (orientation only if the IMU gives one)
 MOTOR_CURRENTS = "motor_currents"  # sensed drive currents and the charge integrated onboard
 VISUAL_ODOMETRY = "visual_odometry"  # one message per VO update, stamped with its capture
 JOINT_COMMANDS = "joint_commands"
+# the URDF the simulation builds (std_msgs/String, transient local), as robot_state_publisher
+# publishes it
+ROBOT_DESCRIPTION = "robot_description"
 
 # the simulation's ground truth, for evaluation only (the orchestration, the recorder, the
 # reports): no onboard node subscribes to anything under GROUND_TRUTH
 GROUND_TRUTH = "ground_truth"
 GROUND_TRUTH_ODOM = f"{GROUND_TRUTH}/odom"  # the exact pose and twist of base_link
 GROUND_TRUTH_MOTOR_CURRENTS = f"{GROUND_TRUTH}/motor_currents"  # the true currents, charge
+# the simulation's view for viewers (Foxglove, RViz, `exoter render`): markers in odom at
+# the simulation's poses; no onboard node reads them
+GROUND_TRUTH_ROVER_MARKERS = f"{GROUND_TRUTH}/rover_markers"  # the links at their poses
+GROUND_TRUTH_COURSE_MARKERS = f"{GROUND_TRUTH}/course_markers"  # terrain patches (latched)
+GROUND_TRUTH_PATH_MARKERS = f"{GROUND_TRUTH}/path_markers"  # the path so far, by mode
+GROUND_TRUTH_SLIP = f"{GROUND_TRUTH}/slip"  # the true slip under the rover
 # bags recorded before the sensor models (issue 12) hold the ground-truth pose here
 LEGACY_ODOM = "odom"
 
