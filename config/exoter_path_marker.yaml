@@ -1,6 +1,6 @@
 # Parameters of exoter_path_marker (exoter_viz): the true path of base_link coloured by the
 # planner's active locomotion mode, as a visualization_msgs/MarkerArray in odom.
-exoter_path_marker:
+/**/exoter_path_marker:
   ros__parameters:
     # simulated seconds between republications of the whole path (> 0)
     publish_period_s: 0.5

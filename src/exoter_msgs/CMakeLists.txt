@@ -12,6 +12,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/SlipEstimate.msg"
   "msg/ModeDecision.msg"
   "msg/MotorCurrents.msg"
+  "msg/SlipTruth.msg"
   DEPENDENCIES builtin_interfaces std_msgs
 )
 

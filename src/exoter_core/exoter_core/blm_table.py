@@ -150,6 +150,17 @@ class BlmTable:
                            self._av(i_nd, v_nd), self._av(i_ww, v_ww),
                            (terrain_id, self.slopes_deg[j + int(round(fj))]))
 
+    def steady_nd_slip(self, terrain_id: int, slope_deg: float) -> float:
+        """The steady normal-driving slip the campaign measured on ``terrain_id`` at
+        ``slope_deg`` (interpolated between the table's slopes; NaN for a terrain or a slope
+        outside the table): the "true slip" the figures and ground_truth/slip compare the
+        estimates with."""
+        if terrain_id not in self.terrain_ids or not (
+                self.slopes_deg[0] <= slope_deg <= self.slopes_deg[-1]):
+            return math.nan
+        i = self.terrain_ids.index(terrain_id)
+        return float(np.interp(slope_deg, self.slopes_deg, self.nd_slip[i]))
+
     def _av(self, current: float, speed: float) -> float:
         return current / speed if speed >= self.stuck_speed else math.inf
 

@@ -6,6 +6,24 @@ base_link -> rear_bogie (passive, about x) -> rl, rr legs.
 Each leg: walking joint (about y) -> [steering joint (about z)] -> wheel joint
 (about y). The drives' reflected rotor inertia is not in the URDF: it is part
 of the drive model (:mod:`exoter_core.drives`), which acts on the joint.
+
+Two variants of one tree (:func:`build_urdf`):
+
+* the simulation's: the tree above, loaded into pybullet;
+* the description (``description=True``), published on ``robot_description`` for
+  robot_state_publisher, RViz and Foxglove: the same links, joints and visuals, plus, in each
+  leg, a massless ``<leg>_wheel_hub`` link between the wheel's parent and the wheel, joined by
+  ``<leg>_rcm_joint`` (about y, at the axle) that mimics the walking joint with multiplier -1.
+  That joint is ExoTeR's remote centre of motion (DESIGN.md section 4): the linkage keeps the
+  wheel hub's orientation as the leg swings, so the wheel encoder measures the wheel relative
+  to the hub, not to the leg. With it, the wheel joint's angle in the description is exactly
+  what ``joint_states`` carries (the encoder), and every link lands where the simulation has
+  it: the simulation's URDF wheel angle is ``encoder - walking``, the description's is
+  ``encoder`` after a hub turned by ``-walking`` about the same axis
+  (``tests/test_robot_description.py`` checks the poses).
+
+The visuals (:func:`link_visuals`) are the boxes and cylinders both variants draw and the 3D
+markers show, coloured by :mod:`exoter_core.palette`.
 """
 
 from __future__ import annotations
@@ -13,6 +31,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from exoter_core.config import LEGS, RoverConfig
+from exoter_core.palette import CHASSIS_COLOUR, LEG_COLOUR, WHEEL_COLOUR, rgba
 
 SIDE_BOGIES = {"fl": "left_bogie", "ml": "left_bogie", "fr": "right_bogie", "mr": "right_bogie",
                "rl": "rear_bogie", "rr": "rear_bogie"}
@@ -33,6 +52,29 @@ def wheel_joint(leg: str) -> str:
 
 def wheel_link(leg: str) -> str:
     return f"{leg}_wheel"
+
+
+def rcm_joint(leg: str) -> str:
+    """The description's remote-centre-of-motion joint of ``leg`` (mimics the walking joint)."""
+    return f"{leg}_rcm_joint"
+
+
+def hub_link(leg: str) -> str:
+    return f"{leg}_wheel_hub"
+
+
+@dataclass(frozen=True)
+class LinkVisual:
+    """One visual of a link: a box (size = x, y, z) or a cylinder (size = diameter, diameter,
+    length along its own z, as a visualization_msgs/Marker's scale), placed at ``xyz`` and
+    ``rpy`` in the link's frame."""
+
+    link: str
+    shape: str  # "box" | "cylinder"
+    size: tuple[float, float, float]
+    xyz: tuple[float, float, float]
+    rpy: tuple[float, float, float]
+    rgba: tuple[float, float, float, float]
 
 
 @dataclass(frozen=True)
@@ -105,73 +147,133 @@ def _link(name: str, mass: float, inertia: tuple[float, float, float], visual: s
 
 
 def _joint(name: str, kind: str, parent: str, child: str, xyz: tuple[float, float, float],
-           axis: str, limit: float | None = None) -> str:
+           axis: str, limit: float | None = None,
+           mimic: tuple[str, float] | None = None) -> str:
     lim = (f'<limit lower="{-limit:.6g}" upper="{limit:.6g}" effort="1000" velocity="100"/>'
            if limit is not None else "")
+    mim = f'<mimic joint="{mimic[0]}" multiplier="{mimic[1]:g}" offset="0"/>' if mimic else ""
     x, y, z = xyz
     return (
         f'<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/>'
-        f'<origin xyz="{x:.6g} {y:.6g} {z:.6g}"/><axis xyz="{axis}"/>{lim}</joint>'
+        f'<origin xyz="{x:.6g} {y:.6g} {z:.6g}"/><axis xyz="{axis}"/>{lim}{mim}</joint>'
     )
 
 
-def _box_visual(sx: float, sy: float, sz: float, xyz: str = "0 0 0") -> str:
-    return (f'<visual><origin xyz="{xyz}"/><geometry><box size="{sx:.4g} {sy:.4g} {sz:.4g}"/>'
-            f"</geometry></visual>")
+def _visual_xml(v: LinkVisual) -> str:
+    x, y, z = v.xyz
+    r, p, yaw = v.rpy
+    if v.shape == "box":
+        geometry = f'<box size="{v.size[0]:.4g} {v.size[1]:.4g} {v.size[2]:.4g}"/>'
+    else:
+        geometry = f'<cylinder radius="{v.size[0] / 2:.4g}" length="{v.size[2]:.4g}"/>'
+    cr, cg, cb, ca = v.rgba
+    return (f'<visual><origin xyz="{x:.4g} {y:.4g} {z:.4g}" rpy="{r:.5g} {p:.5g} {yaw:.5g}"/>'
+            f"<geometry>{geometry}</geometry>"
+            f'<material name="{v.link}_colour"><color rgba="{cr:.3g} {cg:.3g} {cb:.3g} {ca:.3g}"/>'
+            f"</material></visual>")
 
 
-def build_urdf(rover: RoverConfig) -> str:
-    """The URDF text of the rover (no collision shapes: the soil model makes the contact)."""
+@dataclass(frozen=True)
+class _LegGeometry:
+    bogie: str
+    mount: tuple[float, float, float]  # walking joint in the bogie's frame
+    y_off: float  # wheel plane from the walking joint, along y
+    steers: bool
+    below: float  # steering joint to wheel axle (steering legs), m
+
+
+def _leg_geometry(rover: RoverConfig) -> dict[str, _LegGeometry]:
     r = rover
+    pivots = bogie_pivots(r)
+    mounts = leg_mounts(r)
+    out = {}
+    for leg in LEGS:
+        bogie = SIDE_BOGIES[leg]
+        dx, dy = mounts[leg]
+        joint_y_world = pivots[bogie][1] + dy
+        wheel_y_world = r.wheel_y if joint_y_world > 0 else -r.wheel_y
+        out[leg] = _LegGeometry(bogie, (dx, dy, -r.pivot_above_walking_joint),
+                                wheel_y_world - joint_y_world, leg in r.steering_legs,
+                                r.leg_length - r.steering_below_walking)
+    return out
+
+
+def link_visuals(rover: RoverConfig) -> list[LinkVisual]:
+    """The visuals of every link, in the URDF's order (the chassis first)."""
+    r = rover
+    chassis, leg_c, wheel_c = rgba(CHASSIS_COLOUR), rgba(LEG_COLOUR), rgba(WHEEL_COLOUR)
+    out = [LinkVisual("base_link", "box", tuple(r.chassis_size), (0.0, 0.0, 0.0),
+                      (0.0, 0.0, 0.0), chassis)]
+    for name in ("left_bogie", "right_bogie", "rear_bogie"):
+        out.append(LinkVisual(name, "box", (0.03, 0.03, 0.03), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0),
+                              leg_c))
+    wheel_size = (2.0 * r.wheel_radius, 2.0 * r.wheel_radius, r.wheel_width)
+    for leg, g in _leg_geometry(r).items():
+        out.append(LinkVisual(f"{leg}_leg", "box", (0.02, abs(g.y_off) + 0.02, 0.02),
+                              (0.0, g.y_off / 2, 0.0), (0.0, 0.0, 0.0), leg_c))
+        if g.steers:
+            out.append(LinkVisual(f"{leg}_steering_link", "box", (0.02, 0.02, g.below),
+                                  (0.0, 0.0, -g.below / 2), (0.0, 0.0, 0.0), leg_c))
+        out.append(LinkVisual(wheel_link(leg), "cylinder", wheel_size, (0.0, 0.0, 0.0),
+                              (1.5708, 0.0, 0.0), wheel_c))
+    return out
+
+
+def build_urdf(rover: RoverConfig, description: bool = False) -> str:
+    """The URDF text of the rover (no collision shapes: the soil model makes the contact).
+
+    ``description``: the variant for robot_state_publisher and viewers, with the remote centre
+    of motion as mimic joints (see the module doc); the simulation loads the other one.
+    """
+    r = rover
+    visuals: dict[str, list[LinkVisual]] = {}
+    for v in link_visuals(r):
+        visuals.setdefault(v.link, []).append(v)
+
+    def link(name: str, mass: float, inertia: tuple[float, float, float]) -> str:
+        return _link(name, mass, inertia, "".join(_visual_xml(v) for v in visuals.get(name, ())))
+
     parts = ['<?xml version="1.0"?><robot name="exoter">']
-    parts.append(_link("base_link", r.chassis_mass, _box_inertia(r.chassis_mass, *r.chassis_size),
-                       _box_visual(*r.chassis_size)))
+    parts.append(link("base_link", r.chassis_mass, _box_inertia(r.chassis_mass, *r.chassis_size)))
     bogie_inertia = _box_inertia(r.bogie_mass, 0.3, 0.03, 0.03)
     pivots = bogie_pivots(r)
     for name, axis in (("left_bogie", "0 1 0"), ("right_bogie", "0 1 0"),
                        ("rear_bogie", "1 0 0")):
-        parts.append(_link(name, r.bogie_mass, bogie_inertia, _box_visual(0.03, 0.03, 0.03)))
+        parts.append(link(name, r.bogie_mass, bogie_inertia))
         parts.append(_joint(f"{name}_joint", "revolute", "base_link", name,
                             (*pivots[name], 0.0), axis, r.bogie_limit))
-    drop = r.pivot_above_walking_joint
-    leg_mount = leg_mounts(r)
-    bogie_y = {name: xy[1] for name, xy in pivots.items()}
     wr, ww = r.wheel_radius, r.wheel_width
     wheel_inertia = (
         r.wheel_mass * (3 * wr**2 + ww**2) / 12.0,
         r.wheel_inertia,
         r.wheel_mass * (3 * wr**2 + ww**2) / 12.0,
     )
-    wheel_visual = (
-        f'<visual><origin xyz="0 0 0" rpy="1.5708 0 0"/><geometry>'
-        f'<cylinder radius="{wr:.4g}" length="{ww:.4g}"/></geometry></visual>'
-    )
-    for leg in LEGS:
-        bogie = SIDE_BOGIES[leg]
-        dx, dy = leg_mount[leg]
-        joint_y_world = bogie_y[bogie] + dy
-        wheel_y_world = r.wheel_y if joint_y_world > 0 else -r.wheel_y
-        y_off = wheel_y_world - joint_y_world
-        steers = leg in r.steering_legs
+    for leg, g in _leg_geometry(r).items():
+        y_off = g.y_off
         leg_link = f"{leg}_leg"
-        upper_mass = r.leg_mass / 2 if steers else r.leg_mass
-        parts.append(_link(leg_link, upper_mass, _box_inertia(upper_mass, 0.03, 0.03, 0.1),
-                           _box_visual(0.02, abs(y_off) + 0.02, 0.02, f"0 {y_off / 2:.4g} 0")))
-        parts.append(_joint(walking_joint(leg), "revolute", bogie, leg_link, (dx, dy, -drop),
+        upper_mass = r.leg_mass / 2 if g.steers else r.leg_mass
+        parts.append(link(leg_link, upper_mass, _box_inertia(upper_mass, 0.03, 0.03, 0.1)))
+        parts.append(_joint(walking_joint(leg), "revolute", g.bogie, leg_link, g.mount,
                             "0 1 0", r.walking_limit))
         parent, down = leg_link, r.leg_length
-        if steers:
+        if g.steers:
             steer_link = f"{leg}_steering_link"
             lower_mass = r.leg_mass / 2
-            below = r.leg_length - r.steering_below_walking
-            parts.append(_link(steer_link, lower_mass, _box_inertia(lower_mass, 0.03, 0.03, 0.1),
-                               _box_visual(0.02, 0.02, below, f"0 0 {-below / 2:.4g}")))
+            parts.append(link(steer_link, lower_mass, _box_inertia(lower_mass, 0.03, 0.03, 0.1)))
             parts.append(_joint(steering_joint(leg), "revolute", leg_link, steer_link,
                                 (0.0, y_off, -r.steering_below_walking), "0 0 1",
                                 r.steering_limit))
-            parent, down, y_off = steer_link, below, 0.0
-        parts.append(_link(wheel_link(leg), r.wheel_mass, wheel_inertia, wheel_visual))
+            parent, down, y_off = steer_link, g.below, 0.0
+        wheel_origin = (0.0, y_off, -down)
+        if description:
+            parts.append(f'<link name="{hub_link(leg)}"/>')  # massless: no inertial
+            parts.append(_joint(rcm_joint(leg), "revolute", parent, hub_link(leg), wheel_origin,
+                                "0 1 0", r.walking_limit,
+                                mimic=(walking_joint(leg), -1.0)))
+            parent, wheel_origin = hub_link(leg), (0.0, 0.0, 0.0)
+        parts.append(link(wheel_link(leg), r.wheel_mass, wheel_inertia))
         parts.append(_joint(wheel_joint(leg), "continuous", parent, wheel_link(leg),
-                            (0.0, y_off, -down), "0 1 0"))
+                            wheel_origin, "0 1 0"))
     parts.append("</robot>")
-    return "".join(parts)
+    # one element a line: pybullet's URDF reader fails on a single line over ~10 kB
+    return "\n".join(parts) + "\n"

@@ -124,6 +124,8 @@ class ExoterSim:
             index[info[1].decode().strip()] = j
             link_index[info[12].decode().strip()] = j
         self._joint_index = index
+        self._link_index = link_index
+        self._base_link = pb.getBodyInfo(self._body, physicsClientId=c)[0].decode()
         self.joint_names: list[str] = list(self.joints.all)
         self._all_idx = [index[n] for n in self.joint_names]
         self._act_names = list(self.joints.actuated)
@@ -325,6 +327,20 @@ class ExoterSim:
             self._joint_axes[key] = np.array(
                 [pb.getJointInfo(body, j, physicsClientId=c)[13] for j in idx], float)
         return pos, _rotate(orn, self._joint_axes[key])
+
+    def link_poses(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        """Every link's frame in the world now: name -> (position (3,), orientation xyzw (4,)),
+        base_link first (the URDF's link frames: the visuals of rover_model.link_visuals sit in
+        them)."""
+        c, body = self._client, self._body
+        pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=c)
+        out = {self._base_link: (np.array(pos), np.array(orn))}
+        names = list(self._link_index)
+        states = pb.getLinkStates(body, [self._link_index[n] for n in names],
+                                  computeForwardKinematics=1, physicsClientId=c)
+        for name, st in zip(names, states, strict=True):
+            out[name] = (np.array(st[4]), np.array(st[5]))
+        return out
 
     @property
     def wheel_contacts(self) -> list:

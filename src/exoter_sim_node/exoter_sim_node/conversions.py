@@ -26,6 +26,8 @@ from sensor_msgs.msg import Imu, JointState
 
 from exoter_core.sensors.readings import SensorReadings
 from exoter_core.sim import CommandError, SimState
+from exoter_core.slip_truth import SlipTruth
+from exoter_msgs.msg import SlipTruth as SlipTruthMsg
 from exoter_ros_common.stamps import seconds_to_ns, to_stamp  # noqa: F401 (re-exported)
 from exoter_ros_common.stamps import stamp_ns as stamp_to_ns  # noqa: F401 (re-exported)
 
@@ -146,3 +148,13 @@ def velocity_targets(msg: JointState) -> dict[str, float]:
             raise CommandError(f"non-finite velocity {value} for joint '{name}'")
         targets[name] = float(value)
     return targets
+
+
+def slip_truth_msg(truth: SlipTruth) -> SlipTruthMsg:
+    """``ground_truth/slip`` (:mod:`exoter_core.slip_truth`)."""
+    msg = SlipTruthMsg(terrain_id=truth.terrain_id, slope_deg=truth.slope_deg,
+                       body_speed_mps=truth.body_speed_mps,
+                       wheel_speed_mps=truth.wheel_speed_mps, legs_walking=truth.legs_walking,
+                       sigma=float(truth.sigma), sigma_steady=float(truth.sigma_steady))
+    msg.header.stamp = to_stamp(truth.t)
+    return msg

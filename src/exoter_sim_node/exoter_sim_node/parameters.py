@@ -74,6 +74,13 @@ PARAMETERS: dict[str, tuple[Any, int, str, tuple[float, float] | None]] = {
         "'' = the config's (config/rover.yaml motors.drive_model)",
         None,
     ),
+    "marker_rate_hz": (
+        10.0,
+        DOUBLE,
+        "rate of ground_truth/rover_markers (the links at their poses, for viewers), Hz of "
+        "simulated time; at most publish_rate_hz; 0 = none",
+        (0.0, 1000.0),
+    ),
     "gui": (False, BOOL, "open the pybullet GUI (needs a display)", None),
     "config_dir": (
         "",
@@ -97,6 +104,7 @@ class SimNodeSettings:
     sensor_profile: str
     sensor_faults_file: str
     drive_model: str
+    marker_rate_hz: float
     gui: bool
     config_dir: str
 
@@ -109,7 +117,17 @@ class SimNodeSettings:
         """One publish (control) period, a whole number of physics steps."""
         return self.steps_per_period / self.physics_rate_hz
 
+    @property
+    def marker_every(self) -> int:
+        """Control periods between two ground_truth/rover_markers (0: none)."""
+        if self.marker_rate_hz <= 0.0:
+            return 0
+        return max(1, int(round(self.publish_rate_hz / self.marker_rate_hz)))
+
     def validate(self) -> None:
+        if self.marker_rate_hz > self.publish_rate_hz:
+            raise ConfigError(f"marker_rate_hz ({self.marker_rate_hz}) must be at most "
+                              f"publish_rate_hz ({self.publish_rate_hz})")
         ratio = self.physics_rate_hz / self.publish_rate_hz
         if ratio < 1.0 - 1e-9 or abs(ratio - round(ratio)) > 1e-6:
             raise ConfigError(

@@ -20,6 +20,16 @@ Ground truth, for evaluation only (no onboard node reads it):
   ground_truth/odom            nav_msgs/Odometry  the exact pose, odom -> base_link, twist
                                                   in base_link
   ground_truth/motor_currents  exoter_msgs/MotorCurrents  the true currents and charge
+  ground_truth/slip            exoter_msgs/SlipTruth  the true slip (Eq. 1 with the true
+                                                  speed; the BLM table's steady slip) and
+                                                  the terrain and slope under base_link
+For viewers (RViz, Foxglove, `exoter render`):
+  robot_description            std_msgs/String    the URDF (exoter_core.rover_model, the
+                                                  description variant), transient local
+  ground_truth/rover_markers   visualization_msgs/MarkerArray  the links at their simulated
+                                                  poses in odom, every marker_rate_hz
+  ground_truth/course_markers  visualization_msgs/MarkerArray  the ground's slabs coloured
+                                                  by terrain, and labels; transient local
 And:
   /clock           rosgraph_msgs/Clock        simulation time (remap it into a namespace)
 Subscribes:
@@ -54,23 +64,30 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState
+from std_msgs.msg import String
+from visualization_msgs.msg import MarkerArray
 
+from exoter_core.blm_table import BlmTable, blm_table_path, load_blm_table
 from exoter_core.config import ConfigError, load_project_config, with_drive_model
-from exoter_core.course import load_course
+from exoter_core.course import Course, load_course
+from exoter_core.rover_model import build_urdf, link_visuals
+from exoter_core.scene import course_shapes, rover_shapes
 from exoter_core.sensors.faults import load_sensor_faults
 from exoter_core.sensors.profile import load_sensor_profile
 from exoter_core.sensors.readings import SensorReadings
 from exoter_core.sensors.suite import SensorSuite
 from exoter_core.sim import CommandError, ExoterSim, SimSettings, SimState, SimulationDiverged
-from exoter_msgs.msg import MotorCurrents
+from exoter_core.slip_truth import slip_truth
+from exoter_msgs.msg import MotorCurrents, SlipTruth
 from exoter_ros_common import topics
+from exoter_ros_common.conversions.markers import shapes_msg
 from exoter_ros_common.conversions.motor_currents import (
     motor_currents_msg,
     sensed_motor_currents_msg,
 )
 from exoter_ros_common.conversions.visual_odometry import visual_odometry_msg
 from exoter_ros_common.node_main import run_node
-from exoter_ros_common.qos import reliable
+from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_sim_node import conversions
 from exoter_sim_node.parameters import SimNodeSettings, declare_and_read
 
@@ -93,7 +110,8 @@ class SimNode(Node):
         project = load_project_config(s.config_dir or None)
         if s.drive_model:
             project = with_drive_model(project, s.drive_model)
-        ground = load_course(s.course, project).ground() if s.course else None
+        course: Course | None = load_course(s.course, project) if s.course else None
+        ground = course.ground() if course else None
         self.sim = ExoterSim(
             project,
             terrain_id=s.terrain,
@@ -102,11 +120,15 @@ class SimNode(Node):
             ground=ground,
         )
         self._period = s.control_period_s
+        self._ticks = 0
+        self._visuals = link_visuals(project.rover)
+        self._table = self._steady_slip_table(s.config_dir)
         profile = load_sensor_profile(s.config_dir or None, s.sensor_profile)
         faults = load_sensor_faults(s.sensor_faults_file) if s.sensor_faults_file else ()
         self.sensors = SensorSuite.for_sim(self.sim, profile, self._period, s.seed,
                                            faults=faults)
         self._state: SimState = self.sim.state()
+        self._link_poses = self.sim.link_poses()
         self._readings: SensorReadings = self.sensors.read(self._state)
         self._tick_ns: int | None = None  # lockstep: stamp of the command that releases t
         self._commands_name = self.resolve_topic_name(topics.JOINT_COMMANDS)  # for the log
@@ -119,7 +141,20 @@ class SimNode(Node):
                                                      STATE_QOS)
         self._truth_current_pub = self.create_publisher(
             MotorCurrents, topics.GROUND_TRUTH_MOTOR_CURRENTS, STATE_QOS)
+        self._truth_slip_pub = self.create_publisher(SlipTruth, topics.GROUND_TRUTH_SLIP,
+                                                     STATE_QOS)
         self._clock_pub = self.create_publisher(Clock, topics.CLOCK, CLOCK_QOS)
+        # for viewers: the description and the ground once (latched), the links' poses
+        self._description_pub = self.create_publisher(String, topics.ROBOT_DESCRIPTION,
+                                                      LATCHED_QOS)
+        self._description_pub.publish(String(data=build_urdf(project.rover, description=True)))
+        self._course_markers_pub = self.create_publisher(
+            MarkerArray, topics.GROUND_TRUTH_COURSE_MARKERS, LATCHED_QOS)
+        self._course_markers_pub.publish(
+            shapes_msg(course_shapes(course, self.sim.ground), "terrain", 0.0))
+        self._rover_markers_pub = (
+            self.create_publisher(MarkerArray, topics.GROUND_TRUTH_ROVER_MARKERS, STATE_QOS)
+            if s.marker_every else None)
         self.create_subscription(JointState, topics.JOINT_COMMANDS, self._on_command,
                                  COMMAND_QOS)
         self.get_logger().info(
@@ -128,6 +163,15 @@ class SimNode(Node):
             f"lockstep {s.lockstep}, {len(self.sim.joint_names)} joints; sensors: profile "
             f"{profile.name!r}, {len(faults)} fault(s), seed {s.seed}"
         )
+
+    def _steady_slip_table(self, config_dir: str) -> BlmTable | None:
+        """The BLM table for ground_truth/slip's sigma_steady (None, with a warning, if it
+        cannot be read: sigma_steady is then NaN)."""
+        try:
+            return load_blm_table(blm_table_path("", config_dir))
+        except ConfigError as exc:
+            self.get_logger().warning(f"ground_truth/slip without sigma_steady: {exc}")
+            return None
 
     # -- commands -------------------------------------------------------------------------
     def _on_command(self, msg: JointState) -> None:
@@ -160,10 +204,19 @@ class SimNode(Node):
         self._current_pub.publish(sensed_motor_currents_msg(rd))
         self._truth_odom_pub.publish(conversions.odometry_msg(st))
         self._truth_current_pub.publish(motor_currents_msg(st))
+        j = self.sim.joints
+        self._truth_slip_pub.publish(conversions.slip_truth_msg(slip_truth(
+            st, self.sim.ground, j.wheels, j.walking, self.sim.rover.wheel_radius,
+            self._table)))
+        if self._rover_markers_pub is not None and self._ticks % self.settings.marker_every == 0:
+            self._rover_markers_pub.publish(
+                shapes_msg(rover_shapes(self._visuals, self._link_poses), "rover", st.t))
 
     def _step(self) -> None:
         self.sim.advance(self._period)
+        self._ticks += 1
         self._state = self.sim.state()
+        self._link_poses = self.sim.link_poses()
         self._readings = self.sensors.read(self._state)
         self._publish_state()
 

@@ -1,1 +1,2 @@
-"""ExoTeR visualisation: markers of the path by mode, the Foxglove live bridge, and the video renderer of a recorded run."""
+"""ExoTeR visualisation: the path by mode as markers, the Foxglove live bridge, and the
+video renderer of a recorded run."""

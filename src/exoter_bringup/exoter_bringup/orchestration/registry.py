@@ -31,6 +31,7 @@ PLANNER_NODE = topics.PLANNER_NODE
 SLIP_ESTIMATOR_NODE = topics.SLIP_ESTIMATOR_NODE
 MODE_SELECTOR_NODE = topics.MODE_SELECTOR_NODE
 PATH_FOLLOWER_NODE = topics.PATH_FOLLOWER_NODE
+PATH_MARKER_NODE = "exoter_path_marker"
 BUILTIN_PARAMETERS: dict[str, ParamValue] = {"use_sim_time": False}
 
 
@@ -98,6 +99,14 @@ NODES: dict[str, NodeSpec] = {
             up_topics=_root(topics.CMD_VEL),
             defaults={"use_sim_time": True},
             matches=_root(topics.IMU, topics.VISUAL_ODOMETRY),
+        ),
+        # a viewer's listener (the true path by mode, for Foxglove, RViz and the videos): up
+        # before the sim, so its path starts at t = 0
+        NodeSpec(
+            PATH_MARKER_NODE, "exoter_viz", "exoter_path_marker", "exoter_path_marker.yaml",
+            up_topics=_root(topics.GROUND_TRUTH_PATH_MARKERS),
+            defaults={"use_sim_time": True},
+            matches=_root(topics.GROUND_TRUTH_ODOM, topics.PLANNER_ACTIVE_MODE),
         ),
         NodeSpec(
             PLANNER_NODE, "exoter_planner", "exoter_planner", "exoter_planner.yaml",

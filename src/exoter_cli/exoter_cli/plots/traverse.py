@@ -21,12 +21,12 @@ import numpy as np  # noqa: E402
 
 from exoter_core.blm_table import BlmTable  # noqa: E402
 from exoter_core.course import Course  # noqa: E402
+from exoter_core.palette import MODE_COLOURS, MODE_SHORT, TERRAIN_COLOURS  # noqa: E402
 from exoter_core.slip_pipeline import SOURCE_MODES  # noqa: E402
 
-MODE_STYLE = {"normal_driving": ("ND", "tab:orange"), "wheel_walking": ("WW", "tab:blue"),
-              "stop": ("stop", "tab:red")}
-TERRAIN_SHADES = {1: "#eeeeee", 2: "#e3dccf", 3: "#d9ccb0", 4: "#cfbb91", 5: "#c4aa73",
-                  6: "#b99955"}
+# the shared palette (exoter_core.palette): the same colours as the markers and the videos
+MODE_STYLE = {mode: (MODE_SHORT[mode], colour) for mode, colour in MODE_COLOURS.items()}
+TERRAIN_SHADES = TERRAIN_COLOURS
 
 
 @dataclass
@@ -69,14 +69,8 @@ def trace_of_traverse(label: str, run) -> TraverseTrace:  # noqa: ANN001 - Trave
 
 def true_slip(course: Course, table: BlmTable, x: np.ndarray) -> np.ndarray:
     """The campaign's steady ND slip of the segment under each ``x`` (see the module doc)."""
-    out = np.full(len(x), np.nan)
-    for k, xi in enumerate(x):
-        seg = course.segments[course.segment_at(float(xi))]
-        if seg.terrain_id in table.terrain_ids and table.slopes_deg[0] <= seg.slope_deg \
-                <= table.slopes_deg[-1]:
-            i = table.terrain_ids.index(seg.terrain_id)
-            out[k] = np.interp(seg.slope_deg, table.slopes_deg, table.nd_slip[i])
-    return out
+    segments = [course.segments[course.segment_at(float(xi))] for xi in x]
+    return np.array([table.steady_nd_slip(s.terrain_id, s.slope_deg) for s in segments])
 
 
 def _shade_segments(ax, course: Course) -> None:  # noqa: ANN001
