@@ -10,7 +10,9 @@
 #                          exoter_slip_estimator, exoter_mode_selector (needs the planner and
 #                          the estimator; it commands /locomotion_mode, so no mode events),
 #                          exoter_path_follower (needs the planner; it commands /cmd_vel, so
-#                          no speed events; it follows the sim's course unless given one);
+#                          no speed events; it follows the sim's course unless given one),
+#                          exoter_path_marker (for viewers: the true path by the planner's
+#                          mode as markers, ground_truth/path_markers);
 #                          a node takes the parameters of its file config/<node>.yaml (plus
 #                          use_sim_time), each of the type given there. The run adds
 #                          lockstep: true and real_time_factor: 0.0 to the sim and
@@ -60,3 +62,5 @@ nodes:
     stale_after_s: 0.5
     request_interval_s: 0.5
   exoter_path_follower: {}
+  # for viewers (Foxglove, RViz, exoter render): the true path coloured by the active mode
+  exoter_path_marker: {}
