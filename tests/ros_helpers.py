@@ -5,12 +5,16 @@ The process launcher is the product's (:mod:`exoter_bringup.processes`, re-expor
 :func:`ros_args`, :func:`format_param_value`, :func:`executable_path`. Test-specific here:
 
 * :class:`TestNode` is a test-side rclpy node in its own context on a given domain (the
-  product's graph client).
+  product's graph client);
+* :func:`bag_typestore`: a `rosbags` type store that decodes a bag from the ``ros2msg``
+  schemas the bag itself carries (as Foxglove and ``ros2 bag`` read our own types).
 """
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
+from typing import Any
 
 from exoter_bringup.processes import (
     NodeProcess,
@@ -31,6 +35,7 @@ __all__ = [
     "NodeProcess",
     "ParamValue",
     "TestNode",
+    "bag_typestore",
     "executable_path",
     "format_param_value",
     "lease_domain_id",
@@ -49,3 +54,23 @@ class TestNode(GraphClient):
 
     def __init__(self, name: str, domain_id: int) -> None:
         super().__init__(name, domain_id)
+
+
+def bag_typestore(reader: Any) -> Any:
+    """A Jazzy type store plus the types of ``reader``'s (a rosbags ``Reader``) connections
+    that it lacks (our own exoter_msgs), parsed from the bag's schemas."""
+    from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+
+    typestore = get_typestore(Stores.ROS2_JAZZY)
+    for c in reader.connections:
+        if c.msgtype not in typestore.fielddefs:
+            # the ros2msg schema: the type, then each dependency after a "=====" line and
+            # "MSG: pkg/Name"
+            main, *deps = re.split(r"\n=+\n", c.msgdef.data)
+            types = get_types_from_msg(main, c.msgtype)
+            for dep in deps:
+                head, _, text = dep.partition("\n")
+                pkg, name = head.removeprefix("MSG: ").strip().split("/")
+                types.update(get_types_from_msg(text, f"{pkg}/msg/{name}"))
+            typestore.register(types)
+    return typestore

@@ -19,6 +19,7 @@ import yaml
 
 from exoter_bringup.orchestration import RunResult, load_scenario, run_scenario
 from exoter_bringup.processes import executable_path
+from ros_helpers import bag_typestore
 
 pytestmark = pytest.mark.graph
 
@@ -41,22 +42,10 @@ def _check_bag(bag: Path, topics: set[str]) -> dict[str, set[int]]:
     """The bag opens with the independent `rosbags` reader and holds ``topics``; the header
     stamps (ns) of those of them that have a header."""
     from rosbags.rosbag2 import Reader
-    from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
-    typestore = get_typestore(Stores.ROS2_JAZZY)
     stamps: dict[str, set[int]] = {}
     with Reader(bag) as reader:
-        for c in reader.connections:  # our own types (exoter_msgs): from the bag's schemas
-            if c.msgtype not in typestore.fielddefs:
-                # the ros2msg schema: the type, then each dependency after a "=====" line
-                # and "MSG: pkg/Name"
-                main, *deps = re.split(r"\n=+\n", c.msgdef.data)
-                types = get_types_from_msg(main, c.msgtype)
-                for dep in deps:
-                    head, _, text = dep.partition("\n")
-                    pkg, name = head.removeprefix("MSG: ").strip().split("/")
-                    types.update(get_types_from_msg(text, f"{pkg}/msg/{name}"))
-                typestore.register(types)
+        typestore = bag_typestore(reader)
         counts = {c.topic: 0 for c in reader.connections}
         for conn, _t, raw in reader.messages():
             counts[conn.topic] += 1
