@@ -41,7 +41,7 @@ def installed(package: str, monkeypatch: pytest.MonkeyPatch) -> dict[str, Path]:
 
 def test_registry_parameter_files_are_named_after_their_package() -> None:
     assert NODE_PACKAGES == ["exoter_mode_selector", "exoter_planner", "exoter_sim_node",
-                             "exoter_slip_estimator"]
+                             "exoter_slip_estimator", "exoter_viz"]
     for spec in NODES.values():  # named after the node's executable (its package's own)
         assert spec.params_file == f"{spec.executable}.yaml"
         assert (CONFIG / spec.params_file).is_file()
@@ -73,11 +73,13 @@ def test_core_installs_the_project_data_but_no_parameter_file(
 
 @pytest.mark.skipif(not INSTALL.is_dir(), reason="no colcon workspace ros_ws/install: run "
                     "'make setup' to check what colcon installs")
-@pytest.mark.parametrize("package", NODE_PACKAGES)
-def test_colcon_installed_the_parameter_file(package: str) -> None:
-    installed_file = INSTALL / package / "share" / package / "config" / f"{package}.yaml"
+@pytest.mark.parametrize("name", sorted(NODES))
+def test_colcon_installed_the_parameter_file(name: str) -> None:
+    spec = NODES[name]
+    installed_file = (INSTALL / spec.package / "share" / spec.package / "config"
+                      / f"{spec.executable}.yaml")
     assert installed_file.is_file(), f"{installed_file} missing: run 'make setup'"
-    assert installed_file.read_text() == (CONFIG / f"{package}.yaml").read_text()
+    assert installed_file.read_text() == (CONFIG / f"{spec.executable}.yaml").read_text()
     assert (INSTALL / "exoter_core" / "share" / "exoter_core" / "config" / "rover.yaml").is_file()
 
 

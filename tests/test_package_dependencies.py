@@ -66,6 +66,7 @@ ROSDEP_KEYS: dict[str, str] = {
     "zstandard": "python3-zstandard",
     "lz4": "python3-lz4",
     "pytest": "python3-pytest",
+    "PIL": "python3-pil",  # Pillow: the overlay of exoter render's frames
 }
 # Third-party modules with no rosdep key: from PyPI (requirements.txt). The package.xml must
 # name the module in a comment, so a ROS user knows to pip-install it.
@@ -73,6 +74,8 @@ PIP_ONLY: dict[str, str] = {
     "mcap": "mcap",  # the MCAP record layer of the bag format
     "distributed": "distributed",  # dask's scheduler client (exoter campaign --scheduler)
     "dask": "dask",
+    "foxglove": "foxglove-sdk",  # the WebSocket server of exoter_foxglove_bridge
+    "imageio_ffmpeg": "imageio-ffmpeg",  # the MP4 encoder of exoter render (its own ffmpeg)
 }
 
 # Known node-to-node imports, (importing package, imported module) -> why it is tolerated.

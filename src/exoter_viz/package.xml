@@ -19,6 +19,13 @@
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-pybullet</exec_depend>
+  <exec_depend>python3-pil</exec_depend>
+  <!-- foxglove-sdk: from PyPI (requirements.txt), the WebSocket server of
+       exoter_foxglove_bridge (no rosdep key) -->
+  <!-- imageio-ffmpeg: from PyPI (requirements.txt), the MP4 encoder of exoter render, with
+       its own static ffmpeg binary (no rosdep key) -->
 
   <test_depend>python3-pytest</test_depend>
 

@@ -1,9 +1,11 @@
 """The whole graph, as `exoter run` starts it (registry.NODES and registry.RECORDER): the
 simulation, the planner, the slip estimator, the mode selector, the path follower (on the
-sim's course) when ``follow_path`` is true, and the recorder when ``record`` is true.
+sim's course) when ``follow_path`` is true, the path marker (the true path by mode, for
+viewers) when ``markers`` is true, the Foxglove bridge (ws://127.0.0.1:8765) when ``foxglove``
+is true, and the recorder when ``record`` is true.
 
     ros2 launch exoter_bringup traverse.launch.py [course:=demo] [sensor_profile:=ideal]
-        [drive_model:=paper_eq8] [follow_path:=false]
+        [drive_model:=paper_eq8] [follow_path:=false] [markers:=false] [foxglove:=true]
         [namespace:=rover1]
         [use_sim_time:=true] [record:=true] [bag_dir:=out/bags/run1]
 
@@ -43,6 +45,10 @@ def generate_launch_description():
                                   "exoter_planner.yaml")
     follower_params = os.path.join(get_package_share_directory("exoter_planner"), "config",
                                    "exoter_path_follower.yaml")
+    marker_params = os.path.join(get_package_share_directory("exoter_viz"), "config",
+                                 "exoter_path_marker.yaml")
+    bridge_params = os.path.join(get_package_share_directory("exoter_viz"), "config",
+                                 "exoter_foxglove_bridge.yaml")
     # in the runner's start order: the recorder, the listeners, the sim, the planner
     return LaunchDescription([
         DeclareLaunchArgument("course", default_value="demo",
@@ -62,6 +68,12 @@ def generate_launch_description():
         DeclareLaunchArgument("follow_path", default_value="true",
                               description="also start the path follower on the course "
                                           "(exoter_path_follower: it commands /cmd_vel)"),
+        DeclareLaunchArgument("markers", default_value="true",
+                              description="also start the path marker (exoter_path_marker: "
+                                          "the true path by mode, for viewers)"),
+        DeclareLaunchArgument("foxglove", default_value="false",
+                              description="also start the Foxglove bridge "
+                                          "(exoter_foxglove_bridge, ws://127.0.0.1:8765)"),
         DeclareLaunchArgument("record", default_value="false",
                               description="also start the recorder (exoter_bag)"),
         DeclareLaunchArgument("bag_dir", default_value="",
@@ -98,6 +110,21 @@ def generate_launch_description():
                 "use_sim_time": use_sim_time,
                 "course": ParameterValue(LaunchConfiguration("course"), value_type=str),
             }],
+            remappings=clock_in_namespace,
+        ),
+        Node(
+            package="exoter_viz", executable="exoter_path_marker", name="exoter_path_marker",
+            namespace=namespace, output="screen",
+            condition=IfCondition(LaunchConfiguration("markers")),
+            parameters=[marker_params, {"use_sim_time": use_sim_time}],
+            remappings=clock_in_namespace,
+        ),
+        Node(
+            package="exoter_viz", executable="exoter_foxglove_bridge",
+            name="exoter_foxglove_bridge",
+            namespace=namespace, output="screen",
+            condition=IfCondition(LaunchConfiguration("foxglove")),
+            parameters=[bridge_params, {"use_sim_time": use_sim_time}],
             remappings=clock_in_namespace,
         ),
         Node(
