@@ -18,9 +18,9 @@ from typing import Any
 
 import pytest
 import yaml
+from ros_helpers import REPO_ROOT, bag_typestore
 
 from exoter_bringup.orchestration import load_scenario, run_scenario
-from ros_helpers import REPO_ROOT, bag_typestore
 
 pytestmark = pytest.mark.graph
 

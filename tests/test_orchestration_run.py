@@ -16,10 +16,10 @@ from typing import Any
 
 import pytest
 import yaml
+from ros_helpers import bag_typestore
 
 from exoter_bringup.orchestration import RunResult, load_scenario, run_scenario
 from exoter_bringup.processes import executable_path
-from ros_helpers import bag_typestore
 
 pytestmark = pytest.mark.graph
 

@@ -223,9 +223,11 @@ def test_bad_commands_are_rejected_and_node_keeps_running(start_sim, client: Sim
         ({"config_dir": "/nonexistent"}, r"error: config folder not found: /nonexistent"),
         ({"sensor_profile": "perfect"}, r"error: .*sensors.yaml.*perfect"),
         ({"sensor_faults_file": "/nonexistent/faults.yaml"}, r"error: .*faults.yaml"),
+        ({"marker_rate_hz": 100.0}, r"error: marker_rate_hz \(100.0\) must be at most "
+                                    r"publish_rate_hz \(50.0\)"),
     ],
     ids=["unknown-terrain", "slope-out-of-range", "terrain-not-int", "rates", "config-dir",
-         "sensor-profile", "faults-file"],
+         "sensor-profile", "faults-file", "marker-rate"],
 )
 def test_bad_parameter_exits_nonzero_with_one_line(start_sim, params, message) -> None:
     sim = start_sim(params)
@@ -263,3 +265,58 @@ def test_physics_blowup_is_logged_and_exits_nonzero(
     assert rc == 1
     assert "physics diverged: body speed 9.99 m/s" in err
     assert "Traceback" not in err
+
+
+def test_viewer_topics_latched_description_and_course_markers_at_the_rate(
+        start_sim, client: SimClient, ros_domain_id: int) -> None:
+    """/robot_description and the course markers are latched: a subscriber that joins after
+    the sim has run gets them; the rover markers come every 5th tick (10 Hz of 50), at the
+    simulated poses; ground_truth/slip every tick."""
+    from rclpy.qos import DurabilityPolicy
+    from std_msgs.msg import String
+    from visualization_msgs.msg import MarkerArray
+
+    from exoter_msgs.msg import SlipTruth
+
+    start_sim({**LOCKSTEP, "terrain": 4, "slope_deg": 3.0})
+    rover: list[MarkerArray] = []
+    truth: list[SlipTruth] = []
+    n = client.node.node
+    n.create_subscription(MarkerArray, "/ground_truth/rover_markers", rover.append, RELIABLE_10)
+    n.create_subscription(SlipTruth, "/ground_truth/slip", truth.append, RELIABLE_10)
+    client.node.spin_until(lambda: client.joint_states and rover and truth, 20.0,
+                           "the first state, rover markers and true slip")
+    _drive(client, 30 * PERIOD_NS)
+    client.node.spin_until(
+        lambda: ns(truth[-1].header.stamp) >= 30 * PERIOD_NS
+        and ns(rover[-1].markers[0].header.stamp) >= 30 * PERIOD_NS,
+        10.0, "the true slip and the rover markers of the last tick")
+    stamps = sorted({ns(m.markers[0].header.stamp) for m in rover})
+    assert stamps == [k * 5 * PERIOD_NS for k in range(7)]  # 0, 0.1, ... 0.6 s
+    last = next(m for m in rover if ns(m.markers[0].header.stamp) == stamps[-1])
+    chassis = last.markers[0]
+    pose = client.odom[stamps[-1]].pose.pose.position
+    assert chassis.header.frame_id == "odom" and chassis.type == chassis.CUBE
+    assert (chassis.pose.position.x, chassis.pose.position.y, chassis.pose.position.z) == \
+        pytest.approx((pose.x, pose.y, pose.z), abs=1e-9)
+    # the chassis, 3 bogies, and per leg the leg, the steering link and the wheel
+    assert len(last.markers) == len({m.id for m in last.markers}) == 1 + 3 + 6 * 3
+    assert {ns(t.header.stamp) for t in truth} >= {k * PERIOD_NS for k in range(31)}
+    assert {(t.terrain_id, t.slope_deg) for t in truth} == {(4, 3.0)}
+
+    latched = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
+                         reliability=ReliabilityPolicy.RELIABLE,
+                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
+    with TestNode("late_viewer", ros_domain_id) as late:
+        description: list[String] = []
+        course: list[MarkerArray] = []
+        late.node.create_subscription(String, "/robot_description", description.append, latched)
+        late.node.create_subscription(MarkerArray, "/ground_truth/course_markers", course.append,
+                                      latched)
+        late.spin_until(lambda: description and course, 20.0, "the latched description and "
+                        "course markers")
+    assert description[0].data.startswith("<?xml") and "fl_rcm_joint" in description[0].data
+    slab = course[0].markers[0]
+    assert slab.ns == "terrain" and slab.type == slab.CUBE and slab.header.frame_id == "odom"
+    # the ground rises at 3 deg: the slab is pitched by -3 deg about y (REP-103)
+    assert 2.0 * math.asin(slab.pose.orientation.y) == pytest.approx(-math.radians(3.0))

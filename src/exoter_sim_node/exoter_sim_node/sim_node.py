@@ -128,7 +128,6 @@ class SimNode(Node):
         self.sensors = SensorSuite.for_sim(self.sim, profile, self._period, s.seed,
                                            faults=faults)
         self._state: SimState = self.sim.state()
-        self._link_poses = self.sim.link_poses()
         self._readings: SensorReadings = self.sensors.read(self._state)
         self._tick_ns: int | None = None  # lockstep: stamp of the command that releases t
         self._commands_name = self.resolve_topic_name(topics.JOINT_COMMANDS)  # for the log
@@ -210,13 +209,12 @@ class SimNode(Node):
             self._table)))
         if self._rover_markers_pub is not None and self._ticks % self.settings.marker_every == 0:
             self._rover_markers_pub.publish(
-                shapes_msg(rover_shapes(self._visuals, self._link_poses), "rover", st.t))
+                shapes_msg(rover_shapes(self._visuals, self.sim.link_poses()), "rover", st.t))
 
     def _step(self) -> None:
         self.sim.advance(self._period)
         self._ticks += 1
         self._state = self.sim.state()
-        self._link_poses = self.sim.link_poses()
         self._readings = self.sensors.read(self._state)
         self._publish_state()
 

@@ -37,7 +37,6 @@ from typing import Any
 
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.subscription import Subscription
 
 from exoter_bag.info import TIME_SOURCE_KEY
@@ -46,7 +45,15 @@ from exoter_bag.storage.errors import BagError
 from exoter_bag.storage.logclock import LogClock, clock_ns_from_cdr
 from exoter_bag.storage.writer import BagWriter
 from exoter_bag.transport.recorder_settings import RecorderSettings, SettingsError, declare_and_read
-from exoter_bag.transport.ros_io import CLOCK_TOPIC, is_hidden, message_class, received_ns, take_raw
+from exoter_bag.transport.ros_io import (
+    CLOCK_TOPIC,
+    is_hidden,
+    message_class,
+    offered_profiles,
+    received_ns,
+    request_qos,
+    take_raw,
+)
 from exoter_ros_common.node_main import StopSignals, run_node
 
 NODE_NAME = "exoter_recorder"
@@ -124,8 +131,7 @@ class RecorderNode(Node):
             rec.matched = matched
 
     def _offers(self, rec: _Recorded, publishers: list[Any]) -> list[dict[str, Any]]:
-        return [qos_mod.from_rclpy(p.qos_profile) for p in publishers
-                if p.topic_type == rec.type_name]
+        return offered_profiles(publishers, rec.type_name)
 
     def _subscribe(self, topic: str, types: list[str], publishers: list[Any]) -> None:
         log = self.get_logger()
@@ -167,11 +173,7 @@ class RecorderNode(Node):
 
     def _create_subscription(self, topic: str, rec: _Recorded) -> None:
         reliable, transient = rec.request
-        qos = QoSProfile(
-            history=HistoryPolicy.KEEP_LAST, depth=self.settings.queue_depth,
-            reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
-            durability=(DurabilityPolicy.TRANSIENT_LOCAL if transient
-                        else DurabilityPolicy.VOLATILE))
+        qos = request_qos(reliable, transient, self.settings.queue_depth)
         rec.sub = self.create_subscription(rec.msg_type, topic, self._callback(topic), qos,
                                            raw=True)
         when = "" if rec.offers_known else ", before any publisher"

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import importlib
 import time
+from collections.abc import Iterable
 from typing import TYPE_CHECKING, Any
 
 from exoter_bag.storage import qos as qos_mod
@@ -35,6 +36,24 @@ def take_raw(sub: Subscription) -> tuple[bytes, dict[str, Any]] | None:
 def received_ns(info: dict[str, Any]) -> int:
     """The DDS reception time of a message (wall ns), or now if the rmw gives none."""
     return int(info.get("received_timestamp") or 0) or time.time_ns()
+
+
+def offered_profiles(publishers: Iterable[Any], type_name: str) -> list[qos_mod.Profile]:
+    """The QoS profiles offered by those of ``publishers`` (rclpy endpoint infos, from
+    ``get_publishers_info_by_topic``) that publish ``type_name``."""
+    return [qos_mod.from_rclpy(p.qos_profile) for p in publishers if p.topic_type == type_name]
+
+
+def request_qos(reliable: bool, transient_local: bool, depth: int) -> Any:
+    """The rclpy QoSProfile (KEEP_LAST ``depth``) of a subscription request, e.g. the
+    (reliable, transient local) that storage.qos.request_for_offers adapts to the offers."""
+    from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST, depth=depth,
+        reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+        durability=(DurabilityPolicy.TRANSIENT_LOCAL if transient_local
+                    else DurabilityPolicy.VOLATILE))
 
 
 def qos_to_rclpy(profile: qos_mod.Profile | None, depth: int) -> Any:

@@ -32,6 +32,7 @@ SLIP_ESTIMATOR_NODE = topics.SLIP_ESTIMATOR_NODE
 MODE_SELECTOR_NODE = topics.MODE_SELECTOR_NODE
 PATH_FOLLOWER_NODE = topics.PATH_FOLLOWER_NODE
 PATH_MARKER_NODE = "exoter_path_marker"
+FOXGLOVE_BRIDGE_NODE = "exoter_foxglove_bridge"
 BUILTIN_PARAMETERS: dict[str, ParamValue] = {"use_sim_time": False}
 
 
@@ -107,6 +108,13 @@ NODES: dict[str, NodeSpec] = {
             up_topics=_root(topics.GROUND_TRUTH_PATH_MARKERS),
             defaults={"use_sim_time": True},
             matches=_root(topics.GROUND_TRUTH_ODOM, topics.PLANNER_ACTIVE_MODE),
+        ),
+        # the graph's topics on a Foxglove WebSocket server (`exoter run --foxglove`): up once
+        # on the graph (a port in use: it exits 2 and the run fails, naming it); it subscribes
+        # to a topic only while a client watches it
+        NodeSpec(
+            FOXGLOVE_BRIDGE_NODE, "exoter_viz", "exoter_foxglove_bridge",
+            "exoter_foxglove_bridge.yaml",
         ),
         NodeSpec(
             PLANNER_NODE, "exoter_planner", "exoter_planner", "exoter_planner.yaml",

@@ -6,11 +6,15 @@ import argparse
 import signal
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 from types import FrameType
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from exoter_cli.args import finite
+
+if TYPE_CHECKING:
+    from exoter_bringup.orchestration import Scenario
 
 DEFAULT_OUT_ROOT = Path("out") / "runs"
 
@@ -33,6 +37,10 @@ def add_commands(sub: Any) -> None:
                    help=f"output folder (default {DEFAULT_OUT_ROOT}/<name>-<date>-<time>)")
     p.add_argument("--domain-id", type=finite(int, 0, 232), default=None,
                    help="ROS_DOMAIN_ID (default: a free one)")
+    p.add_argument("--foxglove", action="store_true",
+                   help="also start exoter_foxglove_bridge: the graph's topics on a Foxglove "
+                   "WebSocket server (default ws://127.0.0.1:8765, "
+                   "config/exoter_foxglove_bridge.yaml) to watch the run in the Foxglove app")
     p.set_defaults(func=cmd_run)
 
 
@@ -40,10 +48,29 @@ def _interrupt_on_sigterm(signum: int, frame: FrameType | None) -> None:
     raise KeyboardInterrupt
 
 
+def with_foxglove_bridge(scenario: Scenario) -> tuple[Scenario, str]:
+    """``scenario`` with exoter_foxglove_bridge among its nodes (its parameters from its
+    file unless the scenario sets them), and the URL it serves on."""
+    from exoter_bringup.orchestration.registry import (
+        FOXGLOVE_BRIDGE_NODE,
+        NODES,
+        known_parameters,
+    )
+
+    nodes = {**scenario.nodes, FOXGLOVE_BRIDGE_NODE: scenario.nodes.get(FOXGLOVE_BRIDGE_NODE, {})}
+    params = {**known_parameters(NODES[FOXGLOVE_BRIDGE_NODE], scenario.config_dir),
+              **nodes[FOXGLOVE_BRIDGE_NODE]}
+    ordered = {name: nodes[name] for name in NODES if name in nodes}  # registry order
+    return replace(scenario, nodes=ordered), f"ws://{params['host']}:{params['port']}"
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     from exoter_bringup.orchestration import load_scenario, run_scenario
 
     scenario = load_scenario(args.scenario)
+    foxglove_url = None
+    if args.foxglove:
+        scenario, foxglove_url = with_foxglove_bridge(scenario)
     out = Path(args.out) if args.out else (
         DEFAULT_OUT_ROOT / f"{scenario.name}-{time.strftime('%Y%m%d-%H%M%S')}")
     stops = [c for c, on in (("course end", scenario.stop_when.course_end),
@@ -55,6 +82,9 @@ def cmd_run(args: argparse.Namespace) -> int:
           f"{', recorded' if scenario.record else ''}"
           f"{'; baselines ' + ', '.join(scenario.baselines) if scenario.baselines else ''}; "
           f"out {out}", flush=True)
+    if foxglove_url:
+        print(f"foxglove: {foxglove_url} (Foxglove app: Open connection > Foxglove WebSocket)",
+              flush=True)
     previous = signal.signal(signal.SIGTERM, _interrupt_on_sigterm)  # stop the nodes cleanly
     try:
         result = run_scenario(scenario, out, args.domain_id,

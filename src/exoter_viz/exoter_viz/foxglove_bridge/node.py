@@ -1,0 +1,170 @@
+"""exoter_foxglove_bridge: the graph's topics live on a Foxglove WebSocket server.
+
+``ros2 run exoter_viz exoter_foxglove_bridge [--ros-args -p port:=8765 -p host:=127.0.0.1]``
+(parameters: parameters.py, config/exoter_foxglove_bridge.yaml), then in the Foxglove app:
+Open connection > Foxglove WebSocket > ``ws://localhost:8765``.
+
+As ROS's foxglove_bridge does:
+
+* Topics: a graph scan every ``scan_period_s`` advertises one channel per topic that has a
+  publisher (its first type if it has several), hidden topics (a name part starting with
+  '_') skipped as the recorder skips them, and unadvertises the topics that lost their
+  publishers. The channels carry the serialized CDR messages with the ``ros2msg`` schema of
+  their type (server.py).
+* Subscriptions: a topic is subscribed (serialized, ``raw=True``) while a client is
+  subscribed to its channel, with the recorder's QoS adaptation to the publishers' offers
+  (exoter_bag: reliable if all of them offer reliable, transient local if all offer it, so a
+  latched message reaches the client), KEEP_LAST ``queue_depth``.
+* Time: a message's log time is its DDS reception time (wall clock, ns).
+* Stop: SIGINT or SIGTERM: the server stops, exit 0. A bad parameter or a port in use: a
+  one-line error and exit 2.
+
+Log lines: ``serving on ws://HOST:PORT``, ``advertised TOPIC [TYPE]``, ``unadvertised
+TOPIC``, ``subscribed TOPIC (reliable, volatile)``, ``unsubscribed TOPIC``.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable
+from typing import Any
+
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+from rclpy.subscription import Subscription
+
+from exoter_bag.storage import qos as qos_mod
+from exoter_bag.transport.ros_io import (
+    is_hidden,
+    message_class,
+    offered_profiles,
+    received_ns,
+    request_qos,
+    take_raw,
+)
+from exoter_ros_common.node_main import run_node
+from exoter_viz.foxglove_bridge.parameters import BridgeSettings, declare_and_read
+from exoter_viz.foxglove_bridge.server import BridgeServer, plan
+
+NODE_NAME = "exoter_foxglove_bridge"
+DRAIN_BATCH = 100  # messages taken from a subscription after its callback, at most
+
+
+class FoxgloveBridgeNode(Node):
+    """See the module docstring."""
+
+    def __init__(self) -> None:
+        super().__init__(NODE_NAME)
+        self.settings: BridgeSettings = declare_and_read(self)
+        self._subs: dict[str, Subscription] = {}
+        self._skipped: set[str] = set()  # topics not bridged (their type is not usable)
+        self._warned: set[str] = set()  # warnings given (each once)
+        self._wake = self.create_guard_condition(self._on_client_changes)
+        s = self.settings
+        self.server = BridgeServer(s.host, s.port, wake=self._wake.trigger)  # may raise
+        # wall time (steady), also with use_sim_time: the scan does not wait for /clock
+        self.create_timer(s.scan_period_s, self.scan,
+                          clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self.get_logger().info(f"serving on {self.server.url}")
+        self.scan()
+
+    # -- graph scan -------------------------------------------------------------------------
+    def graph_topics(self) -> dict[str, str]:
+        """topic -> type of the graph's topics that have a publisher of that type (hidden
+        topics and types not installed here left out)."""
+        found: dict[str, str] = {}
+        for topic, types in self.get_topic_names_and_types():
+            if is_hidden(topic) or topic in self._skipped:
+                continue
+            type_name = types[0]
+            if not any(p.topic_type == type_name
+                       for p in self.get_publishers_info_by_topic(topic)):
+                continue
+            if len(types) > 1:
+                self._warn_once(f"{topic} has several types {types}: bridging {type_name} "
+                                "only")
+            found[topic] = type_name
+        return found
+
+    def _warn_once(self, message: str) -> None:
+        if message not in self._warned:
+            self._warned.add(message)
+            self.get_logger().warning(message)
+
+    def _skip(self, topic: str, message: str) -> None:
+        self._skipped.add(topic)
+        self._warn_once(message)
+
+    def scan(self) -> None:
+        """Advertise the topics that appeared, unadvertise those that went."""
+        new, gone = plan(self.server.advertised(), self.graph_topics())
+        for topic in gone:
+            self._unsubscribe(topic)
+            self.server.unadvertise(topic)
+            self.get_logger().info(f"unadvertised {topic}")
+        for topic, type_name in new:
+            try:
+                message_class(type_name)
+            except (ImportError, AttributeError, ValueError):
+                self._skip(topic, f"not bridging {topic}: its type {type_name} is not "
+                           "installed here")
+                continue
+            if not self.server.advertise(topic, type_name):
+                self._skip(topic, f"not bridging {topic}: no message definition of "
+                           f"{type_name} found")
+                continue
+            self.get_logger().info(f"advertised {topic} [{type_name}]")
+
+    # -- subscriptions ----------------------------------------------------------------------
+    def _on_client_changes(self) -> None:
+        for topic, subscribed in self.server.changes():
+            if subscribed:
+                self._subscribe(topic)
+            else:
+                self._unsubscribe(topic)
+
+    def _subscribe(self, topic: str) -> None:
+        entry = self.server.channel(topic)
+        if entry is None or topic in self._subs:
+            return
+        offers = offered_profiles(self.get_publishers_info_by_topic(topic), entry.type_name)
+        reliable, transient = qos_mod.request_for_offers(offers)
+        if not reliable and any(p["reliability"] == "reliable" for p in offers):
+            self.get_logger().warning(f"{topic}: some publishers are best effort; "
+                                      "subscribing best effort")
+        self.server.set_latched(topic, transient)
+        self._subs[topic] = self.create_subscription(
+            message_class(entry.type_name), topic, self._callback(topic),
+            request_qos(reliable, transient, self.settings.queue_depth), raw=True)
+        self.get_logger().info(f"subscribed {topic} ({qos_mod.describe(reliable, transient)})")
+
+    def _unsubscribe(self, topic: str) -> None:
+        sub = self._subs.pop(topic, None)
+        if sub is not None:
+            self.destroy_subscription(sub)
+            self.get_logger().info(f"unsubscribed {topic}")
+
+    def _callback(self, topic: str) -> Callable[[bytes, dict[str, Any]], None]:
+        def on_message(data: bytes, info: dict[str, Any]) -> None:
+            self.server.log(topic, data, received_ns(info))
+            # what else DDS holds, without a spin per message
+            sub = self._subs.get(topic)
+            for _ in range(DRAIN_BATCH):
+                item = take_raw(sub) if sub is not None else None
+                if item is None:
+                    break
+                self.server.log(topic, item[0], received_ns(item[1]))
+        return on_message
+
+    def close(self) -> None:
+        """Stop the server (run_node calls this before destroying the node)."""
+        self.server.close()
+
+
+def main(args: list[str] | None = None) -> int:
+    """Serve until SIGINT or SIGTERM; 0 on a normal stop, 2 on a bad parameter or port."""
+    return run_node(NODE_NAME, FoxgloveBridgeNode, args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
