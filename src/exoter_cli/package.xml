@@ -4,7 +4,7 @@
   <name>exoter_cli</name>
   <version>0.1.0</version>
   <description>The `exoter` command of the ExoTeR emulator: sim, calibrate, campaigns, traverse,
-    run, info / replay / bag recover, bench, plot (commands/), and the figures (plots/).</description>
+    run, info / replay / bag recover, bench, plot, render (commands/), and the figures (plots/).</description>
   <maintainer email="exoter-emulator@example.com">ExoTeR emulator developers</maintainer>
   <license>Apache-2.0</license>
 
@@ -13,6 +13,8 @@
   <exec_depend>exoter_ros_common</exec_depend>
   <exec_depend>exoter_bag</exec_depend>
   <exec_depend>exoter_bringup</exec_depend>
+  <!-- exoter render: the video renderer of recorded runs -->
+  <exec_depend>exoter_viz</exec_depend>
   <!-- exoter sim over DDS and the benchmarks read the sim node's topics -->
   <!-- the nodes that exoter sim (over DDS), bench graph and the ros transport of campaign modes start -->
   <exec_depend>exoter_sim_node</exec_depend>

@@ -20,6 +20,7 @@ from exoter_cli.commands import (
     calibrate,
     campaign,
     plot,
+    render,
     run,
     sim,
     sweep,
@@ -28,7 +29,8 @@ from exoter_cli.commands import (
 from exoter_core.config import ConfigError
 
 # In the order `exoter --help` lists them.
-COMMAND_MODULES = (sim, calibrate, plot, bench, campaign, audit, run, bag, traverse, sweep)
+COMMAND_MODULES = (sim, calibrate, plot, bench, campaign, audit, run, bag, traverse, sweep,
+                   render)
 
 
 def build_parser() -> argparse.ArgumentParser:
