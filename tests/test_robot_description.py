@@ -26,7 +26,13 @@ from exoter_core.rover_model import (
     rcm_joint,
     walking_joint,
 )
-from exoter_core.scene import SLAB_THICKNESS_M, PathTrace, course_shapes, rover_shapes
+from exoter_core.scene import (
+    SLAB_THICKNESS_M,
+    SLAB_WIDTH_M,
+    PathTrace,
+    course_shapes,
+    rover_shapes,
+)
 from exoter_core.sim import ExoterSim, SimSettings
 from exoter_core.slip_truth import slip_truth
 
@@ -193,3 +199,33 @@ def test_the_true_slip_is_eq1_with_the_true_speed() -> None:
     # steady ND on terrain 4 slips as the table measured it (Table 4's 0.48)
     assert truth.sigma == pytest.approx(truth.sigma_steady, abs=0.1)
     assert truth.sigma_steady == pytest.approx(table.steady_nd_slip(4, 0.0))
+
+
+def test_a_stretch_of_no_length_takes_the_next_mode() -> None:
+    """The path marker hears the first odometry before the planner's first mode: that single
+    point is not drawn as a stretch of its own."""
+    trace = PathTrace(min_spacing_m=0.02)
+    trace.add(0.0, 0.0, 0.2, "unknown")
+    trace.add(0.001, 0.0, 0.2, "normal_driving")
+    trace.add(0.05, 0.0, 0.2, "normal_driving")
+    assert [m for m, _ in trace.stretches()] == ["normal_driving"]
+    # a mode change after a real stretch starts a new one at the same place
+    trace.add(0.051, 0.0, 0.2, "wheel_walking")
+    trace.add(0.1, 0.0, 0.2, "wheel_walking")
+    assert [m for m, _ in trace.stretches()] == ["normal_driving", "wheel_walking"]
+
+
+def test_the_chords_of_a_bend_leave_no_gap() -> None:
+    """Consecutive slabs of an arc overlap at their outer corners."""
+    course = load_course("s_bend", CONFIG)
+    slabs = [s for s in course_shapes(course, course.ground())
+             if s.kind == "box" and s.key.startswith("segment 1/")]
+    assert len(slabs) > 2
+    for a, b in zip(slabs, slabs[1:], strict=False):
+        for side in (-1.0, 1.0):
+            qa, qb = np.array(a.orientation_xyzw), np.array(b.orientation_xyzw)
+            end_a = np.array(a.position) + _rotate(qa, np.array(
+                [a.scale[0] / 2, side * SLAB_WIDTH_M / 2, 0.0]))
+            # a's far corner lies inside b (along b's axis, at or past b's start)
+            local = _rotate(qb * np.array([-1, -1, -1, 1]), end_a - np.array(b.position))
+            assert local[0] >= -b.scale[0] / 2 - 1e-9

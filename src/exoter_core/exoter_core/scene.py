@@ -113,16 +113,23 @@ def course_shapes(course: Course | None, ground: Ground) -> list[Shape]:
     for i, (seg, piece) in enumerate(zip(course.segments, line.pieces, strict=True)):
         length = seg.length + (TAIL_M if i == len(course.segments) - 1 else 0.0)
         n = max(1, math.ceil(length / MAX_CHORD_M)) if piece.turn else 1
+        # consecutive chords of an arc meet at an angle: each is lengthened at both ends by
+        # half the width times tan(half that angle), so their outer corners overlap (no gap)
+        overlap = SLAB_WIDTH_M / 2 * math.tan(abs(piece.turn) / n / 2) if piece.turn else 0.0
+        a = math.radians(seg.slope_deg)
         for k in range(n):
             u0, u1 = length * k / n, length * (k + 1) / n
             xa, ya, _ = line.point(s0 + u0)
             xb, yb, _ = line.point(s0 + u1)
             chord = math.hypot(xb - xa, yb - ya)
             heading = math.atan2(yb - ya, xb - xa)
+            xa -= overlap * math.cos(heading)
+            ya -= overlap * math.sin(heading)
             # path coordinates are horizontal: the slab's own length is longer on a slope
-            a = math.radians(seg.slope_deg)
-            out.append(_slab(f"segment {i}/{k}", xa, ya, heading, chord / math.cos(a),
-                             ground.height_along(s0 + u0), seg.slope_deg, seg.terrain_id))
+            out.append(_slab(f"segment {i}/{k}", xa, ya, heading,
+                             (chord + 2 * overlap) / math.cos(a),
+                             ground.height_along(s0 + u0) - overlap * math.tan(a),
+                             seg.slope_deg, seg.terrain_id))
         xm, ym, _ = line.point(s0 + seg.length / 2)
         out.append(_label(f"label {i}", xm, ym, ground.height_along(s0 + seg.length / 2),
                           seg.terrain_id, seg.slope_deg))
@@ -145,10 +152,16 @@ class PathTrace:
 
     def add(self, x: float, y: float, z: float, mode: str) -> bool:
         """Add a point if it is far enough from the last one or the mode changed; True if
-        added."""
-        if self.points and mode == self.modes[-1]:
-            lx, ly, lz = self.points[-1]
-            if math.dist((x, y, z), (lx, ly, lz)) < self.min_spacing_m:
+        added. A stretch that is still a single point when the mode changes before the rover
+        moved (the path's start before the planner's first mode) takes the new mode instead:
+        a stretch of no length is not drawn."""
+        if self.points:
+            near = math.dist((x, y, z), self.points[-1]) < self.min_spacing_m
+            if mode == self.modes[-1] and near:
+                return False
+            alone = len(self.points) == 1 or self.modes[-2] != self.modes[-1]
+            if mode != self.modes[-1] and near and alone:
+                self.modes[-1] = mode
                 return False
         self.points.append((x, y, z))
         self.modes.append(mode)
