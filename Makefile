@@ -39,7 +39,7 @@ help:
 	@echo "make setup   venv (.venv) + pinned requirements + editable packages + colcon build (ros_ws/)"
 	@echo "make test    ruff check + pytest tests/ (PYTEST_ARGS='-m \"not graph\"' to skip DDS tests)"
 	@echo "make lint    ruff check"
-	@echo "make demo    the closed-loop traverse: mode selector + all nodes over DDS on the demo course, vs fixed ND and WW"
+	@echo "make demo    the closed-loop traverse: mode selector + all nodes over DDS on the demo course, vs fixed ND and WW; demo.mp4"
 	@echo "make bench   exoter bench sim; exoter bench graph (sim + planner over DDS); exoter bench record; campaign modes"
 	@echo "make clean   remove .venv, ros_ws build/install/log"
 
@@ -90,9 +90,14 @@ test: setup
 	$(ROS_ENV) python -m pytest $(PYTEST_ARGS)
 
 # The main job: the closed-loop traverse of the demo course, every node its own process over
-# DDS, recorded; then the same course in fixed ND and fixed WW. Results in out/runs/demo-*/.
+# DDS, recorded; then the same course in fixed ND and fixed WW. Results in out/runs/demo-*/,
+# with the adaptive run's video demo.mp4 (rendered from its bag at twice real time) and a
+# still of it, demo.png. DEMO_OUT (evaluated once) names the run folder.
+DEMO_OUT := out/runs/demo-$(shell date +%Y%m%d-%H%M%S)
 demo: setup
-	$(ROS_ENV) exoter run config/scenarios/demo.yaml
+	$(ROS_ENV) exoter run config/scenarios/demo.yaml --out $(DEMO_OUT)
+	$(ROS_ENV) exoter render $(DEMO_OUT) --out $(DEMO_OUT)/demo.mp4 --speed 2 --fps 15 \
+		--still $(DEMO_OUT)/demo.png
 
 bench: setup
 	$(ROS_ENV) exoter bench sim
