@@ -14,6 +14,6 @@
     sensor_profile: ""         # a profile of config/sensors.yaml (ideal, realistic); "" = its default
     sensor_faults_file: ""     # a sensor-fault file to inject; "" = none
     drive_model: ""            # physical, paper_eq8, lossless_gear; "" = config/rover.yaml's
-    marker_rate_hz: 10.0       # ground_truth/rover_markers (sim time); <= publish_rate_hz; 0 = none
+    marker_rate_hz: 10.0       # ground_truth/rover_markers (sim time); publish_rate_hz / a whole number; 0 = none
     gui: false                 # pybullet GUI (needs a display)
     config_dir: ""             # "" = default config folder

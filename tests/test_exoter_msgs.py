@@ -24,12 +24,13 @@ from exoter_msgs.msg import (
     ModeDecision,
     MotorCurrents,
     SlipEstimate,
+    SlipTruth,
     WheelWalkingStep,
 )
 
 MSG_DIR = REPO_ROOT / "src" / "exoter_msgs" / "msg"
 CLASSES = {c.__name__: c for c in (WheelWalkingStep, GaitState, SlipEstimate, ModeDecision,
-                                   MotorCurrents)}
+                                   MotorCurrents, SlipTruth)}
 
 # The interface as specified: field names in order, and the constants.
 EXPECTED_FIELDS = {
@@ -50,6 +51,8 @@ EXPECTED_FIELDS = {
                      "av_ww_as_per_m", "blm_as_per_m"],
     "MotorCurrents": ["header", "name", "current_a", "charge_as", "total_current_a",
                       "total_charge_as"],
+    "SlipTruth": ["header", "terrain_id", "slope_deg", "body_speed_mps", "wheel_speed_mps",
+                  "legs_walking", "sigma", "sigma_steady"],
 }
 EXPECTED_CONSTANTS = {
     "GaitState": {"NORMAL_DRIVING": "normal_driving", "WHEEL_WALKING": "wheel_walking",
@@ -129,8 +132,16 @@ def _motor_currents() -> MotorCurrents:
                          charge_as=[10.0, 12.5], total_current_a=1.25, total_charge_as=22.5)
 
 
+def _slip_truth() -> SlipTruth:
+    msg = SlipTruth(terrain_id=5, slope_deg=6.0, body_speed_mps=0.021, wheel_speed_mps=0.08,
+                    legs_walking=False, sigma=0.7375, sigma_steady=math.nan)
+    msg.header.stamp.sec = 30
+    return msg
+
+
 SAMPLES = {"WheelWalkingStep": _step, "GaitState": _gait_state, "SlipEstimate": _slip_estimate,
-           "ModeDecision": _mode_decision, "MotorCurrents": _motor_currents}
+           "ModeDecision": _mode_decision, "MotorCurrents": _motor_currents,
+           "SlipTruth": _slip_truth}
 
 
 def _same(a: object, b: object) -> bool:
@@ -147,7 +158,7 @@ def _same(a: object, b: object) -> bool:
 
 
 # -- the .msg files vs the generated classes ----------------------------------------------------
-def test_the_package_has_exactly_the_five_messages() -> None:
+def test_the_package_has_exactly_the_six_messages() -> None:
     assert sorted(p.stem for p in MSG_DIR.glob("*.msg")) == sorted(CLASSES)
 
 

@@ -17,6 +17,7 @@ import pytest
 from exoter_core.blm_table import blm_table_path, load_blm_table
 from exoter_core.config import LEGS, load_project_config
 from exoter_core.course import load_course
+from exoter_core.geometry import rotate
 from exoter_core.palette import CHASSIS_COLOUR, rgba, terrain_colour
 from exoter_core.rover_model import (
     build_urdf,
@@ -38,12 +39,6 @@ from exoter_core.slip_truth import slip_truth
 
 CONFIG = load_project_config()
 ROVER = CONFIG.rover
-
-
-def _rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
-    u, w = q[:3], q[3]
-    t = 2.0 * np.cross(u, v)
-    return v + w * t + np.cross(u, t)
 
 
 @pytest.fixture(scope="module")
@@ -135,8 +130,8 @@ def test_the_rover_shapes_sit_on_their_links(walked_sim) -> None:
         pos, orn = poses[f"{leg}_wheel"]
         assert np.allclose(wheel.position, pos)
         # the cylinder's axis (its z) is the wheel's axle (the link's y)
-        axis = _rotate(np.array(wheel.orientation_xyzw), np.array([0.0, 0.0, 1.0]))
-        axle = _rotate(np.array(orn), np.array([0.0, 1.0, 0.0]))
+        axis = rotate(np.array(wheel.orientation_xyzw), np.array([0.0, 0.0, 1.0]))
+        axle = rotate(np.array(orn), np.array([0.0, 1.0, 0.0]))
         assert abs(abs(float(np.dot(axis, axle))) - 1.0) < 1e-4
         assert wheel.scale == pytest.approx((2 * ROVER.wheel_radius, 2 * ROVER.wheel_radius,
                                              ROVER.wheel_width))
@@ -152,9 +147,9 @@ def test_the_course_slabs_lie_on_the_ground(course_name: str) -> None:
     assert len(slabs) >= len(course.segments)
     for s in slabs:
         q = np.array(s.orientation_xyzw)
-        top = np.array(s.position) + _rotate(q, np.array([0.0, 0.0, SLAB_THICKNESS_M / 2]))
+        top = np.array(s.position) + rotate(q, np.array([0.0, 0.0, SLAB_THICKNESS_M / 2]))
         for u in (-0.45, 0.0, 0.45):  # along the slab, its top face is the ground's surface
-            p = top + _rotate(q, np.array([u * s.scale[0], 0.0, 0.0]))
+            p = top + rotate(q, np.array([u * s.scale[0], 0.0, 0.0]))
             h, _n, seg = ground.at(float(p[0]), float(p[1]))
             assert p[2] == pytest.approx(h, abs=2e-3), s.key
         h, _n, seg = ground.at(*top[:2])
@@ -165,7 +160,7 @@ def test_a_uniform_ground_is_one_sloped_slab() -> None:
     sim_ground = ExoterSim(CONFIG, terrain_id=4, slope_deg=6.0).ground
     slab, label = course_shapes(None, sim_ground)
     q = np.array(slab.orientation_xyzw)
-    along = _rotate(q, np.array([1.0, 0.0, 0.0]))
+    along = rotate(q, np.array([1.0, 0.0, 0.0]))
     assert math.degrees(math.atan2(along[2], along[0])) == pytest.approx(6.0)
     assert slab.rgba == rgba(terrain_colour(4)) and label.text == "T4 6 deg"
 
@@ -190,11 +185,15 @@ def test_the_true_slip_is_eq1_with_the_true_speed() -> None:
         omega = 0.08 / ROVER.wheel_radius
         sim.set_velocity_targets({n: omega for n in j.wheels})
         sim.advance(6.0)
+        x0 = sim.state().base_position.copy()
+        sim.advance(0.5)
         st = sim.state()
         truth = slip_truth(st, sim.ground, j.wheels, j.walking, ROVER.wheel_radius, table)
-    v = float(np.linalg.norm(st.base_linear_velocity_world))
+    # the body's speed measured independently: the distance moved over the last 0.5 s
+    v = float(np.linalg.norm(st.base_position[:2] - x0[:2])) / 0.5
     assert truth.terrain_id == 4 and truth.slope_deg == 0.0 and not truth.legs_walking
-    assert truth.sigma == pytest.approx(1.0 - v / truth.wheel_speed_mps, abs=1e-3)
+    assert truth.body_speed_mps == pytest.approx(v, rel=0.05)
+    assert truth.sigma == pytest.approx(1.0 - v / (0.08 * 1.0), abs=0.05)
     assert truth.wheel_speed_mps == pytest.approx(0.08, rel=0.05)
     # steady ND on terrain 4 slips as the table measured it (Table 4's 0.48)
     assert truth.sigma == pytest.approx(truth.sigma_steady, abs=0.1)
@@ -224,8 +223,8 @@ def test_the_chords_of_a_bend_leave_no_gap() -> None:
     for a, b in zip(slabs, slabs[1:], strict=False):
         for side in (-1.0, 1.0):
             qa, qb = np.array(a.orientation_xyzw), np.array(b.orientation_xyzw)
-            end_a = np.array(a.position) + _rotate(qa, np.array(
+            end_a = np.array(a.position) + rotate(qa, np.array(
                 [a.scale[0] / 2, side * SLAB_WIDTH_M / 2, 0.0]))
             # a's far corner lies inside b (along b's axis, at or past b's start)
-            local = _rotate(qb * np.array([-1, -1, -1, 1]), end_a - np.array(b.position))
+            local = rotate(qb * np.array([-1, -1, -1, 1]), end_a - np.array(b.position))
             assert local[0] >= -b.scale[0] / 2 - 1e-9

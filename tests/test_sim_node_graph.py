@@ -225,9 +225,11 @@ def test_bad_commands_are_rejected_and_node_keeps_running(start_sim, client: Sim
         ({"sensor_faults_file": "/nonexistent/faults.yaml"}, r"error: .*faults.yaml"),
         ({"marker_rate_hz": 100.0}, r"error: marker_rate_hz \(100.0\) must be at most "
                                     r"publish_rate_hz \(50.0\)"),
+        ({"marker_rate_hz": 20.0}, r"error: marker_rate_hz \(20.0\) must divide "
+                                   r"publish_rate_hz \(50.0\) a whole number of times"),
     ],
     ids=["unknown-terrain", "slope-out-of-range", "terrain-not-int", "rates", "config-dir",
-         "sensor-profile", "faults-file", "marker-rate"],
+         "sensor-profile", "faults-file", "marker-rate", "marker-rate-divisor"],
 )
 def test_bad_parameter_exits_nonzero_with_one_line(start_sim, params, message) -> None:
     sim = start_sim(params)

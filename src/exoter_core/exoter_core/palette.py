@@ -14,7 +14,7 @@ UNKNOWN_TERRAIN_COLOUR = "#dddddd"
 # matplotlib's tab:orange, tab:blue and tab:red
 MODE_COLOURS = {"normal_driving": "#ff7f0e", "wheel_walking": "#1f77b4", "stop": "#d62728"}
 MODE_SHORT = {"normal_driving": "ND", "wheel_walking": "WW", "stop": "stop"}
-UNKNOWN_MODE_COLOUR = "#000000"
+UNKNOWN_MODE_COLOUR = "#7f7f7f"  # tab:gray: no mode heard yet
 # the rover's links (rover_model.link_visuals): a gold chassis, grey legs, black wheels
 CHASSIS_COLOUR = "#e8b00f"
 LEG_COLOUR = "#8c8c8c"
@@ -30,9 +30,15 @@ def rgba(hex_colour: str, alpha: float = 1.0) -> tuple[float, float, float, floa
             float(alpha))
 
 
+def rgb255(hex_colour: str) -> tuple[int, int, int]:
+    """``#rrggbb`` as 0-255 integers (images)."""
+    r, g, b, _a = rgba(hex_colour)
+    return (round(r * 255), round(g * 255), round(b * 255))
+
+
 def terrain_colour(terrain_id: int) -> str:
     return TERRAIN_COLOURS.get(int(terrain_id), UNKNOWN_TERRAIN_COLOUR)
 
 
-def mode_colour(mode: str) -> str:
-    return MODE_COLOURS.get(mode, UNKNOWN_MODE_COLOUR)
+def mode_colour(mode: str | None) -> str:
+    return MODE_COLOURS.get(mode or "", UNKNOWN_MODE_COLOUR)

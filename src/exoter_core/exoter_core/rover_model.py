@@ -28,6 +28,7 @@ markers show, coloured by :mod:`exoter_core.palette`.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from exoter_core.config import LEGS, RoverConfig
@@ -215,7 +216,7 @@ def link_visuals(rover: RoverConfig) -> list[LinkVisual]:
             out.append(LinkVisual(f"{leg}_steering_link", "box", (0.02, 0.02, g.below),
                                   (0.0, 0.0, -g.below / 2), (0.0, 0.0, 0.0), leg_c))
         out.append(LinkVisual(wheel_link(leg), "cylinder", wheel_size, (0.0, 0.0, 0.0),
-                              (1.5708, 0.0, 0.0), wheel_c))
+                              (math.pi / 2, 0.0, 0.0), wheel_c))
     return out
 
 
@@ -230,6 +231,8 @@ def build_urdf(rover: RoverConfig, description: bool = False) -> str:
     for v in link_visuals(r):
         visuals.setdefault(v.link, []).append(v)
 
+    # every inertial origin is the link frame (_link): pybullet's base pose (its centre of
+    # mass) is then base_link's frame, which ExoterSim.link_poses relies on
     def link(name: str, mass: float, inertia: tuple[float, float, float]) -> str:
         return _link(name, mass, inertia, "".join(_visual_xml(v) for v in visuals.get(name, ())))
 

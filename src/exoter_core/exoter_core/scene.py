@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from exoter_core.course import Course
+from exoter_core.geometry import quat_from_rpy, quat_multiply, rotate
 from exoter_core.ground import Ground
 from exoter_core.palette import mode_colour, rgba, terrain_colour
 from exoter_core.rover_model import LinkVisual
@@ -43,30 +44,6 @@ class Shape:
     text: str = ""
 
 
-def _quat_multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    ax, ay, az, aw = a
-    bx, by, bz, bw = b
-    return np.array([aw * bx + ax * bw + ay * bz - az * by,
-                     aw * by - ax * bz + ay * bw + az * bx,
-                     aw * bz + ax * by - ay * bx + az * bw,
-                     aw * bw - ax * bx - ay * by - az * bz])
-
-
-def _rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
-    u, w = q[:3], q[3]
-    t = 2.0 * np.cross(u, v)
-    return v + w * t + np.cross(u, t)
-
-
-def quat_from_rpy(roll: float, pitch: float, yaw: float) -> np.ndarray:
-    """xyzw of R = Rz(yaw) Ry(pitch) Rx(roll) (the URDF's and REP-103's convention)."""
-    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
-    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
-    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
-    return np.array([sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
-                     cr * cp * sy - sr * sp * cy, cr * cp * cy + sr * sp * sy])
-
-
 def rover_shapes(visuals: list[LinkVisual],
                  link_poses: dict[str, tuple[np.ndarray, np.ndarray]]) -> list[Shape]:
     """The visuals at their links' world poses (links missing from ``link_poses`` skipped)."""
@@ -75,8 +52,8 @@ def rover_shapes(visuals: list[LinkVisual],
         if v.link not in link_poses:
             continue
         p, q = (np.asarray(a, float) for a in link_poses[v.link])
-        pos = p + _rotate(q, np.array(v.xyz))
-        orn = _quat_multiply(q, quat_from_rpy(*v.rpy))
+        pos = p + rotate(q, np.array(v.xyz))
+        orn = quat_multiply(q, quat_from_rpy(*v.rpy))
         out.append(Shape(f"{v.link}/{k}", v.shape, tuple(pos.tolist()),
                          tuple((orn / np.linalg.norm(orn)).tolist()), v.size, v.rgba))
     return out
@@ -91,7 +68,7 @@ def _slab(key: str, x0: float, y0: float, heading: float, length: float, h0: flo
     centre_top = np.array([x0 + 0.5 * length * math.cos(a) * math.cos(heading),
                            y0 + 0.5 * length * math.cos(a) * math.sin(heading),
                            h0 + 0.5 * length * math.sin(a)])
-    centre = centre_top - _rotate(q, np.array([0.0, 0.0, SLAB_THICKNESS_M / 2]))
+    centre = centre_top - rotate(q, np.array([0.0, 0.0, SLAB_THICKNESS_M / 2]))
     return Shape(key, "box", tuple(centre.tolist()), tuple(q.tolist()),
                  (length, SLAB_WIDTH_M, SLAB_THICKNESS_M), rgba(terrain_colour(terrain_id)))
 
@@ -105,7 +82,7 @@ def course_shapes(course: Course | None, ground: Ground) -> list[Shape]:
         # the slab's length along the slope covers x0..x1 horizontally
         length = (x1 - x0) / math.cos(math.radians(seg.slope_deg))
         return [_slab("segment 0/0", x0, 0.0, 0.0, length, h0, seg.slope_deg, seg.terrain_id),
-                _label("label 0", 0.0, 0.0, ground.height_along(0.0), seg.terrain_id,
+                _label("label 0", 0.0, 0.0, 0.0, ground.height_along(0.0), seg.terrain_id,
                        seg.slope_deg)]
     out: list[Shape] = []
     line = course.centreline()
@@ -130,15 +107,19 @@ def course_shapes(course: Course | None, ground: Ground) -> list[Shape]:
                              (chord + 2 * overlap) / math.cos(a),
                              ground.height_along(s0 + u0) - overlap * math.tan(a),
                              seg.slope_deg, seg.terrain_id))
-        xm, ym, _ = line.point(s0 + seg.length / 2)
-        out.append(_label(f"label {i}", xm, ym, ground.height_along(s0 + seg.length / 2),
+        xm, ym, hm = line.point(s0 + seg.length / 2)
+        out.append(_label(f"label {i}", xm, ym, hm, ground.height_along(s0 + seg.length / 2),
                           seg.terrain_id, seg.slope_deg))
         s0 += seg.length
     return out
 
 
-def _label(key: str, x: float, y: float, z: float, terrain_id: int, slope_deg: float) -> Shape:
-    return Shape(key, "text", (x, y - SLAB_WIDTH_M / 2 - 0.1, z + 0.05), (0.0, 0.0, 0.0, 1.0),
+def _label(key: str, x: float, y: float, heading: float, z: float, terrain_id: int,
+           slope_deg: float) -> Shape:
+    """A segment's label beside the course, to the right of the centreline at (x, y)."""
+    off = SLAB_WIDTH_M / 2 + 0.1
+    return Shape(key, "text", (x + off * math.sin(heading), y - off * math.cos(heading),
+                               z + 0.05), (0.0, 0.0, 0.0, 1.0),
                  (0.0, 0.0, 0.12), (0.1, 0.1, 0.1, 1.0), f"T{terrain_id} {slope_deg:g} deg")
 
 

@@ -19,6 +19,7 @@ import pybullet as pb
 
 from exoter_core.config import ConfigError, ProjectConfig
 from exoter_core.drives import DriveBank
+from exoter_core.geometry import quat_conjugate, rotate
 from exoter_core.ground import Ground
 from exoter_core.rover_model import build_urdf, joint_sets, wheel_link
 from exoter_core.soil import SoilParams, WheelSoilModel
@@ -76,14 +77,6 @@ class SimState:
     drive_current: np.ndarray = field(default_factory=lambda: np.zeros(0))  # |I|, A
     drive_current_signed: np.ndarray = field(default_factory=lambda: np.zeros(0))  # I, A
     drive_charge: np.ndarray = field(default_factory=lambda: np.zeros(0))
-
-
-def _rotate(quat_xyzw: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """Rotate vectors ``v`` (n,3) by unit quaternions (n,4) xyzw."""
-    q = quat_xyzw[:, :3]
-    w = quat_xyzw[:, 3:4]
-    t = 2.0 * np.cross(q, v)
-    return v + w * t + np.cross(q, t)
 
 
 class ExoterSim:
@@ -294,7 +287,7 @@ class ExoterSim:
         pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=c)
         v, w = self._base_velocity()
         q = np.array(orn)[None, :]
-        q_inv = q * np.array([-1.0, -1.0, -1.0, 1.0])
+        q_inv = quat_conjugate(q)
         specific_force = self._imu_acceleration + np.array([0.0, 0.0, self.rover.gravity])
         return SimState(
             t=self.time,
@@ -307,8 +300,8 @@ class ExoterSim:
             base_linear_velocity_world=v,
             base_angular_velocity_world=w,
             imu_orientation_xyzw=np.array(orn),
-            imu_angular_velocity=_rotate(q_inv, w[None, :])[0],
-            imu_linear_acceleration=_rotate(q_inv, specific_force[None, :])[0],
+            imu_angular_velocity=rotate(q_inv, w[None, :])[0],
+            imu_linear_acceleration=rotate(q_inv, specific_force[None, :])[0],
             drive_names=list(self._act_names),
             drive_current=self.drives.current.copy(),
             drive_current_signed=self.drives.signed_current,
@@ -326,7 +319,7 @@ class ExoterSim:
         if key not in self._joint_axes:
             self._joint_axes[key] = np.array(
                 [pb.getJointInfo(body, j, physicsClientId=c)[13] for j in idx], float)
-        return pos, _rotate(orn, self._joint_axes[key])
+        return pos, rotate(orn, self._joint_axes[key])
 
     def link_poses(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
         """Every link's frame in the world now: name -> (position (3,), orientation xyzw (4,)),

@@ -7,7 +7,9 @@ Two "true" slips, because the estimator estimates one and the physics has the ot
   (the wheel angle of ``joint_states``: relative to the hub the remote centre of motion holds).
   It is the instantaneous normal-driving slip. While the legs walk Eq. 1 does not apply (the
   stepping wheels roll at 2 x_dot / r, the bracing ones are locked: Eqs. 12-16) and it is NaN,
-  as when the wheels barely roll (``MIN_WHEEL_SPEED_MPS``).
+  as when the wheels barely roll (``MIN_WHEEL_SPEED_MPS``). The legs walk when a walking
+  joint moves or stands off 0 (normal driving holds the legs at 0; between two wheel-walking
+  phases they stand at +-theta_s).
 * ``sigma_steady``: the steady normal-driving slip the mode campaign measured on the terrain and
   slope under base_link (the BLM table's ``nd_slip``, :meth:`BlmTable.steady_nd_slip`): the
   quantity the estimator's estimates (both modes) and the mode selector's lookups are about,
@@ -22,11 +24,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from exoter_core.blm_table import BlmTable
+from exoter_core.geometry import rotation_matrix
 from exoter_core.ground import Ground
 from exoter_core.sim import SimState
 
 MIN_WHEEL_SPEED_MPS = 0.005  # below it Eq. 1 divides by almost nothing
 WALKING_RATE_RADPS = 0.01  # a walking joint faster than this: the legs walk
+WALKING_ANGLE_RAD = 0.02  # ... or further than this from 0, normal driving's leg angle
 
 
 @dataclass(frozen=True)
@@ -41,11 +45,6 @@ class SlipTruth:
     sigma_steady: float
 
 
-def _body_x_axis(q: np.ndarray) -> np.ndarray:
-    x, y, z, w = q
-    return np.array([1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y + w * z), 2.0 * (x * z - w * y)])
-
-
 def slip_truth(state: SimState, ground: Ground, wheel_joints: tuple[str, ...],
                walking_joints: tuple[str, ...], wheel_radius: float,
                table: BlmTable | None) -> SlipTruth:
@@ -53,11 +52,14 @@ def slip_truth(state: SimState, ground: Ground, wheel_joints: tuple[str, ...],
     bx, by, _bz = state.base_position
     _h, _n, i = ground.at(float(bx), float(by))
     seg = ground.segments[i]
-    v = float(np.dot(state.base_linear_velocity_world, _body_x_axis(state.base_orientation_xyzw)))
+    forward = rotation_matrix(state.base_orientation_xyzw)[:, 0]  # base_link's x in odom
+    v = float(np.dot(state.base_linear_velocity_world, forward))
     index = {n: k for k, n in enumerate(state.joint_names)}
     wheel = wheel_radius * float(np.mean([state.velocity[index[n]] for n in wheel_joints]))
-    walking = bool(np.max(np.abs([state.velocity[index[n]] for n in walking_joints]))
-                   > WALKING_RATE_RADPS)
+    # walking: a leg swings, or stands off its normal-driving angle (0) between two phases
+    walk = [index[n] for n in walking_joints]
+    walking = bool(np.max(np.abs(state.velocity[walk])) > WALKING_RATE_RADPS
+                   or np.max(np.abs(state.position[walk])) > WALKING_ANGLE_RAD)
     sigma = math.nan if walking or abs(wheel) < MIN_WHEEL_SPEED_MPS else 1.0 - v / wheel
     steady = table.steady_nd_slip(seg.terrain_id, seg.slope_deg) if table else math.nan
     return SlipTruth(state.t, int(seg.terrain_id), float(seg.slope_deg), v, wheel, walking,

@@ -24,6 +24,7 @@ from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState
 
+from exoter_core.geometry import rotation_matrix
 from exoter_core.sensors.readings import SensorReadings
 from exoter_core.sim import CommandError, SimState
 from exoter_core.slip_truth import SlipTruth
@@ -48,15 +49,7 @@ def _diagonal_covariance(n: int, variance: float) -> np.ndarray:
 
 def _rotate_into_body(quat_xyzw: np.ndarray, v_world: np.ndarray) -> np.ndarray:
     """R(q)^T v: a world-frame vector expressed in the body frame of orientation ``q``."""
-    x, y, z, w = quat_xyzw
-    rot = np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-        ]
-    )
-    return rot.T @ np.asarray(v_world, dtype=float)
+    return rotation_matrix(quat_xyzw).T @ np.asarray(v_world, dtype=float)
 
 
 def _quaternion(q: np.ndarray) -> Quaternion:

@@ -6,6 +6,7 @@ All parameters are read once at start-up (read-only). Values come from defaults,
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -78,7 +79,7 @@ PARAMETERS: dict[str, tuple[Any, int, str, tuple[float, float] | None]] = {
         10.0,
         DOUBLE,
         "rate of ground_truth/rover_markers (the links at their poses, for viewers), Hz of "
-        "simulated time; at most publish_rate_hz; 0 = none",
+        "simulated time; publish_rate_hz divided by a whole number; 0 = none",
         (0.0, 1000.0),
     ),
     "gui": (False, BOOL, "open the pybullet GUI (needs a display)", None),
@@ -122,12 +123,19 @@ class SimNodeSettings:
         """Control periods between two ground_truth/rover_markers (0: none)."""
         if self.marker_rate_hz <= 0.0:
             return 0
-        return max(1, int(round(self.publish_rate_hz / self.marker_rate_hz)))
+        return int(round(self.publish_rate_hz / self.marker_rate_hz))
 
     def validate(self) -> None:
         if self.marker_rate_hz > self.publish_rate_hz:
             raise ConfigError(f"marker_rate_hz ({self.marker_rate_hz}) must be at most "
                               f"publish_rate_hz ({self.publish_rate_hz})")
+        if self.marker_rate_hz > 0.0:
+            every = self.publish_rate_hz / self.marker_rate_hz
+            if abs(every - round(every)) > 1e-6:
+                raise ConfigError(
+                    f"marker_rate_hz ({self.marker_rate_hz}) must divide publish_rate_hz "
+                    f"({self.publish_rate_hz}) a whole number of times (e.g. "
+                    f"{self.publish_rate_hz / max(1, math.ceil(every)):g})")
         ratio = self.physics_rate_hz / self.publish_rate_hz
         if ratio < 1.0 - 1e-9 or abs(ratio - round(ratio)) > 1e-6:
             raise ConfigError(

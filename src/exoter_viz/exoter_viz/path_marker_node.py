@@ -78,11 +78,10 @@ class PathMarkerNode(Node):
     def _on_odom(self, msg: Odometry) -> None:
         p = msg.pose.pose.position
         t = stamp_seconds(msg.header.stamp)
-        self._trace.add(p.x, p.y, p.z, self._mode)
         if self._last_publish is not None and t < self._last_publish:
             self._last_publish = None  # time went back (a replay looped): start afresh
             self._trace = PathTrace(self.settings.min_point_spacing_m)
-            self._trace.add(p.x, p.y, p.z, self._mode)
+        self._trace.add(p.x, p.y, p.z, self._mode)
         if self._last_publish is None or t - self._last_publish >= self.settings.publish_period_s:
             self._pub.publish(path_msg(self._trace, t, self.settings.line_width_m))
             self._last_publish = t

@@ -56,12 +56,13 @@ def with_foxglove_bridge(scenario: Scenario) -> tuple[Scenario, str]:
         NODES,
         known_parameters,
     )
+    from exoter_viz.foxglove_bridge.server import ws_url
 
     nodes = {**scenario.nodes, FOXGLOVE_BRIDGE_NODE: scenario.nodes.get(FOXGLOVE_BRIDGE_NODE, {})}
     params = {**known_parameters(NODES[FOXGLOVE_BRIDGE_NODE], scenario.config_dir),
               **nodes[FOXGLOVE_BRIDGE_NODE]}
     ordered = {name: nodes[name] for name in NODES if name in nodes}  # registry order
-    return replace(scenario, nodes=ordered), f"ws://{params['host']}:{params['port']}"
+    return replace(scenario, nodes=ordered), ws_url(str(params["host"]), int(params["port"]))
 
 
 def cmd_run(args: argparse.Namespace) -> int:

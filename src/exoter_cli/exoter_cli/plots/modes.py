@@ -12,7 +12,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 
-MODES = {"normal_driving": ("ND", "tab:orange"), "wheel_walking": ("WW", "tab:blue")}
+from exoter_core.palette import MODE_COLOURS, MODE_SHORT  # noqa: E402
+
+MODES = {m: (MODE_SHORT[m], MODE_COLOURS[m]) for m in ("normal_driving", "wheel_walking")}
 
 
 def _mean(rows: list[dict], terrain: int, slope: float, mode: str, key: str) -> float:

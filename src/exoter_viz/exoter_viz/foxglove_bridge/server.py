@@ -36,6 +36,11 @@ MESSAGE_ENCODING = "cdr"
 SERVER_NAME = "exoter_foxglove_bridge"
 
 
+
+def ws_url(host: str, port: int) -> str:
+    """The WebSocket URL of a server on ``host``:``port`` (an IPv6 address in brackets)."""
+    return f"ws://[{host}]:{port}" if ":" in host else f"ws://{host}:{port}"
+
 class BridgeStartError(ConfigError):
     """The WebSocket server could not start (the port is in use, the host is unknown)."""
 
@@ -118,7 +123,7 @@ class BridgeServer:
 
     @property
     def url(self) -> str:
-        return f"ws://{self.host}:{self.port}"
+        return ws_url(self.host, self.port)
 
     def _notify(self) -> None:
         if self._open.is_set():

@@ -178,9 +178,3 @@ class ChaseCamera:
                            d * math.sin(el)])
         view = look_at(self._target + offset, self._target)
         return Camera(view, self.proj, self.width, self.height, self.s.near_m, self.s.far_m)
-
-
-def yaw_of(q_xyzw: Sequence[float]) -> float:
-    """The heading (yaw about z) of an orientation quaternion (x, y, z, w)."""
-    x, y, z, w = (float(v) for v in q_xyzw)
-    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))

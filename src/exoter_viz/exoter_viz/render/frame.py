@@ -12,10 +12,9 @@ from dataclasses import dataclass
 import numpy as np
 from PIL import Image, ImageDraw
 
-from exoter_core.palette import MODE_COLOURS
 from exoter_viz.render.camera import Camera, times
 from exoter_viz.render.markers import LINES, SOLIDS, Marker, MarkerStore
-from exoter_viz.render.overlay import Overlay, OverlayState, footprint, hex_rgb
+from exoter_viz.render.overlay import Overlay, OverlayState, footprint, mode_colour
 from exoter_viz.render.painter import (
     Ground,
     Occluders,
@@ -182,5 +181,5 @@ class Trail:
 
     def stretches(self) -> list[tuple[np.ndarray, tuple[int, int, int], str]]:
         """(points, colour, mode) of each stretch of one mode with two points or more."""
-        return [(np.array(pts), hex_rgb(MODE_COLOURS.get(mode, "#9a9a9a")), mode)
+        return [(np.array(pts), mode_colour(mode), mode)
                 for mode, pts in self._stretches if len(pts) >= 2]

@@ -16,6 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from exoter_core.geometry import rotation_matrix
+
 # visualization_msgs/Marker type and action constants
 ARROW, CUBE, SPHERE, CYLINDER, LINE_STRIP, LINE_LIST = 0, 1, 2, 3, 4, 5
 CUBE_LIST, SPHERE_LIST, POINTS, TEXT_VIEW_FACING, MESH_RESOURCE, TRIANGLE_LIST = \
@@ -60,20 +62,6 @@ class Marker:
     def rotation(self) -> np.ndarray:
         """The 3 x 3 rotation matrix of the orientation (normalised; identity if zero)."""
         return rotation_matrix(self.orientation)
-
-
-def rotation_matrix(q_xyzw: Iterable[float]) -> np.ndarray:
-    """The rotation matrix of a quaternion (x, y, z, w), normalised; identity if it is zero."""
-    x, y, z, w = (float(v) for v in q_xyzw)
-    n = x * x + y * y + z * z + w * w
-    if n < 1e-12:
-        return np.eye(3)
-    s = 2.0 / n
-    return np.array([
-        [1 - s * (y * y + z * z), s * (x * y - z * w), s * (x * z + y * w)],
-        [s * (x * y + z * w), 1 - s * (x * x + z * z), s * (y * z - x * w)],
-        [s * (x * z - y * w), s * (y * z + x * w), 1 - s * (x * x + y * y)],
-    ])
 
 
 class MarkerStore:

@@ -12,7 +12,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from PIL import Image, ImageDraw
 
-from exoter_core.palette import MODE_COLOURS, MODE_SHORT
+from exoter_core.palette import MODE_SHORT, rgb255
+from exoter_core.palette import mode_colour as palette_mode_colour
 from exoter_viz.render.painter import font
 
 MODE_NAMES = {"normal_driving": "normal driving", "wheel_walking": "wheel walking",
@@ -26,9 +27,8 @@ RGB = tuple[int, int, int]
 
 
 def hex_rgb(hex_colour: str) -> RGB:
-    """``#rrggbb`` as 0-255 integers."""
-    h = hex_colour.lstrip("#")
-    return (int(h[0:2], 16), int(h[2:4], 16), int(h[4:6], 16))
+    """``#rrggbb`` as 0-255 integers (:func:`exoter_core.palette.rgb255`)."""
+    return rgb255(hex_colour)
 
 
 @dataclass(frozen=True)
@@ -63,7 +63,7 @@ class OverlayState:
 
 def mode_colour(mode: str | None) -> RGB:
     """The palette's colour of a locomotion mode (grey if unknown)."""
-    return hex_rgb(MODE_COLOURS.get(mode or "", "#9a9a9a"))
+    return rgb255(palette_mode_colour(mode))
 
 
 def _darken(frame: np.ndarray, box: tuple[int, int, int, int]) -> None:

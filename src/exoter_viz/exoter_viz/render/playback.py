@@ -18,16 +18,18 @@ from dataclasses import dataclass
 import numpy as np
 
 from exoter_bag.storage.reader import Bag, BagMessage
+from exoter_ros_common import topics
 from exoter_viz.render.markers import Marker, MarkerStore
 from exoter_viz.render.overlay import SlipReading
 
-ROVER_MARKERS = "ground_truth/rover_markers"
-COURSE_MARKERS = "ground_truth/course_markers"
-PATH_MARKERS = "ground_truth/path_markers"
-ODOM = "ground_truth/odom"
-GAIT_STATE = "exoter_planner/gait_state"
-SLIP_ESTIMATE = "exoter_slip_estimator/estimate"
-MOTOR_CURRENTS = "motor_currents"
+# the graph's names (exoter_ros_common.topics: plain strings, no ROS import), relative
+ROVER_MARKERS = topics.GROUND_TRUTH_ROVER_MARKERS
+COURSE_MARKERS = topics.GROUND_TRUTH_COURSE_MARKERS
+PATH_MARKERS = topics.GROUND_TRUTH_PATH_MARKERS
+ODOM = topics.GROUND_TRUTH_ODOM
+GAIT_STATE = topics.PLANNER_GAIT_STATE
+SLIP_ESTIMATE = topics.SLIP_ESTIMATE
+MOTOR_CURRENTS = topics.MOTOR_CURRENTS
 
 MARKER_ARRAY = "visualization_msgs/msg/MarkerArray"
 TYPES = {ROVER_MARKERS: MARKER_ARRAY, COURSE_MARKERS: MARKER_ARRAY, PATH_MARKERS: MARKER_ARRAY,

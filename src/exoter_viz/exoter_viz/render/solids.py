@@ -25,8 +25,9 @@ from typing import Any
 
 import numpy as np
 
+from exoter_core.geometry import rotation_matrix
 from exoter_viz.render.camera import Camera, gl_list
-from exoter_viz.render.markers import CUBE, CYLINDER, SPHERE, Key, Marker, rotation_matrix
+from exoter_viz.render.markers import CUBE, CYLINDER, SPHERE, Key, Marker
 
 # TinyRenderer's lighting (its defaults are ambient 0.6, diffuse 0.35, specular 0.05)
 LIGHT_DIRECTION = (0.45, -0.6, 1.0)  # towards the light

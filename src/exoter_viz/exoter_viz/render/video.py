@@ -25,7 +25,8 @@ import numpy as np
 
 from exoter_bag.storage.metadata import METADATA_FILE
 from exoter_bag.storage.reader import open_bag
-from exoter_viz.render.camera import Camera, ChaseCamera, ChaseSettings, yaw_of
+from exoter_core.geometry import yaw_of
+from exoter_viz.render.camera import Camera, ChaseCamera, ChaseSettings
 from exoter_viz.render.frame import FrameRenderer, Trail, path_stretches
 from exoter_viz.render.markers import SOLIDS
 from exoter_viz.render.overlay import OverlayState
