@@ -6,7 +6,6 @@ import argparse
 import csv
 import datetime
 import json
-import math
 import os
 import subprocess
 import sys
@@ -25,6 +24,7 @@ from exoter_cli.args import (
     refuse_partial_write,
     shown,
 )
+from exoter_cli.csv_table import write_csv
 from exoter_core.protocols import SLIP_ACCELERATED_EVERY
 
 
@@ -163,12 +163,12 @@ def cmd_campaign_nd_estimator(args: argparse.Namespace) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     rows = [c.row() for c in checks]
-    _write_csv(out / "nd_estimator_runs.csv", list(rows[0]), rows)
+    write_csv(out / "nd_estimator_runs.csv", list(rows[0]), rows)
     summary = summarise(checks)
     summary["protocol"] = {"sensor_profile": profile.name, "seeds": args.seeds,
                            "terrains": terrains, "slopes_deg": args.slopes,
                            "steady_after_s": 5.0}
-    _write_csv(out / "nd_estimator.csv", list(summary["cells"][0]), summary["cells"])
+    write_csv(out / "nd_estimator.csv", list(summary["cells"][0]), summary["cells"])
     (out / "nd_estimator.json").write_text(json.dumps(summary, indent=2, default=float) + "\n")
     print(f"{'terrain':>7}{'slope':>7}{'sigma':>8}{'err mean':>10}{'err rms':>9}{'std rep':>9}"
           f"{'rho':>8}{'err mean':>10}{'err rms':>9}{'slope rms':>10}")
@@ -267,26 +267,6 @@ def _mode_task_over_ros(config, task):
                        run.wheel_angles, config.rover.wheel_radius)
 
 
-def _fmt(value) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, float):
-        if math.isnan(value):
-            return "nan"
-        if math.isinf(value):
-            return "inf" if value > 0 else "-inf"
-        return f"{value:.6f}"
-    return str(value)
-
-
-def _write_csv(path: Path, columns: list[str], rows: list[dict]) -> None:
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f, lineterminator="\n")
-        w.writerow(columns)
-        for r in rows:
-            w.writerow([_fmt(r[c]) for c in columns])
-
-
 def cmd_campaign_modes(args: argparse.Namespace) -> int:
 
     from exoter_cli.campaign_exec import TaskFailure, run_tasks
@@ -332,7 +312,7 @@ def cmd_campaign_modes(args: argparse.Namespace) -> int:
     ok = [r for r in results if not isinstance(r, TaskFailure)]
     out.mkdir(parents=True, exist_ok=True)
     rows = [r.row() for r in ok]
-    _write_csv(out / "modes.csv", ["terrain", "slope_deg", "mode", "rep", "speed_mps",
+    write_csv(out / "modes.csv", ["terrain", "slope_deg", "mode", "rep", "speed_mps",
                                    "current_a", "charge_as", "distance_m", "as_per_m", "stuck",
                                    "wheel_slip"], rows)
     cells = [{"terrain": c.terrain, "slope_deg": c.slope_deg, "av_nd": c.av_nd,
@@ -340,7 +320,7 @@ def cmd_campaign_modes(args: argparse.Namespace) -> int:
               "nd_slip": c.nd_slip, "speed_nd_mps": c.speed_nd, "speed_ww_mps": c.speed_ww,
               "current_nd_a": c.current_nd, "current_ww_a": c.current_ww}
              for c in blm_table(ok)]
-    _write_csv(out / "blm.csv", list(cells[0]) if cells else ["terrain"], cells)
+    write_csv(out / "blm.csv", list(cells[0]) if cells else ["terrain"], cells)
     protocol = {"terrains": terrains, "slopes_deg": args.slopes, "reps": args.reps,
                 "duration_s": args.duration, "physics_rate_hz": args.physics_rate,
                 "transport": args.transport, "stuck_speed_mps": STUCK_SPEED_MPS,

@@ -13,7 +13,7 @@ from exoter_cli.args import UsageError, finite, load_config, no_repeats
 
 def cmd_campaign_steering(args: argparse.Namespace) -> int:
     from exoter_cli.campaign_exec import run_or_report
-    from exoter_cli.commands.campaign import _write_csv
+    from exoter_cli.csv_table import write_csv
     from exoter_cli.plots.steering import plot_turning
     from exoter_core.course import load_course
     from exoter_core.sensors.profile import load_sensor_profile
@@ -56,7 +56,7 @@ def cmd_campaign_steering(args: argparse.Namespace) -> int:
         if results is None:
             return 1
         rows = [r.row() for r in results]
-        _write_csv(out / "turning.csv", list(rows[0]), rows)
+        write_csv(out / "turning.csv", list(rows[0]), rows)
         summary["turning"] = rows
         print(f"{'terrain':>7} {'run':<11}{'v m/s':>7}{'cmd rad/s':>10}{'got rad/s':>10}"
               f"{'ratio':>7}{'R cmd m':>8}{'R got m':>8}")
@@ -72,9 +72,9 @@ def cmd_campaign_steering(args: argparse.Namespace) -> int:
                                 label="campaign steering: heading")
         if results is None:
             return 1
-        _write_csv(out / "heading_hold_runs.csv", list(results[0]), results)
+        write_csv(out / "heading_hold_runs.csv", list(results[0]), results)
         table = summarise_heading(results)
-        _write_csv(out / "heading_hold.csv", list(table[0]), table)
+        write_csv(out / "heading_hold.csv", list(table[0]), table)
         summary["heading"] = table
         print(f"{'run':<44}{'ended by':>11}{'dist m':>8}{'heading err deg':>16}"
               f"{'max |e| deg':>12}{'xtrack max cm':>14}{'rms cm':>8}")
