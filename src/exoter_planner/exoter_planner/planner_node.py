@@ -35,8 +35,12 @@ steering.settle_threshold_rad from its angle. In wheel walking the stepping side
 heading hold (parameter ``heading_hold``, default steering.heading_hold of
 config/locomotion.yaml) adds gain x (commanded - estimated heading) to the yaw rate; the
 heading is the gyro integrated and re-based on visual odometry (never ground truth), used
-from the first VO fix on. An IMU message is taken when it arrives (one newer than the last);
-the answer to /joint_states stamped t uses the IMU samples that have arrived by then.
+from the first VO fix on. An IMU message is taken when it arrives (one newer than the last).
+With the heading hold on, the answer to /joint_states stamped t waits for the /imu sample
+stamped t (:mod:`exoter_planner.imu_gate`), as the in-process loop feeds it, so two lockstep
+runs are the same run: a later /imu or /joint_states stamp, or the same state republished
+after 1 s of wall time, releases it without (the IMU stream stopped; the answers then go out
+at once until /imu comes back).
 
 Timing: purely reactive. Each /joint_states message stamped t is answered by
 ``planner.update(t, positions)`` and one /joint_commands stamped t, so the node works with the
@@ -66,6 +70,7 @@ carry its interval as [last_step.start_time_s, last_step.end_time_s), so the est
 from __future__ import annotations
 
 import sys
+import time
 
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
@@ -79,6 +84,7 @@ from exoter_core.gait import GaitPlanner, PlannerInputError
 from exoter_core.rover_model import joint_sets
 from exoter_msgs.msg import GaitState
 from exoter_planner import conversions
+from exoter_planner.imu_gate import ImuGate
 from exoter_planner.parameters import PlannerNodeSettings, declare_and_read
 from exoter_ros_common import topics
 from exoter_ros_common.conversions.gait_state import gait_state_msg
@@ -113,6 +119,9 @@ class PlannerNode(Node):
         self._published_mode: str | None = None
         self._warned_unsupported = False
         self.feed = OnboardPoseFeed(config)  # the onboard heading estimate
+        # the answer to a state waits for the IMU sample of its stamp when the heading uses it
+        self.gate: ImuGate[JointState] = ImuGate(
+            enabled=config.locomotion.steering.heading_hold)
 
         # the names as resolved in this node's namespace, for the log
         self.shown = {name: self.resolve_topic_name(name) for name in (
@@ -180,9 +189,14 @@ class PlannerNode(Node):
             self.get_logger().info(f"planned body speed {self.planner.speed} m/s (was {previous})")
 
     def _on_imu(self, msg: Imu) -> None:
+        t_ns = conversions.stamp_ns(msg.header.stamp)
+        for state in self.gate.due_before_imu(t_ns):
+            self._answer(state)
         _taken, why = self.feed.on_imu(msg, self.planner.body_speed)
         if why:
             self.get_logger().warning(why, throttle_duration_sec=REJECT_LOG_THROTTLE_S)
+        for state in self.gate.due_after_imu(t_ns):
+            self._answer(state)
 
     def _on_visual_odometry(self, msg: Odometry) -> None:
         why = self.feed.on_visual_odometry(msg)
@@ -209,11 +223,17 @@ class PlannerNode(Node):
 
     # -- the control step -------------------------------------------------------------------
     def _on_joint_states(self, msg: JointState) -> None:
-        stamp = msg.header.stamp
-        t_ns = conversions.stamp_ns(stamp)
+        t_ns = conversions.stamp_ns(msg.header.stamp)
         if self._last_ns is not None and self._last_command is not None and t_ns == self._last_ns:
             self._command_pub.publish(self._last_command)  # republished state: same answer
             return
+        for state in self.gate.on_joint_states(t_ns, msg, time.monotonic()):
+            self._answer(state)
+
+    def _answer(self, msg: JointState) -> None:
+        """One planner update on the state ``msg`` and its /joint_commands."""
+        stamp = msg.header.stamp
+        t_ns = conversions.stamp_ns(stamp)
         if self._last_ns is not None and t_ns < self._last_ns:
             self.get_logger().warning(
                 f"{self.shown[topics.JOINT_STATES]} went back in time ({self._last_ns} ns -> "

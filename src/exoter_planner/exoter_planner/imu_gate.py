@@ -1,0 +1,97 @@
+"""Answering /joint_states stamped t with the IMU sample stamped t (ROS-free).
+
+With the heading hold on, the planner's answer to the state stamped t uses the onboard
+heading, which integrates the gyro up to the IMU sample stamped t; the simulation publishes
+both each tick, on two topics, so they arrive in either order and a planner that answered
+at once would use the sample of t on one run and only that of t - 1 on the next (and feed
+the gyro the body speed of the wrong tick). :class:`ImuGate` holds the answer to a state
+until its IMU sample has been fed, as the in-process loop (``exoter_core.traverse``) does,
+so a lockstep run is the same run every time.
+
+A held state is released:
+
+* by the IMU sample of its stamp, once it has been fed (:meth:`ImuGate.due_after_imu`);
+* by a later IMU stamp, before that sample is fed (:meth:`ImuGate.due_before_imu`): the
+  sample of the held stamp will not come (DDS keeps a writer's order);
+* by a later /joint_states stamp, or by the same state republished (a lockstep simulation
+  waiting) once it has been held ``max_wait_wall_s`` of wall time: the IMU stream stopped.
+  The gate then answers at once until an IMU sample arrives again, so a rover without an IMU
+  (or one that lost it) is answered without delay.
+
+Disabled (the heading hold off, the IMU not used for the answer), every state is answered
+when it arrives.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Generic, TypeVar
+
+T = TypeVar("T")
+
+MAX_WAIT_WALL_S = 1.0  # as the slip estimator's tick buffer (exoter_slip_estimator.sync)
+
+
+@dataclass
+class _Held(Generic[T]):
+    stamp_ns: int
+    item: T
+    since_wall: float
+
+
+class ImuGate(Generic[T]):
+    """At most one held state; ``item`` is whatever the caller answers (its message)."""
+
+    def __init__(self, enabled: bool = True, max_wait_wall_s: float = MAX_WAIT_WALL_S) -> None:
+        self.enabled = enabled
+        self.max_wait_wall_s = max_wait_wall_s
+        self._held: _Held[T] | None = None
+        self._imu_ns: int | None = None  # the last IMU stamp fed
+        self._imu_lost = False  # a state was released without its sample: do not wait
+
+    @property
+    def holding(self) -> int | None:
+        """The stamp of the held state, or None."""
+        return None if self._held is None else self._held.stamp_ns
+
+    def on_joint_states(self, stamp_ns: int, item: T, wall: float) -> list[T]:
+        """The states to answer now, oldest first (``item`` among them or held)."""
+        due: list[T] = []
+        held = self._held
+        if held is not None:
+            if stamp_ns == held.stamp_ns:  # republished while waiting
+                if wall - held.since_wall < self.max_wait_wall_s:
+                    return []
+                self._imu_lost = True
+                self._held = None
+                return [held.item]
+            self._held = None
+            if stamp_ns > held.stamp_ns:  # its IMU sample did not come before the next state
+                self._imu_lost = True
+                due.append(held.item)
+            # an older stamp: a restarted simulation, the held state is moot
+        if not self.enabled or self._imu_lost or (
+                self._imu_ns is not None and self._imu_ns >= stamp_ns):
+            due.append(item)
+        else:
+            self._held = _Held(stamp_ns, item, wall)
+        return due
+
+    def due_before_imu(self, stamp_ns: int) -> list[T]:
+        """The states to answer before the IMU sample stamped ``stamp_ns`` is fed."""
+        self._imu_lost = False
+        held = self._held
+        if held is not None and held.stamp_ns < stamp_ns:
+            self._held = None
+            return [held.item]
+        return []
+
+    def due_after_imu(self, stamp_ns: int) -> list[T]:
+        """The states to answer once the IMU sample stamped ``stamp_ns`` was fed (or found
+        unusable)."""
+        self._imu_ns = stamp_ns  # the writer's newest (an older one: a restarted simulation)
+        held = self._held
+        if held is not None and held.stamp_ns == stamp_ns:
+            self._held = None
+            return [held.item]
+        return []

@@ -1,0 +1,65 @@
+"""The planner's answer to /joint_states stamped t waits for the /imu sample stamped t
+(exoter_planner.imu_gate, ROS-free): the heading hold's gyro is then the same on every run,
+whichever topic arrives first."""
+
+from __future__ import annotations
+
+from exoter_planner.imu_gate import ImuGate
+
+MS = 1_000_000
+
+
+def test_a_state_waits_for_its_imu_sample_and_goes_after_it_is_fed() -> None:
+    gate: ImuGate[str] = ImuGate()
+    assert gate.on_joint_states(0, "s0", wall=0.0) == []  # no IMU yet: held
+    assert gate.holding == 0
+    assert gate.due_before_imu(0) == []
+    assert gate.due_after_imu(0) == ["s0"]
+    # the IMU first this time: the state is answered when it arrives
+    assert gate.due_before_imu(20 * MS) == [] and gate.due_after_imu(20 * MS) == []
+    assert gate.on_joint_states(20 * MS, "s1", wall=0.1) == ["s1"]
+    assert gate.holding is None
+
+
+def test_a_later_imu_stamp_releases_the_held_state_before_it_is_fed() -> None:
+    gate: ImuGate[str] = ImuGate()
+    gate.on_joint_states(0, "s0", wall=0.0)
+    assert gate.due_before_imu(20 * MS) == ["s0"]  # the sample of t = 0 will not come
+    assert gate.due_after_imu(20 * MS) == []
+
+
+def test_a_later_state_releases_the_held_one_and_then_nothing_waits() -> None:
+    gate: ImuGate[str] = ImuGate()
+    gate.due_after_imu(0)
+    gate.on_joint_states(0, "s0", wall=0.0)
+    assert gate.on_joint_states(20 * MS, "s1", wall=0.0) == []
+    # no /imu stamped 20 ms came before the state of 40 ms: both answered in order
+    assert gate.on_joint_states(40 * MS, "s2", wall=0.0) == ["s1", "s2"]
+    assert gate.on_joint_states(60 * MS, "s3", wall=0.0) == ["s3"]  # the stream is lost
+    # an IMU sample again: the gate waits again
+    gate.due_before_imu(60 * MS)
+    gate.due_after_imu(60 * MS)
+    assert gate.on_joint_states(80 * MS, "s4", wall=0.0) == []
+    assert gate.due_after_imu(80 * MS) == ["s4"]
+
+
+def test_a_republished_state_releases_only_after_the_wall_wait() -> None:
+    gate: ImuGate[str] = ImuGate(max_wait_wall_s=1.0)
+    gate.on_joint_states(0, "s0", wall=10.0)
+    assert gate.on_joint_states(0, "s0 again", wall=10.5) == []
+    assert gate.on_joint_states(0, "s0 again", wall=11.0) == ["s0"]
+    assert gate.on_joint_states(20 * MS, "s1", wall=11.0) == ["s1"]  # the stream stopped
+
+
+def test_an_older_state_drops_the_held_one_as_a_restart() -> None:
+    gate: ImuGate[str] = ImuGate()
+    gate.due_after_imu(100 * MS)
+    gate.on_joint_states(120 * MS, "late", wall=0.0)
+    assert gate.on_joint_states(0, "restart", wall=0.0) == ["restart"]  # IMU 100 ms >= 0
+    assert gate.holding is None
+
+
+def test_disabled_answers_every_state_at_once() -> None:
+    gate: ImuGate[str] = ImuGate(enabled=False)
+    assert gate.on_joint_states(0, "s0", wall=0.0) == ["s0"]
+    assert gate.due_before_imu(0) == [] and gate.due_after_imu(0) == []
