@@ -18,6 +18,9 @@ PIP := $(VENV)/bin/pip
 PKG_DIRS := $(patsubst %/setup.py,%,$(wildcard src/*/setup.py))
 PKG_FILES := $(wildcard $(addsuffix /setup.py,$(PKG_DIRS)) $(addsuffix /setup.cfg,$(PKG_DIRS)) \
 	$(addsuffix /package.xml,$(PKG_DIRS)) $(addsuffix /resource/*,$(PKG_DIRS)))
+# C extensions of the Python packages (exoter_core's compiled physics step): built in place by
+# the editable install and by colcon (setup.py ext_modules); an edit rebuilds them.
+C_SOURCES := $(wildcard src/*/*/*.c)
 # The ament_cmake interface package(s) under src/ (CMakeLists.txt, package.xml, msg files):
 # built by the same colcon build, against the venv's ROS wheels (DESIGN.md section 3).
 MSG_DIRS := $(patsubst %/CMakeLists.txt,%,$(wildcard src/*/CMakeLists.txt))
@@ -53,7 +56,7 @@ $(STAMP_REQ): requirements.txt
 # Editable installs put the console scripts (`exoter`, ...) on the venv PATH. PEP 660 with the
 # venv's own setuptools: the legacy `setup.py develop` path would honour setup.cfg's
 # script_dir=$base/lib/<pkg> and hide the scripts from .venv/bin.
-$(STAMP_EDIT): $(STAMP_REQ) $(PKG_FILES)
+$(STAMP_EDIT): $(STAMP_REQ) $(PKG_FILES) $(C_SOURCES)
 	$(PIP) install --quiet --disable-pip-version-check --no-deps --no-build-isolation \
 		--use-pep517 $(addprefix -e ,$(PKG_DIRS))
 	@touch $@
@@ -72,7 +75,7 @@ $(CONFIG_LIST): FORCE
 # package files (setup.py, ...), a message file or a new config file do. Built with the venv's
 # colcon and python (the scripts' shebang), not with a previously sourced workspace; the venv is
 # the only ament/CMake prefix (the interface package finds rosidl and its typesupports there).
-$(STAMP_COLCON): $(STAMP_EDIT) $(STAMP_CMAKE) $(PKG_FILES) $(MSG_FILES) $(CONFIG_LIST)
+$(STAMP_COLCON): $(STAMP_EDIT) $(STAMP_CMAKE) $(PKG_FILES) $(C_SOURCES) $(MSG_FILES) $(CONFIG_LIST)
 	@# colcon leaves symlinks to removed sources behind: drop the dangling ones first
 	@find ros_ws/build ros_ws/install ros_ws/config -xtype l -delete 2>/dev/null || true
 	cd ros_ws && env -u COLCON_PREFIX_PATH -u PYTHONPATH -u LD_LIBRARY_PATH \
@@ -110,3 +113,4 @@ clean:
 	rm -rf $(VENV) ros_ws/build ros_ws/install ros_ws/log ros_ws/config
 	find src tests -name __pycache__ -type d -prune -exec rm -rf {} +
 	find src -name '*.egg-info' -type d -prune -exec rm -rf {} +
+	find src -name '*.so' -delete

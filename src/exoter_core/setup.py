@@ -9,7 +9,7 @@ installed by that package into its own share/<package>/config, not here.
 import re
 from pathlib import Path
 
-from setuptools import find_packages, setup
+from setuptools import Extension, find_packages, setup
 
 PACKAGE = "exoter_core"
 HERE = Path(__file__).resolve().parent
@@ -55,8 +55,13 @@ setup(
         (f"share/{PACKAGE}", ["package.xml"]),
         *config_data_files(),
     ],
+    # the compiled physics step (soil model and drives, exoter_core/_step_kernel.c): no FMA
+    # contraction and no fast-math, so it computes what the Python reference computes
+    ext_modules=[Extension(f"{PACKAGE}._step_kernel", [f"{PACKAGE}/_step_kernel.c"],
+                           extra_compile_args=["-O2", "-ffp-contract=off", "-fno-fast-math",
+                                               "-std=c11"])],
     install_requires=["setuptools"],
-    zip_safe=True,
+    zip_safe=False,
     maintainer="ExoTeR emulator developers",
     maintainer_email="exoter-emulator@example.com",
     description="ROS-free core of the ExoTeR locomotion emulator",

@@ -125,40 +125,60 @@ class DriveBank:
         self.kp = bandwidth * self.inertia
         self.ki = self.kp * bandwidth * integral_ratio
         n = len(drives)
+        # The state, updated in place (the compiled step, exoter_core._step_kernel, holds
+        # these arrays): rotor speeds, the PI integrators, the motor torques, the targets,
+        # the charge; and the last update's rotor speeds before it and its load torques.
         self.rotor_speed = np.zeros(n)
         self.integral = np.zeros(n)
         self.motor_torque = np.zeros(n)  # u (physical), tau + J_m theta_dd (paper_eq8)
         self.target = np.zeros(n)
         self.charge = np.zeros(n)  # A s, integrated |I|
-        self.last_step: DriveStep | None = None
+        self.speed_before = np.zeros(n)
+        self.load = np.zeros(n)
+        self.step_dt: float | None = None  # the last update's dt; None before the first
+
+    @property
+    def last_step(self) -> DriveStep | None:
+        """The last update's torques (copies), or None before the first."""
+        if self.step_dt is None:
+            return None
+        inertia = self.bare_rotor_inertia if self.model == PAPER_EQ8 else self.inertia
+        return DriveStep(self.motor_torque.copy(), self.load.copy(), self.speed_before.copy(),
+                         self.rotor_speed.copy(), inertia, self.step_dt,
+                         self.model == PHYSICAL)
 
     def update(self, load_torque: np.ndarray, dt: float) -> np.ndarray:
-        """Advance the rotors by ``dt`` given the last transmitted torque; return rotor speeds."""
-        load = np.asarray(load_torque, dtype=float)
-        omega = self.rotor_speed
+        """Advance the rotors by ``dt`` given the last transmitted torque; return rotor speeds.
+
+        The reference form of the drive step: the simulation runs its compiled form
+        (exoter_core._step_kernel, the same operations; tests/test_step_kernel.py)."""
+        load = np.array(load_torque, dtype=float)
+        omega = self.rotor_speed.copy()
         if self.model == PAPER_EQ8:
             new = self.target.copy()
             u = load + self.bare_rotor_inertia * (new - omega) / dt
-            inertia = self.bare_rotor_inertia
         else:
             err = self.target - omega
             unclamped = self.kp * err + self.integral
             u = np.clip(unclamped, -self.max_motor_torque, self.max_motor_torque)
             # anti-windup: integrate only while not saturated in the direction of the error
             saturated = (u != unclamped) & (np.sign(err) == np.sign(unclamped))
-            self.integral = np.where(saturated, self.integral, self.integral + self.ki * err * dt)
-            new = (self._rotor_step(u, load, dt) if self.model == PHYSICAL
+            self.integral[:] = np.where(saturated, self.integral,
+                                        self.integral + self.ki * err * dt)
+            new = (self._rotor_step(omega, u, load, dt) if self.model == PHYSICAL
                    else omega + dt * (u - load) / self.inertia)
-            inertia = self.inertia
-        self.motor_torque = u
-        self.rotor_speed = new
-        self.last_step = DriveStep(u, load, omega, new, inertia, dt, self.model == PHYSICAL)
+        self.speed_before[:] = omega
+        self.load[:] = load
+        self.step_dt = dt
+        self.motor_torque[:] = u
+        self.rotor_speed[:] = new
         self.charge += self.current * dt
         return self.rotor_speed
 
-    def _rotor_step(self, u: np.ndarray, load: np.ndarray, dt: float) -> np.ndarray:
-        """Eq. 1 over one step, with the gear sticking at rest (Karnopp)."""
-        omega = self.rotor_speed
+    def _rotor_step(self, omega: np.ndarray, u: np.ndarray, load: np.ndarray,
+                    dt: float) -> np.ndarray:
+        """Eq. 1 over one step from rotor speeds ``omega``, with the gear sticking at rest
+        (Karnopp)."""
         net = u - load
         # the friction of a motion in the + and in the - direction: driving the load when
         # the motion goes the way tau pushes, back-driven when it goes against it

@@ -82,6 +82,12 @@ class Ground:
         x0, h0, tan, normal = self._seg_params[i]
         return h0 + (x - x0) * tan, normal, i
 
+    def segment_rows(self) -> list[tuple[float, ...]]:
+        """Per segment (start_x, x0, h0, tan, nx, ny, nz): what :meth:`at` looks up on a
+        straight ground, for the compiled physics step (exoter_core.physics_step)."""
+        return [(s.start_x, x0, h0, tan, *normal)
+                for s, (x0, h0, tan, normal) in zip(self.segments, self._seg_params, strict=True)]
+
     def height_along(self, path_s: float) -> float:
         """The height at path coordinate ``path_s`` on the centreline (world x on a straight
         ground): the profile a figure draws."""

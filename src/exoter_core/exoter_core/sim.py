@@ -2,8 +2,9 @@
 
 ROS-free. The simulation node wraps this class; campaigns and tests call it
 in-process. Bullet does the multibody dynamics of the rover (no collision
-shapes); the ground acts only through :class:`~exoter_core.soil.WheelSoilModel`
-forces applied every physics step.
+shapes); the ground acts only through the wheel-soil model's forces (soil.py) applied every
+physics step. The soil model and the drives run compiled, one call per physics step
+(:mod:`exoter_core.physics_step`).
 """
 
 from __future__ import annotations
@@ -21,8 +22,9 @@ from exoter_core.config import ConfigError, ProjectConfig
 from exoter_core.drives import DriveBank
 from exoter_core.geometry import quat_conjugate, rotate
 from exoter_core.ground import Ground
+from exoter_core.physics_step import CompiledStep
 from exoter_core.rover_model import build_urdf, joint_sets, wheel_link
-from exoter_core.soil import SoilParams, WheelSoilModel
+from exoter_core.soil import SoilParams, WheelContact
 
 MAX_BODY_SPEED = 5.0  # m/s; anything faster is a physics blow-up for this rover
 
@@ -142,7 +144,6 @@ class ExoterSim:
         self.drives = DriveBank(drives, rover.velocity_loop_bandwidth,
                                 rover.velocity_loop_integral_ratio, rover.gear_max_torque_factor,
                                 rover.drive_model)
-        self._load_torque = np.zeros(len(self._act_idx))
         # Remote centre of motion (DESIGN.md section 4): ExoTeR's leg linkage keeps the wheel
         # frame's orientation as the leg swings, so a wheel drive turns the wheel relative to
         # the body, not relative to the leg. The URDF tree has no closed chain, so the wheel
@@ -152,13 +153,13 @@ class ExoterSim:
         self._rcm_walk = np.array([self._act_pos[n] for n in self.joints.walking])
         self._rcm_all_wheel = np.array([self.joint_names.index(n) for n in self.joints.wheels])
         self._rcm_all_walk = np.array([self.joint_names.index(n) for n in self.joints.walking])
-        self._act_velocity = np.zeros(len(self._act_idx))
         self._n_wheels = n_wheels
-        self._segment_soil = [
-            SoilParams.from_terrain(config.terrains[int(t)], config.soil_model)
-            for t in ground.terrain_ids
-        ]
-        self.soil = WheelSoilModel(6, rover.wheel_radius, rover.wheel_width, config.soil_model)
+        segment_soil = [SoilParams.from_terrain(config.terrains[int(t)], config.soil_model)
+                        for t in ground.terrain_ids]
+        self._physics = CompiledStep(n_wheels, rover.wheel_radius, rover.wheel_width,
+                                     config.soil_model, segment_soil, ground, self.drives,
+                                     self._rcm_walk)
+        self._joint_states: tuple | None = None  # getJointStates of the drives, last step
         self.time = 0.0
         self._steps = 0
         self._imu_acceleration = np.zeros(3)
@@ -228,34 +229,32 @@ class ExoterSim:
         wheel_links = self._wheel_links
         act_idx = self._act_idx
         gear_limit = list(self.drives.gear_limit)
-        soil, ground, seg_soil = self.soil, self.ground, self._segment_soil
-        nw, rcm_walk = self._n_wheels, self._rcm_walk
+        physics = self._physics.step
+        # pybullet's calls with positional arguments (their keyword order): parsing keywords
+        # costs about a third of a call
+        get_links, get_joints = pb.getLinkStates, pb.getJointStates
+        apply, world = pb.applyExternalForce, pb.WORLD_FRAME
+        motors, velocity_control = pb.setJointMotorControlArray, pb.VELOCITY_CONTROL
+        step = pb.stepSimulation
+        joints = self._joint_states
         for _ in range(n):
-            states = pb.getLinkStates(body, wheel_links, computeLinkVelocity=1,
-                                      computeForwardKinematics=1, physicsClientId=c)
-            for k, link in enumerate(wheel_links):
-                s = states[k]
-                centre = s[4]
-                h, normal, seg = ground.at(centre[0], centre[1])
-                f = soil.step_wheel(k, dt, centre, s[5], s[6], s[7], h, normal, seg_soil[seg])
-                if f.normal_force > 0.0:
-                    pb.applyExternalForce(body, link, f.at_contact, f.contact_point,
-                                          pb.WORLD_FRAME, physicsClientId=c)
-                    pb.applyExternalForce(body, link, f.at_axle, centre, pb.WORLD_FRAME,
-                                          physicsClientId=c)
-            speeds = self.drives.update(self._load_torque, dt).copy()
-            speeds[:nw] -= self._act_velocity[rcm_walk]
-            pb.setJointMotorControlArray(body, act_idx, pb.VELOCITY_CONTROL,
-                                         targetVelocities=speeds, forces=gear_limit,
-                                         physicsClientId=c)
-            pb.stepSimulation(physicsClientId=c)
-            js = pb.getJointStates(body, act_idx, physicsClientId=c)
-            self._load_torque = np.array([s[3] for s in js])
-            self._act_velocity = np.array([s[1] for s in js])
+            # (body, links, computeLinkVelocity, computeForwardKinematics, physicsClientId)
+            links = get_links(body, wheel_links, 1, 1, c)
+            forces, speeds = physics(links, joints, dt)
+            for link, f in zip(wheel_links, forces, strict=True):
+                if f is not None:  # (body, link, forceObj, posObj, flags, physicsClientId)
+                    apply(body, link, f[0], f[1], world, c)
+                    apply(body, link, f[2], f[3], world, c)
+            motors(body, act_idx, velocity_control, targetVelocities=speeds, forces=gear_limit,
+                   physicsClientId=c)
+            step(c)
+            joints = get_joints(body, act_idx, c)
             self._steps += 1
             if self.step_observer is not None:
+                self._joint_states = joints
                 self.time = self._steps * dt
                 self.step_observer(self)
+        self._joint_states = joints
         self.time = self._steps * dt
 
     def _check_finite(self) -> None:
@@ -283,7 +282,10 @@ class ExoterSim:
         position[self._rcm_all_wheel] += position[self._rcm_all_walk]
         velocity[self._rcm_all_wheel] += velocity[self._rcm_all_walk]
         effort = np.zeros(len(js))
-        effort[: len(self._act_idx)] = self.drives.joint_effort(self._load_torque)
+        js_act = self._joint_states
+        transmitted = (np.zeros(len(self._act_idx)) if js_act is None
+                       else np.array([s[3] for s in js_act]))
+        effort[: len(self._act_idx)] = self.drives.joint_effort(transmitted)
         pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=c)
         v, w = self._base_velocity()
         q = np.array(orn)[None, :]
@@ -336,9 +338,9 @@ class ExoterSim:
         return out
 
     @property
-    def wheel_contacts(self) -> list:
-        """The last step's :class:`~exoter_core.soil.WheelContact` of each wheel (fl..rr)."""
-        return self.soil.contacts
+    def wheel_contacts(self) -> list[WheelContact]:
+        """The last step's contact of each wheel (fl..rr)."""
+        return self._physics.wheel_contacts()
 
     def bare_step_benchmark(self, n: int) -> None:
         """Step Bullet alone ``n`` times (no soil model, no drives, no I/O), for benchmarks.

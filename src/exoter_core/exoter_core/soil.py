@@ -72,6 +72,11 @@ class WheelContact:
     sinkage: float = 0.0
     slip_velocity: float = 0.0
 
+    @classmethod
+    def from_row(cls, row: list[float]) -> WheelContact:
+        """From the compiled step's contact row (:data:`CONTACT_ROW`: 15 floats)."""
+        return cls(tuple(row[0:3]), tuple(row[3:6]), tuple(row[6:9]), *row[9:15])
+
 
 def bekker_sinkage(normal_force: float, modulus: float, n: float, width: float,
                    diameter: float) -> float:
@@ -85,12 +90,18 @@ def compaction_resistance(sinkage: float, modulus: float, n: float, width: float
     return width * modulus * sinkage ** (n + 1.0) / (n + 1.0)
 
 
+# The compiled step's contact row per wheel (exoter_core._step_kernel): at_contact (3),
+# at_axle (3), contact_point (3), then these
+CONTACT_ROW = 15
+
+
 class WheelSoilModel:
     """State and step of the lumped wheel-soil model for a set of wheels.
 
-    Written as a scalar loop over the wheels: for six wheels this is several
-    times faster in CPython than small-array numpy, and it runs every physics
-    step.
+    The reference form of the model, a scalar loop over the wheels. The simulation runs its
+    compiled form (:mod:`exoter_core.physics_step`: the same operations, one call for all
+    wheels and drives per physics step); tests/test_step_kernel.py checks that the two give
+    the same numbers to the last bit.
     """
 
     def __init__(self, n_wheels: int, radius: float, width: float,
