@@ -211,3 +211,23 @@ def test_bad_buffers_are_named() -> None:
         StepKernel((1.0,), 0, (), *([np.zeros(1)] * 22))
     with pytest.raises(ValueError, match="model"):
         StepKernel((1.0,) * 9, 7, (), *([np.zeros(1)] * 22))
+
+
+def test_the_benchmarks_breakdown_runs_the_same_physics() -> None:
+    from exoter_cli.bench.step_breakdown import breakdown_lines
+
+    j = joint_sets(ROVER)
+    with ExoterSim(CFG, 2, 3.0) as a, ExoterSim(CFG, 2, 3.0) as b:
+        for sim in (a, b):
+            sim.set_velocity_targets({n: 1.0 for n in j.wheels})
+        a.advance(0.1)
+        parts = b.step_breakdown(50)
+        assert a.time == b.time
+        assert a.state().position.tolist() == b.state().position.tolist()
+        assert a.state().drive_charge.tolist() == b.state().drive_charge.tolist()
+    assert set(parts) == {"link_states", "soil", "drives", "forces", "motor_targets",
+                          "step_simulation", "joint_states", "total"}
+    assert all(v > 0.0 for v in parts.values())
+    assert parts["total"] >= sum(v for k, v in parts.items() if k != "total")
+    text = "\n".join(breakdown_lines(parts, 50))
+    assert "stepSimulation" in text and "soil model, 6 wheels" in text

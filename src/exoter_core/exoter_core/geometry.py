@@ -41,6 +41,14 @@ def rotate(quat_xyzw: np.ndarray, v: np.ndarray) -> np.ndarray:
     """``v`` rotated by the unit quaternion ``quat_xyzw``: one (4,) and (3,), or batches (n, 4)
     and (n, 3)."""
     q = np.asarray(quat_xyzw, float)
+    v = np.asarray(v, float)
+    if q.size == 4 and v.size == 3:  # one vector (every tick's IMU): the same operations
+        # as np.cross below, in scalars (numpy's per-call cost is most of the work here)
+        x, y, z, w = q.ravel().tolist()
+        a, b, c = v.ravel().tolist()
+        t0, t1, t2 = 2.0 * (y * c - z * b), 2.0 * (z * a - x * c), 2.0 * (x * b - y * a)
+        return np.array([a + w * t0 + (y * t2 - z * t1), b + w * t1 + (z * t0 - x * t2),
+                         c + w * t2 + (x * t1 - y * t0)]).reshape(v.shape)
     u, w = q[..., :3], q[..., 3:4]
     t = 2.0 * np.cross(u, v)
     return v + w * t + np.cross(u, t)

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 import os
 import tempfile
+import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
@@ -256,6 +257,58 @@ class ExoterSim:
                 self.step_observer(self)
         self._joint_states = joints
         self.time = self._steps * dt
+
+    def step_breakdown(self, n: int) -> dict[str, float]:
+        """Run ``n`` physics steps with a timer around each part; seconds per step of each:
+        the pybullet I/O (``link_states``, ``forces``: the external forces, ``motor_targets``,
+        ``joint_states``), ``soil`` and ``drives`` (the compiled step's two halves),
+        ``step_simulation``; and ``total``, the wall time of the instrumented loop (its
+        remainder is the loop and the timers themselves). For ``exoter bench sim``: the same
+        physics as :meth:`advance` (the compiled step's halves compute what ``step`` does),
+        the timers aside; the simulation goes on from where it leaves it."""
+        c, body, dt = self._client, self._body, self.dt
+        wheel_links, act_idx = self._wheel_links, self._act_idx
+        gear_limit = list(self.drives.gear_limit)
+        physics = self._physics
+        world, velocity_control = pb.WORLD_FRAME, pb.VELOCITY_CONTROL
+        clock = time.perf_counter
+        parts = dict.fromkeys(("link_states", "soil", "drives", "forces", "motor_targets",
+                               "step_simulation", "joint_states"), 0.0)
+        joints = self._joint_states
+        start = clock()
+        for _ in range(n):
+            t0 = clock()
+            links = pb.getLinkStates(body, wheel_links, 1, 1, c)
+            t1 = clock()
+            forces = physics.soil(links, dt)
+            t2 = clock()
+            speeds = physics.drive(joints, dt)
+            t3 = clock()
+            for link, f in zip(wheel_links, forces, strict=True):
+                if f is not None:
+                    pb.applyExternalForce(body, link, f[0], f[1], world, c)
+                    pb.applyExternalForce(body, link, f[2], f[3], world, c)
+            t4 = clock()
+            pb.setJointMotorControlArray(body, act_idx, velocity_control,
+                                         targetVelocities=speeds, forces=gear_limit,
+                                         physicsClientId=c)
+            t5 = clock()
+            pb.stepSimulation(c)
+            t6 = clock()
+            joints = pb.getJointStates(body, act_idx, c)
+            t7 = clock()
+            for key, a, b in (("link_states", t0, t1), ("soil", t1, t2), ("drives", t2, t3),
+                              ("forces", t3, t4), ("motor_targets", t4, t5),
+                              ("step_simulation", t5, t6), ("joint_states", t6, t7)):
+                parts[key] += b - a
+            self._steps += 1
+        total = clock() - start
+        self._joint_states = joints
+        self.time = self._steps * dt
+        self._check_finite()
+        out = {key: value / max(n, 1) for key, value in parts.items()}
+        out["total"] = total / max(n, 1)
+        return out
 
     def _check_finite(self) -> None:
         v, w = self._base_velocity()

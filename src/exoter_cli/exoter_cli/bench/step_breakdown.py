@@ -1,0 +1,30 @@
+"""The physics step's breakdown for ``exoter bench sim`` (ExoterSim.step_breakdown): where a
+step's time goes, so the next regression shows which part grew."""
+
+from __future__ import annotations
+
+# (key, label) in the order of the step; the pybullet I/O first, grouped
+IO_PARTS = (("link_states", "link states (getLinkStates, 6 wheels)"),
+            ("forces", "external forces (applyExternalForce, 2 per loaded wheel)"),
+            ("motor_targets", "motor targets (setJointMotorControlArray)"),
+            ("joint_states", "joint states (getJointStates, 18 drives)"))
+MODEL_PARTS = (("soil", "soil model, 6 wheels (compiled)"),
+               ("drives", "drives, 18 (compiled)"))
+
+
+def breakdown_lines(parts: dict[str, float], steps: int) -> list[str]:
+    """The report's lines: microseconds per step of each part of an instrumented pass of
+    ``steps`` steps (the timers cost a little: their share is in 'loop and timers')."""
+    us = {key: value * 1e6 for key, value in parts.items()}
+    io = sum(us[key] for key, _ in IO_PARTS)
+    model = sum(us[key] for key, _ in MODEL_PARTS)
+    rest = us["total"] - io - model - us["step_simulation"]
+    lines = [f"  breakdown, us per step (a pass of {steps} steps with a timer around each part):",
+             f"    stepSimulation (Bullet's multibody dynamics)  {us['step_simulation']:7.1f}",
+             f"    pybullet I/O                                  {io:7.1f}"]
+    lines += [f"      {label:<58s}{us[key]:7.1f}" for key, label in IO_PARTS]
+    lines.append(f"    soil model and drives                         {model:7.1f}")
+    lines += [f"      {label:<58s}{us[key]:7.1f}" for key, label in MODEL_PARTS]
+    lines.append(f"    loop and timers                               {rest:7.1f}")
+    lines.append(f"    total (instrumented)                          {us['total']:7.1f}")
+    return lines
