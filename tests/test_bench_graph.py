@@ -22,3 +22,13 @@ def test_bench_graph_reports_real_time_factor_and_one_command_per_tick() -> None
     seen = re.search(r"/ground_truth/odom seen here: (\d+) for (\d+) ticks", res.stdout)
     assert seen and seen.group(1) == seen.group(2) == "100", res.stdout
     assert re.search(r"messages: \d+ /s on the graph", res.stdout)
+    # the per-node breakdown, from the timing summaries the nodes log when they stop
+    for node in ("exoter_sim_node", "exoter_planner"):
+        assert re.search(rf"{node}: \d+ (ticks|answers), [0-9.]+ ms/tick wall", res.stdout), \
+            res.stdout
+    for phase in ("physics \\(sim.advance\\)", "waiting for the command", "/imu callbacks",
+                  "in them, the answers' planner update", "spin_once \\(idle waits included\\)"):
+        assert re.search(rf"{phase}[^:]*: [0-9.]+ ms/tick \(\d+ calls\)", res.stdout), \
+            (phase, res.stdout)
+    assert len(re.findall(r"CPU \(all threads\): [0-9.]+ ms/tick", res.stdout)) == 3, res.stdout
+    assert "no timing summary" not in res.stdout, res.stdout

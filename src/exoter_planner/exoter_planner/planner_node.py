@@ -61,6 +61,10 @@ side, start time, accelerated, k, full, interrupted; ``step_phase``) and the las
 one (``has_last_step``, ``last_step`` with its end time). Conversion:
 :mod:`exoter_ros_common.conversions.gait_state`.
 
+Timing: the node adds the wall time of its callbacks (and of the answers' update, message
+conversion and publish calls) to cumulative timers and logs them in one line
+(exoter_ros_common.tick_timing) when it stops; ``exoter bench graph`` reports them.
+
 A sample (any topic) stamped t belongs to an accelerated step when the gait state stamped t
 has ``in_step`` and ``step.accelerated``; once the step has ended, the gait states after it
 carry its interval as [last_step.start_time_s, last_step.end_time_s), so the estimator
@@ -91,6 +95,7 @@ from exoter_ros_common.conversions.gait_state import gait_state_msg
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.onboard_pose_feed import OnboardPoseFeed
 from exoter_ros_common.qos import LATCHED_QOS, reliable
+from exoter_ros_common.tick_timing import PhaseTimer
 
 NODE_NAME = "exoter_planner"
 REJECT_LOG_THROTTLE_S = 1.0  # wall seconds between rejection log lines of /joint_states
@@ -118,6 +123,7 @@ class PlannerNode(Node):
         self._last_command: JointState | None = None
         self._published_mode: str | None = None
         self._warned_unsupported = False
+        self.timing = PhaseTimer(NODE_NAME)  # wall time per callback, logged on close
         self.feed = OnboardPoseFeed(config)  # the onboard heading estimate
         # the answer to a state waits for the IMU sample of its stamp when the heading uses it
         self.gate: ImuGate[JointState] = ImuGate(
@@ -189,6 +195,11 @@ class PlannerNode(Node):
             self.get_logger().info(f"planned body speed {self.planner.speed} m/s (was {previous})")
 
     def _on_imu(self, msg: Imu) -> None:
+        t0 = time.perf_counter()
+        self._take_imu(msg)
+        self.timing.add("imu", time.perf_counter() - t0)
+
+    def _take_imu(self, msg: Imu) -> None:
         t_ns = conversions.stamp_ns(msg.header.stamp)
         for state in self.gate.due_before_imu(t_ns):
             self._answer(state)
@@ -199,9 +210,11 @@ class PlannerNode(Node):
             self._answer(state)
 
     def _on_visual_odometry(self, msg: Odometry) -> None:
+        t0 = time.perf_counter()
         why = self.feed.on_visual_odometry(msg)
         if why:
             self.get_logger().warning(why, throttle_duration_sec=REJECT_LOG_THROTTLE_S)
+        self.timing.add("vo", time.perf_counter() - t0)
 
     def _on_accelerated_step_request(
         self, request: Trigger.Request, response: Trigger.Response
@@ -223,6 +236,11 @@ class PlannerNode(Node):
 
     # -- the control step -------------------------------------------------------------------
     def _on_joint_states(self, msg: JointState) -> None:
+        t0 = time.perf_counter()
+        self._take_joint_states(msg)
+        self.timing.add("states", time.perf_counter() - t0)
+
+    def _take_joint_states(self, msg: JointState) -> None:
         t_ns = conversions.stamp_ns(msg.header.stamp)
         if self._last_ns is not None and self._last_command is not None and t_ns == self._last_ns:
             self._command_pub.publish(self._last_command)  # republished state: same answer
@@ -242,6 +260,7 @@ class PlannerNode(Node):
             )
             self.planner.restart()
             self._last_ns = self._last_command = None
+        t0 = time.perf_counter()
         try:
             positions = conversions.joint_positions(msg)
             pose = self.feed.pose
@@ -257,12 +276,26 @@ class PlannerNode(Node):
             self._command_pub.publish(conversions.zero_command_msg(stamp, self._names))
             self.planner.hold(conversions.stamp_seconds(stamp))
             return
+        clock, timing = time.perf_counter, self.timing
+        t1 = clock()
         command = conversions.joint_command_msg(stamp, self._names, out.targets)
+        t2 = clock()
         self._command_pub.publish(command)
+        t3 = clock()
         self._last_ns, self._last_command = t_ns, command
-        self._gait_pub.publish(gait_state_msg(stamp, out.state))
+        gait = gait_state_msg(stamp, out.state)
+        t4 = clock()
+        self._gait_pub.publish(gait)
+        t5 = clock()
         if out.state.active_mode != self._published_mode:
             self._publish_active_mode(out.state.active_mode)
+        timing.add("update", t1 - t0)
+        timing.add("convert", (t2 - t1) + (t4 - t3))
+        timing.add("publish", (t3 - t2) + (t5 - t4))
+        timing.tick()
+
+    def close(self) -> None:
+        self.get_logger().info(self.timing.summary_line())
 
     def _publish_active_mode(self, mode: str) -> None:
         self._mode_pub.publish(String(data=mode))
@@ -273,7 +306,8 @@ class PlannerNode(Node):
 
 def main(args: list[str] | None = None) -> int:
     """Run until SIGINT or SIGTERM; 0 on a normal stop, 2 on a bad parameter."""
-    return run_node(NODE_NAME, PlannerNode, args)
+    # the events executor unless EXOTER_EXECUTOR=single (exoter_ros_common.executors)
+    return run_node(NODE_NAME, PlannerNode, args, executor_kind=None)
 
 
 if __name__ == "__main__":

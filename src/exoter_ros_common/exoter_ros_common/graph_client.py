@@ -4,8 +4,8 @@ The orchestration (the scenario runner's observer: ``exoter run``, ``exoter sim 
 ``exoter bench graph``), ``exoter bench record``, ``exoter replay`` and the graph tests
 all take part in a graph they did not start through this class: its own
 :class:`rclpy.Context` on a given ``ROS_DOMAIN_ID`` (so several clients, on several domains,
-live in one process), DDS on loopback, one single-threaded executor, and waits that end on
-a condition with a deadline, never on a fixed sleep::
+live in one process), DDS on loopback, one executor (:mod:`exoter_ros_common.executors`), and
+waits that end on a condition with a deadline, never on a fixed sleep::
 
     with GraphClient("my_observer", domain_id) as client:
         sub = client.node.create_subscription(Odometry, "odom", on_odom, qos)
@@ -19,6 +19,7 @@ from collections.abc import Callable
 from typing import Any, TypeVar
 
 from exoter_ros_common.environment import keep_dds_on_loopback
+from exoter_ros_common.executors import SINGLE, new_executor
 
 T = TypeVar("T")
 
@@ -30,13 +31,15 @@ class GraphTimeout(TimeoutError):
 class GraphClient:
     """An rclpy node ``name`` in its own context on ``domain_id`` (None: the environment's
     ROS_DOMAIN_ID); ``namespace`` puts it beside one rover. With ``signal_handlers`` False
-    rclpy installs no SIGINT handler (a caller that handles signals itself). Use as a context
-    manager, or call :meth:`close`."""
+    rclpy installs no SIGINT handler (a caller that handles signals itself). ``executor_kind``
+    (:func:`exoter_ros_common.executors.new_executor`; None: the environment's, the events
+    executor by default): ``single`` unless asked, as the events executor of this rclpy fails
+    on some uses of a general client (subscriptions created and destroyed while it spins).
+    Use as a context manager, or call :meth:`close`."""
 
     def __init__(self, name: str, domain_id: int | None = None, namespace: str = "",
-                 signal_handlers: bool = True) -> None:
+                 signal_handlers: bool = True, executor_kind: str | None = SINGLE) -> None:
         import rclpy
-        from rclpy.executors import SingleThreadedExecutor
         from rclpy.signals import SignalHandlerOptions
 
         keep_dds_on_loopback()
@@ -50,7 +53,7 @@ class GraphClient:
         except Exception:
             self.context.shutdown()
             raise
-        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor = new_executor(self.context, executor_kind)
         self.executor.add_node(self.node)
 
     def spin_once(self, timeout: float = 0.05) -> None:

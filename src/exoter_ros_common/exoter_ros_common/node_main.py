@@ -13,11 +13,12 @@ import threading
 from collections.abc import Callable
 
 import rclpy
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import Executor, ExternalShutdownException
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
 from exoter_core.config import ConfigError
+from exoter_ros_common.executors import SINGLE, new_executor
 from exoter_ros_common.parameters import unknown_overrides
 
 STOP_POLL_S = 0.1  # s: how often the default spin loop checks for a stop
@@ -41,7 +42,7 @@ class StopSignals(threading.Event):
         self.set()
 
 
-def spin_until_stopped(node: Node, executor: SingleThreadedExecutor,
+def spin_until_stopped(node: Node, executor: Executor,
                        stop: StopSignals) -> int:
     while not stop.is_set() and node.context.ok():
         executor.spin_once(timeout_sec=STOP_POLL_S)
@@ -49,11 +50,17 @@ def spin_until_stopped(node: Node, executor: SingleThreadedExecutor,
 
 
 def run_node(node_name: str, make_node: Callable[[], Node], args: list[str] | None = None,
-             spin: Callable[[Node, SingleThreadedExecutor, StopSignals], int]
+             spin: Callable[[Node, Executor, StopSignals], int]
              = spin_until_stopped,
-             startup_errors: tuple[type[Exception], ...] = (ConfigError,)) -> int:
+             startup_errors: tuple[type[Exception], ...] = (ConfigError,),
+             executor_kind: str | None = SINGLE) -> int:
     """Run a node until SIGINT/SIGTERM: 0 on a normal stop, 2 on a start-up error (one line,
-    no traceback), else what ``spin`` returns."""
+    no traceback), else what ``spin`` returns. ``executor_kind``: see
+    :func:`exoter_ros_common.executors.new_executor`; None: the environment's (the events
+    executor by default), for the nodes on the lockstep loop (sim, planner). ``single`` by
+    default: with this rclpy's events executor the mode selector missed a subscription
+    match event (its ``matched`` log line) in a demo run, so the nodes that log matches
+    keep the single-threaded one."""
     stop = StopSignals()
     previous = {sig: signal.signal(sig, stop.arrived)
                 for sig in (signal.SIGINT, signal.SIGTERM)}
@@ -67,7 +74,7 @@ def run_node(node_name: str, make_node: Callable[[], Node], args: list[str] | No
         warning = unknown_overrides(node)
         if warning:
             node.get_logger().warning(warning)
-        executor = SingleThreadedExecutor(context=node.context)
+        executor = new_executor(node.context, executor_kind)
         executor.add_node(node)
         return spin(node, executor, stop)
     except ExternalShutdownException:

@@ -43,13 +43,18 @@ IMU_ORIENTATION_VARIANCE = 1e-9  # rad^2
 NO_ORIENTATION = -1.0  # orientation_covariance[0] of an IMU without orientation (sensor_msgs)
 
 
-def _diagonal_covariance(n: int, variance: float) -> np.ndarray:
-    return np.diag(np.full(n, variance)).ravel()
+def _diagonal_covariance(n: int, variance: float) -> list[float]:
+    """The n x n diagonal covariance, row-major (a list: cheaper to build than an array)."""
+    out = [0.0] * (n * n)
+    out[:: n + 1] = [float(variance)] * n
+    return out
 
 
-def _rotate_into_body(quat_xyzw: np.ndarray, v_world: np.ndarray) -> np.ndarray:
-    """R(q)^T v: a world-frame vector expressed in the body frame of orientation ``q``."""
-    return rotation_matrix(quat_xyzw).T @ np.asarray(v_world, dtype=float)
+# the constant covariances, built once (a message field copies what it is given)
+_ODOM_POSE_COVARIANCE = np.array(_diagonal_covariance(6, ODOM_POSE_VARIANCE))
+_ODOM_TWIST_COVARIANCE = np.array(_diagonal_covariance(6, ODOM_TWIST_VARIANCE))
+_IMU_ORIENTATION_COVARIANCE = np.array(_diagonal_covariance(3, IMU_ORIENTATION_VARIANCE))
+_NO_ORIENTATION_COVARIANCE = np.array([NO_ORIENTATION] + [0.0] * 8)
 
 
 def _quaternion(q: np.ndarray) -> Quaternion:
@@ -82,11 +87,12 @@ def odometry_msg(state: SimState) -> Odometry:
     p = state.base_position
     msg.pose.pose.position = Point(x=float(p[0]), y=float(p[1]), z=float(p[2]))
     msg.pose.pose.orientation = _quaternion(state.base_orientation_xyzw)
-    msg.pose.covariance = _diagonal_covariance(6, ODOM_POSE_VARIANCE)
-    q = state.base_orientation_xyzw
-    msg.twist.twist.linear = _vector3(_rotate_into_body(q, state.base_linear_velocity_world))
-    msg.twist.twist.angular = _vector3(_rotate_into_body(q, state.base_angular_velocity_world))
-    msg.twist.covariance = _diagonal_covariance(6, ODOM_TWIST_VARIANCE)
+    msg.pose.covariance = _ODOM_POSE_COVARIANCE
+    r_t = rotation_matrix(state.base_orientation_xyzw).T  # world -> base_link
+    msg.twist.twist.linear = _vector3(r_t @ np.asarray(state.base_linear_velocity_world, float))
+    msg.twist.twist.angular = _vector3(
+        r_t @ np.asarray(state.base_angular_velocity_world, float))
+    msg.twist.covariance = _ODOM_TWIST_COVARIANCE
     return msg
 
 
@@ -99,10 +105,10 @@ def imu_msg(readings: SensorReadings) -> Imu:
     msg.header.stamp = to_stamp(readings.t)
     msg.header.frame_id = BASE_FRAME
     if readings.imu_orientation_xyzw is None:
-        msg.orientation_covariance = [NO_ORIENTATION] + [0.0] * 8
+        msg.orientation_covariance = _NO_ORIENTATION_COVARIANCE
     else:
         msg.orientation = _quaternion(readings.imu_orientation_xyzw)
-        msg.orientation_covariance = _diagonal_covariance(3, IMU_ORIENTATION_VARIANCE)
+        msg.orientation_covariance = _IMU_ORIENTATION_COVARIANCE
     msg.angular_velocity = _vector3(readings.imu_angular_velocity)
     msg.angular_velocity_covariance = _diagonal_covariance(
         3, float(readings.imu_angular_velocity_variance))

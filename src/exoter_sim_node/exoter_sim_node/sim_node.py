@@ -35,6 +35,14 @@ And:
 Subscribes:
   joint_commands sensor_msgs/JointState     velocity targets (rad/s) by joint name
 
+A state topic is built and published only while a subscription is matched to it: they are all
+volatile, so a message nobody is matched to reaches nobody (the same messages, in the same order,
+reach every subscriber); the sensors are read every tick all the same.
+
+Timing: the node adds the wall time of its phases (physics, sensors, message conversion,
+publish calls, waiting for the command) to cumulative timers and logs them in one line
+(exoter_ros_common.tick_timing) when it stops; ``exoter bench graph`` reports them.
+
 QoS: the state topics and /joint_commands are RELIABLE, KEEP_LAST 10, VOLATILE: lockstep
 must not lose a tick, and 10 periods of slack cover a slow subscriber. /clock is
 RELIABLE, KEEP_LAST 10 too: a reliable publisher matches both rclpy's time source (which
@@ -58,10 +66,13 @@ from __future__ import annotations
 import sys
 import threading
 import time
+from collections.abc import Callable
+from typing import Any, TypeVar
 
 from nav_msgs.msg import Odometry
-from rclpy.executors import SingleThreadedExecutor
+from rclpy.executors import Executor
 from rclpy.node import Node
+from rclpy.publisher import Publisher
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import String
@@ -88,12 +99,15 @@ from exoter_ros_common.conversions.motor_currents import (
 from exoter_ros_common.conversions.visual_odometry import visual_odometry_msg
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
+from exoter_ros_common.tick_timing import PhaseTimer
 from exoter_sim_node import conversions
 from exoter_sim_node.parameters import SimNodeSettings, declare_and_read
 
 NODE_NAME = "exoter_sim_node"
 REPUBLISH_PERIOD_S = 0.5  # wall seconds between republications while waiting in lockstep
 MAX_LAG_S = 0.5  # wall seconds behind schedule after which the pacing re-anchors
+
+_A = TypeVar("_A")
 
 STATE_QOS = reliable(10)
 COMMAND_QOS = STATE_QOS
@@ -121,6 +135,8 @@ class SimNode(Node):
         )
         self._period = s.control_period_s
         self._ticks = 0
+        self.timing = PhaseTimer(NODE_NAME)  # wall time per phase, logged on close
+        self._state_out: float | None = None  # perf_counter when the last state went out
         self._visuals = link_visuals(project.rover)
         self._table = self._steady_slip_table(s.config_dir)
         profile = load_sensor_profile(s.config_dir or None, s.sensor_profile)
@@ -174,6 +190,11 @@ class SimNode(Node):
 
     # -- commands -------------------------------------------------------------------------
     def _on_command(self, msg: JointState) -> None:
+        t0 = time.perf_counter()
+        self._take_command(msg)
+        self.timing.add("command", time.perf_counter() - t0)
+
+    def _take_command(self, msg: JointState) -> None:
         stamp_ns = conversions.stamp_to_ns(msg.header.stamp)
         now_ns = conversions.seconds_to_ns(self._state.t)
         if self.settings.lockstep and stamp_ns != now_ns:
@@ -192,34 +213,64 @@ class SimNode(Node):
 
     # -- publishing -----------------------------------------------------------------------
     def _publish_state(self) -> None:
-        st, rd = self._state, self._readings
-        self._clock_pub.publish(conversions.clock_msg(st.t))
-        self._joint_pub.publish(conversions.joint_state_msg(rd))
+        st, rd, send = self._state, self._readings, self._send
+        send(self._clock_pub, conversions.clock_msg, st.t)
+        send(self._joint_pub, conversions.joint_state_msg, rd)
         # the VO updates delivered at this tick (stamped with their capture) before the IMU:
         # the estimator's tick waits for the tick's /imu, so it has them by then
         for sample in rd.vo:
-            self._vo_pub.publish(visual_odometry_msg(sample))
-        self._imu_pub.publish(conversions.imu_msg(rd))
-        self._current_pub.publish(sensed_motor_currents_msg(rd))
-        self._truth_odom_pub.publish(conversions.odometry_msg(st))
-        self._truth_current_pub.publish(motor_currents_msg(st))
-        j = self.sim.joints
-        self._truth_slip_pub.publish(conversions.slip_truth_msg(slip_truth(
-            st, self.sim.ground, j.wheels, j.walking, self.sim.rover.wheel_radius,
-            self._table)))
+            send(self._vo_pub, visual_odometry_msg, sample)
+        send(self._imu_pub, conversions.imu_msg, rd)
+        send(self._current_pub, sensed_motor_currents_msg, rd)
+        send(self._truth_odom_pub, conversions.odometry_msg, st)
+        send(self._truth_current_pub, motor_currents_msg, st)
+        send(self._truth_slip_pub, self._slip_truth_msg, st)
         if self._rover_markers_pub is not None and self._ticks % self.settings.marker_every == 0:
-            self._rover_markers_pub.publish(
-                shapes_msg(rover_shapes(self._visuals, self.sim.link_poses()), "rover", st.t))
+            send(self._rover_markers_pub, self._rover_markers_msg, st.t)
+
+    def _slip_truth_msg(self, st: SimState) -> SlipTruth:
+        j = self.sim.joints
+        return conversions.slip_truth_msg(slip_truth(
+            st, self.sim.ground, j.wheels, j.walking, self.sim.rover.wheel_radius, self._table))
+
+    def _rover_markers_msg(self, t: float) -> MarkerArray:
+        return shapes_msg(rover_shapes(self._visuals, self.sim.link_poses()), "rover", t)
+
+    def _send(self, pub: Publisher, build: Callable[[_A], Any], arg: _A) -> None:
+        """Build a message from ``arg`` and publish it, timing both; neither when no
+        subscription is matched (the topics are volatile: nobody could get it)."""
+        clock = time.perf_counter
+        t0 = clock()
+        if not pub.get_subscription_count():
+            self.timing.add("unheard", clock() - t0)
+            return
+        msg = build(arg)
+        t1 = clock()
+        pub.publish(msg)
+        self.timing.add("convert", t1 - t0)
+        self.timing.add("publish", clock() - t1)
 
     def _step(self) -> None:
+        timing, clock = self.timing, time.perf_counter
+        t0 = clock()
+        if self._state_out is not None:  # from the state at t out to this step: the wait
+            timing.add("wait", t0 - self._state_out)
         self.sim.advance(self._period)
+        t1 = clock()
         self._ticks += 1
         self._state = self.sim.state()
         self._readings = self.sensors.read(self._state)
+        t2 = clock()
         self._publish_state()
+        t3 = clock()
+        timing.add("advance", t1 - t0)
+        timing.add("sensors", t2 - t1)
+        timing.add("out", t3 - t2)
+        timing.tick()
+        self._state_out = t3
 
     # -- main loop ------------------------------------------------------------------------
-    def run(self, executor: SingleThreadedExecutor,
+    def run(self, executor: Executor,
             stop: threading.Event | None = None) -> None:
         """Advance and publish until ``stop`` is set or shutdown; raises SimulationDiverged
         on a blow-up."""
@@ -245,17 +296,20 @@ class SimNode(Node):
                 elif due > now:
                     executor.spin_once(timeout_sec=due - now)
                     continue
-            else:
+            elif not self.settings.lockstep:  # in lockstep the command was just taken
+                t0 = time.perf_counter()
                 executor.spin_once(timeout_sec=0.0)
+                self.timing.add("spin0", time.perf_counter() - t0)
             self._tick_ns = None
             self._step()
             last_publish = time.monotonic()
 
     def close(self) -> None:
+        self.get_logger().info(self.timing.summary_line())
         self.sim.close()
 
 
-def _spin(node: SimNode, executor: SingleThreadedExecutor, stop: threading.Event) -> int:
+def _spin(node: SimNode, executor: Executor, stop: threading.Event) -> int:
     try:
         node.run(executor, stop)
     except SimulationDiverged as exc:
@@ -267,8 +321,10 @@ def _spin(node: SimNode, executor: SingleThreadedExecutor, stop: threading.Event
 def main(args: list[str] | None = None) -> int:
     """Run until SIGINT or SIGTERM; 0 on a normal stop, 1 on a physics blow-up, 2 on a bad
     parameter or when pybullet cannot start (e.g. gui without a display)."""
+    # the events executor unless EXOTER_EXECUTOR=single (exoter_ros_common.executors)
     return run_node(NODE_NAME, SimNode, args, spin=_spin,
-                    startup_errors=(ConfigError, RuntimeError))
+                    startup_errors=(ConfigError, RuntimeError),
+                    executor_kind=None)
 
 
 if __name__ == "__main__":

@@ -35,7 +35,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from rclpy.executors import SingleThreadedExecutor
+from rclpy.executors import Executor
 from rclpy.node import Node
 from rclpy.subscription import Subscription
 
@@ -54,6 +54,7 @@ from exoter_bag.transport.ros_io import (
     request_qos,
     take_raw,
 )
+from exoter_ros_common.executors import SINGLE
 from exoter_ros_common.node_main import StopSignals, run_node
 
 NODE_NAME = "exoter_recorder"
@@ -270,7 +271,7 @@ class RecorderNode(Node):
                                       "log times stay wall time")
 
     # -- run and stop -----------------------------------------------------------------------
-    def run(self, executor: SingleThreadedExecutor, stop: Callable[[], bool]) -> None:
+    def run(self, executor: Executor, stop: Callable[[], bool]) -> None:
         """Until ``stop()``: wait for messages (executor), then take them in batches
         (every BATCH_S while they keep coming); scan the graph and write chunks on time."""
         s = self.settings
@@ -314,7 +315,7 @@ class RecorderNode(Node):
             f"{len(meta.topics)} topics, {meta.duration_ns / 1e9:.3f} s ({mode} time)")
 
 
-def _record(node: RecorderNode, executor: SingleThreadedExecutor, stop: StopSignals) -> int:
+def _record(node: RecorderNode, executor: Executor, stop: StopSignals) -> int:
     """Record until the first stop signal, take what DDS still holds (a second signal cuts
     that short), then finalize the bag."""
     try:
@@ -327,8 +328,9 @@ def _record(node: RecorderNode, executor: SingleThreadedExecutor, stop: StopSign
 
 def main(args: list[str] | None = None) -> int:
     """Record until SIGINT or SIGTERM; 0 on a normal stop, 2 on a bad parameter or bag."""
+    # it takes its raw subscriptions' messages itself (take_raw): not the events executor
     return run_node(NODE_NAME, RecorderNode, args, spin=_record,
-                    startup_errors=(SettingsError, BagError))
+                    startup_errors=(SettingsError, BagError), executor_kind=SINGLE)
 
 
 if __name__ == "__main__":

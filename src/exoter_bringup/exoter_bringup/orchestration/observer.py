@@ -12,17 +12,21 @@ SlipEstimate and Decision; empty when the node is not in the graph). Publishes
 
 from __future__ import annotations
 
+import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from exoter_bringup.orchestration.registry import NodeSpec
 from exoter_bringup.orchestration.scenario import Event
+from exoter_ros_common.tick_timing import PhaseTimer
 
 if TYPE_CHECKING:
     from exoter_core.mode_selection import Decision
     from exoter_core.slip_pipeline import SlipEstimate
 
 ODOM_DEPTH = 200  # the observer must not lose a pose while busy (it shares the CPU)
+DRAIN_MAX = 20  # callbacks one spin_once takes after the first, before returning
 
 
 @dataclass(frozen=True)
@@ -81,6 +85,9 @@ class Observer:
         self.decisions: list[DecisionSample] = []  # the selector's, in arrival order
         self.selector_switches: list[SelectorSwitch] = []  # the decisions that switched
         self._gait_mode: str | None = None
+        # wall time in spin_once and in the callbacks; the runner marks the run's span
+        self.timing = PhaseTimer("observer")
+        self._callbacks = 0  # callbacks run so far
 
     @property
     def sim_ns(self) -> int:
@@ -103,20 +110,23 @@ class Observer:
         self._string, self._twist = String, Twist
         self._stamp_ns = stamp_ns
         self._estimate_of, self._decision_of = slip_estimate_of, decision_of
-        self.client = GraphClient(self.name, self.domain_id)
+        # the events executor (its subscriptions live as long as it): its CPU per control
+        # period of a lockstep run went from 2.0 to 0.6 ms (exoter bench graph)
+        self.client = GraphClient(self.name, self.domain_id, executor_kind=None)
         self.node = n = self.client.node
-        n.create_subscription(Odometry, topics.GROUND_TRUTH_ODOM, self._on_odom,
+        n.create_subscription(Odometry, topics.GROUND_TRUTH_ODOM, self._timed(self._on_odom),
                               reliable(ODOM_DEPTH))
         self._mode_pub = n.create_publisher(String, topics.LOCOMOTION_MODE, LATCHED_QOS)
         self._cmd_vel_pub = n.create_publisher(Twist, topics.CMD_VEL, reliable(10))
-        n.create_subscription(String, topics.PLANNER_ACTIVE_MODE, self._on_active_mode, LATCHED_QOS)
-        n.create_subscription(GaitState, topics.PLANNER_GAIT_STATE, self._on_gait,
+        n.create_subscription(String, topics.PLANNER_ACTIVE_MODE,
+                              self._timed(self._on_active_mode), LATCHED_QOS)
+        n.create_subscription(GaitState, topics.PLANNER_GAIT_STATE, self._timed(self._on_gait),
                               reliable(ODOM_DEPTH))
         n.create_subscription(MotorCurrents, topics.GROUND_TRUTH_MOTOR_CURRENTS,
-                              self._on_currents, reliable(ODOM_DEPTH))
-        n.create_subscription(SlipEstimate, topics.SLIP_ESTIMATE, self._on_estimate,
+                              self._timed(self._on_currents), reliable(ODOM_DEPTH))
+        n.create_subscription(SlipEstimate, topics.SLIP_ESTIMATE, self._timed(self._on_estimate),
                               reliable(ODOM_DEPTH))
-        n.create_subscription(ModeDecision, topics.MODE_DECISION, self._on_decision,
+        n.create_subscription(ModeDecision, topics.MODE_DECISION, self._timed(self._on_decision),
                               reliable(ODOM_DEPTH))
         return self
 
@@ -124,7 +134,25 @@ class Observer:
         self.client.close()
 
     def spin_once(self, timeout: float = 0.02) -> None:
+        """Wait up to ``timeout`` s for a callback, then take those ready after it (at most
+        DRAIN_MAX) before the caller's checks: three topics arrive per control period."""
+        t0 = time.perf_counter()
+        taken = self._callbacks
         self.client.spin_once(timeout)
+        for _ in range(DRAIN_MAX):
+            if self._callbacks == taken:
+                break
+            taken = self._callbacks
+            self.client.spin_once(0.0)
+        self.timing.add("spin", time.perf_counter() - t0)
+
+    def _timed(self, callback: Callable[[Any], None]) -> Callable[[Any], None]:
+        def timed(msg: Any) -> None:
+            t0 = time.perf_counter()
+            callback(msg)
+            self._callbacks += 1
+            self.timing.add("callbacks", time.perf_counter() - t0)
+        return timed
 
     # -- the graph -----------------------------------------------------------------------
     def missing(self, spec: NodeSpec) -> list[str]:

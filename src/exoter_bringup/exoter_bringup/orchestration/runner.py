@@ -65,6 +65,7 @@ from exoter_core.course import Course
 from exoter_core.progress import ProgressWindow
 from exoter_core.protocols import STUCK_SPEED_MPS
 from exoter_ros_common import topics
+from exoter_ros_common.tick_timing import PhaseTimer
 
 UP_TIMEOUT_S = 60.0  # wall seconds for a node to appear on the graph
 STALL_TIMEOUT_S = 30.0  # wall seconds without new simulation time: the graph is stuck
@@ -383,8 +384,11 @@ class _Run:
         next_intruder_check = time.monotonic()
         stop = StopCheck(self.scenario.stop_when, self.scenario.course)
         stopped: tuple[str, int, str] | None = None
+        obs.timing = timing = PhaseTimer("observer")  # the run's span: from here to its end
+        timing.tick()
         while obs.sim_ns < self.end_ns:
             obs.spin_once(0.02)
+            t0 = time.perf_counter()
             self._check_alive(obs)
             if time.monotonic() >= next_intruder_check:
                 next_intruder_check = time.monotonic() + INTRUDER_CHECK_S
@@ -404,7 +408,10 @@ class _Run:
                 raise RunFailure(f"the graph stalled: no new {TRUTH_ODOM} for "
                                  f"{STALL_TIMEOUT_S:.0f} s "
                                  f"at simulation time {max(now_ns, 0) * 1e-9:.3f} s")
+            timing.add("checks", time.perf_counter() - t0)
         self.sim_end_wall = time.monotonic()
+        timing.tick()
+        self.result.observer_timing = timing.summary()
         self.result.ended_by = "duration" if stopped is None else stopped[0]
         drain_until = time.monotonic() + DRAIN_S
         while time.monotonic() < drain_until:

@@ -30,6 +30,7 @@ from exoter_bringup.orchestration.observer import (
 from exoter_bringup.orchestration.scenario import Event, Scenario
 from exoter_core.course import Course
 from exoter_core.slip_estimation import yaw_of
+from exoter_ros_common.tick_timing import TimingSummary
 
 SUMMARY_FILE = "summary.json"
 ENDED_BY = ("duration", "course_end", "no_progress")  # why a run ended (None: it failed)
@@ -110,6 +111,8 @@ class RunResult:
     decisions: list[DecisionSample] = field(default_factory=list)
     selector_switches: list[SelectorSwitch] = field(default_factory=list)
     baselines: dict[str, RunResult] = field(default_factory=dict)  # mode -> its run
+    # the observer's wall time in spin_once, its callbacks and its checks over the run
+    observer_timing: TimingSummary | None = None
 
     @property
     def completed(self) -> bool | None:

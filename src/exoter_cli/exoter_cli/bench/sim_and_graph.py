@@ -7,8 +7,14 @@ import platform
 import tempfile
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
+from exoter_cli.bench.breakdown import breakdown_lines
 from exoter_core.config import ProjectConfig
+from exoter_ros_common.tick_timing import TimingSummary, parse_summary
+
+if TYPE_CHECKING:
+    from exoter_bringup.orchestration.summary import RunResult
 
 
 def machine_description() -> str:
@@ -60,9 +66,10 @@ def bench_sim(config: ProjectConfig, duration: float, physics_rate: float, terra
     return 0
 
 
-# /clock, /joint_states, /imu, /motor_currents, /ground_truth/odom,
-# /ground_truth/motor_currents (and /visual_odometry at its own, lower rate: not counted)
-SIM_TOPICS_PER_TICK = 6
+# /clock, /joint_states, /imu (the planner's), /ground_truth/odom, /ground_truth/motor_currents
+# (the observer's; /visual_odometry at its own, lower rate: not counted). The sim node sends only
+# topics with a subscriber: /motor_currents, /ground_truth/slip and the markers have none here.
+SIM_TOPICS_PER_TICK = 5
 PLANNER_TOPICS_PER_TICK = 2  # /joint_commands, /exoter_planner/gait_state
 RUNNER_OBSERVER = ("the runner's observer follows /ground_truth/odom, "
                    "/ground_truth/motor_currents, the planner's mode "
@@ -130,6 +137,23 @@ def bench_graph(config: ProjectConfig, duration: float, physics_rate: float, ter
           f"{PLANNER_TOPICS_PER_TICK} planner topics per tick); /ground_truth/odom seen here: "
           f"{seen} for "
           f"{n_ticks} ticks (lockstep: one tick per /joint_commands)")
+    sim_timing = _node_timing(res, SIM_NODE)
+    if sim_timing is not None and sim_timing.ticks:
+        sent, skipped = (sim_timing.phases.get(k, (0.0, 0))[1] for k in ("publish", "unheard"))
+        print(f"  sim node: {sent / sim_timing.ticks:.2f} messages sent per tick, "
+              f"{skipped / sim_timing.ticks:.2f} skipped (no subscriber)")
     print(f"  observer: {RUNNER_OBSERVER}")
+    for line in breakdown_lines(sim_timing, _node_timing(res, PLANNER_NODE),
+                                res.observer_timing, n_ticks):
+        print(f"  {line}")
     print(f"  node logs in {out / 'logs'}")
     return 0
+
+
+def _node_timing(res: RunResult, name: str) -> TimingSummary | None:
+    """The timing summary node ``name`` logged when it stopped (None without one)."""
+    rec = res.nodes.get(name)
+    try:
+        return parse_summary(rec.log.read_text(errors="replace")) if rec else None
+    except OSError:
+        return None

@@ -42,6 +42,7 @@ from exoter_bag.transport.ros_io import (
     request_qos,
     take_raw,
 )
+from exoter_ros_common.executors import SINGLE
 from exoter_ros_common.node_main import run_node
 from exoter_viz.foxglove_bridge.parameters import BridgeSettings, declare_and_read
 from exoter_viz.foxglove_bridge.server import BridgeServer, plan
@@ -163,7 +164,8 @@ class FoxgloveBridgeNode(Node):
 
 def main(args: list[str] | None = None) -> int:
     """Serve until SIGINT or SIGTERM; 0 on a normal stop, 2 on a bad parameter or port."""
-    return run_node(NODE_NAME, FoxgloveBridgeNode, args)
+    # it drains its raw subscriptions itself (take_raw): not the events executor
+    return run_node(NODE_NAME, FoxgloveBridgeNode, args, executor_kind=SINGLE)
 
 
 if __name__ == "__main__":
