@@ -214,7 +214,7 @@ def test_bad_buffers_are_named() -> None:
 
 
 def test_the_benchmarks_breakdown_runs_the_same_physics() -> None:
-    from exoter_cli.bench.step_breakdown import breakdown_lines
+    from exoter_cli.bench.step_breakdown import step_breakdown_lines
 
     j = joint_sets(ROVER)
     with ExoterSim(CFG, 2, 3.0) as a, ExoterSim(CFG, 2, 3.0) as b:
@@ -229,5 +229,5 @@ def test_the_benchmarks_breakdown_runs_the_same_physics() -> None:
                           "step_simulation", "joint_states", "total"}
     assert all(v > 0.0 for v in parts.values())
     assert parts["total"] >= sum(v for k, v in parts.items() if k != "total")
-    text = "\n".join(breakdown_lines(parts, 50))
+    text = "\n".join(step_breakdown_lines(parts, 50))
     assert "stepSimulation" in text and "soil model, 6 wheels" in text

@@ -10,6 +10,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from exoter_cli.bench.breakdown import breakdown_lines
+from exoter_cli.bench.step_breakdown import step_breakdown_lines
 from exoter_core.config import ProjectConfig
 from exoter_ros_common.tick_timing import TimingSummary, parse_summary
 
@@ -31,7 +32,8 @@ def machine_description() -> str:
 
 
 def bench_sim(config: ProjectConfig, duration: float, physics_rate: float, terrain: int) -> int:
-    """Real-time factor of the in-process simulation; full step vs bare stepSimulation."""
+    """Real-time factor of the in-process simulation; full step vs bare stepSimulation; and
+    where a step's time goes (ExoterSim.step_breakdown: an instrumented pass after the two)."""
     from exoter_core.sim import ExoterSim, SimSettings  # pybullet prints on import
 
     with ExoterSim(config, terrain, 0.0, SimSettings(physics_rate_hz=physics_rate)) as sim:
@@ -49,6 +51,7 @@ def bench_sim(config: ProjectConfig, duration: float, physics_rate: float, terra
         t0 = time.perf_counter()
         sim.bare_step_benchmark(steps)
         bare = time.perf_counter() - t0
+        parts = sim.step_breakdown(steps)
     print(f"machine: {machine_description()}")
     print(
         f"simulation, terrain {terrain}, normal driving, physics {physics_rate:.0f} Hz, "
@@ -63,6 +66,8 @@ def bench_sim(config: ProjectConfig, duration: float, physics_rate: float, terra
         f"  full / bare = {full / bare:.2f} (soil model + drives + I/O add "
         f"{(full / bare - 1) * 100:.0f} %)"
     )
+    for line in step_breakdown_lines(parts, steps):
+        print(line)
     return 0
 
 

@@ -12,7 +12,7 @@ MODEL_PARTS = (("soil", "soil model, 6 wheels (compiled)"),
                ("drives", "drives, 18 (compiled)"))
 
 
-def breakdown_lines(parts: dict[str, float], steps: int) -> list[str]:
+def step_breakdown_lines(parts: dict[str, float], steps: int) -> list[str]:
     """The report's lines: microseconds per step of each part of an instrumented pass of
     ``steps`` steps (the timers cost a little: their share is in 'loop and timers')."""
     us = {key: value * 1e6 for key, value in parts.items()}
@@ -27,4 +27,9 @@ def breakdown_lines(parts: dict[str, float], steps: int) -> list[str]:
     lines += [f"      {label:<58s}{us[key]:7.1f}" for key, label in MODEL_PARTS]
     lines.append(f"    loop and timers                               {rest:7.1f}")
     lines.append(f"    total (instrumented)                          {us['total']:7.1f}")
+    outside = us["total"] - us["step_simulation"]
+    lines.append(f"  outside Bullet's step: {outside:.1f} us per step, "
+                 f"{outside / us['step_simulation'] * 100:.0f} % of its stepSimulation here "
+                 "(driven by the soil's forces, a step costs Bullet more than the bare one "
+                 "above, which runs without them)")
     return lines
