@@ -218,11 +218,11 @@ class ExoterSim:
     def advance(self, duration_s: float) -> None:
         """Simulate ``duration_s`` seconds (rounded to whole physics steps)."""
         n = int(round(duration_s / self.dt))
-        v_before = self._base_velocity()[0]
+        v_before = pb.getBaseVelocity(self._body, physicsClientId=self._client)[0]
         self._run_steps(n)
-        self._check_finite()
+        v_after = self._check_finite()
         if n > 0:  # the IMU's acceleration: the mean over this advance
-            self._imu_acceleration = (self._base_velocity()[0] - v_before) / (n * self.dt)
+            self._imu_acceleration = (np.array(v_after) - np.array(v_before)) / (n * self.dt)
 
     def _run_steps(self, n: int) -> None:
         c, body = self._client, self._body
@@ -310,16 +310,20 @@ class ExoterSim:
         out["total"] = total / max(n, 1)
         return out
 
-    def _check_finite(self) -> None:
-        v, w = self._base_velocity()
+    def _check_finite(self) -> tuple[float, float, float]:
+        """Raise SimulationDiverged on a non-finite or absurd state; the base's linear
+        velocity (world) otherwise."""
+        v, w = pb.getBaseVelocity(self._body, physicsClientId=self._client)
         pos, _ = pb.getBasePositionAndOrientation(self._body, physicsClientId=self._client)
-        if not (np.all(np.isfinite(v)) and np.all(np.isfinite(w)) and np.all(np.isfinite(pos))):
+        if not all(math.isfinite(x) for x in (*v, *w, *pos)):
             raise SimulationDiverged(f"non-finite rover state at t = {self.time:.3f} s")
-        if np.linalg.norm(v) > MAX_BODY_SPEED:
+        speed = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+        if speed > MAX_BODY_SPEED:
             raise SimulationDiverged(
-                f"body speed {np.linalg.norm(v):.2f} m/s > {MAX_BODY_SPEED} m/s at "
+                f"body speed {speed:.2f} m/s > {MAX_BODY_SPEED} m/s at "
                 f"t = {self.time:.3f} s (physics blow-up)"
             )
+        return v
 
     def _base_velocity(self) -> tuple[np.ndarray, np.ndarray]:
         v, w = pb.getBaseVelocity(self._body, physicsClientId=self._client)
