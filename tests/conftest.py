@@ -68,7 +68,8 @@ def _graph_tests_get_own_domain(request: pytest.FixtureRequest) -> None:
 
 @pytest.fixture
 def start_node(tmp_path: Path, ros_domain_id: int) -> Iterator[Callable[..., NodeProcess]]:
-    """``start_node(package, params, remaps=None, executable=None)``: the package's node (its
+    """``start_node(package, params, remaps=None, executable=None, extra_env=None)``: the
+    package's node (its
     executable of the same name unless given) as ``ros2 run`` starts it, on the test's
     domain, with ``config/<executable>.yaml`` and ``params`` on top (and
     ``remaps`` as ``-r`` rules: a namespace), its output in
@@ -76,12 +77,13 @@ def start_node(tmp_path: Path, ros_domain_id: int) -> Iterator[Callable[..., Nod
     started: list[NodeProcess] = []
 
     def start(package: str, params: dict[str, ParamValue],
-              remaps: dict[str, str] | None = None, executable: str | None = None
-              ) -> NodeProcess:
+              remaps: dict[str, str] | None = None, executable: str | None = None,
+              extra_env: dict[str, str] | None = None) -> NodeProcess:
         executable = executable or package
         log = tmp_path / f"{executable}_{len(started)}.log"
         proc = start_ros2_run(package, executable, params, ros_domain_id, log,
-                              REPO_ROOT / "config" / f"{executable}.yaml", remaps=remaps)
+                              REPO_ROOT / "config" / f"{executable}.yaml", remaps=remaps,
+                              extra_env=extra_env)
         started.append(proc)
         return proc
 

@@ -51,12 +51,25 @@ def test_a_republished_state_releases_only_after_the_wall_wait() -> None:
     assert gate.on_joint_states(20 * MS, "s1", wall=11.0) == ["s1"]  # the stream stopped
 
 
-def test_an_older_state_drops_the_held_one_as_a_restart() -> None:
+def test_an_older_state_restarts_the_gate() -> None:
     gate: ImuGate[str] = ImuGate()
     gate.due_after_imu(100 * MS)
+    assert gate.on_joint_states(100 * MS, "s", wall=0.0) == ["s"]
     gate.on_joint_states(120 * MS, "late", wall=0.0)
-    assert gate.on_joint_states(0, "restart", wall=0.0) == ["restart"]  # IMU 100 ms >= 0
-    assert gate.holding is None
+    # the restarted run's first state drops the held one and waits for its own sample: the
+    # old run's 100 ms sample does not count for it
+    assert gate.on_joint_states(0, "restart", wall=0.0) == []
+    assert gate.holding == 0
+    assert gate.due_before_imu(0) == [] and gate.due_after_imu(0) == ["restart"]
+
+
+def test_a_restart_whose_first_imu_sample_came_first_is_answered_at_once() -> None:
+    gate: ImuGate[str] = ImuGate()
+    gate.due_after_imu(100 * MS)
+    gate.on_joint_states(100 * MS, "s", wall=0.0)
+    gate.due_before_imu(0)
+    gate.due_after_imu(0)  # the new run's sample before its state
+    assert gate.on_joint_states(0, "restart", wall=0.0) == ["restart"]
 
 
 def test_disabled_answers_every_state_at_once() -> None:

@@ -338,3 +338,13 @@ def test_dds_graph_and_in_process_run_agree(start_node, operator: Operator) -> N
     assert odom_x(operator, duration) - samples.base_position[0, 0] > 0.1  # it did drive
     assert odom_x(operator, duration) == pytest.approx(samples.base_position[-1, 0], abs=1e-9)
     assert max(diffs) < 1e-9, f"largest pose difference {max(diffs):.3e} m"
+
+
+def test_a_bad_executor_choice_exits_2_with_one_line(start_node) -> None:
+    planner = start_node("exoter_planner", {}, extra_env={"EXOTER_EXECUTOR": "multi"})
+    rc = planner.wait(20.0)
+    out = planner.output()
+    assert rc == 2, out
+    planner.wait_for_output(r"error: EXOTER_EXECUTOR='multi': expected 'events' or 'single'",
+                            1.0)
+    assert "Traceback" not in out

@@ -102,13 +102,15 @@ def test_a_ground_given_per_wheel_is_used_as_given() -> None:
     rng = np.random.default_rng(5)
     ground = _ground()
     soil = _segment_soil(ground)
-    step = CompiledStep(6, ROVER.wheel_radius, ROVER.wheel_width, CFG.soil_model, soil, ground,
-                        _drives("physical"), range(6, 12))
+    def fresh() -> CompiledStep:
+        return CompiledStep(6, ROVER.wheel_radius, ROVER.wheel_width, CFG.soil_model, soil,
+                            ground, _drives("physical"), range(6, 12))
+
+    step = fresh()
     links = tuple(_link_row(rng, ground) for _ in range(6))
     given = [ground.at(r[4][0], r[4][1]) for r in links]
     a = step.soil(links, 0.002, given)
-    step.reset()
-    b = step.soil(links, 0.002)
+    b = fresh().soil(links, 0.002)
     assert a == b
     with pytest.raises(ValueError, match="segment index out of range"):
         step.soil(links, 0.002, [(0.0, (0.0, 0.0, 1.0), 9)] * 6)
@@ -211,6 +213,8 @@ def test_bad_buffers_are_named() -> None:
         StepKernel((1.0,), 0, (), *([np.zeros(1)] * 22))
     with pytest.raises(ValueError, match="model"):
         StepKernel((1.0,) * 9, 7, (), *([np.zeros(1)] * 22))
+    with pytest.raises(TypeError, match="initialised once"):
+        step._kernel.__init__((1.0,) * 9, 0, (), *([np.zeros(1)] * 22))
 
 
 def test_the_benchmarks_breakdown_runs_the_same_physics() -> None:

@@ -152,8 +152,13 @@ static int Kernel_init(Kernel *self, PyObject *args, PyObject *kw)
                             "friction_driving", "friction_backdriven", "current_per_torque",
                             NULL};
     PyObject *constants, *rcm, *o[22];
+    int model;
+    if (self->rcm_walk) {
+        PyErr_SetString(PyExc_TypeError, "a StepKernel is initialised once");
+        return -1;
+    }
     if (!PyArg_ParseTupleAndKeywords(args, kw, "OiOOOOOOOOOOOOOOOOOOOOOOO", names, &constants,
-                                     &self->model, &rcm, &o[0], &o[1], &o[2], &o[3], &o[4],
+                                     &model, &rcm, &o[0], &o[1], &o[2], &o[3], &o[4],
                                      &o[5], &o[6], &o[7], &o[8], &o[9], &o[10], &o[11], &o[12],
                                      &o[13], &o[14], &o[15], &o[16], &o[17], &o[18], &o[19],
                                      &o[20], &o[21]))
@@ -167,13 +172,14 @@ static int Kernel_init(Kernel *self, PyObject *args, PyObject *kw)
         c[i] = PyFloat_AsDouble(PyTuple_GET_ITEM(constants, i));
         if (c[i] == -1.0 && PyErr_Occurred()) return -1;
     }
-    self->radius = c[0]; self->width = c[1]; self->k_n = c[2]; self->d_n = c[3];
-    self->n_exp = c[4]; self->min_len = c[5]; self->kappa = c[6]; self->s0 = c[7];
-    self->stick_speed = c[8];
-    if (self->model < 0 || self->model > 2) {
+    if (model < 0 || model > 2) {
         PyErr_SetString(PyExc_ValueError, "model: 0 physical, 1 paper_eq8, 2 lossless_gear");
         return -1;
     }
+    self->model = model;
+    self->radius = c[0]; self->width = c[1]; self->k_n = c[2]; self->d_n = c[3];
+    self->n_exp = c[4]; self->min_len = c[5]; self->kappa = c[6]; self->s0 = c[7];
+    self->stick_speed = c[8];
     if (!PyTuple_Check(rcm)) {
         PyErr_SetString(PyExc_ValueError, "rcm_walk: a tuple of drive indices");
         return -1;
@@ -276,8 +282,8 @@ static PyObject *tuple3(const double v[3])
     return t;
 }
 
-/* soil.WheelSoilModel.step_wheel for wheel k; returns 1 with the forces in c[] when the
- * wheel is loaded, 0 when not (the contact row zeroed) */
+/* soil.WheelSoilModel.step_wheel for wheel k: the contact row in c[]; returns whether the
+ * wheel is loaded (its forces are applied), 0 without contact (the row zeroed) */
 static int soil_wheel(Kernel *self, int k, double dt, const double centre[3], const double q[4],
                       const double vel[3], const double om[3], double gh, const double nrm[3],
                       int seg)
@@ -369,7 +375,7 @@ static int soil_wheel(Kernel *self, int k, double dt, const double centre[3], co
     c[6] = cx + hx; c[7] = cy + hy; c[8] = cz + hz;
     c[9] = n_force; c[10] = s_lon; c[11] = s_lat; c[12] = resist; c[13] = sink;
     c[14] = slip_lon;
-    return 1;
+    return n_force > 0.0; /* false for NaN: the forces applied as sim.py did (normal_force > 0) */
 }
 
 /* drives.DriveBank.update; rotor speeds left in self->rotor */
@@ -458,16 +464,8 @@ static PyObject *Kernel_take_joint_states(Kernel *self, PyObject *js)
     Py_RETURN_NONE;
 }
 
-/* step(link_states, joint_states, dt, grounds=None) -> (forces, speeds)
- * link_states: getLinkStates of the wheels (centre [4], orientation [5], velocity [6],
- * angular velocity [7]); joint_states: getJointStates of the drives after the last physics
- * step, or None to keep the load and velocities taken before; grounds: None (a straight
- * ground, looked up here) or per wheel (height, normal, segment) from ground.Ground.at.
- * forces: per wheel None (no contact) or (at_contact, contact_point, at_axle, centre);
- * speeds: the joint velocity targets (rotor speeds, the wheels' less their walking joint's
- * velocity: the remote centre of motion). */
 /* the soil model of every wheel: per wheel None (no contact) or (at_contact, contact_point,
- * at_axle, centre) */
+ * at_axle, centre). On an error (a malformed row) the wheels before it have been stepped. */
 static PyObject *soil_forces(Kernel *self, PyObject *links, double dt, PyObject *grounds)
 {
     int nw = self->n_wheels;

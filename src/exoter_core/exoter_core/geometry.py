@@ -42,7 +42,7 @@ def rotate(quat_xyzw: np.ndarray, v: np.ndarray) -> np.ndarray:
     and (n, 3)."""
     q = np.asarray(quat_xyzw, float)
     v = np.asarray(v, float)
-    if q.size == 4 and v.size == 3:  # one vector (every tick's IMU): the same operations
+    if q.size == 4 and v.size == 3 and q.ndim == v.ndim:  # one vector: the same operations
         # as np.cross below, in scalars (numpy's per-call cost is most of the work here)
         x, y, z, w = q.ravel().tolist()
         a, b, c = v.ravel().tolist()

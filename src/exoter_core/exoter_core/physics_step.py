@@ -112,7 +112,3 @@ class CompiledStep:
     def wheel_contacts(self) -> list[WheelContact]:
         """The last step's contact of each wheel."""
         return [WheelContact.from_row(row) for row in self.contacts.tolist()]
-
-    def reset(self) -> None:
-        self.shear[:] = 0.0
-        self.resistance[:] = 0.0

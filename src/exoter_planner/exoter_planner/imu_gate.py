@@ -18,6 +18,10 @@ A held state is released:
   The gate then answers at once until an IMU sample arrives again, so a rover without an IMU
   (or one that lost it) is answered without delay.
 
+A state older than the newest one seen is a restarted simulation: the gate starts again (an
+IMU stamp newer than that state is the old run's and is forgotten), so the new run's first
+state waits for its own sample too.
+
 Disabled (the heading hold off, the IMU not used for the answer), every state is answered
 when it arrives.
 """
@@ -48,6 +52,7 @@ class ImuGate(Generic[T]):
         self._held: _Held[T] | None = None
         self._imu_ns: int | None = None  # the last IMU stamp fed
         self._imu_lost = False  # a state was released without its sample: do not wait
+        self._newest_ns: int | None = None  # the newest /joint_states stamp seen
 
     @property
     def holding(self) -> int | None:
@@ -57,6 +62,16 @@ class ImuGate(Generic[T]):
     def on_joint_states(self, stamp_ns: int, item: T, wall: float) -> list[T]:
         """The states to answer now, oldest first (``item`` among them or held)."""
         due: list[T] = []
+        if self._newest_ns is not None and stamp_ns < self._newest_ns:
+            # a restarted simulation: a held state is moot, and an IMU stamp newer than
+            # this state is the old run's (the new run's first sample may have come first)
+            self._held = None
+            self._imu_lost = False
+            if self._imu_ns is not None and self._imu_ns > stamp_ns:
+                self._imu_ns = None
+            self._newest_ns = stamp_ns
+        else:
+            self._newest_ns = stamp_ns
         held = self._held
         if held is not None:
             if stamp_ns == held.stamp_ns:  # republished while waiting
@@ -65,11 +80,9 @@ class ImuGate(Generic[T]):
                 self._imu_lost = True
                 self._held = None
                 return [held.item]
-            self._held = None
-            if stamp_ns > held.stamp_ns:  # its IMU sample did not come before the next state
-                self._imu_lost = True
-                due.append(held.item)
-            # an older stamp: a restarted simulation, the held state is moot
+            self._held = None  # a later state (an older one restarted the gate above):
+            self._imu_lost = True  # the held one's IMU sample did not come before it
+            due.append(held.item)
         if not self.enabled or self._imu_lost or (
                 self._imu_ns is not None and self._imu_ns >= stamp_ns):
             due.append(item)

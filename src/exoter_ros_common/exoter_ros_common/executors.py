@@ -1,16 +1,18 @@
-"""The executor every ExoTeR process spins: rclpy's events executor, unless told otherwise.
+"""The executor an ExoTeR process spins: rclpy's events executor for the processes on the
+lockstep loop, the ``SingleThreadedExecutor`` for the others.
 
 rclpy's ``SingleThreadedExecutor`` rebuilds its wait set in Python on every wake-up; on this
-2-core machine that cost the planner about 1 ms and the runner's observer about 1.5 ms of CPU
-per 20 ms control period of a lockstep run, more than the callbacks themselves (``exoter
-bench graph`` reports both). ``rclpy.experimental.EventsExecutor`` (in rclpy since 7.1.4,
-Jazzy's backport) dispatches from C++ in the order the messages arrived. ``spin_once``,
-``spin_until_future_complete`` and ``shutdown`` are what the nodes and the graph clients use of
-either. The processes on the lockstep loop take it (the sim node, the planner, the
-scenario runner's observer); the others keep the ``SingleThreadedExecutor``: the recorder and
-the Foxglove bridge take their raw messages themselves (the events executor fails on that),
-a general GraphClient creates and destroys subscriptions while spinning (failed too), and
-the mode selector missed a subscription-match event with it in a demo run.
+2-core machine that cost the planner 2.3-2.6 ms of CPU per 20 ms control period of a
+lockstep run (its own work: 0.22 ms), 0.8-1.1 ms with the events executor (docs/RESULTS.md
+section 14.4; ``exoter bench graph`` reports both).
+``rclpy.experimental.EventsExecutor`` (in rclpy since 7.1.4, Jazzy's backport) dispatches
+from C++ in the order the messages arrived. ``spin_once``, ``spin_until_future_complete`` and
+``shutdown`` are what the nodes and the graph clients use of either. The processes on the
+lockstep loop take it (the sim node, the planner, the scenario runner's observer); the
+others keep the ``SingleThreadedExecutor``: the recorder and the Foxglove bridge take their
+raw messages themselves (the events executor fails on that), a general GraphClient creates
+and destroys subscriptions while spinning (failed too), and the mode selector missed a
+subscription-match event with it in a demo run.
 ``EXOTER_EXECUTOR=single`` in the environment selects the ``SingleThreadedExecutor`` for all
 (to rule the events executor out when hunting a problem).
 """

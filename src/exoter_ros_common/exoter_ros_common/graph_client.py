@@ -50,10 +50,10 @@ class GraphClient:
         rclpy.init(context=self.context, **kwargs)
         try:
             self.node = rclpy.create_node(name, namespace=namespace, context=self.context)
+            self.executor = new_executor(self.context, executor_kind)
         except Exception:
             self.context.shutdown()
             raise
-        self.executor = new_executor(self.context, executor_kind)
         self.executor.add_node(self.node)
 
     def spin_once(self, timeout: float = 0.05) -> None:

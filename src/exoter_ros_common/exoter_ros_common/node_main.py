@@ -74,7 +74,10 @@ def run_node(node_name: str, make_node: Callable[[], Node], args: list[str] | No
         warning = unknown_overrides(node)
         if warning:
             node.get_logger().warning(warning)
-        executor = new_executor(node.context, executor_kind)
+        try:
+            executor = new_executor(node.context, executor_kind)
+        except ValueError as exc:  # a bad EXOTER_EXECUTOR
+            return fail(node_name, str(exc), 2)
         executor.add_node(node)
         return spin(node, executor, stop)
     except ExternalShutdownException:

@@ -50,11 +50,19 @@ def _diagonal_covariance(n: int, variance: float) -> list[float]:
     return out
 
 
-# the constant covariances, built once (a message field copies what it is given)
-_ODOM_POSE_COVARIANCE = np.array(_diagonal_covariance(6, ODOM_POSE_VARIANCE))
-_ODOM_TWIST_COVARIANCE = np.array(_diagonal_covariance(6, ODOM_TWIST_VARIANCE))
-_IMU_ORIENTATION_COVARIANCE = np.array(_diagonal_covariance(3, IMU_ORIENTATION_VARIANCE))
-_NO_ORIENTATION_COVARIANCE = np.array([NO_ORIENTATION] + [0.0] * 8)
+def _constant(values: list[float]) -> np.ndarray:
+    """A read-only array: a message's field keeps the array it is given (rosidl stores an
+    ndarray by reference), so every message shares it and none may write into it."""
+    out = np.array(values)
+    out.setflags(write=False)
+    return out
+
+
+# the constant covariances, built once
+_ODOM_POSE_COVARIANCE = _constant(_diagonal_covariance(6, ODOM_POSE_VARIANCE))
+_ODOM_TWIST_COVARIANCE = _constant(_diagonal_covariance(6, ODOM_TWIST_VARIANCE))
+_IMU_ORIENTATION_COVARIANCE = _constant(_diagonal_covariance(3, IMU_ORIENTATION_VARIANCE))
+_NO_ORIENTATION_COVARIANCE = _constant([NO_ORIENTATION] + [0.0] * 8)
 
 
 def _quaternion(q: np.ndarray) -> Quaternion:
