@@ -122,6 +122,13 @@ def test_two_rovers_share_a_domain(start_node, ros_domain_id: int, tmp_path: Pat
                 lambda: all(odom[ns] and stamp(odom[ns][-1]) >= end_ns for ns in ROVERS),
                 120.0, f"both rovers at {end_ns / 1e9:.2f} s of their own simulated time")
             n = observer.node
+            # this observer's own view of the graph fills in as it discovers each endpoint
+            # (discovery is not symmetric: the recorders matching the planners does not mean
+            # it has seen their publishers yet): wait until it sees one on every topic
+            observer.spin_until(
+                lambda: all(n.get_publishers_info_by_topic(name)
+                            for ns in ROVERS for name in names_in(ns)), 30.0,
+                "this observer seeing a publisher on each rover's topics")
             for ns in ROVERS:
                 for name in names_in(ns):
                     pubs = n.get_publishers_info_by_topic(name)
