@@ -69,9 +69,7 @@ class ImuGate(Generic[T]):
             self._imu_lost = False
             if self._imu_ns is not None and self._imu_ns > stamp_ns:
                 self._imu_ns = None
-            self._newest_ns = stamp_ns
-        else:
-            self._newest_ns = stamp_ns
+        self._newest_ns = stamp_ns
         held = self._held
         if held is not None:
             if stamp_ns == held.stamp_ns:  # republished while waiting
