@@ -458,12 +458,6 @@ static int take_joint_states(Kernel *self, PyObject *js)
     return 0;
 }
 
-static PyObject *Kernel_take_joint_states(Kernel *self, PyObject *js)
-{
-    if (take_joint_states(self, js) < 0) return NULL;
-    Py_RETURN_NONE;
-}
-
 /* the soil model of every wheel: per wheel None (no contact) or (at_contact, contact_point,
  * at_axle, centre). On an error (a malformed row) the wheels before it have been stepped. */
 static PyObject *soil_forces(Kernel *self, PyObject *links, double dt, PyObject *grounds)
@@ -613,8 +607,6 @@ static PyMethodDef Kernel_methods[] = {
      "soil(link_states, dt, grounds=None) -> forces: the soil half of step"},
     {"drives", (PyCFunction)(void (*)(void))Kernel_drives, METH_FASTCALL,
      "drives(joint_states, dt) -> speeds: the drive half of step"},
-    {"take_joint_states", (PyCFunction)Kernel_take_joint_states, METH_O,
-     "take_joint_states(joint_states): the load torques and velocities of the drives"},
     {NULL, NULL, 0, NULL}
 };
 
