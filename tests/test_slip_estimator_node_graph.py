@@ -331,14 +331,25 @@ def test_faulty_input_gives_invalid_estimates_with_reasons(start_node, observer:
     # tick when it arrives after its own; a tick repeated after a newer one would be time
     # going back).
     warm_up = iter(nd_ticks(100_000_000_000, 1000, sigma=0.0))
+    sent_ns = [0]
 
     def echoed() -> bool:
-        for pub, msg in zip(pubs.values(), _messages(next(warm_up)), strict=True):
+        tick = next(warm_up)
+        for pub, msg in zip(pubs.values(), _messages(tick), strict=True):
             pub.publish(msg)
+        sent_ns[0] = tick.t_ns
         observer.node.spin_once(0.1)
         return bool(observer.estimates)
 
     observer.spin_until(echoed, 20.0, "the estimate of the warm-up tick")
+    # The run at 0 s must not start while warm-up messages are still on their way (one
+    # arriving after the run's first ticks restarts the estimator mid-run): wait until the
+    # estimator has answered up to the tick before the last one sent (every warm-up tick
+    # carries an odometry update, so each gets an estimate, taken at the next tick at the
+    # latest); then only the last tick's copies can be in flight, and they land meanwhile.
+    observer.spin_until(
+        lambda: max(t for t, _ in observer.estimates) >= sent_ns[0] - 20_000_000, 20.0,
+        "the estimator caught up with the warm-up")
     for _ in range(6):
         observer.node.spin_once(0.05)  # the warm-up's last copies land (and are dropped)
     observer.estimates.clear()
