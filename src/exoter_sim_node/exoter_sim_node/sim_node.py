@@ -43,9 +43,12 @@ Timing: the node adds the wall time of its phases (physics, sensors, message con
 publish calls, waiting for the command) to cumulative timers and logs them in one line
 (exoter_ros_common.tick_timing) when it stops; ``exoter bench graph`` reports them.
 
-QoS: the state topics and /joint_commands are RELIABLE, KEEP_LAST 10, VOLATILE: lockstep
-must not lose a tick, and 10 periods of slack cover a slow subscriber. /clock is
-RELIABLE, KEEP_LAST 10 too: a reliable publisher matches both rclpy's time source (which
+QoS: the state topics and /joint_commands are RELIABLE, KEEP_LAST 100, VOLATILE: lockstep
+must not lose a tick, and a reliable KEEP_LAST writer drops its oldest unacknowledged message
+for a slow reader: 100 periods are 2 s of simulated time, 0.45 s of wall time for a
+recorder that stalls while the lockstep graph runs at 4.4x real time (with 10, a recorder
+beside two nodes on 2 cores lost a tick). /clock is RELIABLE, KEEP_LAST 100 too: a
+reliable publisher matches both rclpy's time source (which
 subscribes BEST_EFFORT, KEEP_LAST 1, so every node with use_sim_time follows it) and
 reliable subscribers such as a recorder that must not lose a message.
 
@@ -109,7 +112,7 @@ MAX_LAG_S = 0.5  # wall seconds behind schedule after which the pacing re-anchor
 
 _A = TypeVar("_A")
 
-STATE_QOS = reliable(10)
+STATE_QOS = reliable(100)
 COMMAND_QOS = STATE_QOS
 CLOCK_QOS = STATE_QOS
 
