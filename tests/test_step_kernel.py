@@ -176,12 +176,19 @@ def _reference_steps(sim: ExoterSim, n: int) -> None:
         act_velocity[:] = [s[1] for s in js]
 
 
-@pytest.mark.parametrize("model", ["physical", "paper_eq8"])
-def test_the_simulation_runs_as_the_python_reference_bit_for_bit(model: str) -> None:
+@pytest.mark.parametrize(("model", "io"), [("physical", "c"), ("paper_eq8", "c"),
+                                           ("physical", "pybullet")])
+def test_the_simulation_runs_as_the_python_reference_bit_for_bit(model: str, io: str) -> None:
+    """The whole step in C (CompiledStep.run, the default) and the pybullet path (a bent
+    course, the GUI, a step observer) against the Python loop from before issue 16."""
     cfg = replace(CFG, rover=replace(ROVER, drive_model=model))
     j = joint_sets(cfg.rover)
     settings = SimSettings(seed=4)
     with ExoterSim(cfg, 4, 6.0, settings) as fast, ExoterSim(cfg, 4, 6.0, settings) as ref:
+        assert fast._physics.in_c
+        if io == "pybullet":
+            fast._physics.detach_bullet()
+            assert not fast._physics.in_c
         start = fast.state().base_position
         for k in range(3):
             targets = {**{n: 1.2 - 0.5 * k for n in j.wheels},
@@ -217,11 +224,14 @@ def test_bad_buffers_are_named() -> None:
         step._kernel.__init__((1.0,) * 9, 0, (), *([np.zeros(1)] * 22))
 
 
-def test_the_benchmarks_breakdown_runs_the_same_physics() -> None:
+@pytest.mark.parametrize("io", ["c", "pybullet"])
+def test_the_benchmarks_breakdown_runs_the_same_physics(io: str) -> None:
     from exoter_cli.bench.step_breakdown import step_breakdown_lines
 
     j = joint_sets(ROVER)
     with ExoterSim(CFG, 2, 3.0) as a, ExoterSim(CFG, 2, 3.0) as b:
+        if io == "pybullet":
+            b._physics.detach_bullet()
         for sim in (a, b):
             sim.set_velocity_targets({n: 1.0 for n in j.wheels})
         a.advance(0.1)
@@ -229,9 +239,69 @@ def test_the_benchmarks_breakdown_runs_the_same_physics() -> None:
         assert a.time == b.time
         assert a.state().position.tolist() == b.state().position.tolist()
         assert a.state().drive_charge.tolist() == b.state().drive_charge.tolist()
-    assert set(parts) == {"link_states", "soil", "drives", "forces", "motor_targets",
-                          "step_simulation", "joint_states", "total"}
-    assert all(v > 0.0 for v in parts.values())
-    assert parts["total"] >= sum(v for k, v in parts.items() if k != "total")
+        assert a.state().effort.tolist() == b.state().effort.tolist()
+    assert set(parts) == {"state", "soil", "drives", "forces", "motor_targets",
+                          "step_simulation", "joint_states", "total", "in_c"}
+    assert parts["in_c"] == (1.0 if io == "c" else 0.0)
+    timed = {k: v for k, v in parts.items() if k not in ("total", "in_c")}
+    assert all(v > 0.0 for v in timed.values())
+    assert parts["total"] >= sum(timed.values())
     text = "\n".join(step_breakdown_lines(parts, 50))
     assert "stepSimulation" in text and "soil model, 6 wheels" in text
+    assert ("Bullet's C API" in text) == (io == "c")
+
+
+def test_a_step_observer_sees_the_pybullet_path_and_the_same_physics() -> None:
+    """An observer (the current audit) runs every step through pybullet's functions, seeing
+    the drives' inputs of the step; the simulation is the same as in C."""
+    j = joint_sets(ROVER)
+    seen: list[tuple[float, list[float], list[float]]] = []
+    with ExoterSim(CFG, 4, 0.0) as a, ExoterSim(CFG, 4, 0.0) as b:
+        b.step_observer = lambda sim: seen.append(
+            (sim.time, sim.drives.load.tolist(), sim.state().effort.tolist()))
+        for sim in (a, b):
+            sim.set_velocity_targets({n: 1.0 for n in j.wheels})
+            sim.advance(0.05)
+        assert len(seen) == 25
+        assert a.state().effort.tolist() == b.state().effort.tolist()
+        assert a.state().position.tolist() == b.state().position.tolist()
+        # inside the observer the load is the step's input, the effort the state after it
+        assert seen[-1][1] != seen[-2][1]
+        b.step_observer = None
+        a.advance(0.05)
+        b.advance(0.05)
+        assert a.state().velocity.tolist() == b.state().velocity.tolist()
+
+
+def test_a_bent_course_keeps_the_pybullet_path() -> None:
+    from exoter_core.course import load_course
+
+    course = load_course(CFG.config_dir / "courses" / "s_bend.yaml", CFG)
+    with ExoterSim(CFG, 1, 0.0, ground=course.ground()) as sim:
+        assert not sim._physics.in_c
+        sim.advance(0.02)
+        assert sim.time == pytest.approx(0.02)
+
+
+def test_the_c_reads_are_checked_against_pybullets() -> None:
+    with ExoterSim(CFG, 4, 0.0) as sim:
+        sim.set_velocity_targets({n: 1.0 + 0.1 * i for i, n in enumerate(sim.joints.wheels)})
+        sim.advance(0.1)
+        physics, c, body = sim._physics, sim._client, sim._body
+        assert physics._reads_match(c, body, sim._wheel_links, sim._act_idx)
+        # the drives in another order: other numbers than pybullet's for these joints
+        assert not physics._reads_match(c, body, sim._wheel_links, sim._act_idx[::-1])
+        assert not physics._reads_match(c, body, sim._wheel_links[::-1], sim._act_idx)
+
+
+def test_the_c_io_needs_its_handle() -> None:
+    with ExoterSim(CFG, 4, 0.0) as sim:
+        kernel = sim._physics._kernel
+        sim._physics.detach_bullet()
+        with pytest.raises(RuntimeError, match="no Bullet I/O attached"):
+            kernel.run(1, sim.dt)
+        with pytest.raises(RuntimeError, match="no physics client handle"):
+            kernel.attach_bullet(pb.__file__, sim._body, tuple(sim._wheel_links),
+                                 tuple(sim._act_idx), tuple(range(18)), (1.0,) * 18)
+        with pytest.raises(ValueError, match="wheel_links"):
+            kernel.attach_bullet(pb.__file__, sim._body, (), (), (), ())

@@ -20,6 +20,9 @@
 #include <Python.h>
 #include <math.h>
 #include <float.h>
+#include <time.h>
+
+#include "_bullet_io.h"
 
 /* -- CPython's math.hypot for two arguments ------------------------------------------- */
 typedef struct { double hi; double lo; } dl_t;
@@ -129,6 +132,7 @@ typedef struct {
     buf_t target, rotor, integral, motor, charge, before, load, act_vel;
     buf_t kp, ki, max_u, inertia, bare, c_drv, c_back, i_per_u;
     int *rcm_walk; /* per wheel: index of its walking joint among the drives */
+    bio_rover_t *bio; /* the Bullet I/O when attached (run), else NULL */
 } Kernel;
 
 static void Kernel_dealloc(Kernel *self)
@@ -140,6 +144,7 @@ static void Kernel_dealloc(Kernel *self)
                     &self->c_back, &self->i_per_u};
     for (size_t i = 0; i < sizeof(all) / sizeof(all[0]); i++) release_buf(all[i]);
     PyMem_Free(self->rcm_walk);
+    PyMem_Free(self->bio);
     Py_TYPE(self)->tp_free((PyObject *)self);
 }
 
@@ -600,6 +605,238 @@ static PyObject *Kernel_drives(Kernel *self, PyObject *const *args, Py_ssize_t n
     return drive_speeds(self, dt);
 }
 
+/* -- the whole step in C: the pybullet I/O through Bullet's C API (_bullet_io.c) ------------ */
+
+/* the timed parts of run() (exoter bench sim's breakdown), accumulated in seconds */
+enum { T_STATE, T_SOIL, T_DRIVES, T_FORCES, T_TARGETS, T_STEP, T_JOINTS, N_TIMERS };
+
+static inline double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int read_ints(PyObject *t, int *out, int n, int max, const char *what)
+{
+    if (!PyTuple_Check(t) || PyTuple_GET_SIZE(t) != n || n > max) {
+        PyErr_Format(PyExc_ValueError, "%s: a tuple of %d ints (at most %d)", what, n, max);
+        return -1;
+    }
+    for (int i = 0; i < n; i++) {
+        long v = PyLong_AsLong(PyTuple_GET_ITEM(t, i));
+        if (v == -1 && PyErr_Occurred()) return -1;
+        out[i] = (int)v;
+    }
+    return 0;
+}
+
+/* attach_bullet(pybullet_file, body, wheel_links, joints, dofs, max_forces): take the physics
+ * client handle the _exoter_step plugin's executePluginCommand just received (see
+ * physics_step.CompiledStep.attach_bullet) and the rover's indices; run() may then step. */
+static PyObject *Kernel_attach_bullet(Kernel *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    char err[256];
+    if (nargs != 6) {
+        PyErr_SetString(PyExc_TypeError,
+                        "attach_bullet(pybullet_file, body, wheel_links, joints, dofs, max_forces)");
+        return NULL;
+    }
+    const char *path = PyUnicode_AsUTF8(args[0]);
+    if (!path) return NULL;
+    if (bio_load_api(path, err, sizeof err) < 0) {
+        PyErr_SetString(PyExc_RuntimeError, err);
+        return NULL;
+    }
+    bio_rover_t *r = PyMem_Calloc(1, sizeof *r);
+    if (!r) return PyErr_NoMemory();
+    r->n_wheels = self->n_wheels;
+    r->n_drives = self->n_drives;
+    r->body = (int)PyLong_AsLong(args[1]);
+    if ((r->body == -1 && PyErr_Occurred())
+            || read_ints(args[2], r->wheel_link, self->n_wheels, BIO_MAX_WHEELS, "wheel_links") < 0
+            || read_ints(args[3], r->joint, self->n_drives, BIO_MAX_DRIVES, "joints") < 0
+            || read_ints(args[4], r->dof, self->n_drives, BIO_MAX_DRIVES, "dofs") < 0)
+        goto fail;
+    if (!PyTuple_Check(args[5]) || PyTuple_GET_SIZE(args[5]) != self->n_drives) {
+        PyErr_SetString(PyExc_ValueError, "max_forces: a tuple of floats, one per drive");
+        goto fail;
+    }
+    for (int i = 0; i < self->n_drives; i++)
+        if (read_float(PyTuple_GET_ITEM(args[5], i), r->max_force + i) < 0) goto fail;
+    r->client = bio_take_pending_client();
+    if (!r->client) {
+        PyErr_SetString(PyExc_RuntimeError, "attach_bullet: no physics client handle (run the "
+                        "_exoter_step plugin's executePluginCommand first)");
+        goto fail;
+    }
+    PyMem_Free(self->bio);
+    self->bio = r;
+    Py_RETURN_NONE;
+fail:
+    PyMem_Free(r);
+    return NULL;
+}
+
+static PyObject *Kernel_detach_bullet(Kernel *self, PyObject *Py_UNUSED(ignored))
+{
+    PyMem_Free(self->bio);
+    self->bio = NULL;
+    Py_RETURN_NONE;
+}
+
+/* one physics step as sim.py's loop does it through pybullet: the state (the wheels' links;
+ * the drives' joints, the state after the last step, when take_joints), the soil model, the
+ * drives, the forces, the velocity targets, stepSimulation */
+static int run_step(Kernel *self, double dt, int take_joints, double *timers, char *err,
+                    int err_len)
+{
+    const bio_rover_t *r = self->bio;
+    bio_link_t links[BIO_MAX_WHEELS];
+    int flink[BIO_MAX_FORCES], nf = 0;
+    double force[BIO_MAX_FORCES][3], at[BIO_MAX_FORCES][3], speed[BIO_MAX_DRIVES];
+    double t[7];
+    if (timers) t[0] = now_s();
+    if (bio_read_state(r, 1, links, take_joints ? self->act_vel.p : NULL,
+                       take_joints ? self->load.p : NULL, err, err_len) < 0)
+        return -1;
+    if (timers) t[1] = now_s();
+    for (int k = 0; k < self->n_wheels; k++) {
+        double gh, nrm[3];
+        int seg;
+        const bio_link_t *l = links + k;
+        ground_at(self, l->position[0], &gh, nrm, &seg);
+        if (soil_wheel(self, k, dt, l->position, l->orientation, l->velocity,
+                       l->angular_velocity, gh, nrm, seg)) {
+            const double *c = self->contacts.p + NC * k;
+            flink[nf] = r->wheel_link[k]; /* the soil's force at the contact point */
+            memcpy(force[nf], c, sizeof force[nf]);
+            memcpy(at[nf], c + 6, sizeof at[nf]);
+            nf++;
+            flink[nf] = r->wheel_link[k]; /* the compaction resistance at the wheel centre */
+            memcpy(force[nf], c + 3, sizeof force[nf]);
+            memcpy(at[nf], l->position, sizeof at[nf]);
+            nf++;
+        }
+    }
+    if (timers) t[2] = now_s();
+    drives_update(self, dt);
+    for (int i = 0; i < self->n_drives; i++) {
+        double v = self->rotor.p[i];
+        if (i < self->n_wheels) v = v - self->act_vel.p[self->rcm_walk[i]];
+        speed[i] = v;
+    }
+    if (timers) t[3] = now_s();
+    if (bio_apply_forces(r, nf, flink, (const double (*)[3])force, (const double (*)[3])at, err,
+                         err_len) < 0)
+        return -1;
+    if (timers) t[4] = now_s();
+    if (bio_velocity_targets(r, speed, err, err_len) < 0) return -1;
+    if (timers) t[5] = now_s();
+    if (bio_step_simulation(r, err, err_len) < 0) return -1;
+    if (timers) {
+        t[6] = now_s();
+        for (int i = 0; i < 6; i++) timers[i] += t[i + 1] - t[i];
+    }
+    return 0;
+}
+
+/* run(n, dt, timers=None): n physics steps, the whole of each in C; then the drives' joint
+ * states after the last one (what step() would be given next). timers: None or 7 float64
+ * accumulating the seconds of the state request, soil, drives, forces, velocity targets,
+ * stepSimulation and that last joint-state read. */
+static PyObject *Kernel_run(Kernel *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    char err[256];
+    double dt, *timers = NULL;
+    Py_buffer tv = {0};
+    if (nargs < 2 || nargs > 3) {
+        PyErr_SetString(PyExc_TypeError, "run(n, dt, timers=None)");
+        return NULL;
+    }
+    if (!self->bio) {
+        PyErr_SetString(PyExc_RuntimeError, "run: no Bullet I/O attached (attach_bullet)");
+        return NULL;
+    }
+    long n = PyLong_AsLong(args[0]);
+    if ((n == -1 && PyErr_Occurred()) || read_float(args[1], &dt) < 0) return NULL;
+    if (nargs == 3 && args[2] != Py_None) {
+        if (PyObject_GetBuffer(args[2], &tv, PyBUF_C_CONTIGUOUS | PyBUF_WRITABLE) < 0)
+            return NULL;
+        if (tv.len != N_TIMERS * 8) {
+            PyBuffer_Release(&tv);
+            PyErr_SetString(PyExc_ValueError, "timers: 7 float64");
+            return NULL;
+        }
+        timers = (double *)tv.buf;
+    }
+    for (long i = 0; i < n; i++) {
+        if (run_step(self, dt, i > 0, timers, err, sizeof err) < 0) goto fail;
+    }
+    if (n > 0) {
+        double t0 = timers ? now_s() : 0.0;
+        if (bio_read_state(self->bio, 0, NULL, self->act_vel.p, self->load.p, err,
+                           sizeof err) < 0)
+            goto fail;
+        if (timers) timers[T_JOINTS] += now_s() - t0;
+    }
+    if (timers) PyBuffer_Release(&tv);
+    Py_RETURN_NONE;
+fail:
+    if (timers) PyBuffer_Release(&tv);
+    PyErr_SetString(PyExc_RuntimeError, err);
+    return NULL;
+}
+
+/* read_state() -> (links, velocities, motor_torques): one state read through the C API, as
+ * getLinkStates(wheels, 1, 1) rows [4:8] per wheel and getJointStates [1], [3] per drive
+ * (CompiledStep.attach_bullet compares them with pybullet's) */
+static PyObject *Kernel_read_state(Kernel *self, PyObject *Py_UNUSED(ignored))
+{
+    char err[256];
+    bio_link_t links[BIO_MAX_WHEELS];
+    double vel[BIO_MAX_DRIVES], torque[BIO_MAX_DRIVES];
+    if (!self->bio) {
+        PyErr_SetString(PyExc_RuntimeError, "read_state: no Bullet I/O attached");
+        return NULL;
+    }
+    if (bio_read_state(self->bio, 1, links, vel, torque, err, sizeof err) < 0) {
+        PyErr_SetString(PyExc_RuntimeError, err);
+        return NULL;
+    }
+    PyObject *lt = PyTuple_New(self->n_wheels);
+    PyObject *vt = PyTuple_New(self->n_drives), *tt = PyTuple_New(self->n_drives);
+    if (!lt || !vt || !tt) goto fail;
+    for (int k = 0; k < self->n_wheels; k++) {
+        const bio_link_t *l = links + k;
+        PyObject *row = Py_BuildValue("((ddd)(dddd)(ddd)(ddd))", l->position[0], l->position[1],
+                                      l->position[2], l->orientation[0], l->orientation[1],
+                                      l->orientation[2], l->orientation[3], l->velocity[0],
+                                      l->velocity[1], l->velocity[2], l->angular_velocity[0],
+                                      l->angular_velocity[1], l->angular_velocity[2]);
+        if (!row) goto fail;
+        PyTuple_SET_ITEM(lt, k, row);
+    }
+    for (int i = 0; i < self->n_drives; i++) {
+        PyObject *v = PyFloat_FromDouble(vel[i]), *t = PyFloat_FromDouble(torque[i]);
+        if (!v || !t) { Py_XDECREF(v); Py_XDECREF(t); goto fail; }
+        PyTuple_SET_ITEM(vt, i, v);
+        PyTuple_SET_ITEM(tt, i, t);
+    }
+    return Py_BuildValue("(NNN)", lt, vt, tt);
+fail:
+    Py_XDECREF(lt); Py_XDECREF(vt); Py_XDECREF(tt);
+    return NULL;
+}
+
+/* take_joints(joint_states): the drives' getJointStates after the last step (the Python
+ * loop's last read, so that step() or run() go on from it) */
+static PyObject *Kernel_take_joints(Kernel *self, PyObject *js)
+{
+    if (take_joint_states(self, js) < 0) return NULL;
+    Py_RETURN_NONE;
+}
+
 static PyMethodDef Kernel_methods[] = {
     {"step", (PyCFunction)(void (*)(void))Kernel_step, METH_FASTCALL,
      "step(link_states, joint_states, dt, grounds=None) -> (forces, speeds)"},
@@ -607,6 +844,16 @@ static PyMethodDef Kernel_methods[] = {
      "soil(link_states, dt, grounds=None) -> forces: the soil half of step"},
     {"drives", (PyCFunction)(void (*)(void))Kernel_drives, METH_FASTCALL,
      "drives(joint_states, dt) -> speeds: the drive half of step"},
+    {"attach_bullet", (PyCFunction)(void (*)(void))Kernel_attach_bullet, METH_FASTCALL,
+     "attach_bullet(pybullet_file, body, wheel_links, joints, dofs, max_forces)"},
+    {"detach_bullet", (PyCFunction)Kernel_detach_bullet, METH_NOARGS,
+     "forget the Bullet I/O (before the simulation disconnects)"},
+    {"run", (PyCFunction)(void (*)(void))Kernel_run, METH_FASTCALL,
+     "run(n, dt, timers=None): n whole physics steps through Bullet's C API"},
+    {"read_state", (PyCFunction)Kernel_read_state, METH_NOARGS,
+     "read_state() -> (links, velocities, motor_torques) through the C API"},
+    {"take_joints", (PyCFunction)Kernel_take_joints, METH_O,
+     "take_joints(joint_states): getJointStates of the drives after the last step"},
     {NULL, NULL, 0, NULL}
 };
 

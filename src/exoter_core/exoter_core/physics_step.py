@@ -7,7 +7,7 @@ Janosi-Hanamoto model of soil.py), :meth:`exoter_core.ground.Ground.at` on a str
 and :meth:`exoter_core.drives.DriveBank.update` (Eq. 1 of drives.py, the paper's Eqs. 7-8
 with the physical rotor and gear). It computes the same floating-point operations in the same
 order, so the simulation gives the same numbers to the last bit as the Python reference
-(tests/test_step_kernel.py). One physics step of the simulation is then::
+(tests/test_step_kernel.py). One physics step of the simulation through pybullet is::
 
     links = getLinkStates(wheels)            # pybullet, one call
     forces, speeds = step.step(links, joints, dt)
@@ -16,15 +16,28 @@ order, so the simulation gives the same numbers to the last bit as the Python re
     stepSimulation()
     joints = getJointStates(drives)          # one call, read by the next step
 
+:meth:`CompiledStep.run` does the same steps with the pybullet I/O in C as well
+(``_bullet_io.c``): the same commands through Bullet's C API, which pybullet's functions call,
+on a physics client handle of the same simulation that pybullet gives a plugin (pybullet's
+``loadPlugin``: the extension is its own plugin, ``_exoter_step``). The server then receives
+the same commands with the same numbers, so the two give the same simulation to the last bit
+(tests/test_step_kernel.py), without a Python object per value: the forces of all wheels go
+in one command, and the joint states of step k come with the link states of step k + 1 (one
+state request; nothing changes the state between the two). Only a straight ground and a
+DIRECT connection use it (a bent course looks its ground up in Python; pybullet's GUI runs
+its physics server in another thread).
+
 The drive state lives in the :class:`~exoter_core.drives.DriveBank`'s arrays (updated in
 place), the soil state in this object's.
 """
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Sequence
 
 import numpy as np
+import pybullet as pb
 
 from exoter_core.config import SoilModelConfig
 from exoter_core.drives import LOSSLESS_GEAR, PAPER_EQ8, PHYSICAL, STICK_SPEED, DriveBank
@@ -32,6 +45,7 @@ from exoter_core.ground import Ground
 from exoter_core.soil import CONTACT_ROW, SoilParams, WheelContact
 
 try:
+    from exoter_core import _step_kernel
     from exoter_core._step_kernel import StepKernel
 except ImportError as exc:  # a source tree without its build step
     raise ImportError(
@@ -45,6 +59,14 @@ MODEL_CODES = {PHYSICAL: 0, PAPER_EQ8: 1, LOSSLESS_GEAR: 2}
 LinkStates = tuple
 JointStates = Sequence[tuple] | None
 Forces = tuple  # per wheel: None, or (at_contact, contact_point, at_axle, centre)
+
+# the extension as a pybullet plugin: its entry points are initPlugin_exoter_step, ...
+PLUGIN_POSTFIX = "_exoter_step"
+# run()'s timers, in its order (step_breakdown)
+RUN_PARTS = ("state", "soil", "drives", "forces", "motor_targets", "step_simulation",
+             "joint_states")
+# the plugin hands its client handle over through one static slot: one hand-over at a time
+_HANDOVER = threading.Lock()
 
 
 class CompiledStep:
@@ -73,6 +95,7 @@ class CompiledStep:
                      model.shear_modulus_per_patch, model.resistance_build_distance,
                      STICK_SPEED)
         self.drives = drives
+        self.bullet_plugin: int | None = None  # the plugin's id while attached (run)
         self._act_velocity = np.zeros(len(drives.target))
         self._kernel = StepKernel(
             constants, MODEL_CODES[drives.model], tuple(int(i) for i in rcm_walk),
@@ -83,6 +106,62 @@ class CompiledStep:
             drives.kp, drives.ki, drives.max_motor_torque, drives.inertia,
             drives.bare_rotor_inertia, drives.friction_driving, drives.friction_backdriven,
             drives.current_per_torque)
+
+    # -- the whole step in C ------------------------------------------------------------------
+    def attach_bullet(self, client: int, body: int, wheel_links: Sequence[int],
+                      joints: Sequence[int], max_forces: Sequence[float]) -> bool:
+        """Do the pybullet I/O of :meth:`run` in C, on simulation ``client`` (DIRECT) and rover
+        ``body``: ``wheel_links`` per wheel, ``joints`` per drive (with ``max_forces``, the
+        motors' force limits). False, leaving the pybullet path, on a straight-ground-less
+        set-up or a pybullet this extension does not match (its plugin refused, or the first
+        state read differs from pybullet's own)."""
+        if not self.straight:
+            return False
+        dofs = tuple(pb.getJointInfo(body, j, physicsClientId=client)[4] for j in joints)
+        with _HANDOVER:
+            plugin = pb.loadPlugin(_step_kernel.__file__, PLUGIN_POSTFIX, physicsClientId=client)
+            if plugin < 0:
+                return False
+            pb.executePluginCommand(plugin, physicsClientId=client)
+            self._kernel.attach_bullet(pb.__file__, body, tuple(wheel_links), tuple(joints),
+                                       dofs, tuple(float(f) for f in max_forces))
+        self.bullet_plugin = plugin
+        if not self._reads_match(client, body, wheel_links, joints):
+            self.detach_bullet()
+            return False
+        return True
+
+    def _reads_match(self, client: int, body: int, wheel_links: Sequence[int],
+                     joints: Sequence[int]) -> bool:
+        """Whether the C reads give pybullet's numbers here (a check of the declarations in
+        _bullet_io.c against the loaded pybullet): a zero-step run reads the joint states."""
+        links, velocity, torque = self._kernel.read_state()
+        py_links = pb.getLinkStates(body, list(wheel_links), 1, 1, client)
+        py_joints = pb.getJointStates(body, list(joints), client)
+        return (links == tuple(tuple(row[4:8]) for row in py_links)
+                and velocity == tuple(s[1] for s in py_joints)
+                and torque == tuple(s[3] for s in py_joints))
+
+    def detach_bullet(self) -> None:
+        """Back to the pybullet path (before the simulation disconnects: the handle dies with
+        it)."""
+        self._kernel.detach_bullet()
+        self.bullet_plugin = None
+
+    @property
+    def in_c(self) -> bool:
+        """Whether :meth:`run` is available (the pybullet I/O in C)."""
+        return self.bullet_plugin is not None
+
+    def run(self, n: int, dt: float, timers: np.ndarray | None = None) -> None:
+        """``n`` whole physics steps in C (after :meth:`attach_bullet`); ``timers``: None or
+        len(RUN_PARTS) float64 accumulating each part's seconds."""
+        self.drives.step_dt = dt
+        self._kernel.run(n, dt, timers)
+
+    def take_joints(self, joints: JointStates) -> None:
+        """The pybullet path's last getJointStates of the drives, for the next step."""
+        self._kernel.take_joints(joints)
 
     def step(self, links: LinkStates, joints: JointStates, dt: float) -> tuple[Forces, list]:
         """One physics step of the soil model and the drives: (forces per wheel, the joint

@@ -23,7 +23,7 @@ from exoter_core.config import ConfigError, ProjectConfig
 from exoter_core.drives import DriveBank
 from exoter_core.geometry import quat_conjugate, rotate
 from exoter_core.ground import Ground
-from exoter_core.physics_step import CompiledStep
+from exoter_core.physics_step import RUN_PARTS, CompiledStep
 from exoter_core.rover_model import build_urdf, joint_sets, wheel_link
 from exoter_core.soil import SoilParams, WheelContact
 
@@ -160,7 +160,12 @@ class ExoterSim:
         self._physics = CompiledStep(n_wheels, rover.wheel_radius, rover.wheel_width,
                                      config.soil_model, segment_soil, ground, self.drives,
                                      self._rcm_walk)
-        self._joint_states: tuple | None = None  # getJointStates of the drives, last step
+        self._observed_joints: tuple | None = None  # a step observer's post-step joint states
+        # the pybullet I/O in C (physics_step.CompiledStep.run) where it applies: a DIRECT
+        # connection on a straight ground; else pybullet's functions from Python
+        if not self.settings.gui:
+            self._physics.attach_bullet(c, self._body, self._wheel_links, self._act_idx,
+                                        self.drives.gear_limit)
         self.time = 0.0
         self._steps = 0
         self._imu_acceleration = np.zeros(3)
@@ -225,6 +230,11 @@ class ExoterSim:
             self._imu_acceleration = (np.array(v_after) - np.array(v_before)) / (n * self.dt)
 
     def _run_steps(self, n: int) -> None:
+        if self._physics.in_c and self.step_observer is None:
+            self._physics.run(n, self.dt)
+            self._steps += n
+            self.time = self._steps * self.dt
+            return
         c, body = self._client, self._body
         dt = self.dt
         wheel_links = self._wheel_links
@@ -237,7 +247,7 @@ class ExoterSim:
         apply, world = pb.applyExternalForce, pb.WORLD_FRAME
         motors, velocity_control = pb.setJointMotorControlArray, pb.VELOCITY_CONTROL
         step = pb.stepSimulation
-        joints = self._joint_states
+        joints = None  # the kernel holds the drives' joint states after the last step
         for _ in range(n):
             # (body, links, computeLinkVelocity, computeForwardKinematics, physicsClientId)
             links = get_links(body, wheel_links, 1, 1, c)
@@ -252,29 +262,51 @@ class ExoterSim:
             joints = get_joints(body, act_idx, c)
             self._steps += 1
             if self.step_observer is not None:
-                self._joint_states = joints
+                # the drives' arrays keep this step's inputs (the audit reads them); the new
+                # joint states go to the next step
+                self._observed_joints = joints
                 self.time = self._steps * dt
                 self.step_observer(self)
-        self._joint_states = joints
+        self._observed_joints = None
+        if joints is not None:
+            self._physics.take_joints(joints)
         self.time = self._steps * dt
 
     def step_breakdown(self, n: int) -> dict[str, float]:
-        """Run ``n`` physics steps with a timer around each part; seconds per step of each:
-        the pybullet I/O (``link_states``, ``forces``: the external forces, ``motor_targets``,
-        ``joint_states``), ``soil`` and ``drives`` (the compiled step's two halves),
-        ``step_simulation``; and ``total``, the wall time of the instrumented loop (its
-        remainder is the loop and the timers themselves). For ``exoter bench sim``: the same
-        physics as :meth:`advance` (the compiled step's halves compute what ``step`` does),
-        the timers aside; the simulation goes on from where it leaves it."""
+        """Run ``n`` physics steps with a timer around each part; seconds per step of each
+        (physics_step.RUN_PARTS): the I/O (``state``, the link states read, with the joint
+        states of the step before in C; ``forces``, the external forces; ``motor_targets``;
+        ``joint_states``, in C only the last step's), ``soil`` and ``drives`` (the compiled
+        step's two halves), ``step_simulation``; ``total``, the wall time of the instrumented
+        loop (its remainder is the loop and the timers themselves); ``in_c``, 1.0 when the I/O
+        ran in C (CompiledStep.run), 0.0 through pybullet's functions. For ``exoter bench
+        sim``: the same physics as :meth:`advance`, the timers aside; the simulation goes on
+        from where it leaves it."""
+        if self._physics.in_c:
+            timers = np.zeros(len(RUN_PARTS))
+            start = time.perf_counter()
+            self._physics.run(n, self.dt, timers)
+            total = time.perf_counter() - start
+            self._steps += n
+            parts = dict(zip(RUN_PARTS, timers.tolist(), strict=True))
+        else:
+            total, parts = self._python_step_breakdown(n)
+        self.time = self._steps * self.dt
+        self._check_finite()
+        out = {key: value / max(n, 1) for key, value in parts.items()}
+        out["total"] = total / max(n, 1)
+        out["in_c"] = 1.0 if self._physics.in_c else 0.0
+        return out
+
+    def _python_step_breakdown(self, n: int) -> tuple[float, dict[str, float]]:
         c, body, dt = self._client, self._body, self.dt
         wheel_links, act_idx = self._wheel_links, self._act_idx
         gear_limit = list(self.drives.gear_limit)
         physics = self._physics
         world, velocity_control = pb.WORLD_FRAME, pb.VELOCITY_CONTROL
         clock = time.perf_counter
-        parts = dict.fromkeys(("link_states", "soil", "drives", "forces", "motor_targets",
-                               "step_simulation", "joint_states"), 0.0)
-        joints = self._joint_states
+        parts = dict.fromkeys(RUN_PARTS, 0.0)
+        joints = None
         start = clock()
         for _ in range(n):
             t0 = clock()
@@ -297,18 +329,15 @@ class ExoterSim:
             t6 = clock()
             joints = pb.getJointStates(body, act_idx, c)
             t7 = clock()
-            for key, a, b in (("link_states", t0, t1), ("soil", t1, t2), ("drives", t2, t3),
+            for key, a, b in (("state", t0, t1), ("soil", t1, t2), ("drives", t2, t3),
                               ("forces", t3, t4), ("motor_targets", t4, t5),
                               ("step_simulation", t5, t6), ("joint_states", t6, t7)):
                 parts[key] += b - a
             self._steps += 1
         total = clock() - start
-        self._joint_states = joints
-        self.time = self._steps * dt
-        self._check_finite()
-        out = {key: value / max(n, 1) for key, value in parts.items()}
-        out["total"] = total / max(n, 1)
-        return out
+        if joints is not None:
+            physics.take_joints(joints)
+        return total, parts
 
     def _check_finite(self) -> tuple[float, float, float]:
         """Raise SimulationDiverged on a non-finite or absurd state; the base's linear
@@ -339,9 +368,12 @@ class ExoterSim:
         position[self._rcm_all_wheel] += position[self._rcm_all_walk]
         velocity[self._rcm_all_wheel] += velocity[self._rcm_all_walk]
         effort = np.zeros(len(js))
-        js_act = self._joint_states
-        transmitted = (np.zeros(len(self._act_idx)) if js_act is None
-                       else np.array([s[3] for s in js_act]))
+        # the gear's transmitted torques after the last step (getJointStates [3]; zero before
+        # the first): the kernel keeps them as the drives' load, except inside a step observer
+        # (the load is then the step's input)
+        observed = self._observed_joints
+        transmitted = (self.drives.load.copy() if observed is None
+                       else np.array([s[3] for s in observed]))
         effort[: len(self._act_idx)] = self.drives.joint_effort(transmitted)
         pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=c)
         v, w = self._base_velocity()
@@ -413,6 +445,9 @@ class ExoterSim:
 
     def close(self) -> None:
         if self._client >= 0:
+            physics = getattr(self, "_physics", None)
+            if physics is not None and physics.in_c:  # its client handle dies with the link
+                physics.detach_bullet()
             pb.disconnect(physicsClientId=self._client)
             self._client = -1
 
