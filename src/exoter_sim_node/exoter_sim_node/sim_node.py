@@ -57,9 +57,11 @@ so use_sim_time on this node changes nothing). Each control period (1 / publish_
 it advances the physics and publishes the state, paced to real_time_factor (0 = as fast
 as possible). In lockstep it publishes the state at t, then waits for a /joint_commands
 message stamped t before advancing; while it waits it republishes the state at t every
-REPUBLISH_PERIOD_S of wall time, so a late subscriber cannot deadlock it (the sensors are read
-once per tick: a republication repeats the same messages, VO updates included; readers drop
-repeated stamps). Commands with
+REPUBLISH_PERIOD_S of wall time, so a late subscriber cannot deadlock it, and at once when a
+state topic's subscription or a /joint_commands publisher has matched since the state went
+out (exoter_sim_node.matches: at a run's start the sim matches the planner only after the
+runner lets it continue). The sensors are read once per tick: a republication repeats the
+same messages, VO updates included; readers drop repeated stamps. Commands with
 other stamps are ignored in lockstep; an invalid command is rejected and does not count
 as the tick.
 """
@@ -104,10 +106,14 @@ from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_ros_common.tick_timing import PhaseTimer
 from exoter_sim_node import conversions
+from exoter_sim_node.matches import MatchCounts
 from exoter_sim_node.parameters import SimNodeSettings, declare_and_read
 
 NODE_NAME = "exoter_sim_node"
 REPUBLISH_PERIOD_S = 0.5  # wall seconds between republications while waiting in lockstep
+# while waiting in lockstep, how often (wall s) the graph is looked at: a state published
+# before a subscriber or the commanding publisher had matched is republished at once
+GRAPH_POLL_S = 0.01
 MAX_LAG_S = 0.5  # wall seconds behind schedule after which the pacing re-anchors
 
 _A = TypeVar("_A")
@@ -173,7 +179,10 @@ class SimNode(Node):
         self._rover_markers_pub = (
             self.create_publisher(MarkerArray, topics.GROUND_TRUTH_ROVER_MARKERS, STATE_QOS)
             if s.marker_every else None)
-        self.create_subscription(JointState, topics.JOINT_COMMANDS, self._on_command,
+        # the matches the last state went out to: a held state is republished when they grow
+        self._matches = MatchCounts()
+        self._command_sub = self.create_subscription(JointState, topics.JOINT_COMMANDS,
+                                                     self._on_command,
                                  COMMAND_QOS)
         self.get_logger().info(
             f"terrain {s.terrain}, slope {s.slope_deg} deg, physics {s.physics_rate_hz} Hz, "
@@ -217,6 +226,8 @@ class SimNode(Node):
     # -- publishing -----------------------------------------------------------------------
     def _publish_state(self) -> None:
         st, rd, send = self._state, self._readings, self._send
+        commanders = self._command_sub.get_publisher_count
+        self._matches.sent("commanders", commanders(), commanders)
         send(self._clock_pub, conversions.clock_msg, st.t)
         send(self._joint_pub, conversions.joint_state_msg, rd)
         # the VO updates delivered at this tick (stamped with their capture) before the IMU:
@@ -244,7 +255,9 @@ class SimNode(Node):
         subscription is matched (the topics are volatile: nobody could get it)."""
         clock = time.perf_counter
         t0 = clock()
-        if not pub.get_subscription_count():
+        heard = pub.get_subscription_count()
+        self._matches.sent(pub, heard, pub.get_subscription_count)
+        if not heard:
             self.timing.add("unheard", clock() - t0)
             return
         msg = build(arg)
@@ -284,12 +297,13 @@ class SimNode(Node):
         last_publish = time.monotonic()
         while self.context.ok() and not stop.is_set():
             if self.settings.lockstep and self._tick_ns is None:
-                wait = REPUBLISH_PERIOD_S - (time.monotonic() - last_publish)
-                if wait <= 0.0:
+                since = time.monotonic() - last_publish
+                if since >= REPUBLISH_PERIOD_S or (since >= GRAPH_POLL_S
+                                                   and self._matches.grown()):
                     self._publish_state()
                     last_publish = time.monotonic()
                     continue
-                executor.spin_once(timeout_sec=min(wait, 0.1))
+                executor.spin_once(timeout_sec=min(REPUBLISH_PERIOD_S - since, GRAPH_POLL_S))
                 continue
             if rtf > 0.0:
                 due = wall_anchor + (self._state.t + self._period - sim_anchor) / rtf
