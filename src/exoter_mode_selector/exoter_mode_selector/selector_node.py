@@ -82,7 +82,8 @@ from exoter_msgs.msg import ModeDecision, SlipEstimate
 from exoter_ros_common import topics
 from exoter_ros_common.conversions.mode_decision import mode_decision_msg
 from exoter_ros_common.conversions.slip_estimate import EstimateMessageError
-from exoter_ros_common.matching import match_logging
+from exoter_ros_common.executors import SINGLE
+from exoter_ros_common.matching import MatchLog
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_ros_common.stamps import stamp_seconds
@@ -121,13 +122,13 @@ class ModeSelectorNode(Node):
         self._decision_pub = self.create_publisher(ModeDecision, DECISION_TOPIC,
                                                    DECISION_QOS)
         self._step_client = self.create_client(Trigger, STEP_SERVICE)
-        self.create_subscription(SlipEstimate, ESTIMATE_TOPIC, self._on_estimate,
-                                 ESTIMATE_QOS,
-                                 event_callbacks=match_logging(self, ESTIMATE_TOPIC))
-        self.create_subscription(String, ACTIVE_MODE_TOPIC, self._on_active_mode, LATCHED_QOS,
-                                 event_callbacks=match_logging(self, ACTIVE_MODE_TOPIC))
-        self.create_subscription(Odometry, VO_TOPIC, self._on_visual_odometry, VO_QOS,
-                                 event_callbacks=match_logging(self, VO_TOPIC))
+        matches = MatchLog(self)
+        matches.watch(self.create_subscription(SlipEstimate, ESTIMATE_TOPIC, self._on_estimate,
+                                               ESTIMATE_QOS))
+        matches.watch(self.create_subscription(String, ACTIVE_MODE_TOPIC, self._on_active_mode,
+                                               LATCHED_QOS))
+        matches.watch(self.create_subscription(Odometry, VO_TOPIC, self._on_visual_odometry,
+                                               VO_QOS))
         # The node clock: simulation time when use_sim_time is set (the timer then runs with
         # /clock), wall time otherwise.
         self.create_timer(1.0 / s.tick_rate_hz, self._on_tick)
@@ -232,8 +233,10 @@ class ModeSelectorNode(Node):
 
 def main(args: list[str] | None = None) -> int:
     """Run until SIGINT or SIGTERM; 0 on a normal stop, 2 on a bad parameter or table."""
+    # the SingleThreadedExecutor: its tick is a timer on the ROS clock (simulation time), which
+    # this rclpy's events executor does not keep (exoter_ros_common.executors)
     return run_node(NODE_NAME, ModeSelectorNode, args,
-                    startup_errors=(ConfigError, SelectorSettingsError))
+                    startup_errors=(ConfigError, SelectorSettingsError), executor_kind=SINGLE)
 
 
 if __name__ == "__main__":

@@ -36,7 +36,7 @@ from exoter_core.course import load_course
 from exoter_core.path_following import PurePursuit
 from exoter_msgs.msg import GaitState
 from exoter_ros_common import topics
-from exoter_ros_common.matching import match_logging
+from exoter_ros_common.matching import MatchLog
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.onboard_pose_feed import OnboardPoseFeed
 from exoter_ros_common.parameters import DOUBLE, STRING, declare
@@ -74,10 +74,10 @@ class PathFollowerNode(Node):
         self.feed = OnboardPoseFeed(config)
         self._body_speed = 0.0
         self._pub = self.create_publisher(Twist, topics.CMD_VEL, CMD_VEL_QOS)
-        self.create_subscription(Imu, topics.IMU, self._on_imu, INPUT_QOS,
-                                 event_callbacks=match_logging(self, topics.IMU))
-        self.create_subscription(Odometry, topics.VISUAL_ODOMETRY, self._on_vo, INPUT_QOS,
-                                 event_callbacks=match_logging(self, topics.VISUAL_ODOMETRY))
+        matches = MatchLog(self)
+        matches.watch(self.create_subscription(Imu, topics.IMU, self._on_imu, INPUT_QOS))
+        matches.watch(self.create_subscription(Odometry, topics.VISUAL_ODOMETRY, self._on_vo,
+                                               INPUT_QOS))
         self.create_subscription(GaitState, topics.PLANNER_GAIT_STATE, self._on_gait,
                                  INPUT_QOS)
         self.get_logger().info(

@@ -1,5 +1,5 @@
-"""The executor an ExoTeR process spins: rclpy's events executor for the processes on the
-lockstep loop, the ``SingleThreadedExecutor`` for the others.
+"""The executor an ExoTeR process spins: rclpy's events executor, except for the few nodes
+it does not serve.
 
 rclpy's ``SingleThreadedExecutor`` rebuilds its wait set in Python on every wake-up; on this
 2-core machine that cost the planner 2.3-2.6 ms of CPU per 20 ms control period of a
@@ -7,12 +7,19 @@ lockstep run (its own work: 0.22 ms), 0.8-1.1 ms with the events executor (docs/
 section 14.4; ``exoter bench graph`` reports both).
 ``rclpy.experimental.EventsExecutor`` (in rclpy since 7.1.4, Jazzy's backport) dispatches
 from C++ in the order the messages arrived. ``spin_once``, ``spin_until_future_complete`` and
-``shutdown`` are what the nodes and the graph clients use of either. The processes on the
-lockstep loop take it (the sim node, the planner, the scenario runner's observer); the
-others keep the ``SingleThreadedExecutor``: the recorder and the Foxglove bridge take their
-raw messages themselves (the events executor fails on that), a general GraphClient creates
-and destroys subscriptions while spinning (failed too), and the mode selector missed a
-subscription-match event with it in a demo run.
+``shutdown`` are what the nodes and the graph clients use of either.
+
+The nodes take it by default (``node_main.run_node``), the scenario runner's observer too.
+Three keep the ``SingleThreadedExecutor``:
+- the recorder and the Foxglove bridge take their raw messages themselves (``take_raw``);
+  the events executor takes each message it is told of, and failed on that;
+- the mode selector ticks on a timer of the ROS clock, simulation time: this events
+  executor fires such timers late and in bursts (measured: 511 calls of a 0.1 s timer over
+  27 s of simulated time, while the simulation had reached 43 s; the single-threaded one:
+  110 calls over 11 s);
+and a general ``GraphClient``, which creates and destroys subscriptions while spinning,
+failed with it too. Subscription matches are polled (``exoter_ros_common.matching``): with
+the events executor a matched event was once missed.
 ``EXOTER_EXECUTOR=single`` in the environment selects the ``SingleThreadedExecutor`` for all
 (to rule the events executor out when hunting a problem).
 """

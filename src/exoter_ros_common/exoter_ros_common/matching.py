@@ -2,25 +2,45 @@
 
 DDS discovery is not symmetric: that a publisher is seen on the graph does not mean every
 subscriber has matched it yet. A node that must hear a run from its start logs its matches
-with these callbacks, and the orchestration waits for those lines (the recorder writes the
-same lines; ``exoter_bringup.recorder_process.matched_topics`` reads them).
+with a :class:`MatchLog`, and the orchestration waits for those lines (the recorder writes
+the same lines; ``exoter_bringup.recorder_process.matched_topics`` reads them).
+
+The matches are polled (each subscription's matched publisher count, on a wall-clock timer)
+rather than taken from rmw's matched events: with rclpy's events executor a node missed the
+event of a match made before its callback was registered (a mode selector in a demo run),
+and a poll sees a match however it came about, with either executor.
 """
 
 from __future__ import annotations
 
-from typing import Any
-
-from rclpy.event_handler import SubscriptionEventCallbacks
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
+from rclpy.subscription import Subscription
+
+POLL_S = 0.02  # wall seconds between looks at the watched subscriptions
 
 
-def match_logging(node: Node, topic: str) -> SubscriptionEventCallbacks:
-    """Event callbacks for a subscription on ``topic`` that log each new match, with the
-    topic's resolved name (namespace and remappings applied: ``/rover1/joint_states``)."""
-    resolved = node.resolve_topic_name(topic)
+class MatchLog:
+    """Logs each new match of the subscriptions it watches, with the topic's resolved name
+    (namespace and remappings applied: ``/rover1/joint_states``)."""
 
-    def on_matched(status: Any) -> None:  # rmw_matched_status_t
-        if status.current_count_change > 0:
-            node.get_logger().info(f"matched {resolved}: {status.current_count} publisher(s)")
+    def __init__(self, node: Node) -> None:
+        self._node = node
+        self._watched: list[tuple[Subscription, str, list[int]]] = []
+        # wall time (steady): the ROS clock may be a held simulation's
+        self._timer = node.create_timer(POLL_S, self.poll,
+                                        clock=Clock(clock_type=ClockType.STEADY_TIME))
 
-    return SubscriptionEventCallbacks(matched=on_matched)
+    def watch(self, subscription: Subscription) -> Subscription:
+        """Log ``subscription``'s matches from now on; returns it."""
+        self._watched.append((subscription, subscription.topic_name, [0]))
+        return subscription
+
+    def poll(self) -> None:
+        """Log every watched subscription whose matched publishers grew since the last look
+        (a publisher lost and matched again is logged again)."""
+        for sub, topic, last in self._watched:
+            count = sub.get_publisher_count()
+            if count > last[0]:
+                self._node.get_logger().info(f"matched {topic}: {count} publisher(s)")
+            last[0] = count

@@ -18,7 +18,7 @@ from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
 from exoter_core.config import ConfigError
-from exoter_ros_common.executors import SINGLE, new_executor
+from exoter_ros_common.executors import new_executor
 from exoter_ros_common.parameters import unknown_overrides
 
 STOP_POLL_S = 0.1  # s: how often the default spin loop checks for a stop
@@ -53,14 +53,12 @@ def run_node(node_name: str, make_node: Callable[[], Node], args: list[str] | No
              spin: Callable[[Node, Executor, StopSignals], int]
              = spin_until_stopped,
              startup_errors: tuple[type[Exception], ...] = (ConfigError,),
-             executor_kind: str | None = SINGLE) -> int:
+             executor_kind: str | None = None) -> int:
     """Run a node until SIGINT/SIGTERM: 0 on a normal stop, 2 on a start-up error (one line,
     no traceback), else what ``spin`` returns. ``executor_kind``: see
-    :func:`exoter_ros_common.executors.new_executor`; None: the environment's (the events
-    executor by default), for the nodes on the lockstep loop (sim, planner). ``single`` by
-    default: with this rclpy's events executor the mode selector missed a subscription
-    match event (its ``matched`` log line) in a demo run, so the nodes that log matches
-    keep the single-threaded one."""
+    :func:`exoter_ros_common.executors.new_executor`; None (the default): the environment's,
+    the events executor unless ``EXOTER_EXECUTOR=single``; ``single`` for a node the events
+    executor does not serve (exoter_ros_common.executors says which and why)."""
     stop = StopSignals()
     previous = {sig: signal.signal(sig, stop.arrived)
                 for sig in (signal.SIGINT, signal.SIGTERM)}

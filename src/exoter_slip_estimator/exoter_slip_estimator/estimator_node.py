@@ -98,7 +98,7 @@ from exoter_msgs.msg import GaitState
 from exoter_msgs.msg import SlipEstimate as SlipEstimateMsg
 from exoter_ros_common import topics
 from exoter_ros_common.conversions.slip_estimate import slip_estimate_msg
-from exoter_ros_common.matching import match_logging
+from exoter_ros_common.matching import MatchLog
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_ros_common.stamps import to_stamp
@@ -151,12 +151,13 @@ class SlipEstimatorNode(Node):
         # The odometry's subscription first: the executor takes the messages that are ready
         # in the order the subscriptions were made, so an update that came with its tick's
         # messages is taken before the tick is processed.
-        self.create_subscription(Odometry, VO_TOPIC, self._on_visual_odometry, INPUT_QOS,
-                                 event_callbacks=match_logging(self, VO_TOPIC))
+        matches = MatchLog(self)
+        matches.watch(self.create_subscription(Odometry, VO_TOPIC, self._on_visual_odometry,
+                                               INPUT_QOS))
         for key, topic in TOPIC_NAMES.items():
-            self.create_subscription(
+            matches.watch(self.create_subscription(
                 TOPIC_TYPES[key], topic, lambda msg, key=key: self._on_input(key, msg),
-                INPUT_QOS, event_callbacks=match_logging(self, topic))
+                INPUT_QOS))
         # Ticks whose /imu never came are flushed on wall time, whatever the ROS clock.
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.create_timer(FLUSH_PERIOD_S, self._drain, clock=steady)

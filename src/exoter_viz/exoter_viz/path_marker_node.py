@@ -29,7 +29,7 @@ from visualization_msgs.msg import MarkerArray
 from exoter_core.scene import PathTrace
 from exoter_ros_common import topics
 from exoter_ros_common.conversions.markers import path_msg
-from exoter_ros_common.matching import match_logging
+from exoter_ros_common.matching import MatchLog
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.parameters import DOUBLE, declare
 from exoter_ros_common.qos import LATCHED_QOS, reliable
@@ -65,12 +65,11 @@ class PathMarkerNode(Node):
         self._last_publish: float | None = None
         self._pub = self.create_publisher(MarkerArray, topics.GROUND_TRUTH_PATH_MARKERS,
                                           reliable(1))
-        self.create_subscription(
-            String, topics.PLANNER_ACTIVE_MODE, self._on_mode, LATCHED_QOS,
-            event_callbacks=match_logging(self, topics.PLANNER_ACTIVE_MODE))
-        self.create_subscription(
-            Odometry, topics.GROUND_TRUTH_ODOM, self._on_odom, reliable(10),
-            event_callbacks=match_logging(self, topics.GROUND_TRUTH_ODOM))
+        matches = MatchLog(self)
+        matches.watch(self.create_subscription(
+            String, topics.PLANNER_ACTIVE_MODE, self._on_mode, LATCHED_QOS))
+        matches.watch(self.create_subscription(
+            Odometry, topics.GROUND_TRUTH_ODOM, self._on_odom, reliable(10)))
 
     def _on_mode(self, msg: String) -> None:
         self._mode = msg.data
