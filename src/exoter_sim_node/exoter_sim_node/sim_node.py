@@ -96,7 +96,7 @@ from exoter_core.sim import CommandError, ExoterSim, SimSettings, SimState, Simu
 from exoter_core.slip_truth import slip_truth
 from exoter_msgs.msg import MotorCurrents, SlipTruth
 from exoter_ros_common import topics
-from exoter_ros_common.conversions.markers import shapes_msg
+from exoter_ros_common.conversions.markers import ShapesMessage, shapes_msg
 from exoter_ros_common.conversions.motor_currents import (
     motor_currents_msg,
     sensed_motor_currents_msg,
@@ -179,6 +179,7 @@ class SimNode(Node):
         self._rover_markers_pub = (
             self.create_publisher(MarkerArray, topics.GROUND_TRUTH_ROVER_MARKERS, STATE_QOS)
             if s.marker_every else None)
+        self._rover_markers = ShapesMessage("rover")  # refilled at each publication
         # the matches the last state went out to: a held state is republished when they grow
         self._matches = MatchCounts()
         self._command_sub = self.create_subscription(JointState, topics.JOINT_COMMANDS,
@@ -248,7 +249,7 @@ class SimNode(Node):
             st, self.sim.ground, j.wheels, j.walking, self.sim.rover.wheel_radius, self._table))
 
     def _rover_markers_msg(self, t: float) -> MarkerArray:
-        return shapes_msg(rover_shapes(self._visuals, self.sim.link_poses()), "rover", t)
+        return self._rover_markers(rover_shapes(self._visuals, self.sim.link_poses()), t)
 
     def _send(self, pub: Publisher, build: Callable[[_A], Any], arg: _A) -> None:
         """Build a message from ``arg`` and publish it, timing both; neither when no

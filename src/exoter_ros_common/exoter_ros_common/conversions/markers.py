@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Point
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
@@ -29,30 +30,58 @@ def _colour(rgba: Sequence[float]) -> ColorRGBA:
     return ColorRGBA(r=r, g=g, b=b, a=a)
 
 
-def shape_marker(shape: Shape, ns: str, marker_id: int, t: float) -> Marker:
-    m = Marker()
+def _fill(m: Marker, shape: Shape, ns: str, marker_id: int, stamp: Time) -> Marker:
     m.header.frame_id = ODOM_FRAME
-    m.header.stamp = to_stamp(t)
+    m.header.stamp = stamp
     m.ns = ns
     m.id = marker_id
     m.type = _KINDS[shape.kind]
     m.action = Marker.ADD
-    p, q = m.pose.position, m.pose.orientation
+    p, q, c = m.pose.position, m.pose.orientation, m.color
     p.x, p.y, p.z = (float(v) for v in shape.position)
     q.x, q.y, q.z, q.w = (float(v) for v in shape.orientation_xyzw)
     m.scale.x, m.scale.y, m.scale.z = (float(v) for v in shape.scale)
-    m.color = _colour(shape.rgba)
+    c.r, c.g, c.b, c.a = (float(v) for v in shape.rgba)
     m.text = shape.text
     m.frame_locked = False
     return m
 
 
+def shape_marker(shape: Shape, ns: str, marker_id: int, t: float) -> Marker:
+    return _fill(Marker(), shape, ns, marker_id, to_stamp(t))
+
+
+def _shape_ns(shape: Shape, ns: str) -> str:
+    return f"{ns}_labels" if shape.kind == "text" else ns
+
+
 def shapes_msg(shapes: Sequence[Shape], ns: str, t: float) -> MarkerArray:
     """One marker per shape, ids in order; text shapes get the namespace ``<ns>_labels``."""
-    markers = []
-    for k, s in enumerate(shapes):
-        markers.append(shape_marker(s, f"{ns}_labels" if s.kind == "text" else ns, k, t))
-    return MarkerArray(markers=markers)
+    return MarkerArray(markers=[shape_marker(s, _shape_ns(s, ns), k, t)
+                                for k, s in enumerate(shapes)])
+
+
+class ShapesMessage:
+    """:func:`shapes_msg` for a publisher that sends the same shapes again and again (the
+    rover's links at 10 Hz): its markers are kept and refilled, which gives the same message
+    for a sixth of the cost (constructing a ``Marker`` is most of it: 1 ms for the rover's 22).
+    The message returned is valid until the next call (rclpy serializes it when it is
+    published)."""
+
+    def __init__(self, ns: str) -> None:
+        self._ns = ns
+        self._msg = MarkerArray()
+        self._markers: list[Marker] = []
+
+    def __call__(self, shapes: Sequence[Shape], t: float) -> MarkerArray:
+        while len(self._markers) < len(shapes):
+            self._markers.append(Marker())
+        del self._markers[len(shapes):]
+        stamp = to_stamp(t)  # one stamp object, shared by the headers
+        for k, (m, s) in enumerate(zip(self._markers, shapes, strict=True)):
+            _fill(m, s, _shape_ns(s, self._ns), k, stamp)
+        self._msg.markers = self._markers
+        return self._msg
 
 
 def path_msg(trace: PathTrace, t: float, line_width_m: float, ns: str = "path") -> MarkerArray:
