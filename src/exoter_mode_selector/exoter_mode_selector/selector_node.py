@@ -35,7 +35,8 @@ Parameters (read-only, config/exoter_mode_selector.yaml; :mod:`.parameters`):
   max_sigma_std       0.15: an estimate with a larger 1-sigma slip uncertainty is not used
   confidence_sigmas   1.0: a preference must hold at the estimate +- this many sigmas
   hold_report_interval_s  1.0 s between two "holding: no usable estimate" decisions
-  tick_rate_hz        2.0 Hz timer on the node clock (simulation time with use_sim_time)
+  tick_rate_hz        2.0 Hz ticks on the node clock (simulation time with use_sim_time: taken
+                      from /clock, exoter_ros_common.clock_tick)
 
 Selection (:mod:`exoter_core.mode_selection` over :mod:`exoter_core.blm_table`): each valid
 estimate of the mode the rover is in (and has been in since before the estimate) is looked up
@@ -80,9 +81,9 @@ from exoter_mode_selector import conversions
 from exoter_mode_selector.parameters import SelectorNodeSettings, declare_and_read, load_table
 from exoter_msgs.msg import ModeDecision, SlipEstimate
 from exoter_ros_common import topics
+from exoter_ros_common.clock_tick import ClockTick
 from exoter_ros_common.conversions.mode_decision import mode_decision_msg
 from exoter_ros_common.conversions.slip_estimate import EstimateMessageError
-from exoter_ros_common.executors import SINGLE
 from exoter_ros_common.matching import MatchLog
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
@@ -129,9 +130,9 @@ class ModeSelectorNode(Node):
                                                LATCHED_QOS))
         matches.watch(self.create_subscription(Odometry, VO_TOPIC, self._on_visual_odometry,
                                                VO_QOS))
-        # The node clock: simulation time when use_sim_time is set (the timer then runs with
-        # /clock), wall time otherwise.
-        self.create_timer(1.0 / s.tick_rate_hz, self._on_tick)
+        # The node clock: simulation time when use_sim_time is set (the ticks then come from
+        # /clock: exoter_ros_common.clock_tick), wall time otherwise.
+        ClockTick(self, 1.0 / s.tick_rate_hz, self._on_tick)
         sel = s.selector
         self.get_logger().info(
             f"BLM table {path}: terrains {list(table.terrain_ids)}, slopes "
@@ -196,8 +197,8 @@ class ModeSelectorNode(Node):
             return
         self._handle(self.selector.on_pose(t, x, y))
 
-    def _on_tick(self) -> None:
-        self._handle(self.selector.tick(self._now()))
+    def _on_tick(self, t: float) -> None:
+        self._handle(self.selector.tick(t))
 
     # -- outputs ---------------------------------------------------------------------------
     def _handle(self, decision: Decision | None) -> None:
@@ -233,10 +234,8 @@ class ModeSelectorNode(Node):
 
 def main(args: list[str] | None = None) -> int:
     """Run until SIGINT or SIGTERM; 0 on a normal stop, 2 on a bad parameter or table."""
-    # the SingleThreadedExecutor: its tick is a timer on the ROS clock (simulation time), which
-    # this rclpy's events executor does not keep (exoter_ros_common.executors)
     return run_node(NODE_NAME, ModeSelectorNode, args,
-                    startup_errors=(ConfigError, SelectorSettingsError), executor_kind=SINGLE)
+                    startup_errors=(ConfigError, SelectorSettingsError))
 
 
 if __name__ == "__main__":

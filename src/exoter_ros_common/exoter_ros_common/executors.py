@@ -10,16 +10,16 @@ from C++ in the order the messages arrived. ``spin_once``, ``spin_until_future_c
 ``shutdown`` are what the nodes and the graph clients use of either.
 
 The nodes take it by default (``node_main.run_node``), the scenario runner's observer too.
-Three keep the ``SingleThreadedExecutor``:
-- the recorder and the Foxglove bridge take their raw messages themselves (``take_raw``);
-  the events executor takes each message it is told of, and failed on that;
-- the mode selector ticks on a timer of the ROS clock, simulation time: this events
-  executor fires such timers late and in bursts (measured: 511 calls of a 0.1 s timer over
-  27 s of simulated time, while the simulation had reached 43 s; the single-threaded one:
-  110 calls over 11 s);
-and a general ``GraphClient``, which creates and destroys subscriptions while spinning,
-failed with it too. Subscription matches are polled (``exoter_ros_common.matching``): with
-the events executor a matched event was once missed.
+Two keep the ``SingleThreadedExecutor``: the recorder and the Foxglove bridge take their raw
+messages themselves (``take_raw``); the events executor takes each message it is told of, and
+failed on that. A general ``GraphClient``, which creates and destroys subscriptions while
+spinning, failed with it too. Two of its limits are worked around:
+- it fires a timer of the ROS clock late and in bursts under simulation time (measured: 511
+  calls of a 0.1 s timer over 27 s of simulated time, while the simulation had reached 43 s;
+  the single-threaded one: 110 calls over 11 s), so the mode selector's tick comes from
+  ``/clock`` (``exoter_ros_common.clock_tick``);
+- a subscription's matched event was once missed, so matches are polled
+  (``exoter_ros_common.matching``).
 ``EXOTER_EXECUTOR=single`` in the environment selects the ``SingleThreadedExecutor`` for all
 (to rule the events executor out when hunting a problem).
 """
