@@ -29,3 +29,17 @@ def test_a_lost_match_is_not_a_reason_to_republish() -> None:
 
 def test_nothing_sent_yet_has_no_growth() -> None:
     assert not MatchCounts().grown()
+
+
+def test_a_topic_not_sent_this_time_is_not_a_reason_to_republish() -> None:
+    """A VO subscriber that matched after the last VO update: the next publication without a
+    VO update starts a new record, so its growth does not republish the state every poll."""
+    counts = {"imu": 1, "vo": 1}
+    m = MatchCounts()
+    for key in counts:
+        m.sent(key, counts[key], lambda key=key: counts[key])
+    counts["vo"] = 2
+    assert m.grown()
+    m.clear()  # the republication, this tick without a VO update
+    m.sent("imu", 1, lambda: counts["imu"])
+    assert not m.grown()

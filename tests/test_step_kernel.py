@@ -255,22 +255,74 @@ def test_a_step_observer_sees_the_pybullet_path_and_the_same_physics() -> None:
     """An observer (the current audit) runs every step through pybullet's functions, seeing
     the drives' inputs of the step; the simulation is the same as in C."""
     j = joint_sets(ROVER)
-    seen: list[tuple[float, list[float], list[float]]] = []
+    seen: list[tuple[list[float], list[float]]] = []  # (load, the torques after the step)
     with ExoterSim(CFG, 4, 0.0) as a, ExoterSim(CFG, 4, 0.0) as b:
         b.step_observer = lambda sim: seen.append(
-            (sim.time, sim.drives.load.tolist(), sim.state().effort.tolist()))
+            (sim.drives.load.tolist(), [s[3] for s in sim._observed_joints]))
         for sim in (a, b):
             sim.set_velocity_targets({n: 1.0 for n in j.wheels})
             sim.advance(0.05)
         assert len(seen) == 25
         assert a.state().effort.tolist() == b.state().effort.tolist()
         assert a.state().position.tolist() == b.state().position.tolist()
-        # inside the observer the load is the step's input, the effort the state after it
-        assert seen[-1][1] != seen[-2][1]
+        # inside the observer the load is the step's input: the torques after the step before
+        assert any(any(v != 0.0 for v in after) for _, after in seen)
+        for k in range(1, len(seen)):
+            assert seen[k][0] == seen[k - 1][1], k
+        # after a run, whichever path: the load is the last step's input in both
+        assert a.drives.load.tolist() == seen[-1][0] == b.drives.load.tolist()
+        assert a._physics.transmitted_torques() == tuple(seen[-1][1])
         b.step_observer = None
         a.advance(0.05)
         b.advance(0.05)
         assert a.state().velocity.tolist() == b.state().velocity.tolist()
+        assert a.drives.load.tolist() == b.drives.load.tolist()
+
+
+def test_an_observer_that_raises_leaves_a_consistent_simulation() -> None:
+    j = joint_sets(ROVER)
+    with ExoterSim(CFG, 4, 0.0) as a, ExoterSim(CFG, 4, 0.0) as b:
+        def fail(sim: ExoterSim) -> None:
+            if sim._steps == 3:
+                raise ValueError("observer failed")
+
+        b.step_observer = fail
+        for sim in (a, b):
+            sim.set_velocity_targets({n: 1.0 for n in j.wheels})
+        with pytest.raises(ValueError, match="observer failed"):
+            b.advance(0.05)
+        b.step_observer = None
+        a.advance(3 * a.dt)
+        assert b._observed_joints is None
+        assert a.state().effort.tolist() == b.state().effort.tolist()
+        a.advance(0.05)
+        b.advance(0.05)
+        assert a.state().position.tolist() == b.state().position.tolist()
+
+
+def test_settling_in_c_is_settling_through_pybullet(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The settle before t = 0 runs in C and is checked against pybullet's reads once the
+    rover has moved; it gives the simulation the pybullet path gives."""
+    settings = SimSettings(settle_time_s=0.3)
+    with ExoterSim(CFG, 4, 6.0, settings) as fast:
+        assert fast._physics.in_c
+        monkeypatch.setattr(CompiledStep, "attach_bullet", lambda self, *a: False)
+        with ExoterSim(CFG, 4, 6.0, settings) as slow:
+            assert not slow._physics.in_c
+            for sim in (fast, slow):
+                sim.set_velocity_targets({n: 0.8 for n in sim.joints.wheels})
+                sim.advance(0.1)
+            assert fast.state().position.tolist() == slow.state().position.tolist()
+            assert fast.state().effort.tolist() == slow.state().effort.tolist()
+
+
+def test_a_disconnected_simulation_is_a_clear_error() -> None:
+    sim = ExoterSim(CFG, 4, 0.0)
+    physics = sim._physics
+    pb.disconnect(physicsClientId=sim._client)  # not through close(): the handle dies
+    with pytest.raises(RuntimeError, match="connection is closed"):
+        physics.run(1, sim.dt)
+    sim._client = -1
 
 
 def test_a_bent_course_keeps_the_pybullet_path() -> None:

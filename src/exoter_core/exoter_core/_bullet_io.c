@@ -111,7 +111,34 @@ int initPlugin_exoter_step(struct b3PluginContext_head *context)
     return SHARED_MEMORY_MAGIC_NUMBER;
 }
 
-void exitPlugin_exoter_step(struct b3PluginContext_head *context) { (void)context; }
+/* The rovers whose I/O uses a client handle: a disconnect destroys the physics server with
+ * its plugin client, and Bullet calls exitPlugin with that handle first, so their handle is
+ * cleared (a later read fails with a clear error instead of using freed memory). */
+static bio_rover_t *attached[BIO_MAX_ATTACHED];
+
+int bio_register(bio_rover_t *r)
+{
+    for (int i = 0; i < BIO_MAX_ATTACHED; i++)
+        if (!attached[i]) {
+            attached[i] = r;
+            return 0;
+        }
+    return -1;
+}
+
+void bio_unregister(bio_rover_t *r)
+{
+    for (int i = 0; i < BIO_MAX_ATTACHED; i++)
+        if (attached[i] == r) attached[i] = NULL;
+}
+
+void exitPlugin_exoter_step(struct b3PluginContext_head *context)
+{
+    for (int i = 0; i < BIO_MAX_ATTACHED; i++)
+        if (attached[i] && attached[i]->client == context->m_physClient)
+            attached[i]->client = NULL;
+    if (pending_client == context->m_physClient) pending_client = NULL;
+}
 
 int executePluginCommand_exoter_step(struct b3PluginContext_head *context, const void *arguments)
 {
@@ -136,9 +163,17 @@ static int expect(status_h st, int type, const char *what, char *err, int err_le
     return -1;
 }
 
+static int connected(const bio_rover_t *r, char *err, int err_len)
+{
+    if (r->client) return 0;
+    snprintf(err, err_len, "the simulation's pybullet connection is closed");
+    return -1;
+}
+
 int bio_read_state(const bio_rover_t *r, int with_links, bio_link_t *links, double *velocity,
                    double *motor_torque, char *err, int err_len)
 {
+    if (connected(r, err, err_len) < 0) return -1;
     command_h cmd = api.state_init(r->client, r->body);
     if (with_links) {
         api.state_link_velocity(cmd, 1);
@@ -170,6 +205,13 @@ int bio_read_state(const bio_rover_t *r, int with_links, bio_link_t *links, doub
             snprintf(err, err_len, "Bullet's state has no joint states");
             return -1;
         }
+        for (int i = 0; i < r->n_drives; i++) {
+            if (r->dof[i] < 0 || r->dof[i] >= n_u || r->joint[i] < 0 || r->joint[i] >= n_links) {
+                snprintf(err, err_len, "drive %d: joint %d / velocity index %d not in the state "
+                         "(%d joints, %d velocities)", i, r->joint[i], r->dof[i], n_links, n_u);
+                return -1;
+            }
+        }
         for (int i = 0; i < r->n_drives; i++) { /* as b3GetJointState reads them */
             if (velocity) velocity[i] = qdot[r->dof[i]];
             if (motor_torque) motor_torque[i] = motor[r->joint[i]];
@@ -185,6 +227,7 @@ int bio_apply_forces(const bio_rover_t *r, int n, const int *link, const double 
      * stores the i-th force of a command at [i + k] where the server reads [3 i + k]
      * (PhysicsClientC_API.cpp vs processApplyExternalForceCommand), so only a command's first
      * force arrives intact. */
+    if (n > 0 && connected(r, err, err_len) < 0) return -1;
     for (int i = 0; i < n; i++) {
         command_h cmd = api.force_init(r->client);
         api.force(cmd, r->body, link[i], force[i], position[i], EF_WORLD_FRAME);
@@ -197,6 +240,7 @@ int bio_apply_forces(const bio_rover_t *r, int n, const int *link, const double 
 
 int bio_velocity_targets(const bio_rover_t *r, const double *speed, char *err, int err_len)
 {
+    if (connected(r, err, err_len) < 0) return -1;
     command_h cmd = api.control_init(r->client, r->body, CONTROL_MODE_VELOCITY);
     for (int i = 0; i < r->n_drives; i++) { /* pybullet's order for each joint */
         api.control_velocity(cmd, r->dof[i], speed[i]);
@@ -209,6 +253,7 @@ int bio_velocity_targets(const bio_rover_t *r, const double *speed, char *err, i
 
 int bio_step_simulation(const bio_rover_t *r, char *err, int err_len)
 {
+    if (connected(r, err, err_len) < 0) return -1;
     return expect(api.submit(r->client, api.step_init(r->client)),
                   CMD_STEP_FORWARD_SIMULATION_COMPLETED, "stepSimulation", err, err_len);
 }

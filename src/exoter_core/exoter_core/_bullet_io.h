@@ -19,6 +19,7 @@
 #define BIO_MAX_WHEELS 8
 #define BIO_MAX_DRIVES 32
 #define BIO_MAX_FORCES (2 * BIO_MAX_WHEELS)
+#define BIO_MAX_ATTACHED 64 /* rovers attached at once in one process */
 
 /* a wheel link's state: the URDF link frame's world position and orientation (xyzw) and the
  * link's world linear and angular velocity (getLinkStates rows [4], [5], [6], [7]) */
@@ -28,7 +29,8 @@ typedef struct {
 
 /* the rover as the I/O sees it */
 typedef struct {
-    void *client;                      /* the plugin's b3PhysicsClientHandle */
+    void *client;                      /* the plugin's b3PhysicsClientHandle; NULL once the
+                                          simulation has disconnected */
     int body;                          /* pybullet's body unique id */
     int n_wheels, n_drives;
     int wheel_link[BIO_MAX_WHEELS];    /* link index of each wheel */
@@ -40,6 +42,11 @@ typedef struct {
 /* Resolve Bullet's C API in the loaded pybullet module at ``pybullet_path``; 0, or -1 with a
  * one-line reason in err. Idempotent. */
 int bio_load_api(const char *pybullet_path, char *err, int err_len);
+
+/* Register an attached rover (0, or -1 when BIO_MAX_ATTACHED are): its client is cleared when
+ * its simulation disconnects (the plugin's exitPlugin). Unregister before freeing it. */
+int bio_register(bio_rover_t *r);
+void bio_unregister(bio_rover_t *r);
 
 /* The client handle the last executePluginCommand of this plugin saw, then forgotten (NULL if
  * none): how the kernel receives the handle of its simulation's physics server. */

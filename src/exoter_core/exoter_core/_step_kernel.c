@@ -133,6 +133,10 @@ typedef struct {
     buf_t kp, ki, max_u, inertia, bare, c_drv, c_back, i_per_u;
     int *rcm_walk; /* per wheel: index of its walking joint among the drives */
     bio_rover_t *bio; /* the Bullet I/O when attached (run), else NULL */
+    /* the drives' joint states after the last step (velocity, motor torque), not yet taken:
+     * the next step's input; load and act_vel keep the last step's until then */
+    int have_next;
+    double next_vel[BIO_MAX_DRIVES], next_load[BIO_MAX_DRIVES];
 } Kernel;
 
 static void Kernel_dealloc(Kernel *self)
@@ -144,6 +148,7 @@ static void Kernel_dealloc(Kernel *self)
                     &self->c_back, &self->i_per_u};
     for (size_t i = 0; i < sizeof(all) / sizeof(all[0]); i++) release_buf(all[i]);
     PyMem_Free(self->rcm_walk);
+    if (self->bio) bio_unregister(self->bio);
     PyMem_Free(self->bio);
     Py_TYPE(self)->tp_free((PyObject *)self);
 }
@@ -202,6 +207,11 @@ static int Kernel_init(Kernel *self, PyObject *args, PyObject *kw)
     PyBuffer_Release(&v);
     if (clen != (Py_ssize_t)nw * NC * 8 || nseg < 1) {
         PyErr_SetString(PyExc_ValueError, "contacts: n_wheels x 15; soil: n_segments x 3");
+        return -1;
+    }
+    if (nd > BIO_MAX_DRIVES || nw > BIO_MAX_WHEELS) {
+        PyErr_Format(PyExc_ValueError, "at most %d drives and %d wheels", BIO_MAX_DRIVES,
+                     BIO_MAX_WHEELS);
         return -1;
     }
     self->n_wheels = nw; self->n_drives = nd; self->n_segments = nseg;
@@ -432,6 +442,15 @@ static void drives_update(Kernel *self, double dt)
     }
 }
 
+/* the joint states after the last step become the input: before a step */
+static void apply_next(Kernel *self)
+{
+    if (!self->have_next) return;
+    memcpy(self->act_vel.p, self->next_vel, self->n_drives * sizeof(double));
+    memcpy(self->load.p, self->next_load, self->n_drives * sizeof(double));
+    self->have_next = 0;
+}
+
 /* load torque and velocity of every drive from pybullet's getJointStates tuple */
 static int take_joint_states(Kernel *self, PyObject *js)
 {
@@ -570,7 +589,9 @@ static PyObject *Kernel_step(Kernel *self, PyObject *const *args, Py_ssize_t nar
     }
     double dt;
     if (read_float(args[2], &dt) < 0) return NULL;
-    if (args[1] != Py_None && take_joint_states(self, args[1]) < 0) return NULL;
+    if (args[1] == Py_None) apply_next(self);
+    else if (take_joint_states(self, args[1]) < 0) return NULL;
+    else self->have_next = 0;
     PyObject *forces = soil_forces(self, args[0], dt, nargs == 4 ? args[3] : Py_None);
     if (!forces) return NULL;
     PyObject *speeds = drive_speeds(self, dt);
@@ -601,7 +622,9 @@ static PyObject *Kernel_drives(Kernel *self, PyObject *const *args, Py_ssize_t n
         return NULL;
     }
     if (read_float(args[1], &dt) < 0) return NULL;
-    if (args[0] != Py_None && take_joint_states(self, args[0]) < 0) return NULL;
+    if (args[0] == Py_None) apply_next(self);
+    else if (take_joint_states(self, args[0]) < 0) return NULL;
+    else self->have_next = 0;
     return drive_speeds(self, dt);
 }
 
@@ -609,6 +632,7 @@ static PyObject *Kernel_drives(Kernel *self, PyObject *const *args, Py_ssize_t n
 
 /* the timed parts of run() (exoter bench sim's breakdown), accumulated in seconds */
 enum { T_STATE, T_SOIL, T_DRIVES, T_FORCES, T_TARGETS, T_STEP, T_JOINTS, N_TIMERS };
+#define SIGNAL_CHECK_STEPS 500 /* run() looks for a pending signal (Ctrl-C) this often */
 
 static inline double now_s(void)
 {
@@ -648,6 +672,7 @@ static PyObject *Kernel_attach_bullet(Kernel *self, PyObject *const *args, Py_ss
         PyErr_SetString(PyExc_RuntimeError, err);
         return NULL;
     }
+    void *client = bio_take_pending_client(); /* taken (and cleared) whatever follows */
     bio_rover_t *r = PyMem_Calloc(1, sizeof *r);
     if (!r) return PyErr_NoMemory();
     r->n_wheels = self->n_wheels;
@@ -664,12 +689,17 @@ static PyObject *Kernel_attach_bullet(Kernel *self, PyObject *const *args, Py_ss
     }
     for (int i = 0; i < self->n_drives; i++)
         if (read_float(PyTuple_GET_ITEM(args[5], i), r->max_force + i) < 0) goto fail;
-    r->client = bio_take_pending_client();
+    r->client = client;
     if (!r->client) {
         PyErr_SetString(PyExc_RuntimeError, "attach_bullet: no physics client handle (run the "
                         "_exoter_step plugin's executePluginCommand first)");
         goto fail;
     }
+    if (bio_register(r) < 0) {
+        PyErr_SetString(PyExc_RuntimeError, "attach_bullet: too many attached simulations");
+        goto fail;
+    }
+    if (self->bio) bio_unregister(self->bio);
     PyMem_Free(self->bio);
     self->bio = r;
     Py_RETURN_NONE;
@@ -680,6 +710,7 @@ fail:
 
 static PyObject *Kernel_detach_bullet(Kernel *self, PyObject *Py_UNUSED(ignored))
 {
+    if (self->bio) bio_unregister(self->bio);
     PyMem_Free(self->bio);
     self->bio = NULL;
     Py_RETURN_NONE;
@@ -697,6 +728,7 @@ static int run_step(Kernel *self, double dt, int take_joints, double *timers, ch
     double force[BIO_MAX_FORCES][3], at[BIO_MAX_FORCES][3], speed[BIO_MAX_DRIVES];
     double t[7];
     if (timers) t[0] = now_s();
+    if (!take_joints) apply_next(self);
     if (bio_read_state(r, 1, links, take_joints ? self->act_vel.p : NULL,
                        take_joints ? self->load.p : NULL, err, err_len) < 0)
         return -1;
@@ -761,26 +793,34 @@ static PyObject *Kernel_run(Kernel *self, PyObject *const *args, Py_ssize_t narg
     long n = PyLong_AsLong(args[0]);
     if ((n == -1 && PyErr_Occurred()) || read_float(args[1], &dt) < 0) return NULL;
     if (nargs == 3 && args[2] != Py_None) {
-        if (PyObject_GetBuffer(args[2], &tv, PyBUF_C_CONTIGUOUS | PyBUF_WRITABLE) < 0)
+        if (PyObject_GetBuffer(args[2], &tv, PyBUF_C_CONTIGUOUS | PyBUF_WRITABLE
+                               | PyBUF_FORMAT) < 0)
             return NULL;
-        if (tv.len != N_TIMERS * 8) {
+        if (tv.len != N_TIMERS * 8 || tv.itemsize != 8 || !tv.format
+                || strcmp(tv.format, "d") != 0) {
             PyBuffer_Release(&tv);
             PyErr_SetString(PyExc_ValueError, "timers: 7 float64");
             return NULL;
         }
         timers = (double *)tv.buf;
     }
-    for (long i = 0; i < n; i++) {
+    int interrupted = 0;
+    for (long i = 0; i < n && !interrupted; i++) {
         if (run_step(self, dt, i > 0, timers, err, sizeof err) < 0) goto fail;
+        /* Ctrl-C in a long run: it stops after this step, the joint states read as usual */
+        if (i % SIGNAL_CHECK_STEPS == SIGNAL_CHECK_STEPS - 1 && PyErr_CheckSignals() < 0)
+            interrupted = 1;
     }
     if (n > 0) {
         double t0 = timers ? now_s() : 0.0;
-        if (bio_read_state(self->bio, 0, NULL, self->act_vel.p, self->load.p, err,
+        if (bio_read_state(self->bio, 0, NULL, self->next_vel, self->next_load, err,
                            sizeof err) < 0)
             goto fail;
+        self->have_next = 1;
         if (timers) timers[T_JOINTS] += now_s() - t0;
     }
     if (timers) PyBuffer_Release(&tv);
+    if (interrupted) return NULL; /* the signal's exception is set */
     Py_RETURN_NONE;
 fail:
     if (timers) PyBuffer_Release(&tv);
@@ -833,8 +873,33 @@ fail:
  * loop's last read, so that step() or run() go on from it) */
 static PyObject *Kernel_take_joints(Kernel *self, PyObject *js)
 {
-    if (take_joint_states(self, js) < 0) return NULL;
+    double vel[BIO_MAX_DRIVES], load[BIO_MAX_DRIVES];
+    memcpy(vel, self->act_vel.p, self->n_drives * sizeof(double));
+    memcpy(load, self->load.p, self->n_drives * sizeof(double));
+    int bad = take_joint_states(self, js) < 0;
+    /* into next_*: the arrays keep the last step's input */
+    memcpy(self->next_vel, self->act_vel.p, self->n_drives * sizeof(double));
+    memcpy(self->next_load, self->load.p, self->n_drives * sizeof(double));
+    memcpy(self->act_vel.p, vel, self->n_drives * sizeof(double));
+    memcpy(self->load.p, load, self->n_drives * sizeof(double));
+    if (bad) return NULL;
+    self->have_next = 1;
     Py_RETURN_NONE;
+}
+
+/* transmitted_torques() -> the drives' motor torques after the last step (getJointStates
+ * [3]): the next step's load if not yet taken, else the last step's */
+static PyObject *Kernel_transmitted(Kernel *self, PyObject *Py_UNUSED(ignored))
+{
+    const double *src = self->have_next ? self->next_load : self->load.p;
+    PyObject *out = PyTuple_New(self->n_drives);
+    if (!out) return NULL;
+    for (int i = 0; i < self->n_drives; i++) {
+        PyObject *f = PyFloat_FromDouble(src[i]);
+        if (!f) { Py_DECREF(out); return NULL; }
+        PyTuple_SET_ITEM(out, i, f);
+    }
+    return out;
 }
 
 static PyMethodDef Kernel_methods[] = {
@@ -852,6 +917,8 @@ static PyMethodDef Kernel_methods[] = {
      "run(n, dt, timers=None): n whole physics steps through Bullet's C API"},
     {"read_state", (PyCFunction)Kernel_read_state, METH_NOARGS,
      "read_state() -> (links, velocities, motor_torques) through the C API"},
+    {"transmitted_torques", (PyCFunction)Kernel_transmitted, METH_NOARGS,
+     "transmitted_torques() -> the drives' motor torques after the last step"},
     {"take_joints", (PyCFunction)Kernel_take_joints, METH_O,
      "take_joints(joint_states): getJointStates of the drives after the last step"},
     {NULL, NULL, 0, NULL}

@@ -21,9 +21,11 @@ order, so the simulation gives the same numbers to the last bit as the Python re
 on a physics client handle of the same simulation that pybullet gives a plugin (pybullet's
 ``loadPlugin``: the extension is its own plugin, ``_exoter_step``). The server then receives
 the same commands with the same numbers, so the two give the same simulation to the last bit
-(tests/test_step_kernel.py), without a Python object per value: the forces of all wheels go
-in one command, and the joint states of step k come with the link states of step k + 1 (one
-state request; nothing changes the state between the two). Only a straight ground and a
+(tests/test_step_kernel.py), without a Python object per value: one command per force, as
+pybullet sends them (Bullet 3.2.7 misplaces all but the first force of a batched command), and
+the joint states of step k come with the link states of step k + 1 (one state request;
+nothing changes the state between the two). A disconnected simulation's handle is cleared
+(the plugin's exitPlugin), so a run after it fails with a clear error. Only a straight ground and a
 DIRECT connection use it (a bent course looks its ground up in Python; pybullet's GUI runs
 its physics server in another thread).
 
@@ -117,19 +119,34 @@ class CompiledStep:
         state read differs from pybullet's own)."""
         if not self.straight:
             return False
+        if pb.getConnectionInfo(physicsClientId=client).get("connectionMethod") != pb.DIRECT:
+            return False  # the GUI's physics server runs in another thread
         dofs = tuple(pb.getJointInfo(body, j, physicsClientId=client)[4] for j in joints)
         with _HANDOVER:
             plugin = pb.loadPlugin(_step_kernel.__file__, PLUGIN_POSTFIX, physicsClientId=client)
             if plugin < 0:
                 return False
             pb.executePluginCommand(plugin, physicsClientId=client)
-            self._kernel.attach_bullet(pb.__file__, body, tuple(wheel_links), tuple(joints),
-                                       dofs, tuple(float(f) for f in max_forces))
+            try:
+                self._kernel.attach_bullet(pb.__file__, body, tuple(wheel_links),
+                                           tuple(joints), dofs,
+                                           tuple(float(f) for f in max_forces))
+            except RuntimeError:  # a pybullet without this C API: its functions, then
+                pb.unloadPlugin(plugin, physicsClientId=client)
+                return False
         self.bullet_plugin = plugin
-        if not self._reads_match(client, body, wheel_links, joints):
+        self._checked = (client, body, tuple(wheel_links), tuple(joints))
+        if not self.reads_match():
             self.detach_bullet()
             return False
         return True
+
+    def reads_match(self) -> bool:
+        """Whether the C reads give pybullet's numbers now (the check of the declarations in
+        _bullet_io.c against the loaded pybullet; at attach time the rover is at rest, so
+        ExoterSim checks again once it has moved)."""
+        client, body, wheel_links, joints = self._checked
+        return self._reads_match(client, body, wheel_links, joints)
 
     def _reads_match(self, client: int, body: int, wheel_links: Sequence[int],
                      joints: Sequence[int]) -> bool:
@@ -160,8 +177,14 @@ class CompiledStep:
         self._kernel.run(n, dt, timers)
 
     def take_joints(self, joints: JointStates) -> None:
-        """The pybullet path's last getJointStates of the drives, for the next step."""
+        """The pybullet path's last getJointStates of the drives, for the next step (the
+        drives' arrays keep the last step's input until then)."""
         self._kernel.take_joints(joints)
+
+    def transmitted_torques(self) -> tuple[float, ...]:
+        """The drives' motor torques after the last step (getJointStates [3]; 0 before the
+        first), whichever path stepped."""
+        return self._kernel.transmitted_torques()
 
     def step(self, links: LinkStates, joints: JointStates, dt: float) -> tuple[Forces, list]:
         """One physics step of the soil model and the drives: (forces per wheel, the joint

@@ -177,6 +177,11 @@ class ExoterSim:
             self.time = 0.0
             self._steps = 0
             self.drives.charge[:] = 0.0
+            if self._physics.in_c and not self._physics.reads_match():  # moved: a real check
+                raise RuntimeError(
+                    f"pybullet {pb.__file__}: the compiled step's reads through Bullet's C API "
+                    "differ from pybullet's own (exoter_core/_bullet_io.c declares pybullet "
+                    "3.2.7's API, which requirements.txt pins)")
 
     # -- set-up -------------------------------------------------------------------------------
     def _load_rover(self, slope_deg: float) -> int:
@@ -248,29 +253,31 @@ class ExoterSim:
         motors, velocity_control = pb.setJointMotorControlArray, pb.VELOCITY_CONTROL
         step = pb.stepSimulation
         joints = None  # the kernel holds the drives' joint states after the last step
-        for _ in range(n):
-            # (body, links, computeLinkVelocity, computeForwardKinematics, physicsClientId)
-            links = get_links(body, wheel_links, 1, 1, c)
-            forces, speeds = physics(links, joints, dt)
-            for link, f in zip(wheel_links, forces, strict=True):
-                if f is not None:  # (body, link, forceObj, posObj, flags, physicsClientId)
-                    apply(body, link, f[0], f[1], world, c)
-                    apply(body, link, f[2], f[3], world, c)
-            motors(body, act_idx, velocity_control, targetVelocities=speeds, forces=gear_limit,
-                   physicsClientId=c)
-            step(c)
-            joints = get_joints(body, act_idx, c)
-            self._steps += 1
-            if self.step_observer is not None:
-                # the drives' arrays keep this step's inputs (the audit reads them); the new
-                # joint states go to the next step
-                self._observed_joints = joints
-                self.time = self._steps * dt
-                self.step_observer(self)
-        self._observed_joints = None
-        if joints is not None:
-            self._physics.take_joints(joints)
-        self.time = self._steps * dt
+        try:
+            for _ in range(n):
+                # (body, links, computeLinkVelocity, computeForwardKinematics, physicsClientId)
+                links = get_links(body, wheel_links, 1, 1, c)
+                forces, speeds = physics(links, joints, dt)
+                for link, f in zip(wheel_links, forces, strict=True):
+                    if f is not None:  # (body, link, forceObj, posObj, flags, physicsClientId)
+                        apply(body, link, f[0], f[1], world, c)
+                        apply(body, link, f[2], f[3], world, c)
+                motors(body, act_idx, velocity_control, targetVelocities=speeds,
+                       forces=gear_limit, physicsClientId=c)
+                step(c)
+                joints = get_joints(body, act_idx, c)
+                self._steps += 1
+                if self.step_observer is not None:
+                    # the drives' arrays keep this step's inputs (the audit reads them); the
+                    # new joint states go to the next step
+                    self._observed_joints = joints
+                    self.time = self._steps * dt
+                    self.step_observer(self)
+        finally:  # also when the observer raises: the kernel goes on from the last step
+            self._observed_joints = None
+            if joints is not None:
+                self._physics.take_joints(joints)
+            self.time = self._steps * dt
 
     def step_breakdown(self, n: int) -> dict[str, float]:
         """Run ``n`` physics steps with a timer around each part; seconds per step of each
@@ -369,11 +376,11 @@ class ExoterSim:
         velocity[self._rcm_all_wheel] += velocity[self._rcm_all_walk]
         effort = np.zeros(len(js))
         # the gear's transmitted torques after the last step (getJointStates [3]; zero before
-        # the first): the kernel keeps them as the drives' load, except inside a step observer
-        # (the load is then the step's input)
+        # the first): the kernel keeps them for the next step (the drives' load is the last
+        # step's input); a step observer is given them itself
         observed = self._observed_joints
-        transmitted = (self.drives.load.copy() if observed is None
-                       else np.array([s[3] for s in observed]))
+        transmitted = np.array(self._physics.transmitted_torques() if observed is None
+                               else [s[3] for s in observed])
         effort[: len(self._act_idx)] = self.drives.joint_effort(transmitted)
         pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=c)
         v, w = self._base_velocity()

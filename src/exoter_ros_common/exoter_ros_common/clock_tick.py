@@ -12,37 +12,39 @@ The core (:class:`TickSchedule`) is ROS-free.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock
 
-from exoter_ros_common.stamps import stamp_seconds
+from exoter_ros_common.stamps import stamp_ns, stamp_seconds
 
 # as rclpy's TimeSource subscribes /clock
 CLOCK_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.BEST_EFFORT)
 
 
 class TickSchedule:
-    """When a periodic tick is due on a clock read now and then (ROS-free)."""
+    """When a periodic tick is due on a clock read now and then (ROS-free). Times are integer
+    nanoseconds (a stamp's own resolution): no rounding decides a tick."""
 
     def __init__(self, period_s: float) -> None:
         if not period_s > 0.0:
             raise ValueError(f"tick period {period_s} s: must be > 0")
-        self.period = period_s
-        self._start: float | None = None
-        self._next_k = 1
+        self.period_ns = max(1, round(period_s * 1e9))
+        self._start: int | None = None
+        self._last_k = 0  # ticks done since the start
 
-    def due(self, t: float) -> bool:
-        """Whether a tick is due at clock time ``t`` (then the next is scheduled)."""
-        if self._start is None or t < self._start + (self._next_k - 1) * self.period:
-            self._start, self._next_k = t, 1  # the first reading, or the clock went back
+    def due(self, t_ns: int) -> bool:
+        """Whether a tick is due at clock time ``t_ns`` (then the next is scheduled)."""
+        start, p = self._start, self.period_ns
+        if start is None or t_ns < start + self._last_k * p:
+            self._start, self._last_k = t_ns, 0  # the first reading, or the clock went back
             return False
-        if t < self._start + self._next_k * self.period:
+        k = (t_ns - start) // p
+        if k <= self._last_k:
             return False
-        self._next_k = math.floor((t - self._start) / self.period) + 1
+        self._last_k = k
         return True
 
 
@@ -60,6 +62,5 @@ class ClockTick:
                 node.get_clock().now().to_msg())))
 
     def _on_clock(self, msg: Clock) -> None:
-        t = stamp_seconds(msg.clock)
-        if self._schedule.due(t):
-            self._callback(t)
+        if self._schedule.due(stamp_ns(msg.clock)):
+            self._callback(stamp_seconds(msg.clock))

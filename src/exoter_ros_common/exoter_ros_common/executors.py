@@ -9,8 +9,9 @@ section 14.4; ``exoter bench graph`` reports both).
 from C++ in the order the messages arrived. ``spin_once``, ``spin_until_future_complete`` and
 ``shutdown`` are what the nodes and the graph clients use of either.
 
-The nodes take it by default (``node_main.run_node``), the scenario runner's observer too.
-Two keep the ``SingleThreadedExecutor``: the recorder and the Foxglove bridge take their raw
+The nodes take it by default (``node_main.run_node``; the bag replay node too, which spins
+only for its parameter services), the scenario runner's observer too. Two keep the
+``SingleThreadedExecutor``: the recorder and the Foxglove bridge take their raw
 messages themselves (``take_raw``); the events executor takes each message it is told of, and
 failed on that. A general ``GraphClient``, which creates and destroys subscriptions while
 spinning, failed with it too. Two of its limits are worked around:

@@ -20,6 +20,12 @@ class MatchCounts:
         self._sent: dict[Hashable, int] = {}
         self._counters: dict[Hashable, Callable[[], int]] = {}
 
+    def clear(self) -> None:
+        """A new publication of the state begins: only what it sends counts (a topic it does
+        not send this time, such as a tick without a VO update, cannot have been missed)."""
+        self._sent.clear()
+        self._counters.clear()
+
     def sent(self, key: Hashable, count: int, counter: Callable[[], int]) -> None:
         """The state went out to ``count`` matches of ``key``; ``counter()`` counts them now."""
         self._sent[key] = count

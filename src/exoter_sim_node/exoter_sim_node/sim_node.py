@@ -228,6 +228,7 @@ class SimNode(Node):
     def _publish_state(self) -> None:
         st, rd, send = self._state, self._readings, self._send
         commanders = self._command_sub.get_publisher_count
+        self._matches.clear()
         self._matches.sent("commanders", commanders(), commanders)
         send(self._clock_pub, conversions.clock_msg, st.t)
         send(self._joint_pub, conversions.joint_state_msg, rd)

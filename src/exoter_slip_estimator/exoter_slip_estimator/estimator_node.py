@@ -148,9 +148,10 @@ class SlipEstimatorNode(Node):
             SlipEstimateMsg, topics.private(topics.ESTIMATE), ESTIMATE_QOS)
         self._last_valid_pub = self.create_publisher(
             SlipEstimateMsg, topics.private(topics.LAST_VALID), LATCHED_QOS)
-        # The odometry's subscription first: the executor takes the messages that are ready
-        # in the order the subscriptions were made, so an update that came with its tick's
-        # messages is taken before the tick is processed.
+        # The odometry's subscription first. The events executor (the default) dispatches in
+        # the order the messages arrived: the sim sends a tick's VO update before its /imu,
+        # which the tick waits for. The SingleThreadedExecutor (EXOTER_EXECUTOR=single) takes
+        # the ready messages in the order the subscriptions were made: the update first too.
         matches = MatchLog(self)
         matches.watch(self.create_subscription(Odometry, VO_TOPIC, self._on_visual_odometry,
                                                INPUT_QOS))
