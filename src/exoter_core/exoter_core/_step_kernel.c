@@ -452,7 +452,7 @@ static void apply_next(Kernel *self)
 }
 
 /* load torque and velocity of every drive from pybullet's getJointStates tuple */
-static int take_joint_states(Kernel *self, PyObject *js)
+static int read_joint_states(Kernel *self, PyObject *js, double *velocity, double *load)
 {
     if (!PyTuple_Check(js) && !PyList_Check(js)) {
         PyErr_SetString(PyExc_TypeError, "joint states: a sequence of getJointStates tuples");
@@ -472,8 +472,8 @@ static int take_joint_states(Kernel *self, PyObject *js)
             PyErr_SetString(PyExc_TypeError, "joint state: (position, velocity, forces, torque)");
             return -1;
         }
-        if (read_float(PyTuple_GET_ITEM(s, 1), self->act_vel.p + i) < 0
-                || read_float(PyTuple_GET_ITEM(s, 3), self->load.p + i) < 0) {
+        if (read_float(PyTuple_GET_ITEM(s, 1), velocity + i) < 0
+                || read_float(PyTuple_GET_ITEM(s, 3), load + i) < 0) {
             Py_DECREF(seq);
             return -1;
         }
@@ -590,7 +590,7 @@ static PyObject *Kernel_step(Kernel *self, PyObject *const *args, Py_ssize_t nar
     double dt;
     if (read_float(args[2], &dt) < 0) return NULL;
     if (args[1] == Py_None) apply_next(self);
-    else if (take_joint_states(self, args[1]) < 0) return NULL;
+    else if (read_joint_states(self, args[1], self->act_vel.p, self->load.p) < 0) return NULL;
     else self->have_next = 0;
     PyObject *forces = soil_forces(self, args[0], dt, nargs == 4 ? args[3] : Py_None);
     if (!forces) return NULL;
@@ -623,7 +623,7 @@ static PyObject *Kernel_drives(Kernel *self, PyObject *const *args, Py_ssize_t n
     }
     if (read_float(args[1], &dt) < 0) return NULL;
     if (args[0] == Py_None) apply_next(self);
-    else if (take_joint_states(self, args[0]) < 0) return NULL;
+    else if (read_joint_states(self, args[0], self->act_vel.p, self->load.p) < 0) return NULL;
     else self->have_next = 0;
     return drive_speeds(self, dt);
 }
@@ -873,16 +873,11 @@ fail:
  * loop's last read, so that step() or run() go on from it) */
 static PyObject *Kernel_take_joints(Kernel *self, PyObject *js)
 {
-    double vel[BIO_MAX_DRIVES], load[BIO_MAX_DRIVES];
-    memcpy(vel, self->act_vel.p, self->n_drives * sizeof(double));
-    memcpy(load, self->load.p, self->n_drives * sizeof(double));
-    int bad = take_joint_states(self, js) < 0;
-    /* into next_*: the arrays keep the last step's input */
-    memcpy(self->next_vel, self->act_vel.p, self->n_drives * sizeof(double));
-    memcpy(self->next_load, self->load.p, self->n_drives * sizeof(double));
-    memcpy(self->act_vel.p, vel, self->n_drives * sizeof(double));
-    memcpy(self->load.p, load, self->n_drives * sizeof(double));
-    if (bad) return NULL;
+    /* into next_*: the drives' arrays keep the last step's input */
+    if (read_joint_states(self, js, self->next_vel, self->next_load) < 0) {
+        self->have_next = 0; /* partly overwritten: not to be taken */
+        return NULL;
+    }
     self->have_next = 1;
     Py_RETURN_NONE;
 }
