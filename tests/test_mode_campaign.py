@@ -14,7 +14,10 @@ from exoter_core.mode_campaign import ModeResult, blm_table
 
 
 def _r(terrain, slope, mode, as_per_m, stuck=False, rep=0):
-    return ModeResult(terrain, slope, mode, rep, 0.05, 1.0, 10.0, 1.0, as_per_m, stuck)
+    # a 10 s run: speed 1 m / 10 s (0 when stuck), current = charge / 10 s
+    speed = 0.0 if stuck else 0.1
+    return ModeResult(terrain, slope, mode, rep, speed, as_per_m * speed, as_per_m,
+                      1.0, as_per_m, stuck)
 
 
 def test_blm_cells_by_hand():
@@ -23,7 +26,8 @@ def test_blm_cells_by_hand():
         _r(4, 0.0, "normal_driving", 90.0), _r(4, 0.0, "wheel_walking", 60.0),
         _r(5, 9.0, "normal_driving", math.inf, stuck=True), _r(5, 9.0, "wheel_walking", 150.0),
         _r(6, 12.0, "normal_driving", math.inf, True), _r(6, 12.0, "wheel_walking", 1.0, True),
-        # one stuck repetition disqualifies the mode in that cell
+        # a mode is stuck in a cell when its mean speed is below the stuck speed (the
+        # lookup's rule): one stuck repetition of two halves the speed, not below it
         _r(2, 3.0, "normal_driving", 4.0), _r(2, 3.0, "normal_driving", 4.0, True, rep=1),
         _r(2, 3.0, "wheel_walking", 80.0),
     ]
@@ -32,7 +36,9 @@ def test_blm_cells_by_hand():
     assert cells[4, 0.0].blm == pytest.approx(-30.0) and cells[4, 0.0].best_mode == "wheel_walking"
     assert cells[5, 9.0].best_mode == "wheel_walking"
     assert cells[6, 12.0].best_mode == "stuck" and math.isnan(cells[6, 12.0].blm)
-    assert cells[2, 3.0].best_mode == "wheel_walking"
+    # pooled: (0.4 A + 0 A) / 2 over (0.1 + 0) / 2 m/s = 4 A s/m, not the runs' mean
+    assert cells[2, 3.0].best_mode == "normal_driving"
+    assert cells[2, 3.0].av_nd == pytest.approx(4.0)
 
 
 def _maybe_crash(scale: float, task: int) -> float:

@@ -19,6 +19,7 @@ from exoter_cli.commands import (
     bench,
     calibrate,
     campaign,
+    courses,
     plot,
     render,
     run,
@@ -30,11 +31,20 @@ from exoter_core.config import ConfigError
 
 # In the order `exoter --help` lists them.
 COMMAND_MODULES = (sim, calibrate, plot, bench, campaign, audit, run, bag, traverse, sweep,
-                   render)
+                   render, courses)
+
+
+class OneLineErrors(argparse.ArgumentParser):
+    """argparse with one ``error: <command>: <problem>`` line for a bad argument (exit 2),
+    as for every other user mistake (``--help`` shows the usage)."""
+
+    def error(self, message: str):  # noqa: ANN201 - argparse's signature (NoReturn)
+        print(f"error: {self.prog}: {message} (see {self.prog} --help)", file=sys.stderr)
+        sys.exit(2)
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="exoter", description=__doc__.splitlines()[0])
+    parser = OneLineErrors(prog="exoter", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
     for module in COMMAND_MODULES:
         module.add_commands(sub)

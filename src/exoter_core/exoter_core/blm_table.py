@@ -15,11 +15,13 @@ A lookup places a slip estimate in the table without knowing the terrain:
   largest of the table at that slope (the wheels cannot propel any more), the terrains that
   reach it cannot be told apart: the lookup takes the first of them, the most favourable one,
   and says so (``saturated``);
-* each mode's speed and current are interpolated bilinearly in (``u``, slope) and
-  AV = current / speed (A s/m, the quantity of Figs. 11-12); a mode whose interpolated
-  speed is below the table's stuck speed makes no progress (AV = inf). BLM = AV_WW - AV_ND
-  (Eq. 23): positive means normal driving is better. Interpolating speed and current
-  rather than AV keeps the stuck cells (AV = inf) usable: AV grows smoothly towards them.
+* each mode's speed and current are interpolated bilinearly in (``u``, slope) and AV =
+  current / speed (A s/m, the quantity of Figs. 11-12; :mod:`exoter_core.cost`, the one cost
+  model: the cell's current is its charge over the run's duration, the window of its speed, so
+  at a grid node the lookup's AV is the campaign's AV of that cell); a mode whose interpolated
+  speed is below the table's stuck speed makes no progress (AV = inf). BLM = AV_WW - AV_ND (Eq.
+  23): positive means normal driving is better. Interpolating speed and current rather than AV
+  keeps the stuck cells (AV = inf) usable: AV grows smoothly towards them.
 
 Slopes outside the table's range are clamped to it (and the lookup says so).
 """
@@ -34,6 +36,7 @@ import numpy as np
 import yaml
 
 from exoter_core.config import ConfigError, _read_yaml, _Section, config_folder
+from exoter_core.cost import cost_per_metre
 from exoter_core.protocols import STUCK_SPEED_MPS
 
 BLM_TABLE_FILE = "blm_table.yaml"
@@ -162,7 +165,7 @@ class BlmTable:
         return float(np.interp(slope_deg, self.slopes_deg, self.nd_slip[i]))
 
     def _av(self, current: float, speed: float) -> float:
-        return current / speed if speed >= self.stuck_speed else math.inf
+        return cost_per_metre(current, speed, self.stuck_speed)
 
     def _bilinear(self, grid: np.ndarray, u: float, j: int, fj: float) -> float:
         i = min(int(math.floor(u)), len(self.terrain_ids) - 1)

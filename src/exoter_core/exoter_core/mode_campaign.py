@@ -5,16 +5,19 @@ repetition (its seed draws the initial heading), 17 s by default, the planner co
 the loop on the simulation core in one process (no DDS). Tasks are independent, so any
 executor runs them: a local process pool, or a Dask cluster (exoter_cli.campaign_exec).
 
-Per run: mean speed = signed advance along the course (x) / duration; mean current and
-charge from the drive model (I = |tau| / (G e k)); A s/m = charge / advance. A run that
-advances slower than ``stuck_speed`` (or slides back) is stuck. A normal-driving run also
-gives its wheel slip (Eq. 1 over the steady part, from ``STEADY_FROM_S`` on, as Table 4 was
-measured): the value the slip estimator reads on that terrain and slope, which is how the
-mode selector finds its place in the table. Per cell (terrain,
-slope): AV = mean A s/m over the repetitions of a mode; BLM = AV_WW - AV_ND (Eq. 23, A s/m;
-positive: normal driving is better); a mode whose repetitions are stuck (any of them)
-cannot be the best mode; if both are stuck the cell is stuck. A cell also keeps each mode's
-mean speed and current and the normal-driving slip (:class:`BlmCell`).
+Per run (:mod:`exoter_core.cost`, the one cost model): mean speed = signed advance along the
+course (x) / duration; charge from the drive model (I = |tau| / (G e k), integrated every
+physics step); mean current = charge / duration (the same window as the speed); A s/m =
+charge / advance. A run that advances slower than ``stuck_speed`` (or slides back) is stuck.
+A normal-driving run also gives its wheel slip (Eq. 1 over the steady part, from
+``STEADY_FROM_S`` on, as Table 4 was measured): the value the slip estimator reads on that
+terrain and slope, which is how the mode selector finds its place in the table. Per cell
+(terrain, slope): each mode's mean speed and mean current over its repetitions, and AV =
+current / speed (:func:`exoter_core.cost.cost_per_metre`: the cell's pooled charge per
+pooled metre, inf when the mean speed is below the stuck speed), exactly what a lookup of
+the BLM table at that grid node gives; BLM = AV_WW - AV_ND (Eq. 23, A s/m; positive: normal
+driving is better); a stuck mode cannot be the best mode; if both are stuck the cell is
+stuck. A cell also keeps the normal-driving slip (:class:`BlmCell`).
 """
 
 from __future__ import annotations
@@ -25,6 +28,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from exoter_core.config import ProjectConfig
+from exoter_core.cost import charge_per_metre, cost_per_metre, mean_current
 from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING
 from exoter_core.protocols import MODE_REPS, MODE_RUN_S, MODE_SLOPES_DEG, STUCK_SPEED_MPS
 from exoter_core.runs import run_planned
@@ -79,11 +83,12 @@ def steady_wheel_slip(t: np.ndarray, position: np.ndarray, wheel_angles: np.ndar
     return 1.0 - float(np.hypot(*(p[-1, :2] - p[0, :2]))) / rolled
 
 
-def mode_result(task: ModeTask, t: np.ndarray, position: np.ndarray, total_current: np.ndarray,
-                charge: np.ndarray, wheel_angles: np.ndarray | None = None,
+def mode_result(task: ModeTask, t: np.ndarray, position: np.ndarray, charge: np.ndarray,
+                wheel_angles: np.ndarray | None = None,
                 wheel_radius: float = math.nan) -> ModeResult:
     """The figures of one run from its samples (in-process or from the node graph);
-    ``position`` (T, 2 or 3) in the ground's frame, ``wheel_angles`` (T, 6) for the ND slip."""
+    ``position`` (T, 2 or 3) in the ground's frame, ``charge`` (T,) the cumulative drive
+    charge, ``wheel_angles`` (T, 6) for the ND slip."""
     duration = float(t[-1] - t[0])
     x = position[:, 0]
     advance = float(x[-1] - x[0])  # along the course (the ground's x, uphill), forward > 0
@@ -92,9 +97,8 @@ def mode_result(task: ModeTask, t: np.ndarray, position: np.ndarray, total_curre
     slip = (steady_wheel_slip(t, position, wheel_angles, wheel_radius)
             if task.mode == NORMAL_DRIVING and wheel_angles is not None else math.nan)
     return ModeResult(task.terrain, task.slope_deg, task.mode, task.rep, speed,
-                      float(np.mean(total_current)), used, advance,
-                      used / advance if advance > 0 else math.inf, speed < STUCK_SPEED_MPS,
-                      slip)
+                      mean_current(used, duration), used, advance,
+                      charge_per_metre(used, advance), speed < STUCK_SPEED_MPS, slip)
 
 
 def sim_settings(task: ModeTask) -> SimSettings:
@@ -107,8 +111,8 @@ def run_mode_task(config: ProjectConfig, task: ModeTask) -> ModeResult:
     run = run_planned(config, task.terrain, task.slope_deg, task.mode, task.duration_s,
                       sim_settings(task))
     s = run.samples
-    return mode_result(task, s.t, s.base_position, s.total_current, s.charge,
-                       s.wheel_position, config.rover.wheel_radius)
+    return mode_result(task, s.t, s.base_position, s.charge, s.wheel_position,
+                       config.rover.wheel_radius)
 
 
 @dataclass(frozen=True)
@@ -122,11 +126,12 @@ class BlmCell:
     nd_slip: float = math.nan  # mean ND wheel slip (Eq. 1) over the repetitions
     speed_nd: float = math.nan  # m/s, mean over the repetitions
     speed_ww: float = math.nan
-    current_nd: float = math.nan  # A, mean total drive current
+    current_nd: float = math.nan  # A, mean total drive current (charge / duration)
     current_ww: float = math.nan
 
 
-def blm_table(results: list[ModeResult]) -> list[BlmCell]:
+def blm_table(results: list[ModeResult],
+              stuck_speed_mps: float = STUCK_SPEED_MPS) -> list[BlmCell]:
     """Eq. 23 per (terrain, slope) from the runs."""
     cells = sorted({(r.terrain, r.slope_deg) for r in results})
     out = []
@@ -140,9 +145,9 @@ def blm_table(results: list[ModeResult]) -> list[BlmCell]:
             current[mode] = float(np.mean([r.current_a for r in runs])) if runs else math.nan
             if mode == NORMAL_DRIVING and runs:
                 nd_slip = float(np.mean([r.wheel_slip for r in runs]))
-            stuck[mode] = not runs or any(r.stuck for r in runs)
-            av[mode] = (float(np.mean([r.as_per_m for r in runs]))
-                        if runs and not stuck[mode] else math.inf)
+            av[mode] = (cost_per_metre(current[mode], speed[mode], stuck_speed_mps) if runs
+                        else math.inf)
+            stuck[mode] = math.isinf(av[mode])
         blm = av[WHEEL_WALKING] - av[NORMAL_DRIVING]
         if stuck[NORMAL_DRIVING] and stuck[WHEEL_WALKING]:
             best, blm = "stuck", math.nan

@@ -83,14 +83,17 @@ def run_planned(config: ProjectConfig, terrain_id: int, slope_deg: float, mode: 
                 faults: Sequence[SensorFault] = (),
                 on_sim: Callable[[ExoterSim], None] | None = None,
                 on_output: Callable[[PlannerOutput], None] | None = None,
-                on_end: Callable[[ExoterSim], None] | None = None) -> PlannedRun:
+                on_end: Callable[[ExoterSim], None] | None = None,
+                mode_changes: Sequence[tuple[float, str]] = ()) -> PlannedRun:
     """The planner closing the loop on the simulation in-process, at the control rate.
 
     ``sensors`` None: the planner reads the simulation's exact joint angles (the campaigns'
     characterisation runs); a profile: it reads the encoders of that profile, and every
     tick's :class:`SensorReadings` are kept (the seed is the simulation's). ``on_sim``,
     ``on_output`` and ``on_end`` let an observer (the current audit) see the simulation when
-    it is made, each tick's planner output, and the simulation at the end."""
+    it is made, each tick's planner output, and the simulation at the end. ``mode_changes``
+    ((t_s, mode), ...): each mode requested from the first control tick at or after its
+    t_s (the switch-cost campaign)."""
     planner = GaitPlanner(config)
     if speed is not None:
         planner.set_speed(speed)
@@ -100,7 +103,11 @@ def run_planned(config: ProjectConfig, terrain_id: int, slope_deg: float, mode: 
     rate = config.locomotion.planner.control_rate
     suite: SensorSuite | None = None
 
+    changes = sorted(mode_changes)
+
     def control(state: SimState) -> None:
+        while changes and state.t >= changes[0][0] - 1e-9:
+            planner.request_mode(changes.pop(0)[1])
         if suite is None:
             joints = dict(zip(state.joint_names, state.position, strict=True))
         else:

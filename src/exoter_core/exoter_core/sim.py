@@ -110,7 +110,7 @@ class ExoterSim:
         pb.setGravity(0.0, 0.0, -rover.gravity, physicsClientId=c)
         pb.setTimeStep(self.dt, physicsClientId=c)
         pb.setPhysicsEngineParameter(deterministicOverlappingPairs=1, physicsClientId=c)
-        self._body = self._load_rover(ground.segments[0].slope_deg)
+        self._body = self._load_rover(ground)
 
         n_joints = pb.getNumJoints(self._body, physicsClientId=c)
         index = {}
@@ -184,17 +184,23 @@ class ExoterSim:
                     "3.2.7's API, which requirements.txt pins)")
 
     # -- set-up -------------------------------------------------------------------------------
-    def _load_rover(self, slope_deg: float) -> int:
+    def _load_rover(self, ground: Ground) -> int:
+        """The rover on the ground it starts on: base_link's ground point at x = y = 0, the
+        body tilted with the slope there and ``nominal_base_height`` above the ground along
+        its normal. (On a course whose first segment starts behind x = 0 and climbs, the
+        ground at x = 0 is above the profile's origin; placing the rover for a ground through
+        the origin buried it: it slid back, or the physics blew up at the first step.)"""
         c = self._client
         urdf = build_urdf(self.rover)
         fd, path = tempfile.mkstemp(suffix=".urdf", prefix="exoter_")
         try:
             with os.fdopen(fd, "w") as f:
                 f.write(urdf)
-            alpha = math.radians(slope_deg)
+            ground_z, _normal, first = ground.at(0.0, 0.0)
+            alpha = math.radians(ground.segments[first].slope_deg)
             yaw = math.radians(self._rng.normal(0.0, self.settings.initial_yaw_std_deg))
             h = self.rover.nominal_base_height
-            pos = (-h * math.sin(alpha), 0.0, h * math.cos(alpha))
+            pos = (-h * math.sin(alpha), 0.0, ground_z + h * math.cos(alpha))
             slope_q = pb.getQuaternionFromEuler((0.0, -alpha, 0.0))
             yaw_q = pb.getQuaternionFromEuler((0.0, 0.0, yaw))
             _, orn = pb.multiplyTransforms((0, 0, 0), slope_q, (0, 0, 0), yaw_q)

@@ -23,7 +23,6 @@ This is what the tests and a quick look at a course use; ``make demo`` runs the 
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
@@ -31,6 +30,7 @@ import numpy as np
 
 from exoter_core.blm_table import BlmTable
 from exoter_core.config import ProjectConfig, with_accelerated_steps, with_heading_hold
+from exoter_core.cost import charge_per_metre
 from exoter_core.course import Course
 from exoter_core.gait import NORMAL_DRIVING, STOP, WHEEL_WALKING, GaitPlanner
 from exoter_core.geometry import yaw_of
@@ -40,6 +40,7 @@ from exoter_core.oracle import OracleSelector
 from exoter_core.path_following import PurePursuit
 from exoter_core.progress import ProgressWindow
 from exoter_core.protocols import STUCK_SPEED_MPS
+from exoter_core.selector_protocols import CourseBaseline, OnboardSelector, is_onboard
 from exoter_core.sensors.faults import SensorFault
 from exoter_core.sensors.profile import IDEAL, SensorProfile, load_sensor_profile
 from exoter_core.sensors.suite import SensorSuite
@@ -99,8 +100,7 @@ class TraverseResult:
 
     @property
     def as_per_m(self) -> float:
-        d = self.distance_m
-        return self.charge_as / d if d > 0 else math.inf
+        return charge_per_metre(self.charge_as, self.distance_m)
 
     @property
     def switches(self) -> list[Decision]:
@@ -117,15 +117,21 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
                  faults: Sequence[SensorFault] = (),
                  estimator: Mapping[str, float] | None = None,
                  heading_hold: bool | None = None,
-                 follow_path: bool = True) -> TraverseResult:
+                 follow_path: bool = True,
+                 selector: OnboardSelector | CourseBaseline | None = None) -> TraverseResult:
     """Drive ``course`` until the base passes its end, makes no progress for
     ``no_progress_s``, the selector stops it, or ``max_duration_s`` passes.
 
     ``sensors`` None: the ``ideal`` profile; ``estimator``: settings of the
     :class:`~exoter_core.slip_pipeline.EstimatorPipeline` by name (e.g. ``vo_timeout_s``);
     ``heading_hold`` None: the config's (``steering.heading_hold``); ``follow_path``: the
-    pure-pursuit follower steers (False: the yaw rate stays 0, open loop)."""
-    if mode not in TRAVERSE_MODES:
+    pure-pursuit follower steers (False: the yaw rate stays 0, open loop). ``selector``: any
+    :class:`~exoter_core.selector_protocols.OnboardSelector` (it sees what the onboard
+    selector node sees) or :class:`~exoter_core.selector_protocols.CourseBaseline` (told
+    base_link's true path coordinate, for evaluation), ``mode`` then only names the run;
+    None: ``mode`` says what drives (the selector of ``selector_settings``, the oracle, or a
+    fixed mode)."""
+    if selector is None and mode not in TRAVERSE_MODES:
         raise ValueError(f"mode must be one of {list(TRAVERSE_MODES)}, got {mode!r}")
     cfg = with_accelerated_steps(config, accelerated_step_factor, accelerated_step_every)
     if heading_hold is not None:
@@ -133,11 +139,13 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
     profile = sensors if sensors is not None else load_sensor_profile(cfg.config_dir, IDEAL)
     planner = GaitPlanner(cfg)
     pipeline = EstimatorPipeline(cfg.rover, correction=correction, **dict(estimator or {}))
-    selector = (ModeSelector(table, selector_settings or SelectorSettings())
-                if mode == ADAPTIVE else None)
-    oracle = OracleSelector(table, course) if mode == ORACLE else None
-    planner.request_mode(selector.mode if selector else
-                         oracle.mode if oracle else mode)
+    if selector is None and mode == ADAPTIVE:
+        selector = ModeSelector(table, selector_settings or SelectorSettings())
+    elif selector is None and mode == ORACLE:
+        selector = OracleSelector(table, course)
+    onboard = selector if is_onboard(selector) else None
+    oracle = selector if selector is not None and onboard is None else None
+    planner.request_mode(selector.mode if selector is not None else mode)
     period = 1.0 / cfg.locomotion.planner.control_rate
     ts, xs, ys, path_s, lateral, yaws, cur, charge, active = ([], [], [], [], [], [], [], [],
                                                               [])
@@ -182,18 +190,18 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
                 pipeline.add_visual_odometry(vo)
             new = pipeline.update(tick_input(readings, out.state))
             estimates.extend(new)
-            if selector is not None:
-                selector.on_active_mode(s.t, out.state.active_mode)
-                made = [selector.on_estimate(mode_estimate_of(e)) for e in new]
-                made += [selector.on_pose(vo.t_capture, vo.x, vo.y) for vo in readings.vo]
-                made.append(selector.tick(s.t))
+            if onboard is not None:
+                onboard.on_active_mode(s.t, out.state.active_mode)
+                made = [onboard.on_estimate(mode_estimate_of(e)) for e in new]
+                made += [onboard.on_pose(vo.t_capture, vo.x, vo.y) for vo in readings.vo]
+                made.append(onboard.tick(s.t))
                 for d in (d for d in made if d is not None):
                     decisions.append(d)
                     if d.switched:
                         planner.request_mode(d.mode)
                     if d.request_step:
                         planner.request_accelerated_step()
-                if selector.mode == STOP and out.state.active_mode == STOP:
+                if onboard.mode == STOP and out.state.active_mode == STOP:
                     ended_by = "stopped"
                     break
             if oracle is not None:

@@ -241,6 +241,9 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     from exoter_cli.commands.steering import add_steering_command
 
     add_steering_command(kinds)
+    from exoter_cli.commands.switches import add_switches_command
+
+    add_switches_command(kinds)
 
 
 def _mode_task_in_process(config, task):
@@ -263,8 +266,8 @@ def _mode_task_over_ros(config, task):
     run = run_graph(config, task.terrain, task.slope_deg, config.locomotion.planned_body_speed,
                     task.duration_s, task.physics_rate_hz, task.rep, None, task.mode, out)
     shutil.rmtree(out, ignore_errors=True)
-    return mode_result(task, run.t, run.position, run.total_current, run.charge,
-                       run.wheel_angles, config.rover.wheel_radius)
+    return mode_result(task, run.t, run.position, run.charge, run.wheel_angles,
+                       config.rover.wheel_radius)
 
 
 def cmd_campaign_modes(args: argparse.Namespace) -> int:
