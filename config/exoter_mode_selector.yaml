@@ -6,7 +6,11 @@
     table_file: ""              # BLM table; "" = <config_dir>/blm_table.yaml
     config_dir: ""              # "" = default config folder (only blm_table.yaml is read)
     initial_mode: normal_driving  # commanded at start: normal_driving | wheel_walking
-    hysteresis: 0.2             # the other mode must be cheaper by this fraction of AV_current
+    rule: expected_saving       # expected_saving: switch when the saving over horizon_m pays
+                                # for the measured switch; paper_eq23: by the hysteresis
+    horizon_m: 1.0              # m the ground just measured is expected to last (expected_saving)
+    switch_costs_file: ""       # measured switch costs; "" = <config_dir>/switch_costs.yaml
+    hysteresis: 0.2             # paper_eq23: the other mode must be cheaper by this fraction
     confirm_s: 0.5              # s the switch condition must hold (and >= 2 estimates)
     min_dwell_s: 8.0            # s after a switch before the next one
     stale_after_s: 2.0          # s without a valid WW step estimate: request an accelerated step

@@ -58,10 +58,20 @@ class Progress:
 
 
 def run_tasks(fn: Callable, common: tuple, tasks: Sequence, workers: int,
-              scheduler: str | None = None, label: str = "campaign") -> list:
-    """``fn(*common, task)`` for every task; results in task order (TaskFailure for crashes)."""
+              scheduler: str | None = None, label: str = "campaign",
+              on_result: Callable[[int, Any], None] | None = None) -> list:
+    """``fn(*common, task)`` for every task; results in task order (TaskFailure for crashes).
+    ``on_result(index, result)`` is called in this process as each result arrives (a
+    benchmark writes it down at once, so a killed run loses nothing that finished)."""
     progress = Progress(len(tasks), label)
     results: list = [None] * len(tasks)
+
+    def arrived(i: int, result: Any) -> None:
+        results[i] = result
+        if on_result is not None:
+            on_result(i, result)
+        progress.advance()
+
     if scheduler:
         client = connect_dask(scheduler)
         try:
@@ -71,21 +81,18 @@ def run_tasks(fn: Callable, common: tuple, tasks: Sequence, workers: int,
             from distributed import as_completed as dask_completed
 
             for future in dask_completed(futures):
-                results[index[future.key]] = future.result()
-                progress.advance()
+                arrived(index[future.key], future.result())
         finally:
             client.close()
         return results
     if workers <= 1:
         for i, task in enumerate(tasks):
-            results[i] = _guarded(fn, (*common, task))
-            progress.advance()
+            arrived(i, _guarded(fn, (*common, task)))
         return results
     with ProcessPoolExecutor(max_workers=workers) as pool:
         futures = {pool.submit(_guarded, fn, (*common, task)): i for i, task in enumerate(tasks)}
         for future in as_completed(futures):
-            results[futures[future]] = future.result()
-            progress.advance()
+            arrived(futures[future], future.result())
     return results
 
 

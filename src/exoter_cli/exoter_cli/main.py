@@ -17,6 +17,7 @@ from exoter_cli.commands import (
     audit,
     bag,
     bench,
+    benchmark,
     calibrate,
     campaign,
     courses,
@@ -31,7 +32,7 @@ from exoter_core.config import ConfigError
 
 # In the order `exoter --help` lists them.
 COMMAND_MODULES = (sim, calibrate, plot, bench, campaign, audit, run, bag, traverse, sweep,
-                   render, courses)
+                   render, courses, benchmark)
 
 
 class OneLineErrors(argparse.ArgumentParser):

@@ -8,14 +8,18 @@ index, and the first ``n`` courses of a larger set are those of a smaller one.
 The distribution (the defaults; each is a field of :class:`CourseDistribution`):
 
 * **segments**: 2 to 5 (uniform); the rover starts ``start_x_m`` = -0.5 m into the first,
-  which reaches 0.5-1.0 m ahead of it (uniform); every further segment is 0.5-1.5 m long
+  which reaches 0.5-1.0 m ahead of it (uniform); every further segment is 0.5-1.2 m long
   (uniform). The course ends at the last segment's far edge (which extends beyond it).
 * **terrains**: 1 to 6, uniform, each segment independently.
-* **slopes**: flat with probability 0.4, else uniform between -6 deg (downhill) and the
-  terrain's steepest slope: 12 deg on terrains 1-3, 9 on 4, 6 on 5, 3 on 6 (beyond that the
-  mode campaign's faster mode advances at less than 3 cm/s, the courses a traverse planner
-  would not send a rover up); rounded to 0.5 deg. A segment that would repeat its
-  predecessor's terrain and slope is drawn again, so every boundary is a change.
+* **slopes**: flat with probability 0.4, else uniform between ``min_slope_deg`` (0) and the
+  terrain's steepest slope, rounded to 0.5 deg: 12 deg on terrains 1-3, 9 on 4, 6 on 5, 3
+  on 6. Beyond those, wheel walking, the faster mode there, climbs at 3 cm/s or less in the
+  mode campaign (terrain 4 at 12 deg: 1.9 cm/s, 5 at 9: 1.5, 6 at 6: 0.8): ground a
+  traverse planner would route around. Uphill only, as the paper's BLM table is: on a
+  downhill patch every selector and baseline would read the table's flat cells (clamped),
+  so the table cannot tell what a mode costs there (``min_slope_deg`` < 0 generates such
+  courses all the same). A segment that would repeat its predecessor's terrain and slope
+  is drawn again, so every boundary is a change.
 * **bends** (optional, ``bend_fraction`` 0 by default): an interior segment bends with that
   probability, by up to +-30 deg, never tighter than the course loader's smallest radius.
 
@@ -48,10 +52,10 @@ class CourseDistribution:
     max_segments: int = 5
     start_x_m: float = -0.5
     first_ahead_m: tuple[float, float] = (0.5, 1.0)  # the first segment ahead of the start
-    length_m: tuple[float, float] = (0.5, 1.5)  # every further segment
+    length_m: tuple[float, float] = (0.5, 1.2)  # every further segment
     terrains: tuple[int, ...] = (1, 2, 3, 4, 5, 6)
     flat_fraction: float = 0.4
-    max_down_deg: float = 6.0
+    min_slope_deg: float = 0.0  # < 0: downhill patches too
     max_up_deg: Mapping[int, float] = field(default_factory=_default_max_up)
     slope_step_deg: float = 0.5
     bend_fraction: float = 0.0
@@ -80,7 +84,7 @@ def generate_course(seed: int, index: int,
         slope = 0.0
         if rng.random() >= d.flat_fraction:
             up = d.max_up_deg.get(terrain, max(d.max_up_deg.values()))
-            raw = float(rng.uniform(-d.max_down_deg, up))
+            raw = float(rng.uniform(d.min_slope_deg, up))
             slope = round(raw / d.slope_step_deg) * d.slope_step_deg + 0.0  # no -0.0
         turn = 0.0
         if 0 < i < n - 1 and d.bend_fraction > 0.0 and rng.random() < d.bend_fraction:

@@ -37,6 +37,18 @@ the selector asks for one (the node calls the planner's service), at most every
 ``request_interval_s``. One request is outstanding at a time: an accelerated step is the
 next full step after the request, so its estimate comes a step or two later.
 
+Two rules decide when the other mode is cheaper *enough* (``rule``):
+
+* ``paper_eq23`` (today's rule, the paper's Eq. 23): it is cheaper by more than
+  ``hysteresis`` x AV_current;
+* ``expected_saving``: the charge a switch is expected to save pays for the switch. Over the
+  ``horizon_m`` the rover expects the ground it has just measured to last, the saving is
+  (AV_current - AV_other) x ``horizon_m``; the switch's own charge is the measured one
+  (:mod:`exoter_core.switch_costs`, at the estimate's terrain coordinate). A switch whose
+  saving is smaller is inside the band. Both rules price a mode the same way (the table's
+  AV, :mod:`exoter_core.cost`), and both need the preference to hold over the estimate's
+  uncertainty (the corners above).
+
 Every call returns a :class:`Decision` (or None when there is nothing new) with the reason
 in words, so the node can publish why it did what it did.
 """
@@ -53,9 +65,12 @@ from exoter_core.blm_table import BlmTable, TableLookup
 from exoter_core.gait import MODES, NORMAL_DRIVING, STOP, WHEEL_WALKING
 from exoter_core.progress import ProgressWindow
 from exoter_core.slip_pipeline import SOURCE_MODES, SlipEstimate
+from exoter_core.switch_costs import SwitchCostTable
 
 SHORT = {NORMAL_DRIVING: "ND", WHEEL_WALKING: "WW", STOP: "stop"}
 MIN_CONFIRM_ESTIMATES = 2
+PAPER_EQ23, EXPECTED_SAVING = "paper_eq23", "expected_saving"
+RULES = (PAPER_EQ23, EXPECTED_SAVING)
 
 
 class SelectorSettingsError(ValueError):
@@ -75,6 +90,8 @@ class SelectorSettings:
     max_sigma_std: float = 0.15  # an estimate with a larger 1-sigma slip uncertainty is not used
     confidence_sigmas: float = 1.0  # the preference must hold at estimate +- this many sigmas
     hold_report_interval_s: float = 1.0  # s between two "holding: no usable estimate" reports
+    rule: str = PAPER_EQ23  # when the other mode is cheaper enough (module docstring)
+    horizon_m: float = 1.0  # expected_saving: m the measured ground is expected to last
 
     @classmethod
     def from_parameters(cls, values: Mapping[str, object]) -> SelectorSettings:
@@ -86,7 +103,7 @@ class SelectorSettings:
     def __post_init__(self) -> None:
         for f in dataclasses.fields(self):
             value = getattr(self, f.name)
-            if f.name != "initial_mode" and (isinstance(value, bool)
+            if f.name not in ("initial_mode", "rule") and (isinstance(value, bool)
                                              or not isinstance(value, int | float)):
                 raise SelectorSettingsError(f"{f.name} = {value!r} must be a number")
         if not 0.0 <= self.hysteresis < 1.0:
@@ -102,6 +119,10 @@ class SelectorSettings:
         if not (math.isfinite(self.progress_window_s) and self.progress_window_s > 0.0):
             raise SelectorSettingsError(
                 f"progress_window_s = {self.progress_window_s} must be finite and > 0")
+        if self.rule not in RULES:
+            raise SelectorSettingsError(f"rule = {self.rule!r} must be one of {list(RULES)}")
+        if not (math.isfinite(self.horizon_m) and self.horizon_m > 0.0):
+            raise SelectorSettingsError(f"horizon_m = {self.horizon_m} must be finite and > 0")
         if self.initial_mode not in (NORMAL_DRIVING, WHEEL_WALKING):
             raise SelectorSettingsError(f"initial_mode = {self.initial_mode!r} must be "
                                         f"{NORMAL_DRIVING} or {WHEEL_WALKING}")
@@ -155,6 +176,7 @@ class _Pending:
 class ModeSelector:
     table: BlmTable
     settings: SelectorSettings = field(default_factory=SelectorSettings)
+    switch_costs: SwitchCostTable | None = None  # the expected_saving rule needs them
     mode: str = field(init=False)
     active_mode: str = field(init=False, default="")
     _active_since: float = field(init=False, default=-math.inf)
@@ -167,6 +189,15 @@ class ModeSelector:
     _hold_report: tuple[str, float] = field(init=False, default=("", -math.inf))
 
     def __post_init__(self) -> None:
+        if self.settings.rule == EXPECTED_SAVING:
+            if self.switch_costs is None:
+                raise SelectorSettingsError("rule = expected_saving needs the measured switch "
+                                            "costs (exoter campaign switches)")
+            missing = sorted(set(self.table.terrain_ids) - set(self.switch_costs.terrains))
+            if missing:
+                raise SelectorSettingsError(
+                    f"{self.switch_costs.source} has no switch costs for the BLM table's "
+                    f"terrains {missing}")
         self.mode = self.settings.initial_mode
         self._progress = ProgressWindow(self.settings.progress_window_s, self.table.stuck_speed)
 
@@ -302,11 +333,29 @@ class ModeSelector:
         if not usable[other]:
             return cur, stuck(other), False
         margin = av[WHEEL_WALKING] - av[NORMAL_DRIVING]
+        if self.settings.rule == EXPECTED_SAVING and self.switch_costs is not None:
+            return self._pays(look, cur, other, av, margin)
         if av[other] < av[cur] * (1.0 - h):
             return other, (f"{SHORT[other]} cheaper by {abs(margin):.1f} A s/m "
                            f"(BLM {margin:+.1f}, hysteresis {h:.0%})"), False
         if av[other] < av[cur]:
             return cur, f"within the hysteresis: BLM {margin:+.1f} A s/m", True
+        return cur, f"BLM {margin:+.1f} A s/m", False
+
+    def _pays(self, look: TableLookup, cur: str, other: str, av: dict[str, float],
+              margin: float) -> tuple[str, str, bool]:
+        """The expected_saving rule between two modes that both make progress."""
+        assert self.switch_costs is not None
+        horizon = self.settings.horizon_m
+        saving = (av[cur] - av[other]) * horizon
+        cost = self.switch_costs.charge_at(self.table.terrain_ids, look.terrain_coord, cur,
+                                           other)
+        if saving > cost:
+            return other, (f"{SHORT[other]} saves {saving:.1f} A s over {horizon:g} m (BLM "
+                           f"{margin:+.1f} A s/m), more than the switch's {cost:.1f} A s"), False
+        if saving > 0.0:
+            return cur, (f"{SHORT[other]} would save {saving:.1f} A s over {horizon:g} m, not "
+                         f"the switch's {cost:.1f} A s"), True
         return cur, f"BLM {margin:+.1f} A s/m", False
 
     def _consider(self, t: float, candidate: str, why: str, look: TableLookup) -> Decision:

@@ -11,13 +11,15 @@ each switch costs (:mod:`exoter_core.switch_costs`, measured). Before the run:
    switch (at the terrain where the switch happens). A short patch is not worth two
    switches when its saving is less than their charge.
 2. **The switch points**, placed for the rover's length: while the rover straddles a
-   boundary (its front wheel reaches the next segment ``front`` m before base_link does, its
-   rear wheel leaves the last one ``rear`` m after), its wheels are on both grounds. Of the
-   two modes, the one whose worse cost over the two segments is lower drives the straddle
-   (a mode that stalls on either ground stalls there). If that is the next segment's mode,
-   the switch is requested when the front wheels are its transition distance (the measured
-   transition time at the current mode's table speed) before the boundary; else when the
-   rear wheels have left the boundary.
+   boundary its wheel pairs (x = +0.265, 0, -0.265 m from base_link) are on both grounds,
+   symmetrically about base_link. The rover's traction is the sum of its wheels', so a
+   straddling rover moves as on the ground under the middle of its wheelbase: base_link's
+   (measured: a rule that drove the whole straddle in the mode of the harder ground, from
+   the front wheels' arrival to the rear wheels' departure, cost 10-22 % more than the
+   oracle's switch at base_link on courses where both chose the same modes, docs/RESULTS.md
+   section 15). So the switch is commanded when base_link is the transition distance (the
+   measured transition time at the current mode's table speed there) before the boundary,
+   and the new mode's steady gait starts as base_link crosses it.
 
 Then the run is driven in the simulation like every other selector, so its figures are
 measured; at each switch point it commands the planned mode.
@@ -29,7 +31,6 @@ import math
 from dataclasses import dataclass, field
 
 from exoter_core.blm_table import BlmTable
-from exoter_core.config import RoverConfig
 from exoter_core.course import Course
 from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING
 from exoter_core.mode_selection import SHORT, Decision
@@ -58,8 +59,7 @@ def _key(stalls: int, charge: float) -> tuple[int, float]:
     return stalls, charge
 
 
-def make_plan(course: Course, table: BlmTable, switches: SwitchCostTable,
-              rover: RoverConfig) -> Plan:
+def make_plan(course: Course, table: BlmTable, switches: SwitchCostTable) -> Plan:
     """The plan of the module docstring for ``course``."""
     segs = course.segments
     n = len(segs)
@@ -83,9 +83,8 @@ def make_plan(course: Course, table: BlmTable, switches: SwitchCostTable,
             options = []
             for p in MODES:
                 stalls, charge = best[i - 1][p]
-                if p != m:
-                    charge += switches.charge(segs[i].terrain_id if _early(av, i, p, m)
-                                              else segs[i - 1].terrain_id, p, m)
+                if p != m:  # the switch happens on segment i-1's ground
+                    charge += switches.charge(segs[i - 1].terrain_id, p, m)
                 options.append((_key(stalls, charge), p))
             (stalls, charge), p = min(options, key=lambda o: (o[0], MODES.index(o[1])))
             s, c = stretch(i, m)
@@ -97,8 +96,6 @@ def make_plan(course: Course, table: BlmTable, switches: SwitchCostTable,
     for i in range(n - 1, 0, -1):
         modes.append(back[i][modes[-1]])
     modes.reverse()
-    front = max(rover.wheel_x) + rover.wheel_radius
-    rear = -min(rover.wheel_x) + rover.wheel_radius
     planned: list[PlannedSwitch] = []
     previous = -math.inf
     for i in range(1, n):
@@ -106,32 +103,18 @@ def make_plan(course: Course, table: BlmTable, switches: SwitchCostTable,
         if a == b:
             continue
         boundary = edges[i]
-        if _early(av, i, a, b):
-            ahead = switches.cost(segs[i - 1].terrain_id, a, b).transition_s * max(
-                table.cell(segs[i - 1].terrain_id, segs[i - 1].slope_deg).speed_nd
-                if a == NORMAL_DRIVING else
-                table.cell(segs[i - 1].terrain_id, segs[i - 1].slope_deg).speed_ww, 0.0)
-            at = boundary - front - ahead
-            when = "front wheels reach"
-        else:
-            at = boundary + rear
-            when = "rear wheels have left"
-        at = max(at, previous)  # in course order, also across short segments
+        before = looks[i - 1]
+        speed = before.speed_nd if a == NORMAL_DRIVING else before.speed_ww
+        ahead = switches.cost(segs[i - 1].terrain_id, a, b).transition_s * max(speed, 0.0)
+        at = max(boundary - ahead, previous)  # in course order, also across short segments
         previous = at
         s = segs[i]
         planned.append(PlannedSwitch(at, b, f"plan: {SHORT[b]} for segment {i} (terrain "
-                                     f"{s.terrain_id}, slope {s.slope_deg:g} deg), switched as "
-                                     f"the {when} the boundary at {boundary:.2f} m"))
+                                     f"{s.terrain_id}, slope {s.slope_deg:g} deg), switched "
+                                     f"{ahead:.3f} m before base_link reaches the boundary at "
+                                     f"{boundary:.2f} m"))
     stalls, charge = best[-1][last]
     return Plan(modes[0], tuple(modes), tuple(planned), charge, stalls)
-
-
-def _early(av: list[dict[str, float]], i: int, a: str, b: str) -> bool:
-    """Whether the straddle of boundary i (between segments i-1 in ``a`` and i in ``b``)
-    is driven in ``b``: its worse cost over both segments is the lower (inf: stalls)."""
-    worse_b = max(av[i - 1][b], av[i][b])
-    worse_a = max(av[i - 1][a], av[i][a])
-    return worse_b < worse_a
 
 
 @dataclass

@@ -4,7 +4,8 @@ All parameters are read once at start-up (read-only). Values come from defaults,
 ``--params-file`` (config/exoter_mode_selector.yaml) or ``-p name:=value`` overrides. The
 selector's settings are checked by :class:`~exoter_core.mode_selection.SelectorSettings`
 (:class:`~exoter_core.mode_selection.SelectorSettingsError` names the parameter). From the
-config folder the node reads only the BLM table: never the terrains or the soil parameters.
+config folder the node reads only the BLM table and the measured switch costs: never the
+terrains or the soil parameters.
 """
 
 from __future__ import annotations
@@ -16,7 +17,13 @@ from typing import Any
 from rclpy.node import Node
 
 from exoter_core.blm_table import BLM_TABLE_FILE, BlmTable, blm_table_path, load_blm_table
-from exoter_core.mode_selection import SelectorSettings
+from exoter_core.mode_selection import EXPECTED_SAVING, SelectorSettings
+from exoter_core.switch_costs import (
+    SWITCH_COSTS_FILE,
+    SwitchCostTable,
+    load_switch_costs,
+    switch_costs_path,
+)
 from exoter_ros_common.parameters import DOUBLE, STRING, declare
 
 _DEFAULTS = SelectorSettings()
@@ -109,6 +116,28 @@ PARAMETERS: dict[str, tuple[Any, int, str, tuple[float, float] | None]] = {
         "s between two decisions that report holding the mode (no usable estimate)",
         None,
     ),
+    "rule": (
+        "expected_saving",
+        STRING,
+        "when the other mode is cheaper enough to switch: expected_saving (its saving over "
+        "horizon_m pays for the measured switch) | paper_eq23 (cheaper by the hysteresis "
+        "fraction, the paper's rule)",
+        None,
+    ),
+    "horizon_m": (
+        _DEFAULTS.horizon_m,
+        DOUBLE,
+        "expected_saving: the distance (m) over which the ground just measured is expected to "
+        "last; > 0",
+        None,
+    ),
+    "switch_costs_file": (
+        "",
+        STRING,
+        f"the measured switch costs (written by `exoter campaign switches`; rule "
+        f"expected_saving); '' = <config_dir>/{SWITCH_COSTS_FILE}",
+        None,
+    ),
     "tick_rate_hz": (
         2.0,
         DOUBLE,
@@ -125,6 +154,7 @@ class SelectorNodeSettings:
     config_dir: str
     tick_rate_hz: float
     selector: SelectorSettings
+    switch_costs_file: str = ""
 
 
 def declare_and_read(node: Node) -> SelectorNodeSettings:
@@ -145,7 +175,8 @@ def settings_of(values: dict[str, Any]) -> SelectorNodeSettings:
     selector's is out of range)."""
     selector = SelectorSettings.from_parameters(values)
     return SelectorNodeSettings(values["table_file"], values["config_dir"],
-                                values["tick_rate_hz"], selector)
+                                values["tick_rate_hz"], selector,
+                                values.get("switch_costs_file", ""))
 
 
 def load_table(settings: SelectorNodeSettings) -> tuple[BlmTable, Path]:
@@ -153,3 +184,13 @@ def load_table(settings: SelectorNodeSettings) -> tuple[BlmTable, Path]:
     and the problem."""
     path = blm_table_path(settings.table_file, settings.config_dir)
     return load_blm_table(path), path
+
+
+def load_switch_cost_table(settings: SelectorNodeSettings) -> tuple[SwitchCostTable | None,
+                                                                    Path | None]:
+    """The measured switch costs the expected_saving rule needs (None for paper_eq23) and
+    where they were read from; SwitchCostsError (a ConfigError) names the file."""
+    if settings.selector.rule != EXPECTED_SAVING:
+        return None, None
+    path = switch_costs_path(settings.switch_costs_file, settings.config_dir)
+    return load_switch_costs(path), path

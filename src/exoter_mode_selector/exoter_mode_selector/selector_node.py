@@ -25,7 +25,11 @@ Parameters (read-only, config/exoter_mode_selector.yaml; :mod:`.parameters`):
   table_file          the BLM table; '' = <config_dir>/blm_table.yaml
   config_dir          '' = the default config folder (exoter_core.config.default_config_dir)
   initial_mode        normal_driving | wheel_walking (default normal_driving)
-  hysteresis          0.2: the other mode must be cheaper by this fraction of AV_current
+  rule                expected_saving (the saving over horizon_m pays for the measured switch)
+                      | paper_eq23 (cheaper by the hysteresis fraction)
+  horizon_m           1.0 m the ground just measured is expected to last (expected_saving)
+  switch_costs_file   measured switch costs; '' = <config_dir>/switch_costs.yaml
+  hysteresis          0.2: paper_eq23: the other mode must be cheaper by this fraction
   confirm_s           0.5 s (and >= 2 estimates) before a switch
   min_dwell_s         8.0 s between two switches
   stale_after_s       2.0 s without a valid step estimate in WW: request an accelerated step
@@ -78,7 +82,12 @@ from exoter_core.mode_selection import (
     SelectorSettingsError,
 )
 from exoter_mode_selector import conversions
-from exoter_mode_selector.parameters import SelectorNodeSettings, declare_and_read, load_table
+from exoter_mode_selector.parameters import (
+    SelectorNodeSettings,
+    declare_and_read,
+    load_switch_cost_table,
+    load_table,
+)
 from exoter_msgs.msg import ModeDecision, SlipEstimate
 from exoter_ros_common import topics
 from exoter_ros_common.clock_tick import ClockTick
@@ -113,7 +122,8 @@ class ModeSelectorNode(Node):
         self.settings: SelectorNodeSettings = declare_and_read(self)
         s = self.settings
         table, path = load_table(s)
-        self.selector = ModeSelector(table, s.selector)
+        switch_costs, costs_path = load_switch_cost_table(s)
+        self.selector = ModeSelector(table, s.selector, switch_costs)
         self._clock_checked = False
         # the names as resolved in this node's namespace, for the log
         self.shown = {name: self.resolve_topic_name(name) for name in (
@@ -136,8 +146,11 @@ class ModeSelectorNode(Node):
         sel = s.selector
         self.get_logger().info(
             f"BLM table {path}: terrains {list(table.terrain_ids)}, slopes "
-            f"{list(table.slopes_deg)} deg; hysteresis {sel.hysteresis}, confirm "
-            f"{sel.confirm_s} s, dwell {sel.min_dwell_s} s, stale after {sel.stale_after_s} s")
+            f"{list(table.slopes_deg)} deg; rule {sel.rule}"
+            + (f" (switch costs {costs_path}, horizon {sel.horizon_m} m)" if costs_path else
+               f" (hysteresis {sel.hysteresis})")
+            + f", confirm {sel.confirm_s} s, dwell {sel.min_dwell_s} s, stale after "
+            f"{sel.stale_after_s} s")
         self._start()
 
     # -- start -----------------------------------------------------------------------------

@@ -65,8 +65,9 @@ from exoter_core.blm_table import blm_table_path, load_blm_table
 from exoter_core.config import ConfigError, default_config_dir, load_project_config
 from exoter_core.course import Course, load_course
 from exoter_core.gait import MODES, STOP
-from exoter_core.mode_selection import SelectorSettings, SelectorSettingsError
+from exoter_core.mode_selection import EXPECTED_SAVING, SelectorSettings, SelectorSettingsError
 from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
+from exoter_core.switch_costs import load_switch_costs, switch_costs_path
 
 TOP_KEYS = ("name", "description", "duration_s", "record", "nodes", "events", "stop_when",
             "baselines")
@@ -326,6 +327,17 @@ def _check_selector(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
         load_blm_table(blm_table_path(table_file, str(selector.get("config_dir") or cdir)))
     except ConfigError as exc:
         v.fail(f"nodes.{MODE_SELECTOR_NODE}.table_file", f"no usable BLM table: {_one_line(exc)}")
+    if selector.get("rule") == EXPECTED_SAVING:  # the measured switch costs it weighs
+        costs_file = str(selector.get("switch_costs_file") or "")
+        if costs_file:  # made absolute: the nodes run in another folder
+            nodes[MODE_SELECTOR_NODE]["switch_costs_file"] = costs_file = str(
+                Path(costs_file).expanduser().resolve())
+        try:
+            load_switch_costs(switch_costs_path(costs_file,
+                                                str(selector.get("config_dir") or cdir)))
+        except ConfigError as exc:
+            v.fail(f"nodes.{MODE_SELECTOR_NODE}.switch_costs_file",
+                   f"no usable switch costs: {_one_line(exc)}")
     # in wheel walking the selector decides on the corrected accelerated-step estimates
     factor = planner.get("accelerated_step_factor")
     if estimator.get("use_correction", True) and isinstance(factor, int | float):

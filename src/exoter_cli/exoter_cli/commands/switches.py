@@ -15,14 +15,15 @@ def cmd_campaign_switches(args: argparse.Namespace) -> int:
     from exoter_cli.campaign_exec import TaskFailure, run_tasks
     from exoter_cli.commands.campaign import _commit, _print_install, _terrains
     from exoter_cli.csv_table import write_csv
-    from exoter_core.switch_costs import (
-        SWITCH_COSTS_FILE,
+    from exoter_core.switch_campaign import (
+        SWITCH_AT_S,
         SWITCH_REPS,
+        WINDOW_S,
         run_switch_task,
-        save_switch_costs,
         switch_costs,
         switch_tasks,
     )
+    from exoter_core.switch_costs import SWITCH_COSTS_FILE, save_switch_costs
 
     config = load_config(args)
     terrains = _terrains(config, args.terrains)
@@ -57,6 +58,7 @@ def cmd_campaign_switches(args: argparse.Namespace) -> int:
     provenance = {"date": datetime.date.today().isoformat(), "commit": _commit(),
                   "command": "exoter campaign switches",
                   "protocol": {"terrains": terrains, "slope_deg": 0.0, "reps": args.reps,
+                               "switch_at_s": SWITCH_AT_S, "window_s": WINDOW_S,
                                "drive_model": config.rover.drive_model}}
     targets = [out / SWITCH_COSTS_FILE, *([installed] if args.write else [])]
     for path in targets:
@@ -73,7 +75,7 @@ def cmd_campaign_switches(args: argparse.Namespace) -> int:
 
 
 def add_switches_command(kinds: argparse._SubParsersAction) -> None:
-    from exoter_core.switch_costs import SWITCH_AT_S, SWITCH_REPS, WINDOW_S
+    from exoter_core.switch_campaign import SWITCH_AT_S, SWITCH_REPS, WINDOW_S
 
     m = kinds.add_parser(
         "switches", help="what a mode switch costs per terrain (charge and time), measured",

@@ -100,9 +100,11 @@ def cmd_traverse(args: argparse.Namespace) -> int:
     from exoter_cli.plots.traverse import plot_traverse, trace_of_traverse
     from exoter_core.blm_table import BLM_TABLE_FILE, load_blm_table
     from exoter_core.course import load_course
+    from exoter_core.mode_selection import EXPECTED_SAVING, ModeSelector
     from exoter_core.sensors.faults import load_sensor_faults
     from exoter_core.sensors.profile import load_sensor_profile
     from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
+    from exoter_core.switch_costs import SWITCH_COSTS_FILE, load_switch_costs
     from exoter_core.traverse import run_traverse
 
     no_repeats("--modes", args.modes)
@@ -127,17 +129,22 @@ def cmd_traverse(args: argparse.Namespace) -> int:
     faults = load_sensor_faults(Path(args.sensor_faults)) if args.sensor_faults else ()
     print(f"course {course.name}: {len(course.segments)} segments, end x = {course.end_x:.2f} m;"
           f" k = {args.factor:g}, every {args.every}; selector stale_after_s "
-          f"{settings.stale_after_s:g}, request_interval_s {settings.request_interval_s:g}; "
+          f"{settings.stale_after_s:g}, request_interval_s {settings.request_interval_s:g}, "
+          f"rule {settings.rule}; "
           f"sensors {sensors.name}" + (f", faults {args.sensor_faults}" if faults else ""))
     runs = {}
     print(f"{'mode':<16}{'ended by':>12}{'distance m':>12}{'time s':>9}{'charge A s':>12}"
           f"{'A s/m':>9}{'xtrack max m':>14}{'rms m':>8}")
+    switch_costs = None
+    if settings.rule == EXPECTED_SAVING and "adaptive" in args.modes:
+        switch_costs = load_switch_costs(config.config_dir / SWITCH_COSTS_FILE)
     for mode in args.modes:
+        selector = (ModeSelector(table, settings, switch_costs) if mode == "adaptive" else None)
         run = run_traverse(config, course, mode, table, correction, args.max_duration,
                            settings, args.no_progress, args.seed, args.factor, args.every,
                            sensors, faults, estimator,
                            heading_hold=False if args.no_heading_hold else None,
-                           follow_path=not args.no_follow)
+                           follow_path=not args.no_follow, selector=selector)
         runs[mode] = run
         print(f"{mode:<16}{run.ended_by:>12}{run.distance_m:>12.3f}{run.duration_s:>9.1f}"
               f"{run.charge_as:>12.1f}{run.as_per_m:>9.2f}{run.max_cross_track_m:>14.3f}"

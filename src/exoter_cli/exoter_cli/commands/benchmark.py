@@ -1,0 +1,199 @@
+"""``exoter benchmark selectors``: every selector on every course, scored against a per-course
+reference (in-process, :mod:`exoter_core.selector_benchmark`).
+
+Each run's record is written to ``OUT/runs/<course>__<selector>__s<seed>.json`` as soon as it
+finishes, so a killed benchmark loses only the runs in flight; ``--resume`` runs only the
+missing ones (with the same set-up: ``OUT/setup.json``). A run that crashes is recorded as
+such, named in the report, and costs no other result. The report (``results.csv``,
+``summary.json``, ``report.md``, figures) is written from the records alone
+(:mod:`exoter_cli.benchmark_files`), so it comes out the same from a local pool or a Dask
+cluster.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import os
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+from exoter_cli.args import UsageError, finite, load_config, no_repeats
+
+SETUP_FILE = "setup.json"
+RUNS_DIR = "runs"
+
+
+def add_commands(sub: Any) -> None:
+    from exoter_core.selector_registry import BUILTIN
+
+    p = sub.add_parser("benchmark", help="benchmarks of the onboard software: selectors")
+    kinds = p.add_subparsers(dest="benchmark", required=True)
+    s = kinds.add_parser(
+        "selectors", help="every selector on every course, against a reference that knows "
+        "the course",
+        description="Drive every course with every selector in-process (the node graph's "
+        "cores, the sensor profile given), then score each against the per-course reference "
+        "(the best measured of fixed ND, fixed WW, the oracle and the plan): OUT/results.csv, "
+        "summary.json, report.md and figures.")
+    src = s.add_mutually_exclusive_group(required=True)
+    src.add_argument("--courses", default=None,
+                     help="a folder of course files (every *.yaml in it)")
+    src.add_argument("--generate", type=finite(int, 1, 100_000), default=None, metavar="N",
+                     help="generate N courses (exoter courses generate) into OUT/courses")
+    s.add_argument("--seed", type=finite(int, 0, 2**63 - 1), default=None,
+                   help="with --generate: the courses' seed")
+    s.add_argument("--selectors", nargs="+", default=list(BUILTIN),
+                   help=f"built-in {' '.join(BUILTIN)} or package.module:Name (default: all "
+                        "built-in)")
+    s.add_argument("--sensor-profile", default="realistic",
+                   help="sensor profile of config/sensors.yaml (default realistic)")
+    s.add_argument("--seeds", type=finite(int, 1, 100), default=1,
+                   help="runs per course and selector, seeds 0 .. K-1 (default 1)")
+    s.add_argument("--workers", type=finite(int, 1, 256), default=os.cpu_count() or 1)
+    s.add_argument("--scheduler", default=None,
+                   help="address of a Dask distributed scheduler to run the tasks on")
+    s.add_argument("--out", required=True, help="folder for the runs and the report")
+    s.add_argument("--resume", action="store_true",
+                   help="go on with the benchmark in OUT: run only what has no record yet")
+    s.add_argument("--config-dir", default=None, help="config folder (default: the project's)")
+    s.set_defaults(func=cmd_benchmark_selectors)
+
+
+def _digest(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()[:16]
+
+
+def _courses(args: argparse.Namespace, out: Path, config: Any) -> list[Any]:
+    from exoter_core.course import load_course
+    from exoter_core.course_generation import INDEX_FILE, write_generated
+
+    if args.generate is not None:
+        if args.seed is None:
+            raise UsageError("--generate needs --seed (the courses' seed)")
+        folder = out / "courses"
+        if not (args.resume and folder.is_dir()):
+            write_generated(folder, args.generate, args.seed)
+    else:
+        if args.seed is not None:
+            raise UsageError("--seed goes with --generate (a --courses folder has its own)")
+        folder = Path(args.courses)
+        if not folder.is_dir():
+            raise UsageError(f"--courses {folder}: no such folder")
+    files = sorted(p for p in folder.glob("*.yaml") if p.name != INDEX_FILE)
+    if not files:
+        raise UsageError(f"--courses {folder}: no course files (*.yaml) in it")
+    courses = [load_course(p, config) for p in files]  # ConfigError names a bad one
+    names: dict[str, Path] = {}
+    for c, p in zip(courses, files, strict=True):
+        if c.name in names:
+            raise UsageError(f"{p}: course name {c.name!r} is also {names[c.name]}'s: names "
+                             "must be unique (they name the runs)")
+        names[c.name] = p
+    return courses
+
+
+def _inputs(config: Any) -> Any:
+    from exoter_cli.commands.traverse import selector_settings
+    from exoter_core.blm_table import BLM_TABLE_FILE, load_blm_table
+    from exoter_core.mode_selection import EXPECTED_SAVING, PAPER_EQ23
+    from exoter_core.selector_registry import SelectorInputs
+    from exoter_core.switch_costs import SWITCH_COSTS_FILE, load_switch_costs
+
+    table = load_blm_table(config.config_dir / BLM_TABLE_FILE)
+    switches = load_switch_costs(config.config_dir / SWITCH_COSTS_FILE)
+    node = selector_settings(config.config_dir)  # the node's parameter file
+    import dataclasses
+
+    paper = dataclasses.replace(node, rule=PAPER_EQ23)
+    adaptive = dataclasses.replace(node, rule=EXPECTED_SAVING)
+    return SelectorInputs(table, switches, paper, adaptive)
+
+
+def cmd_benchmark_selectors(args: argparse.Namespace) -> int:
+    from exoter_cli.benchmark_files import write_report
+    from exoter_cli.campaign_exec import TaskFailure, run_tasks
+    from exoter_cli.commands.traverse import estimator_settings
+    from exoter_core.blm_table import BLM_TABLE_FILE
+    from exoter_core.selector_benchmark import (
+        BenchmarkSetup,
+        BenchmarkTask,
+        crash_record,
+        run_record,
+    )
+    from exoter_core.selector_registry import SelectorSpecError, check_selector
+    from exoter_core.sensors.profile import load_sensor_profile
+    from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
+    from exoter_core.switch_costs import SWITCH_COSTS_FILE
+
+    no_repeats("--selectors", args.selectors)
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"--out {out}: exists and is not a folder")
+    if args.resume and not (out / SETUP_FILE).is_file():
+        raise UsageError(f"--resume: {out} holds no benchmark ({SETUP_FILE} missing)")
+    if not args.resume and out.exists() and any(out.iterdir()):
+        raise UsageError(f"--out {out}: not empty (add --resume to go on with the benchmark "
+                         "in it, or choose a new folder)")
+    config = load_config(args)
+    inputs = _inputs(config)
+    for spec in args.selectors:
+        try:
+            check_selector(spec, inputs)
+        except SelectorSpecError as exc:
+            raise UsageError(str(exc)) from None
+    sensors = load_sensor_profile(config.config_dir, args.sensor_profile)
+    correction = SlipCorrection.load(config.config_dir / CORRECTION_FILE)
+    setup_record = {
+        "sensor_profile": sensors.name,
+        "blm_table": _digest(config.config_dir / BLM_TABLE_FILE),
+        "switch_costs": _digest(config.config_dir / SWITCH_COSTS_FILE),
+        "slip_correction": _digest(config.config_dir / CORRECTION_FILE),
+        "drive_model": config.rover.drive_model,
+    }
+    if args.resume:
+        before = json.loads((out / SETUP_FILE).read_text())
+        changed = [f"{k} {before.get(k)!r} -> {v!r}" for k, v in setup_record.items()
+                   if before.get(k) != v]
+        if changed:
+            raise UsageError(f"--resume: {out} was run with another set-up ({'; '.join(changed)})"
+                             "; its records would not compare: choose a new folder")
+    courses = _courses(args, out, config)
+    setup = BenchmarkSetup(config, inputs, correction, sensors,
+                           estimator_settings(config.config_dir))
+    runs = out / RUNS_DIR
+    runs.mkdir(parents=True, exist_ok=True)
+    (out / SETUP_FILE).write_text(json.dumps(setup_record, indent=2) + "\n")
+    tasks = [BenchmarkTask(c, s, k) for c in courses for s in args.selectors
+             for k in range(args.seeds)]
+    todo = [t for t in tasks if not (runs / f"{t.key}.json").is_file()]
+    print(f"{len(courses)} courses x {len(args.selectors)} selectors x {args.seeds} seed(s): "
+          f"{len(tasks)} runs, {len(tasks) - len(todo)} already recorded in {runs}, "
+          f"{len(todo)} to run; sensors {sensors.name}", flush=True)
+
+    def write(i: int, result: Any) -> None:
+        task = todo[i]
+        record = (crash_record(task, result.error) if isinstance(result, TaskFailure)
+                  else result)
+        tmp = runs / f".{task.key}.json.tmp"
+        tmp.write_text(json.dumps(record, indent=1, allow_nan=False) + "\n")
+        tmp.replace(runs / f"{task.key}.json")  # whole or not at all
+
+    start = time.perf_counter()
+    results = run_tasks(run_record, (setup,), todo, args.workers, args.scheduler,
+                        label="benchmark selectors", on_result=write) if todo else []
+    wall = time.perf_counter() - start
+    crashed = [todo[i] for i, r in enumerate(results) if isinstance(r, TaskFailure)]
+    records = [json.loads((runs / f"{t.key}.json").read_text()) for t in tasks]
+    written = write_report(out, records, args.selectors)
+    (out / "timing.json").write_text(json.dumps(
+        {"runs": len(todo), "wall_s": wall, "workers": "dask" if args.scheduler
+         else args.workers}, indent=2) + "\n")
+    for p in written:
+        print(f"wrote {p}")
+    for t in crashed:
+        print(f"error: run {t} crashed (see its record in {runs})", file=sys.stderr)
+    return 1 if crashed else 0
