@@ -7,9 +7,11 @@ index, and the first ``n`` courses of a larger set are those of a smaller one.
 
 The distribution (the defaults; each is a field of :class:`CourseDistribution`):
 
-* **segments**: 2 to 5 (uniform); the rover starts ``start_x_m`` = -0.5 m into the first,
-  which reaches 0.5-1.0 m ahead of it (uniform); every further segment is 0.5-1.2 m long
-  (uniform). The course ends at the last segment's far edge (which extends beyond it).
+* **segments**: 2 to 4 (uniform); the rover starts ``start_x_m`` = -0.5 m into the first,
+  which reaches 0.45-0.8 m ahead of it (uniform); every further segment is 0.5-1.0 m long
+  (uniform): patches one to two rover lengths long (0.67 m from the front to the rear
+  wheel's edge), where the choice of mode and the cost of a switch both matter. The course
+  ends at the last segment's far edge (which extends beyond it).
 * **terrains**: 1 to 6, uniform, each segment independently.
 * **slopes**: flat with probability 0.4, else uniform between ``min_slope_deg`` (0) and the
   terrain's steepest slope, rounded to 0.5 deg: 12 deg on terrains 1-3, 9 on 4, 6 on 5, 3
@@ -49,10 +51,10 @@ def _default_max_up() -> dict[int, float]:
 @dataclass(frozen=True)
 class CourseDistribution:
     min_segments: int = 2
-    max_segments: int = 5
+    max_segments: int = 4
     start_x_m: float = -0.5
-    first_ahead_m: tuple[float, float] = (0.5, 1.0)  # the first segment ahead of the start
-    length_m: tuple[float, float] = (0.5, 1.2)  # every further segment
+    first_ahead_m: tuple[float, float] = (0.45, 0.8)  # the first segment ahead of the start
+    length_m: tuple[float, float] = (0.5, 1.0)  # every further segment
     terrains: tuple[int, ...] = (1, 2, 3, 4, 5, 6)
     flat_fraction: float = 0.4
     min_slope_deg: float = 0.0  # < 0: downhill patches too
