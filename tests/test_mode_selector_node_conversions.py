@@ -3,6 +3,8 @@ messages and their parsing, the parameters (defaults, YAML file, table path)."""
 
 from __future__ import annotations
 
+import dataclasses
+
 from pathlib import Path
 
 import pytest
@@ -13,6 +15,7 @@ from nav_msgs.msg import Odometry
 from exoter_core.blm_table import BlmTableError, blm_table_path
 from exoter_core.config import ConfigError
 from exoter_core.mode_selection import (
+    EXPECTED_SAVING,
     SelectorSettings,
     SelectorSettingsError,
 )
@@ -42,7 +45,9 @@ def _defaults() -> dict[str, object]:
 
 def test_parameter_defaults_are_the_cores_and_the_yaml_files() -> None:
     settings = settings_of(_defaults())
-    assert settings.selector == SelectorSettings()
+    # the node runs the expected-saving rule (the onboard default since issue 23); the core's
+    # dataclass keeps the paper's rule as its default, which needs no switch-cost table
+    assert settings.selector == dataclasses.replace(SelectorSettings(), rule=EXPECTED_SAVING)
     assert (settings.table_file, settings.config_dir, settings.tick_rate_hz) == ("", "", 2.0)
     text = (REPO_ROOT / "config" / "exoter_mode_selector.yaml").read_text()
     listed = yaml.safe_load(text)["/**/exoter_mode_selector"]["ros__parameters"]
