@@ -4,7 +4,6 @@ messages and their parsing, the parameters (defaults, YAML file, table path)."""
 from __future__ import annotations
 
 import dataclasses
-
 from pathlib import Path
 
 import pytest

@@ -206,3 +206,17 @@ def test_statistics_and_their_intervals():
             assert st["ci_low"] <= st["value"] <= st["ci_high"], name
     assert statistics(values) == s  # a fixed bootstrap seed: the same report
     assert profile(np.array([1.0, 1.5, np.inf]), [1.0, 1.5, 2.0]) == [1 / 3, 2 / 3, 2 / 3]
+
+
+def test_the_readmes_own_selector_scores(tmp_path, courses, monkeypatch):
+    """The README's example of a selector of one's own runs in the benchmark as written."""
+    text = (TESTS.parent / "README.md").read_text()
+    start = text.index("```python\nfrom exoter_core.mode_selection import Decision")
+    code = text[start + len("```python\n"):text.index("```", start + 10)]
+    (tmp_path / "my_selectors.py").write_text(code)
+    monkeypatch.syspath_prepend(str(tmp_path))
+    out = tmp_path / "b"
+    assert main(["benchmark", "selectors", "--courses", str(courses), "--out", str(out),
+                 "--workers", "1", "--selectors", "my_selectors:Stubborn", "normal_driving"]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["selectors"]["my_selectors:Stubborn"]["instances"] == 2

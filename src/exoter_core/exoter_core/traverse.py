@@ -51,6 +51,7 @@ from exoter_core.slip_pipeline import (
     SlipEstimate,
     tick_input,
 )
+from exoter_core.switch_costs import SwitchCostTable
 
 ADAPTIVE = "adaptive"
 ORACLE = "oracle"
@@ -118,7 +119,8 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
                  estimator: Mapping[str, float] | None = None,
                  heading_hold: bool | None = None,
                  follow_path: bool = True,
-                 selector: OnboardSelector | CourseBaseline | None = None) -> TraverseResult:
+                 selector: OnboardSelector | CourseBaseline | None = None,
+                 switch_costs: SwitchCostTable | None = None) -> TraverseResult:
     """Drive ``course`` until the base passes its end, makes no progress for
     ``no_progress_s``, the selector stops it, or ``max_duration_s`` passes.
 
@@ -130,7 +132,8 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
     selector node sees) or :class:`~exoter_core.selector_protocols.CourseBaseline` (told
     base_link's true path coordinate, for evaluation), ``mode`` then only names the run;
     None: ``mode`` says what drives (the selector of ``selector_settings``, the oracle, or a
-    fixed mode)."""
+    fixed mode; ``switch_costs``: the measured switch costs the selector's expected_saving
+    rule weighs)."""
     if selector is None and mode not in TRAVERSE_MODES:
         raise ValueError(f"mode must be one of {list(TRAVERSE_MODES)}, got {mode!r}")
     cfg = with_accelerated_steps(config, accelerated_step_factor, accelerated_step_every)
@@ -140,7 +143,7 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
     planner = GaitPlanner(cfg)
     pipeline = EstimatorPipeline(cfg.rover, correction=correction, **dict(estimator or {}))
     if selector is None and mode == ADAPTIVE:
-        selector = ModeSelector(table, selector_settings or SelectorSettings())
+        selector = ModeSelector(table, selector_settings or SelectorSettings(), switch_costs)
     elif selector is None and mode == ORACLE:
         selector = OracleSelector(table, course)
     onboard = selector if is_onboard(selector) else None

@@ -17,6 +17,7 @@ from exoter_core.course import Course
 from exoter_core.mode_selection import SelectorSettings
 from exoter_core.sensors.profile import SensorProfile, scaled_visual_odometry
 from exoter_core.slip_correction import SlipCorrection
+from exoter_core.switch_costs import SwitchCostTable
 from exoter_core.traverse import ADAPTIVE, run_traverse
 
 VO_ERROR_SCALES = (0.5, 1.0, 2.0, 4.0)
@@ -60,7 +61,8 @@ def estimator_for_rate(rate_hz: float) -> dict[str, float]:
 
 
 def sweep_task(config: ProjectConfig, course: Course, table: BlmTable,
-               correction: SlipCorrection, settings: SelectorSettings, profile: SensorProfile,
+               correction: SlipCorrection, settings: SelectorSettings,
+               switch_costs: SwitchCostTable | None, profile: SensorProfile,
                max_duration_s: float, seed: int, point: SweepPoint) -> SweepResult:
     """One point of the sweep: the course driven with the scaled profile."""
     vo = profile.visual_odometry
@@ -68,7 +70,7 @@ def sweep_task(config: ProjectConfig, course: Course, table: BlmTable,
                scaled_visual_odometry(profile, point.error_scale, point.rate_hz))
     run = run_traverse(config, course, point.mode, table, correction, max_duration_s,
                        settings, seed=seed, sensors=sensors,
-                       estimator=estimator_for_rate(point.rate_hz))
+                       estimator=estimator_for_rate(point.rate_hz), switch_costs=switch_costs)
     xs = [float(run.x[min(int(round(d.t / (run.t[1] - run.t[0]))), len(run.x) - 1)])
           for d in run.switches] if len(run.t) > 1 else []
     return SweepResult(point, run.ended_by, run.distance_m, run.duration_s, run.charge_as,

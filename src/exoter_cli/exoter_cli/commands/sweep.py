@@ -38,7 +38,7 @@ def add_commands(sub: Any) -> None:
 
 def cmd_sweep_vo(args: argparse.Namespace) -> int:
     from exoter_cli.campaign_exec import TaskFailure, run_tasks
-    from exoter_cli.commands.traverse import selector_settings
+    from exoter_cli.commands.traverse import selector_settings, selector_switch_costs
     from exoter_cli.plots.sweep import plot_vo_sweep
     from exoter_core.blm_table import BLM_TABLE_FILE, load_blm_table
     from exoter_core.course import load_course
@@ -58,8 +58,10 @@ def cmd_sweep_vo(args: argparse.Namespace) -> int:
         raise UsageError(f"--sensor-profile {profile.name}: its visual odometry is ideal, "
                          "there is nothing to scale")
     settings = selector_settings(config.config_dir)
+    switch_costs = selector_switch_costs(config.config_dir, settings)
     points = sweep_points(profile)
-    results = run_tasks(sweep_task, (config, course, table, correction, settings, profile,
+    results = run_tasks(sweep_task, (config, course, table, correction, settings,
+                                     switch_costs, profile,
                                      args.max_duration, args.seed), points, args.workers,
                         label="sweep-vo")
     failed = [r for r in results if isinstance(r, TaskFailure)]

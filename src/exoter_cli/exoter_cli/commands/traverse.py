@@ -80,6 +80,17 @@ def selector_settings(config_dir: Path, **overrides: float | None) -> Any:
                          ) from None
 
 
+def selector_switch_costs(config_dir: Path, settings: Any) -> Any:
+    """The measured switch costs (config/switch_costs.yaml) the selector's expected_saving
+    rule weighs; None for the paper_eq23 rule."""
+    from exoter_core.mode_selection import EXPECTED_SAVING
+    from exoter_core.switch_costs import SWITCH_COSTS_FILE, load_switch_costs
+
+    if settings.rule != EXPECTED_SAVING:
+        return None
+    return load_switch_costs(Path(config_dir) / SWITCH_COSTS_FILE)
+
+
 def estimator_settings(config_dir: Path, **overrides: float | None) -> dict[str, float]:
     """The slip estimator's odometry settings of config/exoter_slip_estimator.yaml (those
     the in-process pipeline takes), with ``overrides``."""
@@ -100,11 +111,9 @@ def cmd_traverse(args: argparse.Namespace) -> int:
     from exoter_cli.plots.traverse import plot_traverse, trace_of_traverse
     from exoter_core.blm_table import BLM_TABLE_FILE, load_blm_table
     from exoter_core.course import load_course
-    from exoter_core.mode_selection import EXPECTED_SAVING, ModeSelector
     from exoter_core.sensors.faults import load_sensor_faults
     from exoter_core.sensors.profile import load_sensor_profile
     from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
-    from exoter_core.switch_costs import SWITCH_COSTS_FILE, load_switch_costs
     from exoter_core.traverse import run_traverse
 
     no_repeats("--modes", args.modes)
@@ -135,16 +144,14 @@ def cmd_traverse(args: argparse.Namespace) -> int:
     runs = {}
     print(f"{'mode':<16}{'ended by':>12}{'distance m':>12}{'time s':>9}{'charge A s':>12}"
           f"{'A s/m':>9}{'xtrack max m':>14}{'rms m':>8}")
-    switch_costs = None
-    if settings.rule == EXPECTED_SAVING and "adaptive" in args.modes:
-        switch_costs = load_switch_costs(config.config_dir / SWITCH_COSTS_FILE)
+    switch_costs = (selector_switch_costs(config.config_dir, settings)
+                    if "adaptive" in args.modes else None)
     for mode in args.modes:
-        selector = (ModeSelector(table, settings, switch_costs) if mode == "adaptive" else None)
         run = run_traverse(config, course, mode, table, correction, args.max_duration,
                            settings, args.no_progress, args.seed, args.factor, args.every,
                            sensors, faults, estimator,
                            heading_hold=False if args.no_heading_hold else None,
-                           follow_path=not args.no_follow, selector=selector)
+                           follow_path=not args.no_follow, switch_costs=switch_costs)
         runs[mode] = run
         print(f"{mode:<16}{run.ended_by:>12}{run.distance_m:>12.3f}{run.duration_s:>9.1f}"
               f"{run.charge_as:>12.1f}{run.as_per_m:>9.2f}{run.max_cross_track_m:>14.3f}"
