@@ -117,17 +117,22 @@ def test_a_dask_cluster_gives_the_local_pools_bytes(tmp_path, courses):
     (["--courses", "/no/such/folder"], "no such folder"),
     (["--generate", "3"], "needs --seed"),
     (["--resume"], "holds no benchmark"),
+    (["--scheduler", "tcp://127.0.0.1:9"], "cannot reach the Dask scheduler"),
+    (["--seeds", "0"], "--seeds"),
 ])
 def test_bad_input_is_one_error_before_anything_runs(tmp_path, courses, capsys, args, message):
     argv = ["--courses", str(courses)] if "--courses" not in args and "--generate" not in args \
         else []
     if str(TESTS) not in sys.path:
         sys.path.insert(0, str(TESTS))
-    code = main(["benchmark", "selectors", "--out", str(tmp_path / "o"), *argv, *args])
+    try:
+        code = main(["benchmark", "selectors", "--out", str(tmp_path / "o"), *argv, *args])
+    except SystemExit as exc:  # argparse's own checks exit
+        code = exc.code
     assert code == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("error:") and message in err[0]
-    assert not (tmp_path / "o" / "runs").exists()
+    assert not (tmp_path / "o").exists()
 
 
 def test_an_invalid_course_file_is_named(tmp_path, capsys):

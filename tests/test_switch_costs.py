@@ -97,3 +97,34 @@ def test_a_malformed_table_names_the_problem(tmp_path, text, message):
 def test_a_missing_table_names_the_file_and_the_command(tmp_path):
     with pytest.raises(SwitchCostsError, match="exoter campaign switches"):
         load_switch_costs(tmp_path / "none.yaml")
+
+
+def test_a_measured_switch_on_firm_ground(tmp_path):
+    """One switch ND -> WW on terrain 1 against WW alone: the transition to the first full
+    step takes under 2 s and the switch's charge is small beside WW's 36 A s/m."""
+    from exoter_core.switch_campaign import run_switch_task
+
+    config = load_project_config()
+    ref = run_switch_task(config, SwitchTask(1, "", WW, 0))
+    sw = run_switch_task(config, SwitchTask(1, ND, WW, 0))
+    assert ref.transition_s == 0.0 and 0.0 < sw.transition_s < 2.0
+    (cost,) = [c for c in switch_costs([ref, sw]) if c.from_mode == ND]
+    assert abs(cost.charge_as) < 5.0 and abs(cost.time_s) < 2.0
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["--terrains", "9"], "unknown terrain id 9"),
+    (["--reps", "0"], "--reps"),
+    (["--write", "--terrains", "1"], "partial protocol"),
+    (["--scheduler", "tcp://127.0.0.1:9"], "cannot reach the Dask scheduler"),
+])
+def test_the_campaigns_bad_input_is_one_error_before_any_run(tmp_path, args, message):
+    import subprocess
+    import sys
+
+    res = subprocess.run([sys.executable, "-m", "exoter_cli.main", "campaign", "switches",
+                          "--out", str(tmp_path / "o"), *args], capture_output=True, text=True,
+                         timeout=120)
+    assert res.returncode == 2, res.stdout + res.stderr
+    assert message in res.stderr and "Traceback" not in res.stderr
+    assert not (tmp_path / "o").exists()

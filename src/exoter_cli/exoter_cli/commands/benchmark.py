@@ -115,7 +115,7 @@ def _inputs(config: Any) -> Any:
 
 def cmd_benchmark_selectors(args: argparse.Namespace) -> int:
     from exoter_cli.benchmark_files import write_report
-    from exoter_cli.campaign_exec import TaskFailure, run_tasks
+    from exoter_cli.campaign_exec import TaskFailure, connect_dask, run_tasks
     from exoter_cli.commands.traverse import estimator_settings
     from exoter_core.blm_table import BLM_TABLE_FILE
     from exoter_core.selector_benchmark import (
@@ -161,6 +161,8 @@ def cmd_benchmark_selectors(args: argparse.Namespace) -> int:
         if changed:
             raise UsageError(f"--resume: {out} was run with another set-up ({'; '.join(changed)})"
                              "; its records would not compare: choose a new folder")
+    if args.scheduler:  # reachable before anything is written
+        connect_dask(args.scheduler).close()
     courses = _courses(args, out, config)
     setup = BenchmarkSetup(config, inputs, correction, sensors,
                            estimator_settings(config.config_dir))
