@@ -4,7 +4,7 @@
 /**/exoter_mode_selector:
   ros__parameters:
     table_file: ""              # BLM table; "" = <config_dir>/blm_table.yaml
-    config_dir: ""              # "" = default config folder (only blm_table.yaml is read)
+    config_dir: ""              # "" = default config folder (blm_table.yaml, switch_costs.yaml)
     initial_mode: normal_driving  # commanded at start: normal_driving | wheel_walking
     rule: expected_saving       # expected_saving: switch when the saving over horizon_m pays
                                 # for the measured switch; paper_eq23: by the hysteresis

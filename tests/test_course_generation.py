@@ -38,8 +38,13 @@ def test_every_course_is_valid_and_reads_back_the_same(config, tmp_path):
 def test_a_course_depends_only_on_the_seed_and_its_index():
     assert generate_course(3, 17) == generate_course(3, 17)
     assert generate_course(3, 17) != generate_course(4, 17)
-    assert [generate_course(9, i) for i in range(5)] == [generate_course(9, i)
-                                                          for i in range(5)]
+
+
+
+def test_the_first_courses_of_a_larger_set_are_those_of_a_smaller_one(tmp_path):
+    small = write_generated(tmp_path / "a", 3, 9)
+    large = write_generated(tmp_path / "b", 8, 9)
+    assert [p.read_bytes() for p in small] == [p.read_bytes() for p in large[:3]]
 
 
 def test_the_distribution_is_the_documented_one():
@@ -86,7 +91,9 @@ def test_generated_courses_run_from_their_start(config):
     for course in steep_start:
         for mode in ("normal_driving", "wheel_walking"):
             run = run_traverse(config, course, mode, table, None, 3.0)
-            assert run.duration_s == pytest.approx(3.0)
+            assert run.ended_by == "duration" and run.duration_s == pytest.approx(3.0)
+            assert np.all(np.isfinite(run.path_s))
+            assert run.path_s.min() - run.path_s[0] > -0.01  # no slide back (was 7 cm)
 
 
 def _cli(*args: str) -> subprocess.CompletedProcess[str]:

@@ -104,6 +104,18 @@ def test_expected_saving_switches_only_when_the_saving_over_the_horizon_pays(tab
     assert switched and switched[0].mode == WW and "more than the switch's" in switched[0].reason
 
 
+def test_a_negative_switch_charge_is_no_reason_to_switch(table):
+    """Measured switch charges can be negative (the transition driven cheaper than the
+    target's steady gait): they count as 0, so a dearer mode is never chosen for them."""
+    sigma = _slip_where_ww_saves(table, -1.0, -0.2)  # WW dearer by 0.2-1 A s/m
+    sel = saving_selector(table, horizon=1.0, charge=-5.0)
+    ds = [sel.on_estimate(nd(0.1 * i, sigma)) for i in range(10)]
+    assert not any(d is not None and d.switched for d in ds)
+    plan = make_plan(course((1.5, 1, 0.0), (1.0, 1, 6.0), (1.0, 1, 0.0)), table,
+                     costs(-5.0))
+    assert plan.modes == (ND, ND, ND)  # no switch pair that "pays" 10 A s
+
+
 def test_the_paper_rule_is_kept_and_needs_no_switch_costs(table):
     sel = ModeSelector(table, SelectorSettings(rule=PAPER_EQ23))
     assert sel.settings.rule == PAPER_EQ23

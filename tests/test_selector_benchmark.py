@@ -99,13 +99,13 @@ def test_a_crashing_selector_is_named_and_loses_no_other_result(tmp_path, course
 def test_a_dask_cluster_gives_the_local_pools_bytes(tmp_path, courses):
     from distributed import LocalCluster
 
+    selectors = ("--selectors", "wheel_walking", "paper_eq23", "adaptive", "plan")
     local = tmp_path / "local"
-    assert _bench(local, courses, "--selectors", "wheel_walking", "paper_eq23") == 0
+    assert _bench(local, courses, *selectors, "--workers", "2") == 0  # a process pool
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
                       dashboard_address=None) as cluster:
         dask = tmp_path / "dask"
-        assert _bench(dask, courses, "--selectors", "wheel_walking", "paper_eq23",
-                      "--scheduler", cluster.scheduler_address) == 0
+        assert _bench(dask, courses, *selectors, "--scheduler", cluster.scheduler_address) == 0
     assert _files(local) == _files(dask)
 
 
@@ -197,6 +197,14 @@ def test_the_reference_is_the_best_completed_baseline_and_ratios_follow():
     (e,) = plan_exceptions(insts)  # b: plan 55 above WW's 50
     assert e["course"] == "b" and e["best"] == "wheel_walking"
     assert e["excess"] == pytest.approx(0.1)
+
+
+def test_a_quantile_that_reaches_a_run_that_did_not_complete_is_inf():
+    values = np.array([1.0] * 19 + [np.inf])
+    s = statistics(values)
+    assert math.isinf(s["p95"]["value"]) and s["p90"]["value"] == 1.0
+    assert s["median"]["value"] == 1.0 and s["iqm"]["value"] == 1.0
+    assert s["p95"]["ci_low"] == 1.0 and math.isinf(s["p95"]["ci_high"])
 
 
 def test_statistics_and_their_intervals():

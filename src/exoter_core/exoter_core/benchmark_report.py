@@ -10,12 +10,13 @@ are over the feasible instances.
 Per selector and instance, the **A s/m ratio** is its A s/m over the reference (inf when it
 did not complete: it bought no course with its charge) and the **time ratio** its time over
 the reference time (inf likewise). Per selector: the completion rate; the median,
-interquartile mean (the mean of the middle half), p90, p95 and worst of each ratio with
-bootstrap 95 % intervals (the instances resampled, 2000 times, a fixed seed: the same
-records give the same report); the share of instances at or below the better fixed mode's
-A s/m (the lower of fixed ND's and fixed WW's among those that completed; an instance where
-neither completed counts when the selector completed); the largest excess over it; and the
-performance profile, the share of instances with ratio <= tau.
+interquartile mean (the mean of the middle half), p90, p95 and worst of each ratio (linear
+quantiles, inf where they reach a run that did not complete) with bootstrap 95 % intervals
+(the instances resampled, 2000 times, a fixed seed: the same records give the same report);
+the share of instances at or below the better fixed mode's A s/m (the lower of fixed ND's
+and fixed WW's among those that completed; an instance where neither completed counts when
+the selector completed); the largest excess over it; and the performance profile, the share
+of instances with ratio <= tau.
 """
 
 from __future__ import annotations
@@ -33,7 +34,6 @@ BOOTSTRAP_RESAMPLES = 2000
 BOOTSTRAP_SEED = 0
 PROFILE_TAUS = tuple(round(1.0 + 0.01 * k, 2) for k in range(0, 101))  # 1.00 .. 2.00
 STATISTICS = ("median", "iqm", "p90", "p95", "worst")
-_BIG = 1e12  # stands for inf inside the percentile arithmetic
 
 
 def _ok(record: dict | None) -> bool:
@@ -84,23 +84,33 @@ def ratios(insts: Sequence[Instance], selector: str, quantity: str = "as_per_m")
     return np.asarray(out, dtype=float)
 
 
+def quantile(sorted_values: np.ndarray, q: float) -> float:
+    """numpy's linear quantile of ascending values, where inf stays inf: a quantile that
+    falls between a finite value and inf, or on inf, is inf."""
+    h = (len(sorted_values) - 1) * q
+    lo, hi = math.floor(h), math.ceil(h)
+    a, b = float(sorted_values[lo]), float(sorted_values[hi])
+    if hi == lo or a == b:
+        return a
+    if math.isinf(b):
+        return math.inf
+    return a + (b - a) * (h - lo)
+
+
 def _stat(values: np.ndarray, name: str) -> float:
-    v = np.where(np.isinf(values), _BIG, values)
+    s = np.sort(values)
     if name == "median":
-        x = float(np.percentile(v, 50))
-    elif name == "p90":
-        x = float(np.percentile(v, 90))
-    elif name == "p95":
-        x = float(np.percentile(v, 95))
-    elif name == "worst":
-        x = float(np.max(v))
-    elif name == "iqm":
-        s = np.sort(v)
+        return quantile(s, 0.5)
+    if name == "p90":
+        return quantile(s, 0.9)
+    if name == "p95":
+        return quantile(s, 0.95)
+    if name == "worst":
+        return float(s[-1])
+    if name == "iqm":
         k = len(s) // 4
-        x = float(np.mean(s[k:len(s) - k]))
-    else:
-        raise ValueError(f"unknown statistic {name!r}")
-    return math.inf if x >= _BIG / 10 else x
+        return float(np.mean(s[k:len(s) - k]))  # inf if one of the middle half is
+    raise ValueError(f"unknown statistic {name!r}")
 
 
 def statistics(values: np.ndarray, resamples: int = BOOTSTRAP_RESAMPLES,
@@ -113,12 +123,9 @@ def statistics(values: np.ndarray, resamples: int = BOOTSTRAP_RESAMPLES,
     draws = rng.integers(0, len(values), size=(resamples, len(values)))
     out = {}
     for name in STATISTICS:
-        boot = np.array([_stat(values[d], name) for d in draws])
-        boot = np.where(np.isinf(boot), _BIG, boot)
-        lo, hi = (float(x) for x in np.percentile(boot, [2.5, 97.5]))
-        out[name] = {"value": _stat(values, name),
-                     "ci_low": math.inf if lo >= _BIG / 10 else lo,
-                     "ci_high": math.inf if hi >= _BIG / 10 else hi}
+        boot = np.sort(np.array([_stat(values[d], name) for d in draws]))
+        out[name] = {"value": _stat(values, name), "ci_low": quantile(boot, 0.025),
+                     "ci_high": quantile(boot, 0.975)}
     return out
 
 

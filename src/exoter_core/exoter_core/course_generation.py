@@ -14,9 +14,10 @@ The distribution (the defaults; each is a field of :class:`CourseDistribution`):
   ends at the last segment's far edge (which extends beyond it).
 * **terrains**: 1 to 6, uniform, each segment independently.
 * **slopes**: flat with probability 0.4, else uniform between ``min_slope_deg`` (0) and the
-  terrain's steepest slope, rounded to 0.5 deg: 12 deg on terrains 1-3, 9 on 4, 6 on 5, 3
-  on 6. Beyond those, wheel walking, the faster mode there, climbs at 3 cm/s or less in the
-  mode campaign (terrain 4 at 12 deg: 1.9 cm/s, 5 at 9: 1.5, 6 at 6: 0.8): ground a
+  terrain's steepest slope, rounded to 0.5 deg: 12 deg on terrains 1-3 (the table's
+  steepest), 9 on 4, 6 on 5, 3 on 6. There wheel walking, the faster mode, still climbs at
+  2.9, 2.9 and 1.7 cm/s in the mode campaign; one table slope steeper it crawls (terrain 4
+  at 12 deg: 1.9 cm/s, 5 at 9: 1.8, 6 at 6: 0.8), slopes of loose soil a
   traverse planner would route around. Uphill only, as the paper's BLM table is: on a
   downhill patch every selector and baseline would read the table's flat cells (clamped),
   so the table cannot tell what a mode costs there (``min_slope_deg`` < 0 generates such

@@ -44,8 +44,9 @@ Two rules decide when the other mode is cheaper *enough* (``rule``):
 * ``expected_saving``: the charge a switch is expected to save pays for the switch. Over the
   ``horizon_m`` the rover expects the ground it has just measured to last, the saving is
   (AV_current - AV_other) x ``horizon_m``; the switch's own charge is the measured one
-  (:mod:`exoter_core.switch_costs`, at the estimate's terrain coordinate). A switch whose
-  saving is smaller is inside the band. Both rules price a mode the same way (the table's
+  (:mod:`exoter_core.switch_costs`, at the estimate's terrain coordinate; a negative one
+  counts as 0, so no chain of switches pays for itself). A switch whose saving is smaller
+  is inside the band. Both rules price a mode the same way (the table's
   AV, :mod:`exoter_core.cost`), and both need the preference to hold over the estimate's
   uncertainty (the corners above).
 
@@ -62,6 +63,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 from exoter_core.blm_table import BlmTable, TableLookup
+from exoter_core.config import ConfigError
 from exoter_core.gait import MODES, NORMAL_DRIVING, STOP, WHEEL_WALKING
 from exoter_core.progress import ProgressWindow
 from exoter_core.slip_pipeline import SOURCE_MODES, SlipEstimate
@@ -73,7 +75,7 @@ PAPER_EQ23, EXPECTED_SAVING = "paper_eq23", "expected_saving"
 RULES = (PAPER_EQ23, EXPECTED_SAVING)
 
 
-class SelectorSettingsError(ValueError):
+class SelectorSettingsError(ConfigError):
     """A selector setting out of range (the message names it)."""
 
 
@@ -348,8 +350,10 @@ class ModeSelector:
         assert self.switch_costs is not None
         horizon = self.settings.horizon_m
         saving = (av[cur] - av[other]) * horizon
-        cost = self.switch_costs.charge_at(self.table.terrain_ids, look.terrain_coord, cur,
-                                           other)
+        # a negative measured charge (the transition driven cheaper than the target's steady
+        # gait) is not credited: no chain of switches may pay for itself
+        cost = max(self.switch_costs.charge_at(self.table.terrain_ids, look.terrain_coord,
+                                               cur, other), 0.0)
         if saving > cost:
             return other, (f"{SHORT[other]} saves {saving:.1f} A s over {horizon:g} m (BLM "
                            f"{margin:+.1f} A s/m), more than the switch's {cost:.1f} A s"), False

@@ -8,7 +8,8 @@ each switch costs (:mod:`exoter_core.switch_costs`, measured). Before the run:
 1. **The modes** (dynamic programming over the segments): the sequence m_0 .. m_n-1 that
    minimises, first, the number of segments driven in a mode that makes no progress there,
    then sum_i AV(m_i, segment i) x the length base_link covers on it + the charge of each
-   switch (at the terrain where the switch happens). A short patch is not worth two
+   switch (at the terrain where the switch happens; a negative measured charge counts as 0,
+   so no chain of switches pays for itself). A short patch is not worth two
    switches when its saving is less than their charge.
 2. **The switch points**, placed for the rover's length: while the rover straddles a
    boundary its wheel pairs (x = +0.265, 0, -0.265 m from base_link) are on both grounds,
@@ -55,10 +56,6 @@ class Plan:
     stalls: int  # segments planned in a mode the table says makes no progress there
 
 
-def _key(stalls: int, charge: float) -> tuple[int, float]:
-    return stalls, charge
-
-
 def make_plan(course: Course, table: BlmTable, switches: SwitchCostTable) -> Plan:
     """The plan of the module docstring for ``course``."""
     segs = course.segments
@@ -83,9 +80,9 @@ def make_plan(course: Course, table: BlmTable, switches: SwitchCostTable) -> Pla
             options = []
             for p in MODES:
                 stalls, charge = best[i - 1][p]
-                if p != m:  # the switch happens on segment i-1's ground
-                    charge += switches.charge(segs[i - 1].terrain_id, p, m)
-                options.append((_key(stalls, charge), p))
+                if p != m:  # the switch happens on segment i-1's ground; never a gain
+                    charge += max(switches.charge(segs[i - 1].terrain_id, p, m), 0.0)
+                options.append(((stalls, charge), p))
             (stalls, charge), p = min(options, key=lambda o: (o[0], MODES.index(o[1])))
             s, c = stretch(i, m)
             row[m], came[m] = (stalls + s, charge + c), p

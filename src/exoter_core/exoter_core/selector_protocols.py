@@ -39,4 +39,4 @@ class CourseBaseline(Protocol):
 
 
 def is_onboard(selector: object) -> bool:
-    return selector is not None and isinstance(selector, OnboardSelector)
+    return isinstance(selector, OnboardSelector)

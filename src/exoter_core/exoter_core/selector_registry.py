@@ -3,11 +3,11 @@
 Built in (:data:`BUILTIN`):
 
 * ``normal_driving``, ``wheel_walking``: one mode all the way (the fixed-mode baselines);
-* ``paper_eq23``: :class:`~exoter_core.mode_selection.ModeSelector` with today's rule, Eq. 23
-  on the table with a hysteresis band (the onboard selector node's default parameters);
-* ``adaptive``: :class:`~exoter_core.mode_selection.ModeSelector` with the expected-saving
-  rule (:class:`~exoter_core.mode_selection.SwitchEconomics`): a switch only when the charge
-  its expected saving buys pays for the measured switch, over the estimate's uncertainty;
+* ``paper_eq23``: :class:`~exoter_core.mode_selection.ModeSelector` with the paper's rule,
+  Eq. 23 on the table with a hysteresis band (the node's other parameters);
+* ``adaptive``: :class:`~exoter_core.mode_selection.ModeSelector` with the expected_saving
+  rule (the node's default): a switch only when the charge its expected saving buys pays for
+  the measured switch, over the estimate's uncertainty;
 * ``oracle``: :class:`~exoter_core.oracle.OracleSelector`, told the true cell under the rover
   (evaluation only), Eq. 23 at each cell's entry;
 * ``plan``: :class:`~exoter_core.plan_baseline.PlanSelector`, which knows the course, the

@@ -39,8 +39,8 @@ PARAMETERS: dict[str, tuple[Any, int, str, tuple[float, float] | None]] = {
     "config_dir": (
         "",
         STRING,
-        f"project config folder (only {BLM_TABLE_FILE} is read from it); '' = the default "
-        "(EXOTER_CONFIG_DIR, source tree or share)",
+        f"project config folder (only {BLM_TABLE_FILE} and {SWITCH_COSTS_FILE} are read from "
+        "it); '' = the default (EXOTER_CONFIG_DIR, source tree or share)",
         None,
     ),
     "initial_mode": (

@@ -25,6 +25,21 @@ from exoter_cli.args import UsageError, finite, load_config, no_repeats
 
 SETUP_FILE = "setup.json"
 RUNS_DIR = "runs"
+# the config files a run reads (besides the switch costs, named by the selector's file)
+SETUP_FILES = ("blm_table.yaml", "slip_correction.yaml", "terrains.yaml", "rover.yaml",
+               "locomotion.yaml", "sensors.yaml", "exoter_mode_selector.yaml",
+               "exoter_slip_estimator.yaml")
+
+
+def _recorded(path: Path, task: Any) -> bool:
+    """Whether ``path`` holds a finished record of ``task``: of the same course (a course
+    file edited since is run again) and not a crash (retried)."""
+    from exoter_core.selector_benchmark import course_record
+
+    if not path.is_file():
+        return False
+    record = json.loads(path.read_text())
+    return not record.get("error") and record.get("course_def") == course_record(task.course)
 
 
 def add_commands(sub: Any) -> None:
@@ -69,7 +84,7 @@ def _digest(path: Path) -> str:
 
 def _courses(args: argparse.Namespace, out: Path, config: Any) -> list[Any]:
     from exoter_core.course import load_course
-    from exoter_core.course_generation import INDEX_FILE, write_generated
+    from exoter_core.course_generation import write_generated
 
     if args.generate is not None:
         if args.seed is None:
@@ -83,7 +98,7 @@ def _courses(args: argparse.Namespace, out: Path, config: Any) -> list[Any]:
         folder = Path(args.courses)
         if not folder.is_dir():
             raise UsageError(f"--courses {folder}: no such folder")
-    files = sorted(p for p in folder.glob("*.yaml") if p.name != INDEX_FILE)
+    files = sorted(folder.glob("*.yaml"))  # (courses.json, the index, is not one)
     if not files:
         raise UsageError(f"--courses {folder}: no course files (*.yaml) in it")
     courses = [load_course(p, config) for p in files]  # ConfigError names a bad one
@@ -97,17 +112,17 @@ def _courses(args: argparse.Namespace, out: Path, config: Any) -> list[Any]:
 
 
 def _inputs(config: Any) -> Any:
-    from exoter_cli.commands.traverse import selector_settings
+    import dataclasses
+
+    from exoter_cli.commands.traverse import selector_settings, switch_costs_file
     from exoter_core.blm_table import BLM_TABLE_FILE, load_blm_table
     from exoter_core.mode_selection import EXPECTED_SAVING, PAPER_EQ23
     from exoter_core.selector_registry import SelectorInputs
-    from exoter_core.switch_costs import SWITCH_COSTS_FILE, load_switch_costs
+    from exoter_core.switch_costs import load_switch_costs
 
     table = load_blm_table(config.config_dir / BLM_TABLE_FILE)
-    switches = load_switch_costs(config.config_dir / SWITCH_COSTS_FILE)
+    switches = load_switch_costs(switch_costs_file(config.config_dir))
     node = selector_settings(config.config_dir)  # the node's parameter file
-    import dataclasses
-
     paper = dataclasses.replace(node, rule=PAPER_EQ23)
     adaptive = dataclasses.replace(node, rule=EXPECTED_SAVING)
     return SelectorInputs(table, switches, paper, adaptive)
@@ -116,18 +131,16 @@ def _inputs(config: Any) -> Any:
 def cmd_benchmark_selectors(args: argparse.Namespace) -> int:
     from exoter_cli.benchmark_files import write_report
     from exoter_cli.campaign_exec import TaskFailure, connect_dask, run_tasks
-    from exoter_cli.commands.traverse import estimator_settings
-    from exoter_core.blm_table import BLM_TABLE_FILE
+    from exoter_cli.commands.traverse import estimator_settings, switch_costs_file
     from exoter_core.selector_benchmark import (
         BenchmarkSetup,
         BenchmarkTask,
         crash_record,
         run_record,
     )
-    from exoter_core.selector_registry import SelectorSpecError, check_selector
+    from exoter_core.selector_registry import SelectorSpecError, check_selector, make_selector
     from exoter_core.sensors.profile import load_sensor_profile
     from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
-    from exoter_core.switch_costs import SWITCH_COSTS_FILE
 
     no_repeats("--selectors", args.selectors)
     out = Path(args.out)
@@ -147,13 +160,10 @@ def cmd_benchmark_selectors(args: argparse.Namespace) -> int:
             raise UsageError(str(exc)) from None
     sensors = load_sensor_profile(config.config_dir, args.sensor_profile)
     correction = SlipCorrection.load(config.config_dir / CORRECTION_FILE)
-    setup_record = {
-        "sensor_profile": sensors.name,
-        "blm_table": _digest(config.config_dir / BLM_TABLE_FILE),
-        "switch_costs": _digest(config.config_dir / SWITCH_COSTS_FILE),
-        "slip_correction": _digest(config.config_dir / CORRECTION_FILE),
-        "drive_model": config.rover.drive_model,
-    }
+    # what every record depends on besides its course: a resume must run with the same
+    setup_record = {"sensor_profile": sensors.name, "drive_model": config.rover.drive_model}
+    setup_record |= {name: _digest(config.config_dir / name) for name in SETUP_FILES}
+    setup_record["switch_costs"] = _digest(switch_costs_file(config.config_dir))
     if args.resume:
         before = json.loads((out / SETUP_FILE).read_text())
         changed = [f"{k} {before.get(k)!r} -> {v!r}" for k, v in setup_record.items()
@@ -164,6 +174,11 @@ def cmd_benchmark_selectors(args: argparse.Namespace) -> int:
     if args.scheduler:  # reachable before anything is written
         connect_dask(args.scheduler).close()
     courses = _courses(args, out, config)
+    for spec in args.selectors:  # what each selector is made of, checked once, here
+        try:
+            make_selector(spec, inputs, courses[0])
+        except ValueError as exc:  # a selector's settings against the tables
+            raise UsageError(f"selector {spec}: {exc}") from None
     setup = BenchmarkSetup(config, inputs, correction, sensors,
                            estimator_settings(config.config_dir))
     runs = out / RUNS_DIR
@@ -171,7 +186,7 @@ def cmd_benchmark_selectors(args: argparse.Namespace) -> int:
     (out / SETUP_FILE).write_text(json.dumps(setup_record, indent=2) + "\n")
     tasks = [BenchmarkTask(c, s, k) for c in courses for s in args.selectors
              for k in range(args.seeds)]
-    todo = [t for t in tasks if not (runs / f"{t.key}.json").is_file()]
+    todo = [t for t in tasks if not _recorded(runs / f"{t.key}.json", t)]
     print(f"{len(courses)} courses x {len(args.selectors)} selectors x {args.seeds} seed(s): "
           f"{len(tasks)} runs, {len(tasks) - len(todo)} already recorded in {runs}, "
           f"{len(todo)} to run; sensors {sensors.name}", flush=True)
@@ -185,11 +200,12 @@ def cmd_benchmark_selectors(args: argparse.Namespace) -> int:
         tmp.replace(runs / f"{task.key}.json")  # whole or not at all
 
     start = time.perf_counter()
-    results = run_tasks(run_record, (setup,), todo, args.workers, args.scheduler,
-                        label="benchmark selectors", on_result=write) if todo else []
+    if todo:
+        run_tasks(run_record, (setup,), todo, args.workers, args.scheduler,
+                  label="benchmark selectors", on_result=write)
     wall = time.perf_counter() - start
-    crashed = [todo[i] for i, r in enumerate(results) if isinstance(r, TaskFailure)]
     records = [json.loads((runs / f"{t.key}.json").read_text()) for t in tasks]
+    crashed = [t for t, r in zip(tasks, records, strict=True) if r.get("error")]
     written = write_report(out, records, args.selectors)
     (out / "timing.json").write_text(json.dumps(
         {"runs": len(todo), "wall_s": wall, "workers": "dask" if args.scheduler

@@ -49,8 +49,7 @@ def cmd_courses_generate(args: argparse.Namespace) -> int:
         raise UsageError(f"the distribution's terrains {unknown} are not in "
                          f"{config.config_dir / 'terrains.yaml'}")
     paths = write_generated(out, args.n, args.seed, dist)
-    for p in paths:  # what was written loads: the loader's own check
-        load_course(p, config)
+    # what was written loads (the loader's own check)
     lengths = [load_course(p, config).length for p in paths]
     print(f"wrote {len(paths)} courses (seed {args.seed}) into {out}: "
           f"{min(lengths):.2f}-{max(lengths):.2f} m, mean {sum(lengths) / len(lengths):.2f} m; "

@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import datetime
 import os
+import sys
 from pathlib import Path
 
 from exoter_cli.args import finite, load_config, no_repeats, refuse_partial_write, shown
@@ -23,7 +24,7 @@ def cmd_campaign_switches(args: argparse.Namespace) -> int:
         switch_costs,
         switch_tasks,
     )
-    from exoter_core.switch_costs import SWITCH_COSTS_FILE, save_switch_costs
+    from exoter_core.switch_costs import DIRECTIONS, SWITCH_COSTS_FILE, save_switch_costs
 
     config = load_config(args)
     terrains = _terrains(config, args.terrains)
@@ -41,16 +42,24 @@ def cmd_campaign_switches(args: argparse.Namespace) -> int:
                         label="campaign switches")
     failed = [r for r in results if isinstance(r, TaskFailure)]
     for f in failed:
-        print(f"error: task {f.task} crashed: {f.error}", flush=True)
+        print(f"error: task {f.task} crashed: {f.error}", file=sys.stderr)
     if failed:
         print(f"no switch costs written ({len(failed)} run(s) crashed); {installed.parent} "
-              "left as it is")
+              "left as it is", file=sys.stderr)
         return 1
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     rows = [r.row() for r in results]
     write_csv(out / "switch_runs.csv", list(rows[0]), rows)
     costs = switch_costs(results)
+    measured = {(c.terrain, c.from_mode, c.to_mode) for c in costs}
+    missing = [f"terrain {t} {a} -> {b}" for t in terrains for a, b in DIRECTIONS
+               if (t, a, b) not in measured]
+    if missing:  # the target mode made no progress in its reference run
+        print(f"error: no switch cost for {', '.join(missing)}: the target mode made no "
+              f"progress there; no table written, {installed.parent} left as it is",
+              file=sys.stderr)
+        return 1
     table_rows = [{"terrain": c.terrain, "from": c.from_mode, "to": c.to_mode,
                    "charge_as": c.charge_as, "time_s": c.time_s,
                    "transition_s": c.transition_s, "reps": c.reps} for c in costs]

@@ -80,15 +80,25 @@ def selector_settings(config_dir: Path, **overrides: float | None) -> Any:
                          ) from None
 
 
+def switch_costs_file(config_dir: Path) -> Path:
+    """The switch-cost table the selector node reads: its ``switch_costs_file`` parameter
+    (config/exoter_mode_selector.yaml), '' = ``<config_dir>/switch_costs.yaml``."""
+    from exoter_bringup.orchestration.registry import MODE_SELECTOR_NODE, NODES, known_parameters
+    from exoter_core.switch_costs import switch_costs_path
+
+    params = known_parameters(NODES[MODE_SELECTOR_NODE], config_dir)
+    return switch_costs_path(str(params.get("switch_costs_file") or ""), config_dir)
+
+
 def selector_switch_costs(config_dir: Path, settings: Any) -> Any:
-    """The measured switch costs (config/switch_costs.yaml) the selector's expected_saving
-    rule weighs; None for the paper_eq23 rule."""
+    """The measured switch costs the selector's expected_saving rule weighs (the node's
+    file, :func:`switch_costs_file`); None for the paper_eq23 rule."""
     from exoter_core.mode_selection import EXPECTED_SAVING
-    from exoter_core.switch_costs import SWITCH_COSTS_FILE, load_switch_costs
+    from exoter_core.switch_costs import load_switch_costs
 
     if settings.rule != EXPECTED_SAVING:
         return None
-    return load_switch_costs(Path(config_dir) / SWITCH_COSTS_FILE)
+    return load_switch_costs(switch_costs_file(config_dir))
 
 
 def estimator_settings(config_dir: Path, **overrides: float | None) -> dict[str, float]:
