@@ -267,7 +267,8 @@ def test_a_misspelt_parameter_is_named_not_silently_ignored(start_selector) -> N
     selector = start_selector({"hysterisis": 0.9})
     selector.wait_for_output(r"unknown parameter\(s\) ignored: hysterisis \(did you mean "
                              r"hysteresis\?\); this node's parameters: confidence_sigmas, "
-                             r"config_dir, confirm_s, hold_report_interval_s, hysteresis, ",
+                             r"config_dir, confirm_s, hold_report_interval_s, horizon_m, "
+                             r"hysteresis, ",
                              20.0)
     out = selector.output()
     assert "start_type_description_service" not in out

@@ -161,13 +161,13 @@ def plot_current(out: Path, course: Course, traces: list[TraverseTrace]) -> Path
     styles = ["-", "--", ":"]
     for k, tr in enumerate(traces):
         x = tr.x_at(tr.current_t)
-        ax.plot(x, _running_mean(tr.current_t, tr.current, 2.0), styles[k % 3], lw=1.2,
+        ax.plot(x, _charge_rate(tr.current_t, tr.charge, 2.0), styles[k % 3], lw=1.2,
                 label=tr.label)
         ax2.plot(x, tr.charge - tr.charge[0], styles[k % 3], label=tr.label)
     for a in (ax, ax2):
         _shade_segments(a, course)
         a.legend(loc="upper left", fontsize=8)
-    ax.set_ylabel("total drive current (A),\n2 s running mean")
+    ax.set_ylabel("total drive current (A):\ncharge over the last 2 s")
     ax.set_title("Drive current along the course", pad=24)
     ax2.set_ylabel("charge (A s)")
     ax2.set_xlabel("base_link along the course (m)")
@@ -182,16 +182,17 @@ def _save(fig, path: Path) -> Path:  # noqa: ANN001 - a matplotlib Figure
     return path
 
 
-def _running_mean(t: np.ndarray, v: np.ndarray, window_s: float) -> np.ndarray:
-    """Mean of ``v`` over the last ``window_s`` (the wheel-walking current swings with each
-    step)."""
+def _charge_rate(t: np.ndarray, charge: np.ndarray, window_s: float) -> np.ndarray:
+    """The current as the cost model defines it (exoter_core.cost): the charge over the last
+    ``window_s`` divided by it (the samples' own mean would miss wheel walking's peaks
+    between them); over the first window, from the start."""
     if len(t) < 2:
-        return v
-    n = max(1, int(round(window_s / float(np.median(np.diff(t))))))
-    c = np.cumsum(np.insert(v, 0, 0.0))
-    idx = np.arange(1, len(v) + 1)
-    lo = np.maximum(idx - n, 0)
-    return (c[idx] - c[lo]) / (idx - lo)
+        return np.zeros_like(charge)
+    lo = np.searchsorted(t, t - window_s + 1e-9)
+    span = t - t[lo]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        rate = (charge - charge[lo]) / span
+    return np.where(span > 0, rate, 0.0)
 
 
 def plot_traverse(out: Path, course: Course, table: BlmTable, adaptive: TraverseTrace,
