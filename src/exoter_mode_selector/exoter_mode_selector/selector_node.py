@@ -147,10 +147,9 @@ class ModeSelectorNode(Node):
         self.get_logger().info(
             f"BLM table {path}: terrains {list(table.terrain_ids)}, slopes "
             f"{list(table.slopes_deg)} deg; rule {sel.rule}"
-            + (f" (switch costs {costs_path}, horizon {sel.horizon_m} m)" if costs_path else
-               f" (hysteresis {sel.hysteresis})")
-            + f", confirm {sel.confirm_s} s, dwell {sel.min_dwell_s} s, stale after "
-            f"{sel.stale_after_s} s")
+            + (f" (switch costs {costs_path}, horizon {sel.horizon_m} m)" if costs_path else "")
+            + f", hysteresis {sel.hysteresis}, confirm {sel.confirm_s} s, dwell "
+            f"{sel.min_dwell_s} s, stale after {sel.stale_after_s} s")
         self._start()
 
     # -- start -----------------------------------------------------------------------------
