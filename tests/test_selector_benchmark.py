@@ -233,3 +233,13 @@ def test_the_readmes_own_selector_scores(tmp_path, courses, monkeypatch):
                  "--workers", "1", "--selectors", "my_selectors:Stubborn", "normal_driving"]) == 0
     summary = json.loads((out / "summary.json").read_text())
     assert summary["selectors"]["my_selectors:Stubborn"]["instances"] == 2
+
+
+def test_the_bootstraps_rows_are_the_statistics_of_each_resample():
+    from exoter_core.benchmark_report import STATISTICS, _row_stat, _stat
+
+    rng = np.random.default_rng(3)
+    values = np.concatenate([1.0 + rng.exponential(0.05, 37), [np.inf, np.inf]])
+    rows = np.sort(values[rng.integers(0, len(values), size=(50, len(values)))], axis=1)
+    for name in STATISTICS:
+        assert list(_row_stat(rows, name)) == [_stat(r, name) for r in rows], name

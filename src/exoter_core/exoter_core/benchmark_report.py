@@ -121,12 +121,33 @@ def statistics(values: np.ndarray, resamples: int = BOOTSTRAP_RESAMPLES,
                 for n in STATISTICS}
     rng = np.random.default_rng(seed)
     draws = rng.integers(0, len(values), size=(resamples, len(values)))
+    resampled = np.sort(values[draws], axis=1)  # one resample a row
     out = {}
     for name in STATISTICS:
-        boot = np.sort(np.array([_stat(values[d], name) for d in draws]))
+        boot = np.sort(_row_stat(resampled, name))
         out[name] = {"value": _stat(values, name), "ci_low": quantile(boot, 0.025),
                      "ci_high": quantile(boot, 0.975)}
     return out
+
+
+def _row_quantile(rows: np.ndarray, q: float) -> np.ndarray:
+    """:func:`quantile` of every row of ascending ``rows`` at once."""
+    h = (rows.shape[1] - 1) * q
+    lo, hi = math.floor(h), math.ceil(h)
+    a, b = rows[:, lo], rows[:, hi]
+    with np.errstate(invalid="ignore"):
+        mixed = a + (b - a) * (h - lo)
+    return np.where((hi == lo) | (a == b), a, np.where(np.isinf(b), math.inf, mixed))
+
+
+def _row_stat(rows: np.ndarray, name: str) -> np.ndarray:
+    """:func:`_stat` of every row of ascending ``rows`` (one bootstrap resample each)."""
+    if name in ("median", "p90", "p95"):
+        return _row_quantile(rows, {"median": 0.5, "p90": 0.9, "p95": 0.95}[name])
+    if name == "worst":
+        return rows[:, -1]
+    k = rows.shape[1] // 4
+    return np.mean(rows[:, k:rows.shape[1] - k], axis=1)
 
 
 def profile(values: np.ndarray, taus: Sequence[float] = PROFILE_TAUS) -> list[float]:
