@@ -7,7 +7,6 @@ import csv
 import datetime
 import json
 import os
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -24,25 +23,9 @@ from exoter_cli.args import (
     refuse_partial_write,
     shown,
 )
+from exoter_cli.campaign_output import checked_terrains, git_commit, print_install
 from exoter_cli.csv_table import write_csv
 from exoter_core.protocols import SLIP_ACCELERATED_EVERY
-
-
-def _terrains(config, asked: list[int] | None) -> list[int]:  # noqa: ANN001
-    """The terrains of ``--terrains`` (all of the config's by default), each checked."""
-    terrains = asked or sorted(config.terrains)
-    for t in terrains:
-        config.terrain(t)
-    no_repeats("--terrains", terrains)
-    return terrains
-
-
-def _commit() -> str:
-    try:
-        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
-                              text=True, timeout=5, cwd=Path(__file__).parent).stdout.strip()
-    except (OSError, subprocess.SubprocessError):
-        return ""
 
 
 def cmd_campaign_slip(args: argparse.Namespace) -> int:
@@ -59,7 +42,7 @@ def cmd_campaign_slip(args: argparse.Namespace) -> int:
     from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
 
     config = load_config(args)
-    terrains = _terrains(config, args.terrains)
+    terrains = checked_terrains(config, args.terrains)
     no_repeats("--factors", args.factors)
     if len(terrains) < 3:
         raise UsageError("the leave-one-terrain-out correction needs at least 3 terrains")
@@ -124,7 +107,7 @@ def cmd_campaign_slip(args: argparse.Namespace) -> int:
     figs = plot_slip_figures(out, [r for r in rows if r.get("seed", 0) == 0],
                              [r for r in rows_eq20 if r.get("seed", 0) == 0], args.factors)
     correction = SlipCorrection(lines, {
-        "date": datetime.date.today().isoformat(), "commit": _commit(),
+        "date": datetime.date.today().isoformat(), "commit": git_commit(),
         "protocol": "flat wheel walking, accelerated step every "
                     f"{args.every} full steps, {args.duration} s per run",
         "terrains": terrains, "drive_model": config.rover.drive_model})
@@ -142,7 +125,7 @@ def cmd_campaign_slip(args: argparse.Namespace) -> int:
     for p in (out / "slip_estimation.csv", out / "slip_estimation_eq20.csv",
               out / "slip_summary.json", *figs, out / CORRECTION_FILE):
         print(f"wrote {p}")
-    _print_install(installed, out / CORRECTION_FILE, args.write)
+    print_install(installed, out / CORRECTION_FILE, args.write)
     return 0
 
 
@@ -152,7 +135,7 @@ def cmd_campaign_nd_estimator(args: argparse.Namespace) -> int:
     from exoter_core.sensors.profile import load_sensor_profile
 
     config = load_config(args)
-    terrains = _terrains(config, args.terrains)
+    terrains = checked_terrains(config, args.terrains)
     no_repeats("--slopes", args.slopes)
     profile = load_sensor_profile(config.config_dir, args.sensor_profile)
     tasks = [(t, s, seed) for seed in range(args.seeds) for t in terrains for s in args.slopes]
@@ -180,15 +163,6 @@ def cmd_campaign_nd_estimator(args: argparse.Namespace) -> int:
     for name in ("nd_estimator_runs.csv", "nd_estimator.csv", "nd_estimator.json"):
         print(f"wrote {out / name}")
     return 0
-
-
-def _print_install(installed: Path, made: Path, written: bool) -> None:
-    """Say whether the config file was replaced, and if not how to install the result."""
-    if written:
-        print(f"wrote {installed} (installed into the config folder)")
-    else:
-        print(f"{installed.parent} left as it is; to install the result there, re-run the "
-              f"full protocol with --write (or copy {made} by hand)")
 
 
 def _factors(text: str) -> float:
@@ -282,7 +256,7 @@ def cmd_campaign_modes(args: argparse.Namespace) -> int:
     if args.drive_model is not None and args.transport == "ros":
         raise UsageError("--drive-model applies in-process; the nodes of --transport ros read "
                          "drive_model from the rover.yaml of --config-dir")
-    terrains = _terrains(config, args.terrains)
+    terrains = checked_terrains(config, args.terrains)
     no_repeats("--slopes", args.slopes)
     args.slopes = sorted(args.slopes)  # the table's slope axis ascends
     if args.write:
@@ -342,7 +316,7 @@ def cmd_campaign_modes(args: argparse.Namespace) -> int:
     for path in tables:
         save_blm_table(
             path,
-            {"date": datetime.date.today().isoformat(), "commit": _commit(),
+            {"date": datetime.date.today().isoformat(), "commit": git_commit(),
              "command": "exoter campaign modes", "protocol": protocol},
             [{"id": t, "sigma": config.terrains[t].sigma_paper,
               "rho": config.terrains[t].rho_paper} for t in terrains],
@@ -357,7 +331,7 @@ def cmd_campaign_modes(args: argparse.Namespace) -> int:
         print(f"no BLM table written ({len(failed)} run(s) crashed); {installed.parent} left "
               "as it is")
     else:
-        _print_install(installed, out / BLM_TABLE_FILE, args.write)
+        print_install(installed, out / BLM_TABLE_FILE, args.write)
     return 1 if failed else 0
 
 

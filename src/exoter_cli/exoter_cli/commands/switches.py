@@ -14,7 +14,7 @@ from exoter_cli.args import finite, load_config, no_repeats, refuse_partial_writ
 
 def cmd_campaign_switches(args: argparse.Namespace) -> int:
     from exoter_cli.campaign_exec import TaskFailure, run_tasks
-    from exoter_cli.commands.campaign import _commit, _print_install, _terrains
+    from exoter_cli.campaign_output import checked_terrains, git_commit, print_install
     from exoter_cli.csv_table import write_csv
     from exoter_core.switch_campaign import (
         SWITCH_AT_S,
@@ -27,7 +27,7 @@ def cmd_campaign_switches(args: argparse.Namespace) -> int:
     from exoter_core.switch_costs import DIRECTIONS, SWITCH_COSTS_FILE, save_switch_costs
 
     config = load_config(args)
-    terrains = _terrains(config, args.terrains)
+    terrains = checked_terrains(config, args.terrains)
     no_repeats("--terrains", terrains)
     installed = config.config_dir / SWITCH_COSTS_FILE
     if args.write:
@@ -64,7 +64,7 @@ def cmd_campaign_switches(args: argparse.Namespace) -> int:
                    "charge_as": c.charge_as, "time_s": c.time_s,
                    "transition_s": c.transition_s, "reps": c.reps} for c in costs]
     write_csv(out / "switch_costs.csv", list(table_rows[0]), table_rows)
-    provenance = {"date": datetime.date.today().isoformat(), "commit": _commit(),
+    provenance = {"date": datetime.date.today().isoformat(), "commit": git_commit(),
                   "command": "exoter campaign switches",
                   "protocol": {"terrains": terrains, "slope_deg": 0.0, "reps": args.reps,
                                "switch_at_s": SWITCH_AT_S, "window_s": WINDOW_S,
@@ -79,7 +79,7 @@ def cmd_campaign_switches(args: argparse.Namespace) -> int:
               f"{c.charge_as:>11.2f}{c.time_s:>8.2f}{c.transition_s:>14.2f}")
     for p in (out / "switch_runs.csv", out / "switch_costs.csv", out / SWITCH_COSTS_FILE):
         print(f"wrote {p}")
-    _print_install(installed, out / SWITCH_COSTS_FILE, args.write)
+    print_install(installed, out / SWITCH_COSTS_FILE, args.write)
     return 0
 
 
