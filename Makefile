@@ -20,7 +20,7 @@ PKG_FILES := $(wildcard $(addsuffix /setup.py,$(PKG_DIRS)) $(addsuffix /setup.cf
 	$(addsuffix /package.xml,$(PKG_DIRS)) $(addsuffix /resource/*,$(PKG_DIRS)))
 # C extensions of the Python packages (exoter_core's compiled physics step): built in place by
 # the editable install and by colcon (setup.py ext_modules); an edit rebuilds them.
-C_SOURCES := $(wildcard src/*/*/*.c src/*/*/*.h)
+C_SOURCES := $(wildcard src/*/*/*.c src/*/*/*.h src/*/*/*/*.c src/*/*/*/*.h)
 # The ament_cmake interface package(s) under src/ (CMakeLists.txt, package.xml, msg files):
 # built by the same colcon build, against the venv's ROS wheels (DESIGN.md section 3).
 MSG_DIRS := $(patsubst %/CMakeLists.txt,%,$(wildcard src/*/CMakeLists.txt))

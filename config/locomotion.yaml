@@ -27,7 +27,7 @@ planner:
   body_accel_mps2: 0.2             # ramp of the body speed on start / stop
   max_body_speed_mps: 0.25         # commands above are rejected (absurd for ExoTeR)
 steering:
-  # Steering in normal driving and wheel walking (exoter_core.steering, issue 14). Chosen,
+  # Steering in normal driving and wheel walking (exoter_core.onboard.planning.steering, issue 14). Chosen,
   # not fitted. The rate limit stays below the steering drive's no-load speed, U / (k G) =
   # 12 V / (0.0109 N m/A x 1900) = 0.58 rad/s for the A-max 22 at its 12 V nominal voltage
   # (nominal voltage as recalled for part 110160, not re-checked here).
@@ -43,7 +43,7 @@ steering:
   heading_hold: true
   heading_gain_per_s: 1.0
   max_heading_correction_radps: 0.05
-  # The onboard pose estimate (exoter_core.onboard_pose) weighs the gyro's heading change
+  # The onboard pose estimate (exoter_core.onboard.planning.onboard_pose) weighs the gyro's heading change
   # against visual odometry's by their variances; the IMU message states the gyro's white
   # noise, not its bias: this is the bias figure the estimator assumes, the STIM300's 10 deg/h
   # (the same data-sheet stand-in as config/sensors.yaml's turn-on bias).
@@ -54,7 +54,7 @@ steering:
   lateral_slip_std_per_m: 0.01
 path_follower:
   # Pure pursuit on the course centreline from the onboard pose estimate
-  # (exoter_core.path_following): lookahead distance and yaw-rate cap. On a bend of radius R
+  # (exoter_core.onboard.planning.path_following): lookahead distance and yaw-rate cap. On a bend of radius R
   # pure pursuit cuts inside by about L^2 / (2 R): 2 cm for the S-bend's 2.29 m at L = 0.3 m.
   lookahead_m: 0.3
   max_yaw_rate_radps: 0.1

@@ -61,7 +61,7 @@ motors:
   velocity_loop_bandwidth_radps: 40.0
   velocity_loop_integral_ratio: 0.25   # Ki = Kp * bandwidth * ratio
   gear_max_torque_factor: 20.0         # the gear is rigid up to this multiple of tau_max
-  # The joint drive model (exoter_core/drives.py, audited in issue 13, docs/RESULTS.md
+  # The joint drive model (exoter_core/world/drives.py, audited in issue 13, docs/RESULTS.md
   # section 11): physical = the rotor on the motor side of the gear (no efficiency in its
   # current), Coulomb gear friction (driving costs tau / e, back-driven e_back tau);
   # paper_eq8 = the paper's Eq. 8 literally (J_m at the joint, I = |tau| / (G e k));

@@ -1,6 +1,6 @@
 # Measured mode-switch costs, written by `exoter campaign switches`; do not edit by hand.
 # charge_as, time_s: beyond the target mode's steady cost over the same distance
-# (exoter_core/switch_campaign.py).
+# (exoter_core/evaluation/switch_campaign.py).
 provenance:
   date: '2026-12-22'
   commit: cb1b45d

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from exoter_core.mode_selection import Decision
+from exoter_core.onboard.selection.mode_selection import Decision
 
 
 class AlwaysNormalDriving:

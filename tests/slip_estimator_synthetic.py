@@ -4,8 +4,8 @@ with a known slip, and accelerated wheel-walking steps of known geometry.
 Each tick is a :class:`SyntheticTick` of plain values; the unit tests turn it into the
 pipeline's :class:`TickInput` and its visual-odometry update (:meth:`SyntheticTick.feed`), the
 fault graph test into ROS messages. The gait state is the planner's own
-:class:`~exoter_core.gait.GaitState`. The body pose comes as the ``ideal`` sensor profile's
-visual odometry gives it: one update per tick, captured and delivered at the tick, exact
+:class:`~exoter_core.onboard.planning.gait.GaitState`. The body pose comes as the ``ideal`` sensor
+profile's visual odometry gives it: one update per tick, captured and delivered at the tick, exact
 (``pose`` None: no update at that tick).
 """
 
@@ -15,16 +15,16 @@ import math
 from dataclasses import dataclass, replace
 
 from exoter_core.config import LEGS
-from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitState, StepRecord
-from exoter_core.rover_model import walking_joint, wheel_joint
-from exoter_core.sensors.readings import VoSample
-from exoter_core.slip_pipeline import (
+from exoter_core.onboard.estimation.slip_pipeline import (
     EstimatorPipeline,
     SlipEstimate,
     TickInput,
     gait_sample_of_state,
     joint_sample,
 )
+from exoter_core.onboard.planning.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitState, StepRecord
+from exoter_core.rover_model import walking_joint, wheel_joint
+from exoter_core.sensors.readings import VoSample
 
 PERIOD_S = 0.02
 WHEEL_RADIUS = 0.07  # config/rover.yaml

@@ -46,7 +46,7 @@ def test_calibrate_writes_json_and_config(tmp_path, config_copy):
 def fake_calibration(monkeypatch):
     """calibrate_terrain without a simulation: made-up fitted values, accepted; the
     terrains it was asked for are listed in the returned list."""
-    import exoter_core.calibration as calibration
+    import exoter_core.evaluation.calibration as calibration
     from exoter_core.metrics import DrivingFigures
 
     asked = []

@@ -8,8 +8,8 @@ from pathlib import Path
 import pytest
 
 from exoter_core.config import ConfigError, default_config_dir, load_project_config
-from exoter_core.ground import Ground
-from exoter_core.sim import ExoterSim, SimSettings
+from exoter_core.world.ground import Ground
+from exoter_core.world.sim import ExoterSim, SimSettings
 
 
 @pytest.fixture

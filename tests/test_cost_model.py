@@ -9,10 +9,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from exoter_core.blm_table import load_blm_table
 from exoter_core.config import load_project_config
 from exoter_core.cost import charge_per_metre, cost_per_metre, mean_current
-from exoter_core.mode_campaign import ModeTask, blm_table, mode_result
+from exoter_core.evaluation.mode_campaign import ModeTask, blm_table, mode_result
+from exoter_core.onboard.selection.blm_table import load_blm_table
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -80,7 +80,7 @@ def test_the_campaigns_cells_are_current_over_speed_of_its_runs():
 
 
 def test_blm_cells_use_the_same_quotient_as_the_lookup():
-    from exoter_core.mode_campaign import ModeResult
+    from exoter_core.evaluation.mode_campaign import ModeResult
 
     runs = [ModeResult(3, 0.0, m, k, v, i, i * 17.0, v * 17.0, i / v, False)
             for m, v, i in (("normal_driving", 0.06, 0.4), ("wheel_walking", 0.07, 2.9))

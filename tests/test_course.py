@@ -8,8 +8,8 @@ from pathlib import Path
 import pytest
 
 from exoter_core.config import ConfigError, load_project_config
-from exoter_core.course import load_course
-from exoter_core.sim import ExoterSim
+from exoter_core.world.course import load_course
+from exoter_core.world.sim import ExoterSim
 
 
 @pytest.fixture(scope="module")

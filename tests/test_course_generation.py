@@ -11,15 +11,15 @@ import numpy as np
 import pytest
 
 from exoter_core.config import load_project_config
-from exoter_core.course import load_course
-from exoter_core.course_generation import (
+from exoter_core.evaluation.course_generation import (
     INDEX_FILE,
     CourseDistribution,
     course_yaml,
     generate_course,
     write_generated,
 )
-from exoter_core.traverse import run_traverse
+from exoter_core.evaluation.traverse import run_traverse
+from exoter_core.world.course import load_course
 
 
 @pytest.fixture(scope="module")
@@ -82,7 +82,7 @@ def test_bends_when_asked_stay_within_the_loaders_radius(config, tmp_path):
 def test_generated_courses_run_from_their_start(config):
     """What the generator makes runs: a few seconds of each of ten courses in both modes
     (slopes from the first segment on, where the start used to blow up)."""
-    from exoter_core.blm_table import load_blm_table
+    from exoter_core.onboard.selection.blm_table import load_blm_table
 
     table = load_blm_table(config.config_dir / "blm_table.yaml")
     steep_start = [c for c in (generate_course(0, i) for i in range(200))

@@ -1,4 +1,4 @@
-"""The current audit (exoter_core.current_audit, `exoter audit currents`)."""
+"""The current audit (exoter_core.evaluation.current_audit, `exoter audit currents`)."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from exoter_core.config import load_project_config, with_drive_model
-from exoter_core.current_audit import CAUSES, AuditCase, audit_run, interaction_forces
+from exoter_core.evaluation.current_audit import CAUSES, AuditCase, audit_run, interaction_forces
 
 
 def test_interaction_forces_split_internal_from_balanced():
@@ -121,9 +121,9 @@ def test_moment_arms_reproduce_the_gears_torques(config):
     the torques Bullet's gears transmit: steady normal driving on terrain 4, where the
     wheels push against the soil (the leg's own weight and inertia aside)."""
     from exoter_core.config import LEGS
-    from exoter_core.current_audit import ground_torques
+    from exoter_core.evaluation.current_audit import ground_torques
     from exoter_core.rover_model import joint_sets
-    from exoter_core.sim import ExoterSim, SimSettings
+    from exoter_core.world.sim import ExoterSim, SimSettings
 
     sets = joint_sets(config.rover)
     with ExoterSim(config, 4, 0.0, SimSettings(seed=0)) as sim:

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from exoter_core.config import ConfigError, load_project_config, with_drive_model
-from exoter_core.drives import STICK_SPEED, DriveBank
+from exoter_core.world.drives import STICK_SPEED, DriveBank
 
 DT = 0.002
 K = 0.0109  # Table 2, N m / A

@@ -9,15 +9,19 @@ import math
 
 import pytest
 
-from exoter_core.blm_table import blm_table_path, load_blm_table
 from exoter_core.config import load_project_config
-from exoter_core.gait import NORMAL_DRIVING
-from exoter_core.mode_selection import ModeSelector, SelectorSettings, mode_estimate_of
-from exoter_core.runs import run_planned
+from exoter_core.evaluation.runs import run_planned
+from exoter_core.onboard.estimation.slip_pipeline import SOURCE_ND, EstimatorPipeline, tick_input
+from exoter_core.onboard.planning.gait import NORMAL_DRIVING
+from exoter_core.onboard.selection.blm_table import blm_table_path, load_blm_table
+from exoter_core.onboard.selection.mode_selection import (
+    ModeSelector,
+    SelectorSettings,
+    mode_estimate_of,
+)
 from exoter_core.sensors.faults import SensorFault
 from exoter_core.sensors.profile import IDEAL, load_sensor_profile
-from exoter_core.sim import SimSettings
-from exoter_core.slip_pipeline import SOURCE_ND, EstimatorPipeline, tick_input
+from exoter_core.world.sim import SimSettings
 
 
 @pytest.fixture(scope="module")
@@ -130,7 +134,7 @@ def test_accelerometer_bias_step_is_flagged_then_corrected(config, realistic):
 
 
 def test_wheel_walking_step_estimates_with_realistic_sensors_are_seeded(config, realistic):
-    from exoter_core.slip_campaign import run_slip_estimation
+    from exoter_core.evaluation.slip_campaign import run_slip_estimation
 
     a = run_slip_estimation(config, 3, 1.0, 8.0, 1, SimSettings(seed=2), realistic)
     b = run_slip_estimation(config, 3, 1.0, 8.0, 1, SimSettings(seed=2), realistic)

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from exoter_core.config import LEGS, load_project_config
-from exoter_core.gait import (
+from exoter_core.onboard.planning.gait import (
     NORMAL_DRIVING,
     STOP,
     WHEEL_WALKING,

@@ -12,9 +12,15 @@ import pytest
 from builtin_interfaces.msg import Time
 from rclpy.serialization import deserialize_message, serialize_message
 
-from exoter_core.blm_table import BlmTable
 from exoter_core.config import load_project_config
-from exoter_core.gait import (
+from exoter_core.onboard.estimation.slip_pipeline import (
+    SOURCE_ND,
+    SOURCE_WW,
+    GaitStateError,
+    SlipEstimate,
+    gait_sample_of_state,
+)
+from exoter_core.onboard.planning.gait import (
     NORMAL_DRIVING,
     STOP,
     WHEEL_WALKING,
@@ -22,7 +28,8 @@ from exoter_core.gait import (
     GaitState,
     StepRecord,
 )
-from exoter_core.mode_selection import (
+from exoter_core.onboard.selection.blm_table import BlmTable
+from exoter_core.onboard.selection.mode_selection import (
     Decision,
     ModeEstimate,
     ModeSelector,
@@ -30,13 +37,6 @@ from exoter_core.mode_selection import (
     mode_estimate_of,
 )
 from exoter_core.sensors.readings import VoSample
-from exoter_core.slip_pipeline import (
-    SOURCE_ND,
-    SOURCE_WW,
-    GaitStateError,
-    SlipEstimate,
-    gait_sample_of_state,
-)
 from exoter_mode_selector.conversions import mode_estimate_of_msg
 from exoter_msgs.msg import GaitState as GaitStateMsg
 from exoter_msgs.msg import ModeDecision
@@ -291,7 +291,7 @@ def test_a_decision_without_lookup_reads_back() -> None:
 # -- motor currents ----------------------------------------------------------------------------
 def test_motor_currents_message() -> None:
     """Currents by drive name and their total; charges likewise. Values by hand."""
-    from exoter_core.sim import SimState
+    from exoter_core.world.sim import SimState
 
     currents = np.array([0.22634, 0.19708])
     zeros, q = np.zeros(3), np.array([0.0, 0.0, 0.0, 1.0])
@@ -367,8 +367,8 @@ def test_every_step_estimate_of_the_core_reads_back_exactly() -> None:
     the node path gives the estimates the in-process path gives, field for field."""
     from slip_estimator_synthetic import accelerated_step
 
-    from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
-    from exoter_core.slip_pipeline import EstimatorPipeline
+    from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
+    from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
     from exoter_ros_common.stamps import ns_to_stamp
 
     config = load_project_config()

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from exoter_cli.campaign_exec import TaskFailure, run_tasks
-from exoter_core.mode_campaign import ModeResult, blm_table
+from exoter_core.evaluation.mode_campaign import ModeResult, blm_table
 
 
 def _r(terrain, slope, mode, as_per_m, stuck=False, rep=0):

@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 import yaml
 
-from exoter_core.blm_table import BlmTableError, load_blm_table, save_blm_table
 from exoter_core.config import default_config_dir
-from exoter_core.mode_selection import (
+from exoter_core.onboard.selection.blm_table import BlmTableError, load_blm_table, save_blm_table
+from exoter_core.onboard.selection.mode_selection import (
     ModeEstimate,
     ModeSelector,
     SelectorSettings,
@@ -320,7 +320,7 @@ def test_unknown_active_mode_is_refused(table):
 
 
 def test_progress_window():
-    from exoter_core.progress import ProgressWindow
+    from exoter_core.onboard.selection.progress import ProgressWindow
 
     w = ProgressWindow(2.0, 0.01)  # less than 0.02 m in 2 s: no progress
     assert w.add(0.0, 0.0, 0.0) is None and w.add(1.9, 0.0, 0.0) is None

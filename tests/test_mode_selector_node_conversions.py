@@ -11,9 +11,9 @@ import yaml
 from builtin_interfaces.msg import Time
 from nav_msgs.msg import Odometry
 
-from exoter_core.blm_table import BlmTableError, blm_table_path
 from exoter_core.config import ConfigError
-from exoter_core.mode_selection import (
+from exoter_core.onboard.selection.blm_table import BlmTableError, blm_table_path
+from exoter_core.onboard.selection.mode_selection import (
     EXPECTED_SAVING,
     SelectorSettings,
     SelectorSettingsError,

@@ -19,11 +19,16 @@ from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
-from exoter_core.blm_table import BlmTable, TableLookup, load_blm_table
-from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING
-from exoter_core.mode_selection import Decision, ModeEstimate, ModeSelector, SelectorSettings
+from exoter_core.onboard.estimation.slip_pipeline import SOURCE_ND, SlipEstimate
+from exoter_core.onboard.planning.gait import NORMAL_DRIVING, WHEEL_WALKING
+from exoter_core.onboard.selection.blm_table import BlmTable, TableLookup, load_blm_table
+from exoter_core.onboard.selection.mode_selection import (
+    Decision,
+    ModeEstimate,
+    ModeSelector,
+    SelectorSettings,
+)
 from exoter_core.sensors.readings import VoSample
-from exoter_core.slip_pipeline import SOURCE_ND, SlipEstimate
 from exoter_msgs.msg import ModeDecision
 from exoter_msgs.msg import SlipEstimate as SlipEstimateMsg
 from exoter_ros_common.conversions.mode_decision import decision_of

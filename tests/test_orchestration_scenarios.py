@@ -35,8 +35,8 @@ from exoter_cli.commands.run import baseline_table
 from exoter_cli.demo_report import aim_check
 from exoter_cli.main import main
 from exoter_core.config import ConfigError, default_config_dir, load_project_config
-from exoter_core.course import load_course
 from exoter_core.protocols import STUCK_SPEED_MPS
+from exoter_core.world.course import load_course
 
 REPO = Path(__file__).resolve().parent.parent
 SCENARIOS = REPO / "config" / "scenarios"
@@ -688,7 +688,7 @@ def test_the_sims_sensors_are_checked_when_the_scenario_loads(
 
 
 def test_the_sims_drive_model_is_checked_when_the_scenario_loads() -> None:
-    """drive_model of the sim (exoter_core.drives): '' = the config's, or a known model."""
+    """drive_model of the sim (exoter_core.world.drives): '' = the config's, or a known model."""
     for model in ("", "physical", "paper_eq8", "lossless_gear"):
         sc = parse_scenario(_with(nodes=_nodes(sim={"drive_model": model})), "inline")
         assert sc.nodes["exoter_sim_node"]["drive_model"] == model

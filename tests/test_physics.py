@@ -7,11 +7,11 @@ import math
 import numpy as np
 import pytest
 
-from exoter_core.calibration import measure_flat_nd
 from exoter_core.config import load_project_config
+from exoter_core.evaluation.calibration import measure_flat_nd
+from exoter_core.evaluation.runs import RunSpec, run_normal_driving, sample_run
 from exoter_core.metrics import driving_figures
-from exoter_core.runs import RunSpec, run_normal_driving, sample_run
-from exoter_core.sim import ExoterSim, SimSettings
+from exoter_core.world.sim import ExoterSim, SimSettings
 
 
 @pytest.fixture(scope="module")

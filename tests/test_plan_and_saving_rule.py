@@ -8,17 +8,17 @@ import math
 import pytest
 from test_mode_selection import ND, WW, active, nd, table_data, write_table
 
-from exoter_core.blm_table import load_blm_table
-from exoter_core.course import Course, CourseSegment
-from exoter_core.mode_selection import (
+from exoter_core.evaluation.plan_baseline import PlanSelector, make_plan
+from exoter_core.onboard.selection.blm_table import load_blm_table
+from exoter_core.onboard.selection.mode_selection import (
     EXPECTED_SAVING,
     PAPER_EQ23,
     ModeSelector,
     SelectorSettings,
     SelectorSettingsError,
 )
-from exoter_core.plan_baseline import PlanSelector, make_plan
-from exoter_core.switch_costs import SwitchCost, SwitchCostTable
+from exoter_core.onboard.selection.switch_costs import SwitchCost, SwitchCostTable
+from exoter_core.world.course import Course, CourseSegment
 
 
 def costs(charge: float = 2.0, transition: float = 1.0) -> SwitchCostTable:

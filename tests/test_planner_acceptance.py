@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from exoter_core.config import load_project_config
-from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING
-from exoter_core.runs import run_planned
+from exoter_core.evaluation.runs import run_planned
+from exoter_core.onboard.planning.gait import NORMAL_DRIVING, WHEEL_WALKING
 
 
 @pytest.fixture(scope="module")

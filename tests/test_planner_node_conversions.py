@@ -9,7 +9,7 @@ from builtin_interfaces.msg import Time
 from sensor_msgs.msg import JointState
 
 from exoter_core.config import ConfigError, load_project_config
-from exoter_core.gait import WHEEL_WALKING, GaitPlanner, PlannerInputError
+from exoter_core.onboard.planning.gait import WHEEL_WALKING, GaitPlanner, PlannerInputError
 from exoter_core.rover_model import joint_sets
 from exoter_planner import conversions
 from exoter_planner.parameters import PlannerNodeSettings, planner_config, validate

@@ -22,9 +22,9 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
 from exoter_core.config import load_project_config
+from exoter_core.evaluation.runs import run_planned
 from exoter_core.rover_model import joint_sets
-from exoter_core.runs import run_planned
-from exoter_core.sim import SimSettings
+from exoter_core.world.sim import SimSettings
 from exoter_msgs.msg import GaitState
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_ros_common.stamps import ns_to_stamp, stamp_ns

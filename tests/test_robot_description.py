@@ -14,10 +14,10 @@ import numpy as np
 import pybullet as pb
 import pytest
 
-from exoter_core.blm_table import blm_table_path, load_blm_table
 from exoter_core.config import LEGS, load_project_config
-from exoter_core.course import load_course
+from exoter_core.evaluation.slip_truth import slip_truth
 from exoter_core.geometry import rotate
+from exoter_core.onboard.selection.blm_table import blm_table_path, load_blm_table
 from exoter_core.palette import CHASSIS_COLOUR, rgba, terrain_colour
 from exoter_core.rover_model import (
     build_urdf,
@@ -27,15 +27,15 @@ from exoter_core.rover_model import (
     rcm_joint,
     walking_joint,
 )
-from exoter_core.scene import (
+from exoter_core.world.course import load_course
+from exoter_core.world.scene import (
     SLAB_THICKNESS_M,
     SLAB_WIDTH_M,
     PathTrace,
     course_shapes,
     rover_shapes,
 )
-from exoter_core.sim import ExoterSim, SimSettings
-from exoter_core.slip_truth import slip_truth
+from exoter_core.world.sim import ExoterSim, SimSettings
 
 CONFIG = load_project_config()
 ROVER = CONFIG.rover

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from exoter_cli.main import main
-from exoter_core.benchmark_report import (
+from exoter_core.evaluation.benchmark_report import (
     instances,
     plan_exceptions,
     profile,
@@ -224,7 +224,8 @@ def test_statistics_and_their_intervals():
 def test_the_readmes_own_selector_scores(tmp_path, courses, monkeypatch):
     """The README's example of a selector of one's own runs in the benchmark as written."""
     text = (TESTS.parent / "README.md").read_text()
-    start = text.index("```python\nfrom exoter_core.mode_selection import Decision")
+    start = text.index(
+        "```python\nfrom exoter_core.onboard.selection.mode_selection import Decision")
     code = text[start + len("```python\n"):text.index("```", start + 10)]
     (tmp_path / "my_selectors.py").write_text(code)
     monkeypatch.syspath_prepend(str(tmp_path))
@@ -236,7 +237,7 @@ def test_the_readmes_own_selector_scores(tmp_path, courses, monkeypatch):
 
 
 def test_the_bootstraps_rows_are_the_statistics_of_each_resample():
-    from exoter_core.benchmark_report import STATISTICS, _row_stat, _stat
+    from exoter_core.evaluation.benchmark_report import STATISTICS, _row_stat, _stat
 
     rng = np.random.default_rng(3)
     values = np.concatenate([1.0 + rng.exponential(0.05, 37), [np.inf, np.inf]])

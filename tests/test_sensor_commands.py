@@ -52,7 +52,7 @@ def test_bad_sensor_input_is_one_clear_error(tmp_path, args, message):
 
 def test_plot_slip_seeds_applies_the_installed_lines_to_the_raw_estimates(tmp_path):
     from exoter_core.config import default_config_dir
-    from exoter_core.slip_correction import SlipCorrection
+    from exoter_core.onboard.estimation.slip_correction import SlipCorrection
 
     line = SlipCorrection.load(default_config_dir() / "slip_correction.yaml").for_factor(1.0)
     camp = tmp_path / "camp"

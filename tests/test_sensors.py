@@ -29,7 +29,7 @@ from exoter_core.sensors.visual_odometry import (
     VisualOdometry,
     straight_drift_rms,
 )
-from exoter_core.sim import SimState
+from exoter_core.world.sim import SimState
 
 CONFIG_DIR = Path(__file__).resolve().parents[1] / "config"
 DT = 0.02  # 50 Hz, config/locomotion.yaml
@@ -115,7 +115,7 @@ def test_ideal_profile_reads_the_state_bit_for_bit(config, names):
 
 
 def test_ideal_suite_on_a_real_simulation(config):
-    from exoter_core.sim import ExoterSim
+    from exoter_core.world.sim import ExoterSim
 
     with ExoterSim(config, 1, 0.0) as sim:
         ideal = SensorSuite.for_sim(sim, load_sensor_profile(name="ideal"), DT, seed=3)

@@ -3,7 +3,7 @@ is the message shapes_msg builds, call after call."""
 
 from __future__ import annotations
 
-from exoter_core.scene import Shape
+from exoter_core.world.scene import Shape
 from exoter_ros_common.conversions.markers import ShapesMessage, shapes_msg
 
 

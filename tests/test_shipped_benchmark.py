@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from exoter_cli.benchmark_files import write_report
-from exoter_core.course import load_course
+from exoter_core.world.course import load_course
 
 SHIPPED = Path(__file__).resolve().parents[1] / "docs" / "benchmarks" / "selectors"
 
@@ -30,7 +30,7 @@ def test_the_report_is_made_from_the_shipped_records(tmp_path, records):
 
 def test_every_course_was_run_by_every_selector_and_is_the_shipped_file(records):
     from exoter_core.config import load_project_config
-    from exoter_core.selector_benchmark import course_record
+    from exoter_core.evaluation.selector_benchmark import course_record
 
     config = load_project_config()
     courses = sorted((SHIPPED / "courses").glob("*.yaml"))

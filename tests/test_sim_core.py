@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from exoter_core.config import load_project_config
-from exoter_core.sim import CommandError, ExoterSim, SimSettings, SimulationDiverged
+from exoter_core.world.sim import CommandError, ExoterSim, SimSettings, SimulationDiverged
 
 
 @pytest.fixture(scope="module")

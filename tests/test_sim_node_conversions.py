@@ -10,7 +10,7 @@ from ros_helpers import format_param_value, ros_args
 from sensor_msgs.msg import JointState
 
 from exoter_core.sensors.readings import SensorReadings
-from exoter_core.sim import CommandError, SimState
+from exoter_core.world.sim import CommandError, SimState
 from exoter_sim_node import conversions
 
 

@@ -255,7 +255,7 @@ def test_physics_blowup_is_logged_and_exits_nonzero(
     monkeypatch: pytest.MonkeyPatch, capfd: pytest.CaptureFixture[str]
 ) -> None:
     """In-process (the console script's main), with the core's blow-up forced on the first step."""
-    from exoter_core.sim import ExoterSim, SimulationDiverged
+    from exoter_core.world.sim import ExoterSim, SimulationDiverged
     from exoter_sim_node import sim_node
 
     def blow_up(self: ExoterSim, duration_s: float) -> None:

@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from exoter_core.config import ConfigError
-from exoter_core.slip_correction import SlipCorrection, fit_line, leave_one_out
+from exoter_core.onboard.estimation.slip_correction import SlipCorrection, fit_line, leave_one_out
 
 
 def test_fit_line_and_leave_one_out_by_hand():
@@ -106,7 +106,7 @@ def fake_slip_tasks(monkeypatch):
     from types import SimpleNamespace
 
     from exoter_cli import campaign_exec
-    from exoter_core.slip_campaign import true_slip_task
+    from exoter_core.evaluation.slip_campaign import true_slip_task
 
     given = []
 

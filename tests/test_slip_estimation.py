@@ -8,19 +8,16 @@ import math
 import pytest
 
 from exoter_core.config import load_project_config
-from exoter_core.gait import StepRecord
+from exoter_core.evaluation.runs import run_planned
 from exoter_core.geometry import Pose2D
-from exoter_core.runs import run_planned
-from exoter_core.sensors.profile import IDEAL, load_sensor_profile
-from exoter_core.sensors.readings import VoSample
-from exoter_core.slip_estimation import (
+from exoter_core.onboard.estimation.slip_estimation import (
     AcceleratedStepTracker,
     StepSnapshot,
     estimate_step,
     slope_from_specific_force,
     turning_radius_eq21,
 )
-from exoter_core.slip_pipeline import (
+from exoter_core.onboard.estimation.slip_pipeline import (
     SOURCE_ND,
     EstimatorPipeline,
     GaitSample,
@@ -28,6 +25,9 @@ from exoter_core.slip_pipeline import (
     joint_sample,
     tick_input,
 )
+from exoter_core.onboard.planning.gait import StepRecord
+from exoter_core.sensors.profile import IDEAL, load_sensor_profile
+from exoter_core.sensors.readings import VoSample
 
 
 @pytest.fixture(scope="module")

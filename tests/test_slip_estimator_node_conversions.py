@@ -11,7 +11,21 @@ import pytest
 from slip_estimator_synthetic import accelerated_step, gait_state, nd_ticks
 
 from exoter_core.config import ConfigError, load_project_config, with_accelerated_steps
-from exoter_core.gait import (
+from exoter_core.evaluation.slip_campaign import run_slip_estimation
+from exoter_core.onboard.estimation.slip_correction import (
+    CORRECTION_FILE,
+    LinearCorrection,
+    SlipCorrection,
+)
+from exoter_core.onboard.estimation.slip_pipeline import (
+    SOURCE_ND,
+    SOURCE_WW,
+    EstimatorPipeline,
+    SlipEstimate,
+    TickInput,
+    joint_sample,
+)
+from exoter_core.onboard.planning.gait import (
     NORMAL_DRIVING,
     STOP,
     WHEEL_WALKING,
@@ -20,17 +34,7 @@ from exoter_core.gait import (
 from exoter_core.sensors.profile import load_sensor_profile
 from exoter_core.sensors.readings import VoSample
 from exoter_core.sensors.suite import SensorSuite
-from exoter_core.sim import ExoterSim, SimSettings
-from exoter_core.slip_campaign import run_slip_estimation
-from exoter_core.slip_correction import CORRECTION_FILE, LinearCorrection, SlipCorrection
-from exoter_core.slip_pipeline import (
-    SOURCE_ND,
-    SOURCE_WW,
-    EstimatorPipeline,
-    SlipEstimate,
-    TickInput,
-    joint_sample,
-)
+from exoter_core.world.sim import ExoterSim, SimSettings
 from exoter_slip_estimator import sync
 from exoter_slip_estimator.parameters import EstimatorNodeSettings, load_inputs
 

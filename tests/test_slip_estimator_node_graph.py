@@ -21,14 +21,10 @@ from std_msgs.msg import String
 
 from exoter_bringup.orchestration.support import frozen
 from exoter_core.config import load_project_config, with_accelerated_steps
-from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitPlanner
-from exoter_core.sensors.profile import load_sensor_profile
-from exoter_core.sensors.suite import SensorSuite
-from exoter_core.sim import ExoterSim, SimSettings
-from exoter_core.slip_campaign import run_slip_estimation
-from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
-from exoter_core.slip_estimation import turning_radius_eq21
-from exoter_core.slip_pipeline import (
+from exoter_core.evaluation.slip_campaign import run_slip_estimation
+from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
+from exoter_core.onboard.estimation.slip_estimation import turning_radius_eq21
+from exoter_core.onboard.estimation.slip_pipeline import (
     EstimatorPipeline,
     GaitStateError,
     SlipEstimate,
@@ -36,6 +32,10 @@ from exoter_core.slip_pipeline import (
     gait_sample_of_state,
     joint_sample,
 )
+from exoter_core.onboard.planning.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitPlanner
+from exoter_core.sensors.profile import load_sensor_profile
+from exoter_core.sensors.suite import SensorSuite
+from exoter_core.world.sim import ExoterSim, SimSettings
 from exoter_msgs.msg import GaitState as GaitStateMsg
 from exoter_msgs.msg import SlipEstimate as SlipEstimateMsg
 from exoter_ros_common.conversions.gait_state import gait_state_msg

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from exoter_core.config import load_project_config
-from exoter_core.course import Course, CourseSegment
-from exoter_core.sim import ExoterSim
+from exoter_core.world.course import Course, CourseSegment
+from exoter_core.world.sim import ExoterSim
 
 
 @pytest.fixture(scope="module")

@@ -6,9 +6,9 @@ import math
 
 import pytest
 
-from exoter_core.calibration import SteadyRollingModel
 from exoter_core.config import load_project_config
-from exoter_core.soil import (
+from exoter_core.evaluation.calibration import SteadyRollingModel
+from exoter_core.world.soil import (
     SoilParams,
     WheelSoilModel,
     bekker_sinkage,

@@ -10,13 +10,16 @@ import pytest
 
 from exoter_core.centreline import Centreline
 from exoter_core.config import ConfigError, load_project_config, with_heading_hold
-from exoter_core.course import load_course
-from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitPlanner, PlannerInputError
 from exoter_core.geometry import Pose2D
-from exoter_core.onboard_pose import OnboardPose, yaw_rate
-from exoter_core.path_following import PurePursuit
-from exoter_core.rover_model import joint_sets, steering_joint, wheel_joint
-from exoter_core.steering import (
+from exoter_core.onboard.planning.gait import (
+    NORMAL_DRIVING,
+    WHEEL_WALKING,
+    GaitPlanner,
+    PlannerInputError,
+)
+from exoter_core.onboard.planning.onboard_pose import OnboardPose, yaw_rate
+from exoter_core.onboard.planning.path_following import PurePursuit
+from exoter_core.onboard.planning.steering import (
     HOLD_WINDUP_RAD,
     HeadingHold,
     WheelBase,
@@ -25,6 +28,8 @@ from exoter_core.steering import (
     steering_settled,
     wheel_commands,
 )
+from exoter_core.rover_model import joint_sets, steering_joint, wheel_joint
+from exoter_core.world.course import load_course
 
 CONFIG = load_project_config()
 BASE = WheelBase.of(CONFIG.rover)
@@ -197,7 +202,7 @@ def test_wheel_walking_steers_the_stepping_side_only() -> None:
         step = out.state.step
         # (past the step's first ticks: the slew limiter ramps the last step's rates down)
         if step is not None and out.state.gait_rate > 0.0 and out.state.phase > 0.1:
-            from exoter_core.gait import SIDES
+            from exoter_core.onboard.planning.gait import SIDES
 
             for leg in SIDES[step.bracing_side]:
                 assert out.targets[steering_joint(leg)] == 0.0
@@ -321,7 +326,7 @@ def test_small_corrections_steer_while_driving_large_ones_wait() -> None:
 def test_normal_driving_turns_as_commanded_on_hard_ground() -> None:
     """The whole chain in the simulation: a 1.6 m radius commanded on terrain 1 (firm, 0.2 %
     slip) is driven at the commanded yaw rate and speed."""
-    from exoter_core.steering_campaign import TurnTask, turning_task
+    from exoter_core.evaluation.steering_campaign import TurnTask, turning_task
 
     result = turning_task(CONFIG, TurnTask(1, 0.08, 0.05, "turn"))
     assert result.commanded_yaw_rate == pytest.approx(0.05)

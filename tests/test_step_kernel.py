@@ -1,7 +1,7 @@
-"""The compiled physics step (exoter_core._step_kernel via exoter_core.physics_step) computes
-what the Python reference computes, to the last bit: the soil model (soil.WheelSoilModel),
-the straight ground's lookup (ground.Ground.at), the drives (drives.DriveBank.update, all
-three drive models) and, end to end, the simulation's physics loop."""
+"""The compiled physics step (exoter_core.world._step_kernel via exoter_core.world.physics_step)
+computes what the Python reference computes, to the last bit: the soil model (soil.WheelSoilModel),
+the straight ground's lookup (ground.Ground.at), the drives (drives.DriveBank.update, all three
+drive models) and, end to end, the simulation's physics loop."""
 
 from __future__ import annotations
 
@@ -13,14 +13,14 @@ import numpy as np
 import pybullet as pb
 import pytest
 
-from exoter_core._step_kernel import hypot
 from exoter_core.config import load_project_config
-from exoter_core.drives import DRIVE_MODELS, DriveBank
-from exoter_core.ground import Ground, Segment
-from exoter_core.physics_step import CompiledStep
 from exoter_core.rover_model import joint_sets
-from exoter_core.sim import ExoterSim, SimSettings
-from exoter_core.soil import SoilParams, WheelContact, WheelSoilModel
+from exoter_core.world._step_kernel import hypot
+from exoter_core.world.drives import DRIVE_MODELS, DriveBank
+from exoter_core.world.ground import Ground, Segment
+from exoter_core.world.physics_step import CompiledStep
+from exoter_core.world.sim import ExoterSim, SimSettings
+from exoter_core.world.soil import SoilParams, WheelContact, WheelSoilModel
 
 CFG = load_project_config()
 ROVER = CFG.rover
@@ -210,7 +210,7 @@ def test_the_simulation_runs_as_the_python_reference_bit_for_bit(model: str, io:
 
 
 def test_bad_buffers_are_named() -> None:
-    from exoter_core._step_kernel import StepKernel
+    from exoter_core.world._step_kernel import StepKernel
 
     drives = _drives("physical")
     step = CompiledStep(6, ROVER.wheel_radius, ROVER.wheel_width, CFG.soil_model,
@@ -326,7 +326,7 @@ def test_a_disconnected_simulation_is_a_clear_error() -> None:
 
 
 def test_a_bent_course_keeps_the_pybullet_path() -> None:
-    from exoter_core.course import load_course
+    from exoter_core.world.course import load_course
 
     course = load_course(CFG.config_dir / "courses" / "s_bend.yaml", CFG)
     with ExoterSim(CFG, 1, 0.0, ground=course.ground()) as sim:

@@ -7,14 +7,14 @@ import math
 import pytest
 
 from exoter_core.config import load_project_config
-from exoter_core.switch_campaign import (
+from exoter_core.evaluation.switch_campaign import (
     WINDOW_S,
     SwitchTask,
     WindowFigures,
     switch_costs,
     switch_tasks,
 )
-from exoter_core.switch_costs import (
+from exoter_core.onboard.selection.switch_costs import (
     SwitchCost,
     SwitchCostsError,
     SwitchCostTable,
@@ -102,7 +102,7 @@ def test_a_missing_table_names_the_file_and_the_command(tmp_path):
 def test_a_measured_switch_on_firm_ground(tmp_path):
     """One switch ND -> WW on terrain 1 against WW alone: the transition to the first full
     step takes under 2 s and the switch's charge is small beside WW's 36 A s/m."""
-    from exoter_core.switch_campaign import run_switch_task
+    from exoter_core.evaluation.switch_campaign import run_switch_task
 
     config = load_project_config()
     ref = run_switch_task(config, SwitchTask(1, "", WW, 0))

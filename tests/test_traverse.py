@@ -9,12 +9,12 @@ from pathlib import Path
 
 import pytest
 
-from exoter_core.blm_table import load_blm_table
 from exoter_core.config import default_config_dir, load_project_config
-from exoter_core.course import load_course
+from exoter_core.evaluation.traverse import ADAPTIVE, ORACLE, run_traverse
+from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
+from exoter_core.onboard.selection.blm_table import load_blm_table
 from exoter_core.sensors.profile import load_sensor_profile
-from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
-from exoter_core.traverse import ADAPTIVE, ORACLE, run_traverse
+from exoter_core.world.course import load_course
 
 # hard flat ground, then loose soil (terrain 5) at 6 deg: in the BLM table normal driving
 # stalls there and wheel walking climbs

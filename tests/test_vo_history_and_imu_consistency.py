@@ -7,9 +7,9 @@ import math
 
 import pytest
 
-from exoter_core.imu_consistency import ImuConsistencyMonitor
+from exoter_core.onboard.estimation.imu_consistency import ImuConsistencyMonitor
+from exoter_core.onboard.estimation.vo_history import PoseEstimate, VoHistory, relative_variance
 from exoter_core.sensors.readings import VoSample
-from exoter_core.vo_history import PoseEstimate, VoHistory, relative_variance
 
 
 def _vo(t, x, yaw=0.0, var=0.0):

@@ -55,13 +55,13 @@ setup(
         (f"share/{PACKAGE}", ["package.xml"]),
         *config_data_files(),
     ],
-    # the compiled physics step (soil model and drives, exoter_core/_step_kernel.c): no FMA
+    # the compiled physics step (soil model and drives, exoter_core/world/_step_kernel.c): no FMA
     # contraction and no fast-math, so it computes what the Python reference computes
     # the kernel and its pybullet I/O through Bullet's C API (resolved at run time from the
     # loaded pybullet module: no link against it; libdl for glibc before 2.34)
-    ext_modules=[Extension(f"{PACKAGE}._step_kernel",
-                           [f"{PACKAGE}/_step_kernel.c", f"{PACKAGE}/_bullet_io.c"],
-                           depends=[f"{PACKAGE}/_bullet_io.h"], libraries=["dl"],
+    ext_modules=[Extension(f"{PACKAGE}.world._step_kernel",
+                           [f"{PACKAGE}/world/_step_kernel.c", f"{PACKAGE}/world/_bullet_io.c"],
+                           depends=[f"{PACKAGE}/world/_bullet_io.h"], libraries=["dl"],
                            extra_compile_args=["-O2", "-ffp-contract=off", "-fno-fast-math",
                                                "-std=c11"])],
     install_requires=["setuptools"],

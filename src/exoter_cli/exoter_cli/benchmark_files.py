@@ -1,5 +1,5 @@
 """The selector benchmark's report files, from its run records alone
-(:mod:`exoter_core.benchmark_report` computes; this writes): ``results.csv`` (one row per
+(:mod:`exoter_core.evaluation.benchmark_report` computes; this writes): ``results.csv`` (one row per
 run, with its ratios), ``summary.json`` (per selector, the statistics, and the aims),
 ``report.md`` (the same for people, with the ten worst courses of each onboard selector and
 their switch logs) and the figures."""
@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from exoter_cli.csv_table import write_csv
-from exoter_core.benchmark_report import (
+from exoter_core.evaluation.benchmark_report import (
     PROFILE_TAUS,
     Instance,
     instances,
@@ -20,7 +20,7 @@ from exoter_core.benchmark_report import (
     selector_summary,
     worst_instances,
 )
-from exoter_core.selector_registry import (
+from exoter_core.evaluation.selector_registry import (
     ADAPTIVE,
     FIXED,
     KNOWS_THE_COURSE,

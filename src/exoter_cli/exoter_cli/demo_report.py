@@ -18,10 +18,10 @@ import numpy as np
 from exoter_bringup.orchestration.registry import PATH_FOLLOWER_NODE, PLANNER_NODE, SIM_NODE
 from exoter_bringup.orchestration.summary import RunResult
 from exoter_cli.plots.traverse import TraverseTrace, plot_traverse
-from exoter_core.blm_table import BLM_TABLE_FILE, load_blm_table
-from exoter_core.course import load_course
-from exoter_core.gait import NORMAL_DRIVING, WHEEL_WALKING
-from exoter_core.slip_pipeline import SOURCE_MODES
+from exoter_core.onboard.estimation.slip_pipeline import SOURCE_MODES
+from exoter_core.onboard.planning.gait import NORMAL_DRIVING, WHEEL_WALKING
+from exoter_core.onboard.selection.blm_table import BLM_TABLE_FILE, load_blm_table
+from exoter_core.world.course import load_course
 
 LABELS = {NORMAL_DRIVING: "fixed ND", WHEEL_WALKING: "fixed WW"}
 
@@ -105,19 +105,18 @@ ORACLE_MARGIN = 0.15  # the aim: the adaptive run's A s/m within 15 % of the ora
 
 
 def oracle_baseline(run: RunResult) -> dict | None:
-    """The oracle on the run's course (:class:`exoter_core.oracle.OracleSelector`: told the
-    true terrain and slope under the rover, for evaluation only), driven in-process with the
-    run's planner settings, sensor profile and seed, and the adaptive run's A s/m and time as
-    ratios to it: the selector's quality. It steers as the run did: the planner's heading
-    hold as its parameter says, the path follower if the run had one. None without a course
-    or baselines."""
+    """The oracle on the run's course (:class:`exoter_core.evaluation.oracle.OracleSelector`: told
+    the true terrain and slope under the rover, for evaluation only), driven in-process with the
+    run's planner settings, sensor profile and seed, and the adaptive run's A s/m and time as ratios
+    to it: the selector's quality. It steers as the run did: the planner's heading hold as its
+    parameter says, the path follower if the run had one. None without a course or baselines."""
     sc = run.scenario
     sim = sc.nodes.get(SIM_NODE, {})
     if not sim.get("course") or not run.baselines:
         return None
     from exoter_core.config import load_project_config
+    from exoter_core.evaluation.traverse import ORACLE, run_traverse
     from exoter_core.sensors.profile import load_sensor_profile
-    from exoter_core.traverse import ORACLE, run_traverse
 
     config = load_project_config(sc.config_dir)
     course = load_course(str(sim["course"]), config)

@@ -12,7 +12,7 @@ import numpy as np
 
 from exoter_core.config import ProjectConfig
 from exoter_core.metrics import rolling_resistance, slip_ratio
-from exoter_core.slip_estimation import yaw_of
+from exoter_core.onboard.estimation.slip_estimation import yaw_of
 
 
 @dataclass(frozen=True)

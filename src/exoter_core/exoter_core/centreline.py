@@ -6,7 +6,7 @@ world x on the first piece (which starts at ``(start_x, 0)`` heading +x): on a c
 bends ``s = x`` and the lateral offset is ``y``. :meth:`Centreline.project` maps a point to
 ``(s, lateral, tangent heading)`` by the nearest point of the nearest piece (the first piece
 extends backwards to minus infinity, the last forwards to infinity). The ground's height, its
-slope direction and its terrain follow ``s`` (:class:`~exoter_core.ground.Ground`), so the
+slope direction and its terrain follow ``s`` (:class:`~exoter_core.world.ground.Ground`), so the
 ground bends with the course.
 """
 

@@ -13,7 +13,7 @@ from typing import Any
 
 import yaml
 
-# The joint drive models of exoter_core.drives (its docstring says what each one is).
+# The joint drive models of exoter_core.world.drives (its docstring says what each one is).
 DRIVE_MODELS = ("physical", "paper_eq8", "lossless_gear")
 
 # k of an accelerated wheel-walking step (Section 3): the loader's bounds, also the node's
@@ -219,7 +219,7 @@ class RoverConfig:
     velocity_loop_bandwidth: float
     velocity_loop_integral_ratio: float
     gear_max_torque_factor: float
-    drive_model: str = "physical"  # exoter_core.drives.DRIVE_MODELS
+    drive_model: str = "physical"  # exoter_core.world.drives.DRIVE_MODELS
 
     @property
     def total_mass(self) -> float:
@@ -293,8 +293,8 @@ class PlannerConfig:
 
 @dataclass(frozen=True)
 class SteeringConfig:
-    """Steering of the planner (exoter_core.steering): rate limit, the wheels' wait, the
-    heading hold."""
+    """Steering of the planner (exoter_core.onboard.planning.steering): rate limit, the wheels'
+    wait, the heading hold."""
 
     max_steering_rate: float  # rad/s, the steering joints' commanded rate limit
     max_yaw_rate: float  # rad/s: commanded yaw rates beyond are rejected
@@ -308,7 +308,7 @@ class SteeringConfig:
 
 @dataclass(frozen=True)
 class PathFollowerConfig:
-    """Pure pursuit on the course centreline (exoter_core.path_following)."""
+    """Pure pursuit on the course centreline (exoter_core.onboard.planning.path_following)."""
 
     lookahead: float  # m
     max_yaw_rate: float  # rad/s

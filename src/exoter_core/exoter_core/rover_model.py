@@ -5,7 +5,7 @@ base_link -> {left,right}_bogie (passive, about y) -> fl/ml, fr/mr legs;
 base_link -> rear_bogie (passive, about x) -> rl, rr legs.
 Each leg: walking joint (about y) -> [steering joint (about z)] -> wheel joint
 (about y). The drives' reflected rotor inertia is not in the URDF: it is part
-of the drive model (:mod:`exoter_core.drives`), which acts on the joint.
+of the drive model (:mod:`exoter_core.world.drives`), which acts on the joint.
 
 Two variants of one tree (:func:`build_urdf`):
 

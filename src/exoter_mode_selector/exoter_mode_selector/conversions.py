@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from nav_msgs.msg import Odometry
 
-from exoter_core.mode_selection import ModeEstimate, mode_estimate_of
+from exoter_core.onboard.selection.mode_selection import ModeEstimate, mode_estimate_of
 from exoter_msgs.msg import SlipEstimate
 from exoter_ros_common.conversions.slip_estimate import checked_slip_estimate_of
 from exoter_ros_common.stamps import stamp_seconds
@@ -23,7 +23,7 @@ def pose_of(msg: Odometry) -> tuple[float, float, float]:
 
 def mode_estimate_of_msg(msg: SlipEstimate) -> ModeEstimate:
     """The selector's view of an exoter_msgs/SlipEstimate, as the in-process path takes it
-    (:func:`~exoter_core.mode_selection.mode_estimate_of`), with its uncertainties
+    (:func:`~exoter_core.onboard.selection.mode_selection.mode_estimate_of`), with its uncertainties
     (``sigma_std``, ``slope_std_deg``) and ``routine``; EstimateMessageError for a message
     the selector cannot use."""
     return mode_estimate_of(checked_slip_estimate_of(msg))

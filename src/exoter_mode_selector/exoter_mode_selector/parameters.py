@@ -2,9 +2,10 @@
 
 All parameters are read once at start-up (read-only). Values come from defaults, a
 ``--params-file`` (config/exoter_mode_selector.yaml) or ``-p name:=value`` overrides. The
-selector's settings are checked by :class:`~exoter_core.mode_selection.SelectorSettings`
-(:class:`~exoter_core.mode_selection.SelectorSettingsError` names the parameter). From the
-config folder the node reads only the BLM table and the measured switch costs: never the
+selector's settings are checked by
+:class:`~exoter_core.onboard.selection.mode_selection.SelectorSettings`
+(:class:`~exoter_core.onboard.selection.mode_selection.SelectorSettingsError` names the parameter).
+From the config folder the node reads only the BLM table and the measured switch costs: never the
 terrains or the soil parameters.
 """
 
@@ -16,9 +17,14 @@ from typing import Any
 
 from rclpy.node import Node
 
-from exoter_core.blm_table import BLM_TABLE_FILE, BlmTable, blm_table_path, load_blm_table
-from exoter_core.mode_selection import EXPECTED_SAVING, SelectorSettings
-from exoter_core.switch_costs import (
+from exoter_core.onboard.selection.blm_table import (
+    BLM_TABLE_FILE,
+    BlmTable,
+    blm_table_path,
+    load_blm_table,
+)
+from exoter_core.onboard.selection.mode_selection import EXPECTED_SAVING, SelectorSettings
+from exoter_core.onboard.selection.switch_costs import (
     SWITCH_COSTS_FILE,
     SwitchCostTable,
     load_switch_costs,
@@ -161,8 +167,8 @@ def declare_and_read(node: Node) -> SelectorNodeSettings:
     """Declare every parameter on ``node`` and return the validated settings.
 
     Raises :class:`ConfigError` (a bad type or range) or
-    :class:`~exoter_core.mode_selection.SelectorSettingsError` with a one-line message naming
-    the parameter.
+    :class:`~exoter_core.onboard.selection.mode_selection.SelectorSettingsError` with a one-line
+    message naming the parameter.
     """
     values: dict[str, Any] = {}
     for name, (default, ptype, description, value_range) in PARAMETERS.items():

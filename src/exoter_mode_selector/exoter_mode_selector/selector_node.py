@@ -42,14 +42,14 @@ Parameters (read-only, config/exoter_mode_selector.yaml; :mod:`.parameters`):
   tick_rate_hz        2.0 Hz ticks on the node clock (simulation time with use_sim_time: taken
                       from /clock, exoter_ros_common.clock_tick)
 
-Selection (:mod:`exoter_core.mode_selection` over :mod:`exoter_core.blm_table`): each valid
-estimate of the mode the rover is in (and has been in since before the estimate) is looked up
-in the BLM table, and the two modes are compared by Eq. 23 with hysteresis, confirmation and
-a minimum dwell; a mode that makes no progress on the visual odometry is vetoed; ``stop``
-when neither mode
-can move. A bad table or an out-of-range parameter is a start-up error: one line on stderr,
-exit code 2. Malformed input messages and an unknown active mode are logged (throttled) and
-ignored. The node never reads the simulation's terrain or soil parameters: only the table.
+Selection (:mod:`exoter_core.onboard.selection.mode_selection` over
+:mod:`exoter_core.onboard.selection.blm_table`): each valid estimate of the mode the rover is in
+(and has been in since before the estimate) is looked up in the BLM table, and the two modes are
+compared by Eq. 23 with hysteresis, confirmation and a minimum dwell; a mode that makes no progress
+on the visual odometry is vetoed; ``stop`` when neither mode can move. A bad table or an
+out-of-range parameter is a start-up error: one line on stderr, exit code 2. Malformed input
+messages and an unknown active mode are logged (throttled) and ignored. The node never reads the
+simulation's terrain or soil parameters: only the table.
 
 /exoter_mode_selector/decision: an exoter_msgs/ModeDecision (header.stamp = the decision's time: the
 estimate's stamp or the VO update's capture stamp, or the node clock's time for a timer decision):
@@ -76,7 +76,7 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
 from exoter_core.config import ConfigError
-from exoter_core.mode_selection import (
+from exoter_core.onboard.selection.mode_selection import (
     Decision,
     ModeSelector,
     SelectorSettingsError,

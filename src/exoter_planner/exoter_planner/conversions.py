@@ -11,7 +11,7 @@ from collections.abc import Mapping, Sequence
 from builtin_interfaces.msg import Time
 from sensor_msgs.msg import JointState
 
-from exoter_core.gait import PlannerInputError
+from exoter_core.onboard.planning.gait import PlannerInputError
 from exoter_ros_common.stamps import stamp_ns, stamp_seconds  # noqa: F401 (re-exported)
 
 

@@ -5,8 +5,8 @@ heading, which integrates the gyro up to the IMU sample stamped t; the simulatio
 both each tick, on two topics, so they arrive in either order and a planner that answered
 at once would use the sample of t on one run and only that of t - 1 on the next (and feed
 the gyro the body speed of the wrong tick). :class:`ImuGate` holds the answer to a state
-until its IMU sample has been fed, as the in-process loop (``exoter_core.traverse``) does,
-so a lockstep run is the same run every time.
+until its IMU sample has been fed, as the in-process loop (``exoter_core.evaluation.traverse``)
+does, so a lockstep run is the same run every time.
 
 A held state is released:
 

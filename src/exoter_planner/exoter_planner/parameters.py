@@ -22,7 +22,7 @@ from exoter_core.config import (
     with_accelerated_steps,
     with_heading_hold,
 )
-from exoter_core.gait import MODES, NORMAL_DRIVING
+from exoter_core.onboard.planning.gait import MODES, NORMAL_DRIVING
 from exoter_ros_common.parameters import BOOL, DOUBLE, INTEGER, STRING, declare
 
 DESCRIPTIONS: dict[str, tuple[int, str]] = {

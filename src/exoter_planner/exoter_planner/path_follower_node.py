@@ -1,5 +1,5 @@
 """exoter_path_follower: pure pursuit on a course's centreline, publishing the planner's
-/cmd_vel (the rclpy shell around :class:`exoter_core.path_following.PurePursuit`).
+/cmd_vel (the rclpy shell around :class:`exoter_core.onboard.planning.path_following.PurePursuit`).
 
 Subscribes (names relative, :mod:`exoter_ros_common.topics`; the root namespace shown):
   /imu                        sensor_msgs/Imu        the gyro (and the accelerometer's tilt)
@@ -11,10 +11,10 @@ Publishes:
                                                      pure-pursuit yaw rate; one per new /imu
                                                      stamp (every control tick)
 
-The pose is the onboard estimate (:class:`exoter_core.onboard_pose.OnboardPose`: the gyro
-integrated, the commanded speed dead-reckoned, re-based on each VO update), never ground
-truth. The course is the one the simulation runs (parameter ``course``: a name in
-config/courses or a file); the follower knows it as a rover knows its planned path.
+The pose is the onboard estimate (:class:`exoter_core.onboard.planning.onboard_pose.OnboardPose`:
+the gyro integrated, the commanded speed dead-reckoned, re-based on each VO update), never ground
+truth. The course is the one the simulation runs (parameter ``course``: a name in config/courses or
+a file); the follower knows it as a rover knows its planned path.
 
 Parameters (read once at start-up): ``course`` (required), ``speed_mps`` (default
 locomotion.planned_body_speed_mps), ``lookahead_m`` and ``max_yaw_rate_radps`` (default
@@ -32,8 +32,8 @@ from rclpy.node import Node
 from sensor_msgs.msg import Imu
 
 from exoter_core.config import ConfigError, load_project_config
-from exoter_core.course import load_course
-from exoter_core.path_following import PurePursuit
+from exoter_core.onboard.planning.path_following import PurePursuit
+from exoter_core.world.course import load_course
 from exoter_msgs.msg import GaitState
 from exoter_ros_common import topics
 from exoter_ros_common.matching import MatchLog

@@ -1,4 +1,4 @@
-"""exoter_planner: the rclpy shell around :class:`exoter_core.gait.GaitPlanner`.
+"""exoter_planner: the rclpy shell around :class:`exoter_core.onboard.planning.gait.GaitPlanner`.
 
 Subscribes (names relative, :mod:`exoter_ros_common.topics`; the root namespace shown):
   /locomotion_mode  std_msgs/String        normal_driving | wheel_walking | stop
@@ -12,7 +12,7 @@ Subscribes (names relative, :mod:`exoter_ros_common.topics`; the root namespace 
   /joint_states     sensor_msgs/JointState the simulation's joint angles (RELIABLE, depth 100)
   /imu              sensor_msgs/Imu        the gyro and accelerometer, for the onboard heading
   /visual_odometry  nav_msgs/Odometry      VO updates: the heading re-based on each (the
-                                           heading hold, exoter_core.onboard_pose)
+                                           heading hold, exoter_core.onboard.planning.onboard_pose)
 Publishes:
   /joint_commands   sensor_msgs/JointState velocity (rad/s) of every actuated joint, stamped
                                            with the /joint_states stamp it answers (RELIABLE,
@@ -28,7 +28,7 @@ Service:
 
 ``~/`` is the node's own name: /exoter_planner/gait_state in the root namespace.
 
-Steering (exoter_core.steering): in normal driving the six steering joints take the
+Steering (exoter_core.onboard.planning.steering): in normal driving the six steering joints take the
 Ackermann angles of (v, omega) about the ICR (0, v / omega), a point turn at v = 0, at the
 steering rate limit; the wheels wait while a steering joint is more than
 steering.settle_threshold_rad from its angle. In wheel walking the stepping side steers. The
@@ -84,7 +84,7 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
 from exoter_core.config import ProjectConfig
-from exoter_core.gait import GaitPlanner, PlannerInputError
+from exoter_core.onboard.planning.gait import GaitPlanner, PlannerInputError
 from exoter_core.rover_model import joint_sets
 from exoter_msgs.msg import GaitState
 from exoter_planner import conversions

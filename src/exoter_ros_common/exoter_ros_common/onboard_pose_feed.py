@@ -1,6 +1,7 @@
-"""Feeding the onboard pose estimate (:class:`exoter_core.onboard_pose.OnboardPose`) from
-/imu and /visual_odometry messages: one implementation for every node that steers on it (the
-planner's heading hold, the path follower).
+"""Feeding the onboard pose estimate
+(:class:`exoter_core.onboard.planning.onboard_pose.OnboardPose`) from /imu and /visual_odometry
+messages: one implementation for every node that steers on it (the planner's heading hold, the path
+follower).
 
 An IMU message is taken when it arrives if it is newer than the last one; the same stamp
 again (a lockstep simulation republishing) is skipped, an older one (a restarted
@@ -17,7 +18,7 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu
 
 from exoter_core.config import ProjectConfig
-from exoter_core.onboard_pose import OnboardPose, onboard_pose_of, vo_variances
+from exoter_core.onboard.planning.onboard_pose import OnboardPose, onboard_pose_of, vo_variances
 from exoter_ros_common.conversions.imu import angular_velocity_of, specific_force_of
 from exoter_ros_common.conversions.visual_odometry import vo_sample_of
 from exoter_ros_common.stamps import stamp_ns

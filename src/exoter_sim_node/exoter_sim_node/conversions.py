@@ -24,10 +24,10 @@ from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState
 
+from exoter_core.evaluation.slip_truth import SlipTruth
 from exoter_core.geometry import rotation_matrix
 from exoter_core.sensors.readings import SensorReadings
-from exoter_core.sim import CommandError, SimState
-from exoter_core.slip_truth import SlipTruth
+from exoter_core.world.sim import CommandError, SimState
 from exoter_msgs.msg import SlipTruth as SlipTruthMsg
 from exoter_ros_common.stamps import seconds_to_ns, to_stamp  # noqa: F401 (re-exported)
 from exoter_ros_common.stamps import stamp_ns as stamp_to_ns  # noqa: F401 (re-exported)
@@ -158,7 +158,7 @@ def velocity_targets(msg: JointState) -> dict[str, float]:
 
 
 def slip_truth_msg(truth: SlipTruth) -> SlipTruthMsg:
-    """``ground_truth/slip`` (:mod:`exoter_core.slip_truth`)."""
+    """``ground_truth/slip`` (:mod:`exoter_core.evaluation.slip_truth`)."""
     msg = SlipTruthMsg(terrain_id=truth.terrain_id, slope_deg=truth.slope_deg,
                        body_speed_mps=truth.body_speed_mps,
                        wheel_speed_mps=truth.wheel_speed_mps, legs_walking=truth.legs_walking,

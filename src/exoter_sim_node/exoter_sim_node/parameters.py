@@ -13,7 +13,7 @@ from typing import Any
 from rclpy.node import Node
 
 from exoter_core.config import ConfigError
-from exoter_core.ground import MAX_SLOPE_DEG
+from exoter_core.world.ground import MAX_SLOPE_DEG
 from exoter_ros_common.parameters import BOOL, DOUBLE, INTEGER, STRING, declare
 
 # name: (default, type, description, (lo, hi) range for doubles or None)
@@ -71,7 +71,7 @@ PARAMETERS: dict[str, tuple[Any, int, str, tuple[float, float] | None]] = {
     "drive_model": (
         "",
         STRING,
-        "the joint drive model (exoter_core.drives: physical, paper_eq8, lossless_gear); "
+        "the joint drive model (exoter_core.world.drives: physical, paper_eq8, lossless_gear); "
         "'' = the config's (config/rover.yaml motors.drive_model)",
         None,
     ),

@@ -1,4 +1,4 @@
-"""exoter_sim_node: the rclpy shell around :class:`exoter_core.sim.ExoterSim`.
+"""exoter_sim_node: the rclpy shell around :class:`exoter_core.world.sim.ExoterSim`.
 
 Publishes (stamps in simulation time; names relative, :mod:`exoter_ros_common.topics`).
 What the rover's sensors give, through the sensor models of :mod:`exoter_core.sensors`
@@ -83,17 +83,17 @@ from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import String
 from visualization_msgs.msg import MarkerArray
 
-from exoter_core.blm_table import BlmTable, blm_table_path, load_blm_table
 from exoter_core.config import ConfigError, load_project_config, with_drive_model
-from exoter_core.course import Course, load_course
+from exoter_core.evaluation.slip_truth import slip_truth
+from exoter_core.onboard.selection.blm_table import BlmTable, blm_table_path, load_blm_table
 from exoter_core.rover_model import build_urdf, link_visuals
-from exoter_core.scene import course_shapes, rover_shapes
 from exoter_core.sensors.faults import load_sensor_faults
 from exoter_core.sensors.profile import load_sensor_profile
 from exoter_core.sensors.readings import SensorReadings
 from exoter_core.sensors.suite import SensorSuite
-from exoter_core.sim import CommandError, ExoterSim, SimSettings, SimState, SimulationDiverged
-from exoter_core.slip_truth import slip_truth
+from exoter_core.world.course import Course, load_course
+from exoter_core.world.scene import course_shapes, rover_shapes
+from exoter_core.world.sim import CommandError, ExoterSim, SimSettings, SimState, SimulationDiverged
 from exoter_msgs.msg import MotorCurrents, SlipTruth
 from exoter_ros_common import topics
 from exoter_ros_common.conversions.markers import ShapesMessage, shapes_msg

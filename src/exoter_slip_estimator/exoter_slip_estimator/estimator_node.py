@@ -35,7 +35,8 @@ lost). Not the node clock: with use_sim_time it follows /clock, a best-effort to
 and without it is wall time. An update whose stamp was already taken (the lockstep
 simulation republishes) is dropped.
 
-Estimation (:mod:`exoter_core.slip_pipeline` over :mod:`exoter_core.slip_estimation`):
+Estimation (:mod:`exoter_core.onboard.estimation.slip_pipeline` over
+:mod:`exoter_core.onboard.estimation.slip_estimation`):
 
 * active mode ``normal_driving``: slip by Eq. 1 between two odometry updates ``nd_window_s``
   apart, rolling resistance by Eq. 6 inverted and the slope from the IMU over the ticks between
@@ -89,7 +90,7 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from sensor_msgs.msg import Imu, JointState
 
-from exoter_core.slip_pipeline import (
+from exoter_core.onboard.estimation.slip_pipeline import (
     EstimatorPipeline,
     GaitStateError,
     SlipEstimate,

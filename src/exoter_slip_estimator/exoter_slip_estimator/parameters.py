@@ -14,7 +14,7 @@ from typing import Any
 from rclpy.node import Node
 
 from exoter_core.config import RoverConfig, config_folder, load_rover_config
-from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
+from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
 from exoter_ros_common.parameters import BOOL, DOUBLE, STRING, declare
 
 # name: (default, type, description, (lo, hi) for doubles or None)

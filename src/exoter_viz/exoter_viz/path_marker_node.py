@@ -26,7 +26,7 @@ from rclpy.node import Node
 from std_msgs.msg import String
 from visualization_msgs.msg import MarkerArray
 
-from exoter_core.scene import PathTrace
+from exoter_core.world.scene import PathTrace
 from exoter_ros_common import topics
 from exoter_ros_common.conversions.markers import path_msg
 from exoter_ros_common.matching import MatchLog

@@ -61,9 +61,9 @@ from exoter_bringup.orchestration.support import (
 )
 from exoter_bringup.processes import NodeProcess, ParamValue, executable_path, start_ros2_run
 from exoter_bringup.recorder_process import matched_topics
-from exoter_core.course import Course
-from exoter_core.progress import ProgressWindow
+from exoter_core.onboard.selection.progress import ProgressWindow
 from exoter_core.protocols import STUCK_SPEED_MPS
+from exoter_core.world.course import Course
 from exoter_ros_common import topics
 from exoter_ros_common.tick_timing import PhaseTimer
 

@@ -61,13 +61,17 @@ from exoter_bringup.orchestration.registry import (
     known_parameters,
 )
 from exoter_bringup.processes import ParamValue
-from exoter_core.blm_table import blm_table_path, load_blm_table
 from exoter_core.config import ConfigError, default_config_dir, load_project_config
-from exoter_core.course import Course, load_course
-from exoter_core.gait import MODES, STOP
-from exoter_core.mode_selection import EXPECTED_SAVING, SelectorSettings, SelectorSettingsError
-from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
-from exoter_core.switch_costs import load_switch_costs, switch_costs_path
+from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
+from exoter_core.onboard.planning.gait import MODES, STOP
+from exoter_core.onboard.selection.blm_table import blm_table_path, load_blm_table
+from exoter_core.onboard.selection.mode_selection import (
+    EXPECTED_SAVING,
+    SelectorSettings,
+    SelectorSettingsError,
+)
+from exoter_core.onboard.selection.switch_costs import load_switch_costs, switch_costs_path
+from exoter_core.world.course import Course, load_course
 
 TOP_KEYS = ("name", "description", "duration_s", "record", "nodes", "events", "stop_when",
             "baselines")

@@ -28,8 +28,8 @@ from exoter_bringup.orchestration.observer import (
     SelectorSwitch,
 )
 from exoter_bringup.orchestration.scenario import Event, Scenario
-from exoter_core.course import Course
-from exoter_core.slip_estimation import yaw_of
+from exoter_core.onboard.estimation.slip_estimation import yaw_of
+from exoter_core.world.course import Course
 from exoter_ros_common.tick_timing import TimingSummary
 
 SUMMARY_FILE = "summary.json"

@@ -34,7 +34,7 @@ def machine_description() -> str:
 def bench_sim(config: ProjectConfig, duration: float, physics_rate: float, terrain: int) -> int:
     """Real-time factor of the in-process simulation; full step vs bare stepSimulation; and
     where a step's time goes (ExoterSim.step_breakdown: an instrumented pass after the two)."""
-    from exoter_core.sim import ExoterSim, SimSettings  # pybullet prints on import
+    from exoter_core.world.sim import ExoterSim, SimSettings  # pybullet prints on import
 
     with ExoterSim(config, terrain, 0.0, SimSettings(physics_rate_hz=physics_rate)) as sim:
         sim.set_velocity_targets(
@@ -101,7 +101,7 @@ def bench_graph(config: ProjectConfig, duration: float, physics_rate: float, ter
     """
     from exoter_bringup.orchestration import parse_scenario, run_scenario
     from exoter_bringup.orchestration.registry import PLANNER_NODE, SIM_NODE
-    from exoter_core.gait import WHEEL_WALKING
+    from exoter_core.onboard.planning.gait import WHEEL_WALKING
 
     out = Path(tempfile.mkdtemp(prefix="exoter-bench-graph-"))
     control = config.locomotion.planner.control_rate

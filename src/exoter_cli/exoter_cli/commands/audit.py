@@ -40,7 +40,7 @@ def cmd_audit_currents(args: argparse.Namespace) -> int:
 
     from exoter_cli.plots.audit import plot_current_audit
     from exoter_core.config import with_drive_model
-    from exoter_core.current_audit import CAUSES, AuditCase, audit_run, groups_of
+    from exoter_core.evaluation.current_audit import CAUSES, AuditCase, audit_run, groups_of
 
     rows, summary = [], []
     t0 = time.perf_counter()

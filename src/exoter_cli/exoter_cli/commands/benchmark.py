@@ -1,5 +1,5 @@
 """``exoter benchmark selectors``: every selector on every course, scored against a per-course
-reference (in-process, :mod:`exoter_core.selector_benchmark`).
+reference (in-process, :mod:`exoter_core.evaluation.selector_benchmark`).
 
 Each run's record is written to ``OUT/runs/<course>__<selector>__s<seed>.json`` as soon as it
 finishes, so a killed benchmark loses only the runs in flight; ``--resume`` runs only the
@@ -34,7 +34,7 @@ SETUP_FILES = ("blm_table.yaml", "slip_correction.yaml", "terrains.yaml", "rover
 def _recorded(path: Path, task: Any) -> bool:
     """Whether ``path`` holds a finished record of ``task``: of the same course (a course
     file edited since is run again) and not a crash (retried)."""
-    from exoter_core.selector_benchmark import course_record
+    from exoter_core.evaluation.selector_benchmark import course_record
 
     if not path.is_file():
         return False
@@ -43,7 +43,7 @@ def _recorded(path: Path, task: Any) -> bool:
 
 
 def add_commands(sub: Any) -> None:
-    from exoter_core.selector_registry import BUILTIN
+    from exoter_core.evaluation.selector_registry import BUILTIN
 
     p = sub.add_parser("benchmark", help="benchmarks of the onboard software: selectors")
     kinds = p.add_subparsers(dest="benchmark", required=True)
@@ -83,8 +83,8 @@ def _digest(path: Path) -> str:
 
 
 def _courses(args: argparse.Namespace, out: Path, config: Any) -> list[Any]:
-    from exoter_core.course import load_course
-    from exoter_core.course_generation import write_generated
+    from exoter_core.evaluation.course_generation import write_generated
+    from exoter_core.world.course import load_course
 
     if args.generate is not None:
         if args.seed is None:
@@ -115,10 +115,10 @@ def _inputs(config: Any) -> Any:
     import dataclasses
 
     from exoter_cli.commands.traverse import selector_settings, switch_costs_file
-    from exoter_core.blm_table import BLM_TABLE_FILE, load_blm_table
-    from exoter_core.mode_selection import EXPECTED_SAVING, PAPER_EQ23
-    from exoter_core.selector_registry import SelectorInputs
-    from exoter_core.switch_costs import load_switch_costs
+    from exoter_core.evaluation.selector_registry import SelectorInputs
+    from exoter_core.onboard.selection.blm_table import BLM_TABLE_FILE, load_blm_table
+    from exoter_core.onboard.selection.mode_selection import EXPECTED_SAVING, PAPER_EQ23
+    from exoter_core.onboard.selection.switch_costs import load_switch_costs
 
     table = load_blm_table(config.config_dir / BLM_TABLE_FILE)
     switches = load_switch_costs(switch_costs_file(config.config_dir))
@@ -132,15 +132,19 @@ def cmd_benchmark_selectors(args: argparse.Namespace) -> int:
     from exoter_cli.benchmark_files import write_report
     from exoter_cli.campaign_exec import TaskFailure, connect_dask, run_tasks
     from exoter_cli.commands.traverse import estimator_settings, switch_costs_file
-    from exoter_core.selector_benchmark import (
+    from exoter_core.evaluation.selector_benchmark import (
         BenchmarkSetup,
         BenchmarkTask,
         crash_record,
         run_record,
     )
-    from exoter_core.selector_registry import SelectorSpecError, check_selector, make_selector
+    from exoter_core.evaluation.selector_registry import (
+        SelectorSpecError,
+        check_selector,
+        make_selector,
+    )
+    from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
     from exoter_core.sensors.profile import load_sensor_profile
-    from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
 
     no_repeats("--selectors", args.selectors)
     out = Path(args.out)

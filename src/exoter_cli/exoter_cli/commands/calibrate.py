@@ -19,8 +19,8 @@ from exoter_core.config import load_project_config
 
 
 def cmd_calibrate(args: argparse.Namespace) -> int:
-    from exoter_core.calibration import calibrate_terrain, write_fitted_params
-    from exoter_core.sim import SimSettings
+    from exoter_core.evaluation.calibration import calibrate_terrain, write_fitted_params
+    from exoter_core.world.sim import SimSettings
 
     config = load_config(args)
     ids = args.terrains or sorted(config.terrains)

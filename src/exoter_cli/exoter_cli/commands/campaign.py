@@ -31,15 +31,15 @@ from exoter_core.protocols import SLIP_ACCELERATED_EVERY
 def cmd_campaign_slip(args: argparse.Namespace) -> int:
     from exoter_cli.campaign_exec import TaskFailure, run_tasks
     from exoter_cli.plots.slip import plot_slip_figures
-    from exoter_core.sensors.profile import load_sensor_profile
-    from exoter_core.slip_campaign import (
+    from exoter_core.evaluation.slip_campaign import (
         SLIP_ROW_COLUMNS,
         analyse_slip_campaign,
         analyse_slip_seeds,
         slip_run_task,
         true_slip_task,
     )
-    from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
+    from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
+    from exoter_core.sensors.profile import load_sensor_profile
 
     config = load_config(args)
     terrains = checked_terrains(config, args.terrains)
@@ -131,7 +131,7 @@ def cmd_campaign_slip(args: argparse.Namespace) -> int:
 
 def cmd_campaign_nd_estimator(args: argparse.Namespace) -> int:
     from exoter_cli.campaign_exec import run_or_report
-    from exoter_core.nd_estimation_check import nd_check_task, summarise
+    from exoter_core.evaluation.nd_estimation_check import nd_check_task, summarise
     from exoter_core.sensors.profile import load_sensor_profile
 
     config = load_config(args)
@@ -221,7 +221,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
 
 
 def _mode_task_in_process(config, task):
-    from exoter_core.mode_campaign import run_mode_task
+    from exoter_core.evaluation.mode_campaign import run_mode_task
 
     return run_mode_task(config, task)
 
@@ -234,7 +234,7 @@ def _mode_task_over_ros(config, task):
     import tempfile
 
     from exoter_cli.sim_over_dds import run_graph
-    from exoter_core.mode_campaign import mode_result
+    from exoter_core.evaluation.mode_campaign import mode_result
 
     out = Path(tempfile.mkdtemp(prefix="exoter-mode-task-"))
     run = run_graph(config, task.terrain, task.slope_deg, config.locomotion.planned_body_speed,
@@ -248,8 +248,8 @@ def cmd_campaign_modes(args: argparse.Namespace) -> int:
 
     from exoter_cli.campaign_exec import TaskFailure, run_tasks
     from exoter_cli.plots.modes import plot_mode_figures
-    from exoter_core.blm_table import BLM_TABLE_FILE, save_blm_table
-    from exoter_core.mode_campaign import blm_table, campaign_tasks
+    from exoter_core.evaluation.mode_campaign import blm_table, campaign_tasks
+    from exoter_core.onboard.selection.blm_table import BLM_TABLE_FILE, save_blm_table
     from exoter_core.protocols import STUCK_SPEED_MPS
 
     config = load_config(args)

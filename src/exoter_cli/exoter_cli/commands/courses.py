@@ -1,6 +1,6 @@
 """``exoter courses generate``: courses drawn from a documented distribution.
 
-The distribution and the seeding are :mod:`exoter_core.course_generation`'s.
+The distribution and the seeding are :mod:`exoter_core.evaluation.course_generation`'s.
 """
 
 from __future__ import annotations
@@ -21,8 +21,8 @@ def add_commands(sub: Any) -> None:
         "generate", help="N courses drawn from the documented distribution, reproducible "
         "from the seed",
         description="Write N course files (segments, lengths, terrains, slopes, optional "
-        "bends; exoter_core.course_generation documents the distribution) and courses.json "
-        "(what they were made with). Course i depends only on the seed and i.")
+        "bends; exoter_core.evaluation.course_generation documents the distribution) and "
+        "courses.json (what they were made with). Course i depends only on the seed and i.")
     g.add_argument("--n", type=finite(int, 1, MAX_COURSES), required=True,
                    help="number of courses")
     g.add_argument("--seed", type=finite(int, 0, 2**63 - 1), required=True,
@@ -35,8 +35,8 @@ def add_commands(sub: Any) -> None:
 
 
 def cmd_courses_generate(args: argparse.Namespace) -> int:
-    from exoter_core.course import load_course
-    from exoter_core.course_generation import CourseDistribution, write_generated
+    from exoter_core.evaluation.course_generation import CourseDistribution, write_generated
+    from exoter_core.world.course import load_course
 
     out = Path(args.out)
     if out.exists() and (not out.is_dir() or any(out.iterdir())):

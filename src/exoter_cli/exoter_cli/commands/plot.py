@@ -32,8 +32,8 @@ def _plot_slip_seeds(args: argparse.Namespace) -> int:
     import json
 
     from exoter_cli.plots.slip import plot_slip_seed_errors
-    from exoter_core.slip_campaign import errors_with_lines
-    from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
+    from exoter_core.evaluation.slip_campaign import errors_with_lines
+    from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
 
     if not args.summaries:
         raise UsageError("slip-seeds needs --summaries (slip_summary.json of campaigns run "

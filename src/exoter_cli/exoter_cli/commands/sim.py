@@ -20,9 +20,9 @@ def cmd_sim(args: argparse.Namespace) -> int:
         raise UsageError("--out needs --ros (the in-process run records nothing)")
 
     from exoter_cli.report import print_run_report, run_report
-    from exoter_core.gait import PlannerInputError
-    from exoter_core.runs import run_planned
-    from exoter_core.sim import SimSettings
+    from exoter_core.evaluation.runs import run_planned
+    from exoter_core.onboard.planning.gait import PlannerInputError
+    from exoter_core.world.sim import SimSettings
 
     speed = args.speed if args.speed is not None else config.locomotion.planned_body_speed
     if args.ros:

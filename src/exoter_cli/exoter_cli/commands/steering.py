@@ -1,5 +1,6 @@
 """``exoter campaign steering``: how normal driving turns per terrain, and what the heading
-hold and the path follower do on a course (in-process, :mod:`exoter_core.steering_campaign`).
+hold and the path follower do on a course (in-process,
+:mod:`exoter_core.evaluation.steering_campaign`).
 """
 
 from __future__ import annotations
@@ -15,16 +16,16 @@ def cmd_campaign_steering(args: argparse.Namespace) -> int:
     from exoter_cli.campaign_exec import run_or_report
     from exoter_cli.csv_table import write_csv
     from exoter_cli.plots.steering import plot_turning
-    from exoter_core.course import load_course
-    from exoter_core.sensors.profile import load_sensor_profile
-    from exoter_core.steering import WheelBase
-    from exoter_core.steering_campaign import (
+    from exoter_core.evaluation.steering_campaign import (
         heading_task,
         heading_tasks,
         summarise_heading,
         turning_task,
         turning_tasks,
     )
+    from exoter_core.onboard.planning.steering import WheelBase
+    from exoter_core.sensors.profile import load_sensor_profile
+    from exoter_core.world.course import load_course
 
     no_repeats("--terrains", args.terrains)
     no_repeats("--yaw-rates", args.yaw_rates)

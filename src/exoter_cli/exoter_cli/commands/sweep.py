@@ -1,8 +1,8 @@
 """``exoter sweep-vo``: the visual-odometry sensitivity sweep on a course (in-process).
 
 The adaptive selector on the course with the VO's errors x0.5 .. x4 and its rate 0.1 .. 2 Hz
-(:mod:`exoter_core.vo_sweep`), beside the oracle and the fixed modes; writes ``sweep.csv``,
-``sweep.json`` and ``vo_sweep.png`` into ``--out``.
+(:mod:`exoter_core.evaluation.vo_sweep`), beside the oracle and the fixed modes; writes
+``sweep.csv``, ``sweep.json`` and ``vo_sweep.png`` into ``--out``.
 """
 
 from __future__ import annotations
@@ -40,11 +40,11 @@ def cmd_sweep_vo(args: argparse.Namespace) -> int:
     from exoter_cli.campaign_exec import TaskFailure, run_tasks
     from exoter_cli.commands.traverse import selector_settings, selector_switch_costs
     from exoter_cli.plots.sweep import plot_vo_sweep
-    from exoter_core.blm_table import BLM_TABLE_FILE, load_blm_table
-    from exoter_core.course import load_course
+    from exoter_core.evaluation.vo_sweep import sweep_points, sweep_task
+    from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
+    from exoter_core.onboard.selection.blm_table import BLM_TABLE_FILE, load_blm_table
     from exoter_core.sensors.profile import load_sensor_profile
-    from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
-    from exoter_core.vo_sweep import sweep_points, sweep_task
+    from exoter_core.world.course import load_course
 
     out = Path(args.out)
     if out.exists() and not out.is_dir():

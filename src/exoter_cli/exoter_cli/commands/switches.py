@@ -1,5 +1,5 @@
 """``exoter campaign switches``: what a mode switch costs per terrain, measured
-(in-process, :mod:`exoter_core.switch_costs`)."""
+(in-process, :mod:`exoter_core.onboard.selection.switch_costs`)."""
 
 from __future__ import annotations
 
@@ -16,7 +16,7 @@ def cmd_campaign_switches(args: argparse.Namespace) -> int:
     from exoter_cli.campaign_exec import TaskFailure, run_tasks
     from exoter_cli.campaign_output import checked_terrains, git_commit, print_install
     from exoter_cli.csv_table import write_csv
-    from exoter_core.switch_campaign import (
+    from exoter_core.evaluation.switch_campaign import (
         SWITCH_AT_S,
         SWITCH_REPS,
         WINDOW_S,
@@ -24,7 +24,11 @@ def cmd_campaign_switches(args: argparse.Namespace) -> int:
         switch_costs,
         switch_tasks,
     )
-    from exoter_core.switch_costs import DIRECTIONS, SWITCH_COSTS_FILE, save_switch_costs
+    from exoter_core.onboard.selection.switch_costs import (
+        DIRECTIONS,
+        SWITCH_COSTS_FILE,
+        save_switch_costs,
+    )
 
     config = load_config(args)
     terrains = checked_terrains(config, args.terrains)
@@ -84,14 +88,14 @@ def cmd_campaign_switches(args: argparse.Namespace) -> int:
 
 
 def add_switches_command(kinds: argparse._SubParsersAction) -> None:
-    from exoter_core.switch_campaign import SWITCH_AT_S, SWITCH_REPS, WINDOW_S
+    from exoter_core.evaluation.switch_campaign import SWITCH_AT_S, SWITCH_REPS, WINDOW_S
 
     m = kinds.add_parser(
         "switches", help="what a mode switch costs per terrain (charge and time), measured",
         description=f"Per terrain on flat ground and per direction (ND -> WW, WW -> ND): a run "
         f"switching at {SWITCH_AT_S:g} s against a run of the target mode alone, paired by seed; "
         f"the switch's charge and time beyond the target mode's steady cost over the "
-        f"{WINDOW_S:g} s after it (exoter_core/switch_costs.py).")
+        f"{WINDOW_S:g} s after it (exoter_core/onboard/selection/switch_costs.py).")
     m.add_argument("--config-dir", default=None, help="config folder (default: the project's)")
     m.add_argument("--out", required=True, help="folder for the CSVs and switch_costs.yaml")
     m.add_argument("--terrains", type=finite(int, 1), nargs="+", default=None)

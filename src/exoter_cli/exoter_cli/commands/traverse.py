@@ -1,6 +1,6 @@
 """``exoter traverse``: a course driven in one process (adaptive and/or fixed modes).
 
-The same cores as the node graph (:mod:`exoter_core.traverse`), without DDS: a quick look
+The same cores as the node graph (:mod:`exoter_core.evaluation.traverse`), without DDS: a quick look
 at a course or at selector settings before a full ``exoter run``.
 """
 
@@ -69,7 +69,7 @@ def selector_settings(config_dir: Path, **overrides: float | None) -> Any:
         known_parameters,
         parameter_file,
     )
-    from exoter_core.mode_selection import SelectorSettings, SelectorSettingsError
+    from exoter_core.onboard.selection.mode_selection import SelectorSettings, SelectorSettingsError
 
     params = known_parameters(NODES[MODE_SELECTOR_NODE], config_dir)
     params.update({k: v for k, v in overrides.items() if v is not None})
@@ -84,7 +84,7 @@ def switch_costs_file(config_dir: Path) -> Path:
     """The switch-cost table the selector node reads: its ``switch_costs_file`` parameter
     (config/exoter_mode_selector.yaml), '' = ``<config_dir>/switch_costs.yaml``."""
     from exoter_bringup.orchestration.registry import MODE_SELECTOR_NODE, NODES, known_parameters
-    from exoter_core.switch_costs import switch_costs_path
+    from exoter_core.onboard.selection.switch_costs import switch_costs_path
 
     params = known_parameters(NODES[MODE_SELECTOR_NODE], config_dir)
     return switch_costs_path(str(params.get("switch_costs_file") or ""), config_dir)
@@ -93,8 +93,8 @@ def switch_costs_file(config_dir: Path) -> Path:
 def selector_switch_costs(config_dir: Path, settings: Any) -> Any:
     """The measured switch costs the selector's expected_saving rule weighs (the node's
     file, :func:`switch_costs_file`); None for the paper_eq23 rule."""
-    from exoter_core.mode_selection import EXPECTED_SAVING
-    from exoter_core.switch_costs import load_switch_costs
+    from exoter_core.onboard.selection.mode_selection import EXPECTED_SAVING
+    from exoter_core.onboard.selection.switch_costs import load_switch_costs
 
     if settings.rule != EXPECTED_SAVING:
         return None
@@ -119,12 +119,12 @@ def ratio(value: float, reference: float) -> str:
 
 def cmd_traverse(args: argparse.Namespace) -> int:
     from exoter_cli.plots.traverse import plot_traverse, trace_of_traverse
-    from exoter_core.blm_table import BLM_TABLE_FILE, load_blm_table
-    from exoter_core.course import load_course
+    from exoter_core.evaluation.traverse import run_traverse
+    from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
+    from exoter_core.onboard.selection.blm_table import BLM_TABLE_FILE, load_blm_table
     from exoter_core.sensors.faults import load_sensor_faults
     from exoter_core.sensors.profile import load_sensor_profile
-    from exoter_core.slip_correction import CORRECTION_FILE, SlipCorrection
-    from exoter_core.traverse import run_traverse
+    from exoter_core.world.course import load_course
 
     no_repeats("--modes", args.modes)
     if args.out is not None:

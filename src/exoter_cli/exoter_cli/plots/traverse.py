@@ -19,10 +19,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from exoter_core.blm_table import BlmTable  # noqa: E402
-from exoter_core.course import Course  # noqa: E402
+from exoter_core.onboard.estimation.slip_pipeline import SOURCE_MODES  # noqa: E402
+from exoter_core.onboard.selection.blm_table import BlmTable  # noqa: E402
 from exoter_core.palette import MODE_COLOURS, MODE_SHORT, TERRAIN_COLOURS  # noqa: E402
-from exoter_core.slip_pipeline import SOURCE_MODES  # noqa: E402
+from exoter_core.world.course import Course  # noqa: E402
 
 # the shared palette (exoter_core.palette): the same colours as the markers and the videos
 MODE_STYLE = {mode: (MODE_SHORT[mode], colour) for mode, colour in MODE_COLOURS.items()}
@@ -56,7 +56,7 @@ class TraverseTrace:
 
 
 def trace_of_traverse(label: str, run) -> TraverseTrace:  # noqa: ANN001 - TraverseResult
-    """A :class:`~exoter_core.traverse.TraverseResult` as a trace."""
+    """A :class:`~exoter_core.evaluation.traverse.TraverseResult` as a trace."""
     modes: list[tuple[float, str]] = []
     for t, m in zip(run.t, run.active_mode, strict=True):
         if not modes or modes[-1][1] != m:

@@ -2,7 +2,7 @@
 models (:mod:`exoter_core.sensors`) and everything that reads them (the simulation node's
 messages, the planner, the slip estimator, the mode selector, the in-process loops).
 
-Ground truth (:class:`exoter_core.sim.SimState`) never crosses this line into an onboard
+Ground truth (:class:`exoter_core.world.sim.SimState`) never crosses this line into an onboard
 core: the onboard cores take :class:`SensorReadings` and :class:`VoSample` only.
 """
 

@@ -1,4 +1,4 @@
-"""The rover's sensor suite: ground truth in (:class:`~exoter_core.sim.SimState`), what the
+"""The rover's sensor suite: ground truth in (:class:`~exoter_core.world.sim.SimState`), what the
 onboard software reads out (:class:`~exoter_core.sensors.readings.SensorReadings`).
 
 ``read(state)`` is called once per control tick, in time order (t = 0 first). Randomness:
@@ -27,7 +27,7 @@ from exoter_core.sensors.readings import SensorReadings
 from exoter_core.sensors.visual_odometry import VisualOdometry
 
 if TYPE_CHECKING:
-    from exoter_core.sim import ExoterSim, SimState
+    from exoter_core.world.sim import ExoterSim, SimState
 
 # second word of the sensors' seed sequence: keeps their streams apart from any other
 # SeedSequence([seed, ...]) of the project

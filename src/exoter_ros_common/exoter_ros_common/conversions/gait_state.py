@@ -1,17 +1,18 @@
 """``exoter_msgs/GaitState`` (the planner's ``~/gait_state``) <-> exoter_core's gait state.
 
-The planner publishes :func:`gait_state_msg` of its :class:`~exoter_core.gait.GaitState`; the
-slip estimator reads :func:`gait_sample_of`, which gives exactly what the in-process path
-(:func:`exoter_core.slip_pipeline.gait_sample_of_state`) gives for the same state: the
-numbers travel as float64, unrounded.
+The planner publishes :func:`gait_state_msg` of its
+:class:`~exoter_core.onboard.planning.gait.GaitState`; the slip estimator reads
+:func:`gait_sample_of`, which gives exactly what the in-process path
+(:func:`exoter_core.onboard.estimation.slip_pipeline.gait_sample_of_state`) gives for the same
+state: the numbers travel as float64, unrounded.
 """
 
 from __future__ import annotations
 
 from builtin_interfaces.msg import Time
 
-from exoter_core.gait import GaitState, StepRecord
-from exoter_core.slip_pipeline import GaitSample, gait_sample_of_state
+from exoter_core.onboard.estimation.slip_pipeline import GaitSample, gait_sample_of_state
+from exoter_core.onboard.planning.gait import GaitState, StepRecord
 from exoter_msgs.msg import GaitState as GaitStateMsg
 from exoter_msgs.msg import WheelWalkingStep
 
@@ -62,6 +63,8 @@ def gait_state_of(msg: GaitStateMsg) -> GaitState:
 
 def gait_sample_of(msg: GaitStateMsg) -> GaitSample:
     """What the estimator takes from a gait state, exactly as the in-process path takes it
-    from the planner's state (:func:`exoter_core.slip_pipeline.gait_sample_of_state`);
-    :class:`~exoter_core.slip_pipeline.GaitStateError` names a field it cannot use."""
+    from the planner's state
+    (:func:`exoter_core.onboard.estimation.slip_pipeline.gait_sample_of_state`);
+    :class:`~exoter_core.onboard.estimation.slip_pipeline.GaitStateError` names a field it cannot
+    use."""
     return gait_sample_of_state(gait_state_of(msg))

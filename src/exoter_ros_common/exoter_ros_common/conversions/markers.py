@@ -1,4 +1,4 @@
-"""``visualization_msgs/MarkerArray`` from the viewers' shapes (:mod:`exoter_core.scene`).
+"""``visualization_msgs/MarkerArray`` from the viewers' shapes (:mod:`exoter_core.world.scene`).
 
 Every marker is in ``odom`` (REP-105: the world frame of the simulation) with an absolute pose,
 so a viewer needs no TF (there is no ``tf2_msgs`` wheel for the PyPI ROS here). Markers of one
@@ -18,7 +18,7 @@ from geometry_msgs.msg import Point
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
-from exoter_core.scene import PathTrace, Shape
+from exoter_core.world.scene import PathTrace, Shape
 from exoter_ros_common.stamps import to_stamp
 
 ODOM_FRAME = "odom"

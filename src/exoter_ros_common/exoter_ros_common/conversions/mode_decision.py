@@ -1,5 +1,5 @@
 """``exoter_msgs/ModeDecision`` (the mode selector's ``~/decision``) <-> exoter_core's
-:class:`~exoter_core.mode_selection.Decision`, with its BLM-table lookup (Eq. 23).
+:class:`~exoter_core.onboard.selection.mode_selection.Decision`, with its BLM-table lookup (Eq. 23).
 
 :func:`decision_of` gives back the decision :func:`mode_decision_msg` was made of.
 """
@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import math
 
-from exoter_core.blm_table import TableLookup
-from exoter_core.mode_selection import Decision
+from exoter_core.onboard.selection.blm_table import TableLookup
+from exoter_core.onboard.selection.mode_selection import Decision
 from exoter_msgs.msg import ModeDecision
 from exoter_ros_common.stamps import stamp_seconds, to_stamp
 

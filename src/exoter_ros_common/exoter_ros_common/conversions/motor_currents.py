@@ -13,7 +13,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from exoter_core.sensors.readings import SensorReadings
-from exoter_core.sim import SimState
+from exoter_core.world.sim import SimState
 from exoter_msgs.msg import MotorCurrents
 from exoter_ros_common.stamps import to_stamp
 

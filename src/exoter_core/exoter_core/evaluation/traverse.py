@@ -1,0 +1,232 @@
+"""A course traverse in one process: the same cores as the node graph, no DDS.
+
+Per control tick (the planner's rate): the simulation's state goes through the sensor models
+(:class:`~exoter_core.sensors.suite.SensorSuite`, the profile given: what the sim node
+publishes); the encoders' joint angles go to the planner core, its gait state and the
+readings to the slip estimator's pipeline (exactly the node's
+:class:`~exoter_core.onboard.estimation.slip_pipeline.EstimatorPipeline`), the estimates, the active
+mode and the visual odometry to the mode selector core; a switch becomes the planner's requested
+mode, a request for an accelerated step goes to the planner. The onboard pose estimate
+(:class:`~exoter_core.onboard.planning.onboard_pose.OnboardPose`: the gyro, the commanded speed and
+the visual odometry) gives the planner its heading for the heading hold and the path follower
+(:class:`~exoter_core.onboard.planning.path_following.PurePursuit`, as the ``exoter_path_follower``
+node) its pose; the follower's yaw rate is the planner's. ``mode`` fixed (normal driving or wheel
+walking) runs the same loop without the selector: the fixed-mode baselines; ``oracle`` replaces the
+selector by :class:`~exoter_core.evaluation.oracle.OracleSelector`, which is told the true cell
+under the rover (evaluation only). Distance, time and charge, the course end, the no-progress stop,
+the path coordinate and the cross-track error come from the ground truth.
+
+This is what the tests and a quick look at a course use; ``make demo`` runs the node graph
+(``exoter run config/scenarios/demo.yaml``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from exoter_core.config import ProjectConfig, with_accelerated_steps, with_heading_hold
+from exoter_core.cost import charge_per_metre
+from exoter_core.evaluation.oracle import OracleSelector
+from exoter_core.evaluation.selector_protocols import CourseBaseline, OnboardSelector, is_onboard
+from exoter_core.geometry import yaw_of
+from exoter_core.onboard.estimation.slip_correction import SlipCorrection
+from exoter_core.onboard.estimation.slip_pipeline import (
+    EstimatorPipeline,
+    SlipEstimate,
+    tick_input,
+)
+from exoter_core.onboard.planning.gait import NORMAL_DRIVING, STOP, WHEEL_WALKING, GaitPlanner
+from exoter_core.onboard.planning.onboard_pose import onboard_pose_of, vo_variances
+from exoter_core.onboard.planning.path_following import PurePursuit
+from exoter_core.onboard.selection.blm_table import BlmTable
+from exoter_core.onboard.selection.mode_selection import (
+    Decision,
+    ModeSelector,
+    SelectorSettings,
+    mode_estimate_of,
+)
+from exoter_core.onboard.selection.progress import ProgressWindow
+from exoter_core.onboard.selection.switch_costs import SwitchCostTable
+from exoter_core.protocols import STUCK_SPEED_MPS
+from exoter_core.sensors.faults import SensorFault
+from exoter_core.sensors.profile import IDEAL, SensorProfile, load_sensor_profile
+from exoter_core.sensors.suite import SensorSuite
+from exoter_core.world.course import Course
+from exoter_core.world.sim import ExoterSim, SimSettings
+
+ADAPTIVE = "adaptive"
+ORACLE = "oracle"
+TRAVERSE_MODES = (ADAPTIVE, ORACLE, NORMAL_DRIVING, WHEEL_WALKING)
+
+
+@dataclass
+class TraverseResult:
+    mode: str  # ADAPTIVE, ORACLE or the fixed mode
+    ended_by: str  # "course_end" | "no_progress" | "duration" | "stopped"
+    t: np.ndarray  # s, per control tick
+    x: np.ndarray  # m, base_link (world)
+    y: np.ndarray  # m
+    path_s: np.ndarray  # m, path coordinate of base_link (world x on a straight course)
+    cross_track: np.ndarray  # m, base_link's signed distance from the centreline
+    yaw: np.ndarray  # rad, true heading of base_link
+    total_current: np.ndarray  # A
+    charge: np.ndarray  # A s, cumulative
+    active_mode: list[str]
+    estimates: list[SlipEstimate] = field(default_factory=list)
+    decisions: list[Decision] = field(default_factory=list)
+
+    @property
+    def completed(self) -> bool:
+        return self.ended_by == "course_end"
+
+    @property
+    def distance_m(self) -> float:
+        """The path length along the centreline covered."""
+        return float(self.path_s[-1] - self.path_s[0])
+
+    @property
+    def max_cross_track_m(self) -> float:
+        return float(np.max(np.abs(self.cross_track)))
+
+    @property
+    def rms_cross_track_m(self) -> float:
+        return float(np.sqrt(np.mean(self.cross_track ** 2)))
+
+    @property
+    def duration_s(self) -> float:
+        return float(self.t[-1] - self.t[0])
+
+    @property
+    def charge_as(self) -> float:
+        return float(self.charge[-1] - self.charge[0])
+
+    @property
+    def as_per_m(self) -> float:
+        return charge_per_metre(self.charge_as, self.distance_m)
+
+    @property
+    def switches(self) -> list[Decision]:
+        return [d for d in self.decisions if d.switched]
+
+
+def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTable,
+                 correction: SlipCorrection | None, max_duration_s: float,
+                 selector_settings: SelectorSettings | None = None,
+                 no_progress_s: float = 30.0, seed: int = 0,
+                 accelerated_step_factor: float = 1.0,
+                 accelerated_step_every: int = 0,
+                 sensors: SensorProfile | None = None,
+                 faults: Sequence[SensorFault] = (),
+                 estimator: Mapping[str, float] | None = None,
+                 heading_hold: bool | None = None,
+                 follow_path: bool = True,
+                 selector: OnboardSelector | CourseBaseline | None = None,
+                 switch_costs: SwitchCostTable | None = None) -> TraverseResult:
+    """Drive ``course`` until the base passes its end, makes no progress for
+    ``no_progress_s``, the selector stops it, or ``max_duration_s`` passes.
+
+    ``sensors`` None: the ``ideal`` profile; ``estimator``: settings of the
+    :class:`~exoter_core.onboard.estimation.slip_pipeline.EstimatorPipeline` by name (e.g.
+    ``vo_timeout_s``); ``heading_hold`` None: the config's (``steering.heading_hold``);
+    ``follow_path``: the pure-pursuit follower steers (False: the yaw rate stays 0, open loop).
+    ``selector``: any
+    :class:`~exoter_core.evaluation.selector_protocols.OnboardSelector` (it sees what the onboard
+    selector node sees) or :class:`~exoter_core.evaluation.selector_protocols.CourseBaseline` (told
+    base_link's true path coordinate, for evaluation), ``mode`` then only names the run;
+    None: ``mode`` says what drives (the selector of ``selector_settings``, the oracle, or a
+    fixed mode; ``switch_costs``: the measured switch costs the selector's expected_saving
+    rule weighs)."""
+    if selector is None and mode not in TRAVERSE_MODES:
+        raise ValueError(f"mode must be one of {list(TRAVERSE_MODES)}, got {mode!r}")
+    cfg = with_accelerated_steps(config, accelerated_step_factor, accelerated_step_every)
+    if heading_hold is not None:
+        cfg = with_heading_hold(cfg, heading_hold)
+    profile = sensors if sensors is not None else load_sensor_profile(cfg.config_dir, IDEAL)
+    planner = GaitPlanner(cfg)
+    pipeline = EstimatorPipeline(cfg.rover, correction=correction, **dict(estimator or {}))
+    if selector is None and mode == ADAPTIVE:
+        selector = ModeSelector(table, selector_settings or SelectorSettings(), switch_costs)
+    elif selector is None and mode == ORACLE:
+        selector = OracleSelector(table, course)
+    onboard = selector if is_onboard(selector) else None
+    oracle = selector if selector is not None and onboard is None else None
+    planner.request_mode(selector.mode if selector is not None else mode)
+    period = 1.0 / cfg.locomotion.planner.control_rate
+    ts, xs, ys, path_s, lateral, yaws, cur, charge, active = ([], [], [], [], [], [], [], [],
+                                                              [])
+    pose = onboard_pose_of(cfg)
+    pf = cfg.locomotion.path_follower
+    follower = (PurePursuit(course.centreline(), pf.lookahead, pf.max_yaw_rate)
+                if follow_path else None)
+    centreline = course.centreline()
+    body_speed = 0.0
+    estimates: list[SlipEstimate] = []
+    decisions: list[Decision] = []
+    ended_by = "duration"
+    progress = ProgressWindow(no_progress_s, STUCK_SPEED_MPS)
+    with ExoterSim(cfg, settings=SimSettings(seed=seed), ground=course.ground()) as sim:
+        suite = SensorSuite.for_sim(sim, profile, period, seed, faults)
+        for _ in range(int(round(max_duration_s / period)) + 1):
+            s = sim.state()
+            readings = suite.read(s)
+            pose.add_imu(s.t, tuple(readings.imu_angular_velocity),
+                         tuple(readings.imu_linear_acceleration), body_speed,
+                         readings.imu_angular_velocity_variance)
+            for vo in readings.vo:
+                pose.add_vo(vo.t_capture, vo.x, vo.y, vo.yaw, *vo_variances(vo.covariance))
+            estimate = pose.pose()
+            if follower is not None and pose.anchored:
+                planner.set_yaw_rate(follower.yaw_rate(estimate, planner.speed))
+            out = planner.update(s.t, readings.joint_positions,
+                                 heading=estimate.yaw if pose.anchored else None)
+            body_speed = out.state.body_speed
+            x, y = float(s.base_position[0]), float(s.base_position[1])  # ground truth
+            progress_s, off, _h, _i = centreline.project(x, y)
+            ts.append(s.t)
+            xs.append(x)
+            ys.append(y)
+            path_s.append(progress_s)
+            lateral.append(off)
+            yaws.append(yaw_of(tuple(s.base_orientation_xyzw)))
+            cur.append(float(np.sum(s.drive_current)))
+            charge.append(float(np.sum(s.drive_charge)))
+            active.append(out.state.active_mode)
+            for vo in readings.vo:
+                pipeline.add_visual_odometry(vo)
+            new = pipeline.update(tick_input(readings, out.state))
+            estimates.extend(new)
+            if onboard is not None:
+                onboard.on_active_mode(s.t, out.state.active_mode)
+                made = [onboard.on_estimate(mode_estimate_of(e)) for e in new]
+                made += [onboard.on_pose(vo.t_capture, vo.x, vo.y) for vo in readings.vo]
+                made.append(onboard.tick(s.t))
+                for d in (d for d in made if d is not None):
+                    decisions.append(d)
+                    if d.switched:
+                        planner.request_mode(d.mode)
+                    if d.request_step:
+                        planner.request_accelerated_step()
+                if onboard.mode == STOP and out.state.active_mode == STOP:
+                    ended_by = "stopped"
+                    break
+            if oracle is not None:
+                d = oracle.update(s.t, progress_s, out.state.active_mode)
+                if d is not None:
+                    decisions.append(d)
+                    if d.switched:
+                        planner.request_mode(d.mode)
+            if progress_s >= course.end_x:
+                ended_by = "course_end"
+                break
+            if progress.stalled(progress.add(s.t, x, y)):
+                ended_by = "no_progress"
+                break
+            sim.set_velocity_targets(out.targets)
+            sim.advance(period)
+    return TraverseResult(mode, ended_by, np.array(ts), np.array(xs), np.array(ys),
+                          np.array(path_s),
+                          np.array(lateral), np.unwrap(np.array(yaws)), np.array(cur),
+                          np.array(charge), active, estimates, decisions)

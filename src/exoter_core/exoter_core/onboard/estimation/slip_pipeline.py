@@ -1,0 +1,688 @@
+"""The slip estimator's logic without ROS: sensor streams in, estimates out.
+
+:class:`EstimatorPipeline` takes one :class:`TickInput` per control period (the encoders'
+joint states with the torques from the sensed currents, the IMU and the planner's gait state
+of one stamp) and, separately and as they arrive, the visual-odometry updates
+(:meth:`EstimatorPipeline.add_visual_odometry`; stamped with their capture time, late by the
+VO's latency, about 1 Hz). It keeps the ticks for ``history_s`` and the updates by capture
+time (:class:`~exoter_core.onboard.estimation.vo_history.VoHistory`), and feeds the cores of
+:mod:`exoter_core.onboard.estimation.slip_estimation`:
+
+* in normal driving, one estimate per odometry update, stamped with its capture time: Eq. 1
+  between the update at least ``nd_window_s`` older and this one (the wheel angles read at the
+  same two capture stamps), the slope and Eq. 6 inverted over every tick between them. On
+  every change of the planner's active mode (and at start) the window is emptied and nothing
+  enters it for ``settle_s``, so it holds only steady driving;
+* in wheel walking, one estimate per finished accelerated step (Eqs. 18-20), once odometry
+  covers its end: the poses at the step's first and last tick are the updates captured then or
+  interpolated between the two around them; corrected to the normal-driving slip by the line
+  of its speed factor (:mod:`exoter_core.onboard.estimation.slip_correction`), with the turning
+  radius of Eqs. 21-22 from the corrected slip.
+
+Each estimate carries its 1-sigma uncertainty: the slip's from the odometry's relative
+covariance between the two poses it uses, the slope's and rho's from the spread of the ticks.
+
+Bad input and faults give an invalid estimate with the reason, never an exception: a joint
+state of the wrong shape or with non-finite wheel values (a current-sensor dropout gives NaN
+torques), a frozen wheel encoder (no count over the window while the others turn), odometry
+that stops (``vo_timeout_s``) or leaves a gap (``max_vo_gap_s``), an IMU whose accelerometer
+pitch disagrees with its gyro (:mod:`exoter_core.onboard.estimation.imu_consistency`; a detected
+accelerometer step is then corrected and said so), an accelerated step whose first tick (its
+``step_start``) or whose end (the gait state's ``last_step_end``) was not among the ticks.
+
+With the ``ideal`` sensor profile (odometry every tick, no latency) this gives the estimates
+of the former per-tick pipeline number for number. The same class runs in-process (tests,
+campaigns, the traverse) and in the node, so the DDS graph and an in-process run can be
+compared number for number.
+"""
+
+from __future__ import annotations
+
+import bisect
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
+
+from exoter_core.config import LEGS, RoverConfig
+from exoter_core.onboard.estimation.imu_consistency import ImuConsistencyMonitor
+from exoter_core.onboard.estimation.slip_correction import SlipCorrection
+from exoter_core.onboard.estimation.slip_estimation import (
+    AcceleratedStepTracker,
+    FinishedStep,
+    NDWindow,
+    estimate_normal_driving,
+    estimate_step,
+    slope_from_specific_force,
+    slope_std_of_mean,
+    turning_radius_eq21,
+)
+from exoter_core.onboard.estimation.vo_history import PoseEstimate, VoHistory, relative_variance
+from exoter_core.onboard.planning.gait import (
+    MODES,
+    NORMAL_DRIVING,
+    SIDES,
+    WHEEL_WALKING,
+    GaitState,
+    StepRecord,
+)
+from exoter_core.rover_model import walking_joint_positions, wheel_joint
+from exoter_core.sensors.readings import SensorReadings, VoSample
+
+SOURCE_ND = "normal_driving"
+SOURCE_WW = "wheel_walking_step"
+SOURCE_MODES = {SOURCE_ND: NORMAL_DRIVING, SOURCE_WW: WHEEL_WALKING}  # the mode of a source
+WHEEL_JOINTS = tuple(wheel_joint(leg) for leg in LEGS)
+STEP_TIME_TOLERANCE_S = 1e-6  # a tick "is" a step's start / end within this (stamps: 1 ns)
+
+_NAN = math.nan
+
+
+class GaitStateError(ValueError):
+    """A gait state the estimator cannot use (the message names the field)."""
+
+
+@dataclass(frozen=True)
+class GaitSample:
+    """What the estimator takes from one gait state: the mode, the speed, the current step
+    and when the last completed step ended."""
+
+    active_mode: str
+    body_speed: float  # commanded body speed, m/s
+    step: StepRecord | None  # None outside wheel walking
+    last_step_index: int | None = None
+    last_step_end: float = _NAN
+
+
+def check_gait_sample(sample: GaitSample) -> GaitSample:
+    """``sample`` if the estimator can use it; :class:`GaitStateError` naming the field
+    that is not (an unknown mode, a negative or non-finite speed, a step with a bad side or
+    factor)."""
+    if sample.active_mode not in MODES:
+        raise GaitStateError(f"gait state active_mode = {sample.active_mode!r} is not one of "
+                             f"{list(MODES)}")
+    if not math.isfinite(sample.body_speed) or sample.body_speed < 0.0:
+        raise GaitStateError(f"gait state body_speed_mps = {sample.body_speed} is not a "
+                             "finite speed >= 0")
+    step = sample.step
+    if step is None:
+        return sample
+    for key, side in (("bracing_side", step.bracing_side), ("stepping_side", step.stepping_side)):
+        if side not in SIDES:
+            raise GaitStateError(f"gait state step.{key} = {side!r} is not one of "
+                                 f"{sorted(SIDES)}")
+    if step.bracing_side == step.stepping_side:
+        raise GaitStateError(f"gait state: bracing and stepping side are both "
+                             f"{step.bracing_side!r}")
+    if not math.isfinite(step.factor) or step.factor <= 0.0:
+        raise GaitStateError(f"gait state step.accel_factor = {step.factor} is not positive")
+    return sample
+
+
+def gait_sample_of_state(state: GaitState) -> GaitSample:
+    """The estimator's view of the planner's state, in-process: the same values the node
+    reads from an exoter_msgs/GaitState (the current step's end is not known yet: NaN)."""
+    last = state.last_step
+    return check_gait_sample(GaitSample(
+        state.active_mode, state.body_speed,
+        None if state.step is None else replace(state.step, end=_NAN),
+        None if last is None else last.index, _NAN if last is None else last.end))
+
+
+@dataclass(frozen=True)
+class JointSample:
+    """Joint angles (rad) and drive torques (N m) by name from one joint state message."""
+
+    positions: dict[str, float]
+    efforts: dict[str, float]
+    problem: str = ""  # why the message is unusable as a whole ("" = its shape is fine)
+
+
+def joint_sample(
+    names: Sequence[str], positions: Sequence[float], efforts: Sequence[float]
+) -> JointSample:
+    """Check the shape of a joint state (one position per name, efforts for all or none, no
+    name twice); which joints are needed and their finiteness is checked where they are used."""
+    names = list(names)
+    if len(positions) != len(names):
+        return JointSample({}, {}, f"joint states: {len(names)} names but {len(positions)} "
+                                   "positions")
+    if len(efforts) not in (0, len(names)):
+        return JointSample({}, {}, f"joint states: {len(names)} names but {len(efforts)} "
+                                   "efforts")
+    if len(set(names)) != len(names):
+        twice = sorted({n for n in names if names.count(n) > 1})
+        return JointSample({}, {}, f"joint states name {twice} twice")
+    return JointSample(
+        dict(zip(names, (float(p) for p in positions), strict=True)),
+        dict(zip(names, (float(e) for e in efforts), strict=True)) if efforts else {},
+    )
+
+
+@dataclass(frozen=True)
+class TickInput:
+    """Everything the estimator has for one stamp but visual odometry (IMU None when not
+    received)."""
+
+    t: float  # s, simulation time
+    gait: GaitSample
+    joints: JointSample
+    specific_force: tuple[float, float, float] | None  # m/s^2 in base_link (accelerometer)
+    angular_velocity: tuple[float, float, float] | None = None  # rad/s in base_link (gyro)
+    # the accelerometer's stated white-noise variance per axis, (m/s^2)^2 (sensor_msgs/Imu
+    # linear_acceleration_covariance[0]; 0: exact): the slope's uncertainty comes from it
+    specific_force_variance: float = 0.0
+
+
+def tick_input(readings: SensorReadings, state: GaitState) -> TickInput:
+    """The pipeline's input for one control tick from the sensors' readings and the
+    planner's state, as the node graph delivers it (the values of /joint_states, /imu and
+    exoter_msgs/GaitState; visual odometry goes in separately, as it arrives)."""
+    return TickInput(readings.t, gait_sample_of_state(state),
+                     joint_sample(readings.joint_names, readings.joint_position.tolist(),
+                                  readings.joint_effort.tolist()),
+                     readings.specific_force, readings.angular_velocity,
+                     readings.imu_linear_acceleration_variance)
+
+
+@dataclass(frozen=True)
+class SlipEstimate:
+    """One published estimate (NaN where a value is not available, None where it does not
+    apply to the source). ``t`` is the capture time of the odometry update that closed the
+    window (ND) or the step's end (WW)."""
+
+    t: float
+    source: str  # SOURCE_ND | SOURCE_WW
+    valid: bool
+    reason: str  # "" when valid
+    sigma: float  # ND: Eq. 1; WW: the corrected step estimate
+    rho: float = _NAN  # ND: Eq. 6 inverted
+    slope_deg: float = _NAN  # IMU: mean over the window (ND) or the step (WW)
+    sigma_eq20: float = _NAN  # WW: Eq. 20 before the correction
+    turn_radius_m: float = _NAN  # WW: Eqs. 21-22 with the corrected sigma
+    turn_radius_measured_m: float = _NAN  # WW: odometry arc / heading change over the step
+    speed_factor: float = _NAN  # WW: k of the step
+    step_index: int | None = None
+    stepping_side: str = ""
+    step_start: float = _NAN
+    step_end: float = _NAN
+    d_min: float = _NAN  # Eq. 18, m
+    d_max: float = _NAN  # Eq. 19, m
+    d_w: float = _NAN  # m
+    corrected: bool | None = None  # WW: sigma went through the correction line (None in ND)
+    note: str = ""  # remark on a valid estimate (e.g. "uncorrected")
+    # invalid as part of normal operation (settling after start or a mode change, the window
+    # filling), not a fault: the node does not warn about it
+    routine: bool = False
+    sigma_std: float = _NAN  # 1-sigma of sigma (odometry's relative covariance)
+    slope_std_deg: float = _NAN  # 1-sigma of slope_deg (standard error over the ticks)
+    rho_std: float = _NAN  # 1-sigma of rho (ND)
+
+
+def _finite(values: Sequence[float]) -> bool:
+    return all(math.isfinite(v) for v in values)
+
+
+def _non_finite(table: Mapping[str, float], names: Sequence[str], what: str) -> list[str]:
+    return [f"{n} {what}" for n in names if not math.isfinite(table[n])]
+
+
+def _wheel_problem(joints: JointSample) -> str:
+    """Why this joint state cannot give the wheels' angles and torques ('' if it can)."""
+    if joints.problem:
+        return joints.problem
+    missing = [n for n in WHEEL_JOINTS if n not in joints.positions]
+    if missing:
+        return f"joint states miss {missing}"
+    if not joints.efforts:
+        return "joint states carry no effort (wheel torques, Eq. 6)"
+    bad = (_non_finite(joints.positions, WHEEL_JOINTS, "position")
+           + _non_finite(joints.efforts, WHEEL_JOINTS, "effort"))
+    if bad:
+        return f"non-finite joint states: {', '.join(bad)}"
+    return ""
+
+
+@dataclass(frozen=True)
+class _Tick:
+    """What the estimator keeps of one tick."""
+
+    t: float
+    mode: str
+    nd_ok: bool  # usable for normal driving: in ND, settled, wheel values fine
+    problem: str  # why the wheel values are unusable ('' if fine)
+    wheels: tuple[float, ...]  # wheel angles, rad (empty with a problem)
+    wheel_angle: float  # their mean
+    torque: float  # mean wheel torque, N m
+    force: tuple[float, float, float] | None
+    imu_suspect: bool
+    force_variance: float = 0.0
+    gyro_yaw: float | None = None  # integral of the gyro's yaw rate since it began, rad
+    gyro_segment: int = 0  # which integral: a gap in the gyro starts a new one
+
+
+@dataclass(frozen=True)
+class _NDPoint:
+    """An odometry update accepted into the normal-driving window."""
+
+    vo: VoSample
+    tick: _Tick
+
+
+@dataclass
+class _StepImu:
+    """The IMU over one step: specific-force sums, pitches, whether it was suspect."""
+
+    fx: float = 0.0
+    fz: float = 0.0
+    n: int = 0
+    variance: float = 0.0  # sum of the stated specific-force variances
+    suspect: bool = False
+
+
+@dataclass(frozen=True)
+class _PendingStep:
+    """A finished step waiting for the odometry of its end."""
+
+    finished: FinishedStep
+    end_reason: str  # the tick that ended it was not the planner's end ('' if it was)
+    speed: float
+    imu: _StepImu
+
+
+@dataclass
+class EstimatorPipeline:
+    """Slip estimates from synchronized ticks and visual odometry (see the module docstring).
+
+    ``correction`` None: no correction (``use_correction`` false), the step estimate is the
+    Eq. 20 value itself.
+    """
+
+    rover: RoverConfig
+    nd_window_s: float = 2.0
+    settle_s: float = 2.0
+    correction: SlipCorrection | None = None
+    vo_timeout_s: float = 3.0  # no odometry update captured for this long: odometry stopped
+    max_vo_gap_s: float = 2.5  # a longer gap between two updates breaks a window or a step
+    history_s: float = 30.0  # ticks kept (odometry comes late; a step waits for it)
+    _tracker: AcceleratedStepTracker = field(init=False)
+    _vo: VoHistory = field(init=False)
+    _imu: ImuConsistencyMonitor = field(init=False)
+    _mode: str | None = field(init=False, default=None)
+    _mode_since: float = field(init=False, default=-math.inf)
+    _settle_until: float = field(init=False, default=-math.inf)
+    _ticks: list[_Tick] = field(init=False, default_factory=list)
+    _tick_t: list[float] = field(init=False, default_factory=list)
+    _vo_queue: list[VoSample] = field(init=False, default_factory=list)
+    _nd_points: list[_NDPoint] = field(init=False, default_factory=list)
+    _pending: list[_PendingStep] = field(init=False, default_factory=list)
+    _step_speed: dict[int, float] = field(init=False, default_factory=dict)
+    _step_imu: dict[int, _StepImu] = field(init=False, default_factory=dict)
+    _step_first_t: dict[int, float] = field(init=False, default_factory=dict)
+    _unobserved: dict[int, tuple[StepRecord, float]] = field(init=False, default_factory=dict)
+
+    def __post_init__(self) -> None:
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget everything (a restarted simulation)."""
+        self._tracker = AcceleratedStepTracker()
+        self._vo = VoHistory(keep_s=self.history_s)
+        self._imu = ImuConsistencyMonitor()
+        self._mode = None
+        self._mode_since = self._settle_until = -math.inf
+        for table in (self._step_speed, self._step_imu, self._step_first_t, self._unobserved):
+            table.clear()
+        for seq in (self._ticks, self._tick_t, self._vo_queue, self._nd_points, self._pending):
+            seq.clear()
+
+    # -- inputs -----------------------------------------------------------------------------
+    def add_visual_odometry(self, sample: VoSample) -> None:
+        """An odometry update as it arrives; it is used at the first tick at or after its
+        capture time (a non-finite one is dropped: the cores see a gap)."""
+        if not _finite((sample.x, sample.y, sample.yaw, *sample.covariance)):
+            return
+        self._vo_queue.append(sample)
+
+    def update(self, tick: TickInput) -> list[SlipEstimate]:
+        """The estimates due at this tick: unobserved steps, steps whose odometry is now
+        complete (WW), the odometry updates captured by now (ND), an odometry outage."""
+        force = tick.specific_force
+        if force is not None and not _finite(force):
+            force = None
+        gyro = tick.angular_velocity
+        if gyro is not None and not _finite(gyro):
+            gyro = None
+        out: list[SlipEstimate] = []
+        self._imu.add(tick.t, force, gyro)
+        step = tracked = tick.gait.step
+        if step is not None:
+            first = self._step_first_t.setdefault(step.index, tick.t)
+            self._step_speed.setdefault(step.index, tick.gait.body_speed)
+            imu = self._step_imu.setdefault(step.index, _StepImu())
+            if force is not None:
+                imu.fx += force[0]
+                imu.fz += force[2]
+                imu.n += 1
+                if math.isfinite(tick.specific_force_variance):
+                    imu.variance += tick.specific_force_variance
+            imu.suspect = imu.suspect or self._imu.suspect
+            if (step.accelerated and step.full and math.isfinite(step.start)
+                    and first > step.start + STEP_TIME_TOLERANCE_S):
+                # Its first ticks were not seen (the node started, or ticks were dropped, in
+                # the middle of it): Eqs. 18-20 over a part of a step would be wrong.
+                tracked = replace(step, accelerated=False)  # the tracker leaves it alone
+                self._unobserved.setdefault(step.index, (step, first))
+        for index in [i for i in self._unobserved if step is None or i != step.index]:
+            missed, first = self._unobserved.pop(index)
+            out.append(SlipEstimate(
+                tick.t, SOURCE_WW, False,
+                f"the step's start at {missed.start:.3f} s was not observed (first tick at "
+                f"{first:.3f} s)", _NAN, speed_factor=missed.factor, step_index=missed.index,
+                stepping_side=missed.stepping_side, step_start=missed.start, step_end=tick.t,
+                corrected=False))
+        finished = self._tracker.update(tick.t, tracked, tick.joints.positions,
+                                        tick.gait.body_speed)
+        if finished is not None:
+            index = finished.step.index
+            self._pending.append(_PendingStep(
+                finished, self._end_reason(finished, tick.gait),
+                self._step_speed.get(index, _NAN), self._step_imu.get(index, _StepImu())))
+        self._forget_old_steps(step)
+
+        mode = tick.gait.active_mode
+        if mode != self._mode:
+            self._mode, self._mode_since = mode, tick.t
+            self._nd_points.clear()
+            self._settle_until = tick.t + self.settle_s
+        self._record(tick, force)
+
+        nd: list[SlipEstimate] = []
+        ready = [s for s in self._vo_queue if s.t_capture <= tick.t + STEP_TIME_TOLERANCE_S]
+        if ready:
+            self._vo_queue = [s for s in self._vo_queue if s not in ready]
+            for sample in sorted(ready, key=lambda s: s.t_capture):
+                if self._vo.add(sample):
+                    est = self._on_visual_odometry(sample)
+                    if est is not None:
+                        nd.append(est)
+        out.extend(self._resolve_steps(tick.t))
+        out.extend(nd)
+        outage = self._outage(tick.t)
+        if outage is not None:
+            out.append(outage)
+        return out
+
+    def _record(self, tick: TickInput, force: tuple[float, float, float] | None) -> None:
+        problem = _wheel_problem(tick.joints)
+        if problem:
+            wheels, angle, torque = (), _NAN, _NAN
+        else:
+            wheels = tuple(tick.joints.positions[n] for n in WHEEL_JOINTS)
+            angle = sum(wheels) / len(wheels)
+            torques = [tick.joints.efforts[n] for n in WHEEL_JOINTS]
+            torque = sum(torques) / len(torques)
+        nd_ok = (self._mode == NORMAL_DRIVING and not problem
+                 and tick.t >= self._settle_until - 1e-9)
+        variance = tick.specific_force_variance
+        gyro_yaw = None
+        gyro = tick.angular_velocity
+        last = self._ticks[-1] if self._ticks else None
+        segment = last.gyro_segment if last is not None else 0
+        if gyro is not None and _finite(gyro):
+            if last is not None and last.gyro_yaw is not None:
+                gyro_yaw = last.gyro_yaw + gyro[2] * (tick.t - last.t)
+            else:  # a gap restarts the integral: no claim across it
+                gyro_yaw, segment = 0.0, segment + 1
+        rec = _Tick(tick.t, self._mode or "", nd_ok, problem, wheels, angle, torque, force,
+                    self._imu.suspect, variance if math.isfinite(variance) else 0.0, gyro_yaw,
+                    segment)
+        if self._tick_t and tick.t <= self._tick_t[-1]:
+            return  # not newer (the node hands ticks out in order; be safe)
+        self._ticks.append(rec)
+        self._tick_t.append(tick.t)
+        if len(self._ticks) > 64 and self._tick_t[0] < tick.t - self.history_s:
+            cut = bisect.bisect_left(self._tick_t, tick.t - self.history_s)
+            del self._ticks[:cut]
+            del self._tick_t[:cut]
+
+    def _tick_at(self, t: float) -> _Tick | None:
+        i = bisect.bisect_left(self._tick_t, t - STEP_TIME_TOLERANCE_S)
+        if i < len(self._tick_t) and abs(self._tick_t[i] - t) <= STEP_TIME_TOLERANCE_S:
+            return self._ticks[i]
+        return None
+
+    def _gyro_yaw_at(self, t: float) -> tuple[int, float] | None:
+        rec = self._tick_at(t)
+        if rec is None or rec.gyro_yaw is None:
+            return None
+        return rec.gyro_segment, rec.gyro_yaw
+
+    def _tick_before(self, t: float) -> _Tick | None:
+        """The latest tick at or before ``t``."""
+        i = bisect.bisect_right(self._tick_t, t + STEP_TIME_TOLERANCE_S) - 1
+        return self._ticks[i] if i >= 0 else None
+
+    def _ticks_between(self, t0: float, t1: float) -> list[_Tick]:
+        lo = bisect.bisect_left(self._tick_t, t0 - STEP_TIME_TOLERANCE_S)
+        hi = bisect.bisect_right(self._tick_t, t1 + STEP_TIME_TOLERANCE_S)
+        return self._ticks[lo:hi]
+
+    # -- normal driving ---------------------------------------------------------------------
+    def _on_visual_odometry(self, vo: VoSample) -> SlipEstimate | None:
+        t = vo.t_capture
+
+        def invalid(reason: str, routine: bool = False) -> SlipEstimate:
+            return SlipEstimate(t, SOURCE_ND, False, reason, _NAN, routine=routine)
+
+        if t < self._mode_since - STEP_TIME_TOLERANCE_S or self._mode != NORMAL_DRIVING:
+            return None  # captured in another mode
+        rec = self._tick_at(t)
+        if rec is None:
+            return invalid(f"no joint state at the odometry's capture time {t:.3f} s")
+        if rec.problem:
+            return invalid(rec.problem)
+        if t < self._settle_until - 1e-9:
+            left = self._settle_until - t
+            return invalid(f"settling after the switch to {SOURCE_ND} ({left:.2f} s left)",
+                           routine=True)
+        points = self._nd_points
+        points.append(_NDPoint(vo, rec))
+        # keep exactly one point at or before t - window (the reference), as the window
+        while len(points) > 1 and points[1].vo.t_capture <= t - self.nd_window_s + 1e-9:
+            points.pop(0)
+        first, last = points[0], points[-1]
+        gap = max((b.vo.t_capture - a.vo.t_capture for a, b in zip(points, points[1:],
+                                                                  strict=False)), default=0.0)
+        if gap > self.max_vo_gap_s:
+            return invalid(f"visual-odometry gap of {gap:.2f} s in the window (more than "
+                           f"{self.max_vo_gap_s:.2f} s)")
+        recent = self._tick_before(t - FROZEN_CHECK_S)
+        for since in (first.tick, recent):  # the whole window, and its last half second
+            if since is None or since.problem or not since.wheels:
+                continue
+            frozen = _frozen_wheel(since.wheels, last.tick.wheels)
+            if frozen:
+                return invalid(f"{frozen} over {t - since.t:.2f} s")
+        ticks = [k for k in self._ticks_between(first.vo.t_capture, t)
+                 if k.nd_ok and k.force is not None]
+        if any(k.imu_suspect for k in ticks) or self._imu_rising():
+            return invalid(self._imu_reason())
+        dx, dy = last.vo.x - first.vo.x, last.vo.y - first.vo.y
+        dist = math.hypot(dx, dy)
+        ux, uy = ((dx / dist, dy / dist) if dist > 1e-9 else
+                  (math.cos(last.vo.yaw), math.sin(last.vo.yaw)))
+        window = NDWindow(
+            [p.vo.t_capture for p in points], [p.tick.wheel_angle for p in points],
+            [p.vo.x for p in points], [p.vo.y for p in points],
+            [k.torque for k in ticks], [k.force[0] for k in ticks],  # type: ignore[index]
+            [k.force[2] for k in ticks],  # type: ignore[index]
+            [self._imu.correction_at(k.t) for k in ticks],
+            relative_variance(_pose_estimate(first.vo), _pose_estimate(last.vo), ux, uy),
+            sum(k.force_variance for k in ticks) / len(ticks) if ticks else 0.0)
+        est = estimate_normal_driving(self.rover, window, self.nd_window_s, t)
+        return SlipEstimate(t, SOURCE_ND, est.valid, est.reason, est.sigma, rho=est.rho,
+                            slope_deg=math.degrees(est.slope), routine=est.routine,
+                            note=self._imu_note() if est.valid else "",
+                            sigma_std=est.sigma_std, slope_std_deg=math.degrees(est.slope_std),
+                            rho_std=est.rho_std)
+
+    def _outage(self, t: float) -> SlipEstimate | None:
+        """An invalid ND estimate while no odometry update has been captured for longer
+        than ``vo_timeout_s`` (counted from the end of the settling at the earliest)."""
+        if self._mode != NORMAL_DRIVING or t < self._settle_until - 1e-9:
+            return None
+        latest = self._vo.latest
+        since = max(latest.t_capture if latest is not None else -math.inf, self._settle_until)
+        if t - since <= self.vo_timeout_s:
+            return None
+        what = ("no visual odometry yet" if latest is None else
+                f"no visual odometry for {t - latest.t_capture:.2f} s")
+        return SlipEstimate(t, SOURCE_ND, False, f"{what} (timeout {self.vo_timeout_s:.2f} s)",
+                            _NAN)
+
+    def _imu_rising(self) -> bool:
+        """The consistency check is suspect now, or its mismatch is past half its threshold:
+        a bias step is noticed only as its averaging window fills (about a second for
+        3.5 deg), and an estimate whose window ends in that second would carry it."""
+        m = self._imu
+        return m.suspect or abs(m.last_mismatch) > 0.5 * math.radians(m.threshold_deg)
+
+    def _imu_reason(self) -> str:
+        m = math.degrees(self._imu.last_mismatch)
+        return (f"IMU suspect: the accelerometer's pitch and the gyro's disagree by {m:+.1f} "
+                f"deg over {self._imu.horizon_s:.1f} s (accelerometer bias step?)")
+
+    def _imu_note(self) -> str:
+        if not self._imu.steps:
+            return ""
+        total = math.degrees(sum(size for _, size in self._imu.steps))
+        since = self._imu.steps[0][0]
+        return (f"slope corrected by {-total:+.1f} deg for an accelerometer step detected at "
+                f"{since:.1f} s")
+
+    # -- wheel walking ----------------------------------------------------------------------
+    @staticmethod
+    def _end_reason(finished: FinishedStep, gait: GaitSample) -> str:
+        """Why the tick that ended the step is not the planner's end of that step ('' if it
+        is): a dropped tick at the boundary would stretch the step into the next one."""
+        index, t_end = finished.step.index, finished.end.t
+        if gait.last_step_index == index and t_end <= gait.last_step_end + STEP_TIME_TOLERANCE_S:
+            return ""
+        if gait.last_step_index == index:
+            return (f"the step's end at {gait.last_step_end:.3f} s was not observed (next "
+                    f"tick at {t_end:.3f} s)")
+        return (f"the step's end was not observed (the planner's last completed step is "
+                f"{gait.last_step_index}, not {index})")
+
+    def _resolve_steps(self, t: float) -> list[SlipEstimate]:
+        """The pending steps whose end the odometry now covers (or has failed to cover for
+        ``vo_timeout_s``), in order."""
+        out: list[SlipEstimate] = []
+        latest = self._vo.latest
+        while self._pending:
+            p = self._pending[0]
+            t_end = p.finished.end.t
+            covered = latest is not None and latest.t_capture >= t_end - STEP_TIME_TOLERANCE_S
+            if not covered and t - t_end <= self.vo_timeout_s:
+                break
+            self._pending.pop(0)
+            out.append(self._step_estimate(p))
+        return out
+
+    def _step_estimate(self, p: _PendingStep) -> SlipEstimate:
+        fin = p.finished
+        t0, t1 = fin.start.t, fin.end.t
+        start, why0 = self._vo.at(t0, self.max_vo_gap_s, self._gyro_yaw_at)
+        end, why1 = self._vo.at(t1, self.max_vo_gap_s, self._gyro_yaw_at)
+        if not why1 and end is None:
+            why1 = f"no visual odometry within {self.vo_timeout_s:.2f} s after the step's end"
+        gap = self._vo.max_gap(t0, t1)
+        gap_reason = (f"visual-odometry gap of {gap:.2f} s inside the step"
+                      if gap > self.max_vo_gap_s else "")
+        est = estimate_step(self.rover, replace(fin.start, pose=start.pose if start else None),
+                            replace(fin.end, pose=end.pose if end else None), fin.step, p.speed)
+        reason = fin.reason or gap_reason or why0 or why1
+        if reason:
+            est = replace(est, sigma=_NAN, turn_radius=_NAN, valid=False, reason=reason)
+        if est.valid and p.end_reason:
+            est = replace(est, sigma=_NAN, turn_radius=_NAN, valid=False, reason=p.end_reason)
+        if est.valid and p.imu.suspect:
+            est = replace(est, sigma=_NAN, turn_radius=_NAN, valid=False,
+                          reason=self._imu_reason())
+        imu = p.imu
+        n = imu.n
+        slope_deg = slope_std = _NAN
+        if n:
+            slope_deg = math.degrees(slope_from_specific_force(imu.fx / n, imu.fz / n)
+                                     - self._imu.correction_at(0.5 * (t0 + t1)))
+            slope_std = math.degrees(slope_std_of_mean(imu.variance / n, n, imu.fx / n,
+                                                       imu.fz / n))
+        sigma_std_eq20 = _NAN
+        if start is not None and end is not None and est.d_max - est.d_min > 0:
+            legs = SIDES[fin.step.stepping_side]
+            mounts = walking_joint_positions(self.rover)
+            lever = sum(abs(mounts[leg][1]) for leg in legs) / len(legs)
+            yaw0 = start.pose.yaw
+            var = relative_variance(start, end, math.cos(yaw0), math.sin(yaw0), lever)
+            sigma_std_eq20 = math.sqrt(var) / (est.d_max - est.d_min)
+        common = {
+            "t": est.t_end, "source": SOURCE_WW, "slope_deg": slope_deg, "sigma_eq20": est.sigma,
+            "turn_radius_measured_m": est.turn_radius_measured, "speed_factor": est.factor,
+            "step_index": est.step_index, "stepping_side": est.stepping_side,
+            "step_start": est.t_start, "step_end": est.t_end, "d_min": est.d_min,
+            "d_max": est.d_max, "d_w": est.d_w, "slope_std_deg": slope_std,
+        }
+        if not est.valid:
+            return SlipEstimate(valid=False, reason=est.reason, sigma=_NAN, corrected=False,
+                                **common)
+        imu_note = self._imu_note()
+        if self.correction is None:
+            sigma, corrected, note = est.sigma, False, "Eq. 20, uncorrected (use_correction false)"
+            sigma_std = sigma_std_eq20
+        else:
+            line = self.correction.for_factor(est.factor)
+            if line is None:
+                return SlipEstimate(
+                    valid=False, sigma=_NAN, corrected=False,
+                    reason=(f"{self.correction.no_line_for(est.factor)}: only the Eq. 20 value "
+                            "(sigma_eq20) is given"),
+                    **common)
+            sigma, corrected, note = line.apply(est.sigma), True, ""
+            sigma_std = abs(line.gain) * sigma_std_eq20
+        note = "; ".join(n for n in (note, imu_note) if n)
+        speed = p.speed
+        radius = turning_radius_eq21(speed, est.factor, min(max(sigma, 0.0), 1.0),
+                                     self.rover.wheel_y)
+        return SlipEstimate(valid=True, reason="", sigma=sigma, turn_radius_m=radius,
+                            corrected=corrected, note=note, sigma_std=sigma_std, **common)
+
+    def _forget_old_steps(self, step: StepRecord | None) -> None:
+        # A finished step's figures go with it into the pending list: keep the current and
+        # the previous step only.
+        keep_from = step.index - 1 if step is not None else math.inf
+        for table in (self._step_speed, self._step_imu, self._step_first_t):
+            for index in [i for i in table if i < keep_from]:
+                del table[index]
+
+
+def _pose_estimate(vo: VoSample) -> PoseEstimate:
+    return PoseEstimate(vo.t_capture, vo.pose, vo.covariance)
+
+
+FROZEN_MIN_TURN_RAD = 0.05  # the others turned at least this: a wheel without counts is frozen
+FROZEN_CHECK_S = 0.5  # also over the window's last this long: a freeze is caught within it
+
+
+def _frozen_wheel(first: tuple[float, ...], last: tuple[float, ...]) -> str:
+    """'' or which wheel's encoder gave no count while the median wheel turned."""
+    turns = [b - a for a, b in zip(first, last, strict=True)]
+    if not turns:
+        return ""
+    median = sorted(abs(d) for d in turns)[len(turns) // 2]
+    if median < FROZEN_MIN_TURN_RAD:
+        return ""
+    frozen = [WHEEL_JOINTS[i] for i, d in enumerate(turns) if d == 0.0]
+    if not frozen:
+        return ""
+    return (f"wheel encoder of {', '.join(frozen)} frozen: no count while the others turned "
+            f"{median:.2f} rad")
