@@ -338,3 +338,122 @@ def test_checker_finds_ros_in_ros_free_parts(tmp_path: Path) -> None:
     assert [(f.rule, f.package, f.imp.module) for f in findings] == [
         ("ros-free", "bag", "nav_msgs.msg"), ("ros-free", "core", "rclpy")]
     assert "bag/storage/ must not import ROS" in str(findings[0])
+
+
+# -- inside exoter_core: what runs on the rover against what only the simulation knows ------
+CORE = SRC / "exoter_core" / "exoter_core"
+# the shared leaves: modules at the top of exoter_core, known to both sides
+SHARED_LEAVES = frozenset({"config", "rover_model", "centreline", "geometry", "cost", "metrics",
+                           "protocols", "palette"})
+READING_TYPES = "sensors.readings"  # what the onboard software reads of the sensors
+# the part of exoter_core a module is in -> the parts it may import (evaluation: any)
+CORE_MAY_IMPORT: dict[str, frozenset[str]] = {
+    "shared": frozenset({"shared"}),
+    READING_TYPES: frozenset({"shared", READING_TYPES}),
+    "world": frozenset({"shared", "world"}),
+    "sensors": frozenset({"shared", "world", "sensors", READING_TYPES}),
+    "onboard": frozenset({"shared", "onboard", READING_TYPES}),
+}
+# the onboard node packages: they run on the rover, so they keep the onboard rule
+ONBOARD_NODE_PACKAGES = frozenset({"exoter_planner", "exoter_slip_estimator",
+                                   "exoter_mode_selector"})
+# Known exceptions, (file relative to src/, imported module) -> why. Nothing else belongs here.
+KNOWN_CORE_EXCEPTIONS: dict[tuple[str, str], str] = {
+    ("exoter_planner/exoter_planner/path_follower_node.py", "exoter_core.world.course"):
+        "the path follower reads the course file it is told to follow and uses only its "
+        "centreline (the path), never its terrains",
+}
+
+
+def core_part(module: str) -> str:
+    """The part of exoter_core that ``exoter_core.<...>`` is in: shared, world, sensors,
+    sensors.readings, onboard or evaluation ('' for the package itself)."""
+    parts = module.split(".")[1:]
+    if not parts:
+        return ""
+    if parts[0] in SHARED_LEAVES:
+        return "shared"
+    if parts[:2] == ["sensors", "readings"]:
+        return READING_TYPES
+    return parts[0]
+
+
+def core_findings(core: Path, src: Path, node_dirs: list[Path],
+                  exceptions: Mapping[tuple[str, str], str]) -> list[str]:
+    """Every import of exoter_core that breaks :data:`CORE_MAY_IMPORT`, in the core (``core``,
+    its package folder) and in the onboard node packages (``node_dirs``: they may import what
+    ``onboard`` may)."""
+    found = []
+    files = [(p, core_part("exoter_core." + ".".join(
+        p.relative_to(core).with_suffix("").parts))) for p in sorted(core.rglob("*.py"))]
+    files += [(p, "onboard") for d in node_dirs for p in python_files(d)]
+    for path, part in files:
+        may = CORE_MAY_IMPORT.get(part)
+        if may is None:  # evaluation, and the package's face
+            continue
+        for imp in imports_in(path):
+            if imp.top != "exoter_core":
+                continue
+            target = core_part(imp.module)
+            if target in may or target == "" or (
+                    str(path.relative_to(src)), imp.module) in exceptions:
+                continue
+            found.append(f"{path.relative_to(src)}:{imp.line}: import {imp.module}: {part} "
+                         f"must not import {target} (it may import {', '.join(sorted(may))})")
+    return found
+
+
+def test_core_layers() -> None:
+    """onboard imports only itself, the shared leaves and the sensors' reading types; world and
+    sensors never import onboard or evaluation; the onboard nodes keep the onboard rule."""
+    found = core_findings(CORE, SRC, [SRC / p for p in sorted(ONBOARD_NODE_PACKAGES)],
+                          KNOWN_CORE_EXCEPTIONS)
+    assert not found, "\n".join(found)
+
+
+def test_core_layers_cover_every_module() -> None:
+    """Every module of exoter_core is in a known part: a new top-level module is a shared leaf
+    only when the table here says so."""
+    parts = {core_part("exoter_core." + ".".join(p.relative_to(CORE).with_suffix("").parts))
+             for p in CORE.rglob("*.py")}
+    assert parts <= set(CORE_MAY_IMPORT) | {"evaluation", "", "__init__"}, parts
+
+
+def test_known_core_exceptions_are_still_there() -> None:
+    stale = [key for key in KNOWN_CORE_EXCEPTIONS
+             if core_findings(CORE, SRC, [SRC / p for p in sorted(ONBOARD_NODE_PACKAGES)],
+                              {k: v for k, v in KNOWN_CORE_EXCEPTIONS.items() if k != key})
+             == []]
+    assert not stale, f"KNOWN_CORE_EXCEPTIONS lists imports that no longer exist: {stale}"
+
+
+def test_core_layers_checker_finds_an_onboard_import_of_the_world(tmp_path: Path) -> None:
+    core = tmp_path / "exoter_core" / "exoter_core"
+    files = {
+        "onboard/planning/gait.py": "from exoter_core.config import LEGS\n"
+                                    "from exoter_core.sensors.readings import VoSample\n"
+                                    "from exoter_core.onboard.estimation import x\n",
+        "onboard/selection/bad.py": "def f():\n    from exoter_core.world.sim import ExoterSim\n",
+        "world/sim.py": "from exoter_core.evaluation.runs import run\n",
+        "sensors/suite.py": "from exoter_core.world.sim import SimState\n",
+        "sensors/readings.py": "from exoter_core.sensors.suite import SensorSuite\n",
+        "evaluation/runs.py": "from exoter_core.world.sim import ExoterSim\n",
+        "geometry.py": "from exoter_core.onboard.planning.gait import MODES\n",
+    }
+    for rel, text in files.items():
+        (core / rel).parent.mkdir(parents=True, exist_ok=True)
+        (core / rel).write_text(text)
+    node = tmp_path / "exoter_planner"
+    (node / "exoter_planner").mkdir(parents=True)
+    (node / "exoter_planner" / "n.py").write_text("from exoter_core.evaluation.runs import r\n")
+    found = core_findings(core, tmp_path, [node], {})
+    assert [f.split(": import ")[0] for f in found] == [
+        "exoter_core/exoter_core/geometry.py:1",
+        "exoter_core/exoter_core/onboard/selection/bad.py:2",
+        "exoter_core/exoter_core/sensors/readings.py:1",
+        "exoter_core/exoter_core/world/sim.py:1",
+        "exoter_planner/exoter_planner/n.py:1",
+    ]
+    assert "onboard must not import world" in found[1]
+    allowed = {("exoter_planner/exoter_planner/n.py", "exoter_core.evaluation.runs"): "known"}
+    assert len(core_findings(core, tmp_path, [node], allowed)) == 4
