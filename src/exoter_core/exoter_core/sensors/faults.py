@@ -25,7 +25,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from exoter_core.config import ConfigError, _read_yaml, _Section
+from exoter_core.config import ConfigError, Section, load_section
 
 FAULT_KINDS = ("vo_outage", "imu_bias_step", "encoder_freeze", "current_dropout")
 _TARGETED = {"encoder_freeze": "joint", "current_dropout": "drive"}
@@ -72,7 +72,7 @@ def validate_fault_targets(faults: Sequence[SensorFault], joint_names: Sequence[
                               f"known: {list(drive_names)}")
 
 
-def _duration(item: _Section) -> float:
+def _duration(item: Section) -> float:
     value = item._raw("duration_s")
     if isinstance(value, (int, float)) and not isinstance(value, bool) and value == math.inf:
         return math.inf
@@ -83,7 +83,7 @@ def load_sensor_faults(path: str | Path) -> tuple[SensorFault, ...]:
     """The faults of a fault file (``faults: [...]``); one-line ConfigError naming the file and
     the bad entry. Targets are checked against the rover when the suite is built."""
     path = Path(path)
-    top = _Section(_read_yaml(path), str(path))
+    top = load_section(path)
     top.check_no_unknown({"faults"})
     faults = []
     for item in top.items("faults"):

@@ -19,7 +19,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-from exoter_core.config import ConfigError, _read_yaml, _Section, config_folder
+from exoter_core.config import ConfigError, Section, config_folder, load_section
 from exoter_core.sensors.current_sensing import CurrentSensingSpec
 from exoter_core.sensors.encoders import EncoderSpec
 from exoter_core.sensors.imu import ImuSpec
@@ -49,7 +49,7 @@ IDEAL_PROFILE = SensorProfile(IDEAL, ImuSpec(ideal=True), EncoderSpec(ideal=True
                               CurrentSensingSpec(ideal=True), VisualOdometrySpec(ideal=True))
 
 
-def _imu(s: _Section) -> ImuSpec:
+def _imu(s: Section) -> ImuSpec:
     s.check_no_unknown({"gyro_noise_density", "gyro_bias_random_walk", "gyro_turn_on_bias_std",
                         "accel_noise_density", "accel_bias_random_walk",
                         "accel_turn_on_bias_std"})
@@ -63,7 +63,7 @@ def _imu(s: _Section) -> ImuSpec:
     )
 
 
-def _encoders(s: _Section) -> EncoderSpec:
+def _encoders(s: Section) -> EncoderSpec:
     s.check_no_unknown({"wheel_cpt", "wheel_quadrature", "walking_bits", "steering_bits",
                         "bogie_bits"})
     quadrature = s.integer("wheel_quadrature", lo=1, hi=4)
@@ -79,7 +79,7 @@ def _encoders(s: _Section) -> EncoderSpec:
     )
 
 
-def _current(s: _Section) -> CurrentSensingSpec:
+def _current(s: Section) -> CurrentSensingSpec:
     s.check_no_unknown({"noise_std_a", "adc_bits", "adc_range_a", "filter_cutoff_hz"})
     return CurrentSensingSpec(
         noise_std_a=s.number("noise_std_a", lo=0.0, hi=10.0),
@@ -89,7 +89,7 @@ def _current(s: _Section) -> CurrentSensingSpec:
     )
 
 
-def _vo(s: _Section) -> VisualOdometrySpec:
+def _vo(s: Section) -> VisualOdometrySpec:
     s.check_no_unknown({"rate_hz", "latency_s", "position_error_per_m", "position_error_floor_m",
                         "yaw_error_per_m", "failure_probability"})
     rate = s.number("rate_hz", lo=VO_RATE_RANGE_HZ[0], hi=VO_RATE_RANGE_HZ[1])
@@ -108,7 +108,7 @@ _BUILDERS = {"imu": (_imu, ImuSpec), "encoders": (_encoders, EncoderSpec),
              "visual_odometry": (_vo, VisualOdometrySpec)}
 
 
-def _merged_sensors(profiles: _Section, name: str, chain: tuple[str, ...] = ()) -> dict[str, Any]:
+def _merged_sensors(profiles: Section, name: str, chain: tuple[str, ...] = ()) -> dict[str, Any]:
     """The raw sensor sections of profile ``name``, its ``base`` chain resolved."""
     if name not in profiles.data:
         raise ConfigError(f"{profiles.file}: unknown sensor profile {name!r}; "
@@ -141,13 +141,13 @@ def _spec(raw: Any, file: str, path: str, sensor: str) -> Any:
         return cls(ideal=True)
     if not isinstance(raw, dict):
         raise ConfigError(f"{file}: '{path}' must be '{IDEAL}' or a mapping, got {raw!r}")
-    return build(_Section(raw, file, path))
+    return build(Section(raw, file, path))
 
 
 def load_sensor_profile(config_dir: str | Path | None = None, name: str = "") -> SensorProfile:
     """Profile ``name`` ('' = ``default_profile``) of ``<config_dir>/sensors.yaml``."""
     path = config_folder(config_dir) / "sensors.yaml"
-    top = _Section(_read_yaml(path), str(path))
+    top = load_section(path)
     top.check_no_unknown({"default_profile", "profiles"})
     profiles = top.section("profiles")
     if not name:

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from exoter_core.centreline import Centreline
-from exoter_core.config import ConfigError, ProjectConfig, _read_yaml, _Section
+from exoter_core.config import ConfigError, ProjectConfig, load_section
 from exoter_core.world.ground import MAX_SLOPE_DEG, Ground, Segment
 
 # a bend's radius: well beyond the rover's half-width (0.31 m) and the path follower's
@@ -96,7 +96,7 @@ def load_course(path: str | Path, config: ProjectConfig) -> Course:
     p = Path(path)
     if not p.suffix and not p.is_file():  # a bare name: config/courses/<name>.yaml
         p = config.config_dir / "courses" / f"{p}.yaml"
-    top = _Section(_read_yaml(p), str(p))
+    top = load_section(p)
     top.check_no_unknown({"name", "start_x_m", "segments"})
     name = top.data.get("name", p.stem)
     if not isinstance(name, str):

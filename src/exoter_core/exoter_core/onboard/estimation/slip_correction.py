@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from exoter_core.config import ACCELERATED_STEP_FACTOR_RANGE, ConfigError, _read_yaml, _Section
+from exoter_core.config import ACCELERATED_STEP_FACTOR_RANGE, ConfigError, load_section
 
 CORRECTION_FILE = "slip_correction.yaml"
 
@@ -87,7 +87,7 @@ class SlipCorrection:
         if not path.is_file():
             raise ConfigError(f"slip correction file not found: {path} (run "
                               "`exoter campaign slip` to make it)")
-        top = _Section(_read_yaml(path), str(path))
+        top = load_section(path)
         lines = {}
         for item in top.items("lines"):
             k = item.number("speed_factor", lo=ACCELERATED_STEP_FACTOR_RANGE[0],

@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from exoter_core.config import ConfigError, _read_yaml, _Section, config_folder
+from exoter_core.config import ConfigError, Section, config_folder, load_section
 from exoter_core.cost import cost_per_metre
 from exoter_core.protocols import STUCK_SPEED_MPS
 
@@ -215,7 +215,7 @@ def load_blm_table(path: str | Path) -> BlmTable:
     """Read and validate a BLM table; :class:`BlmTableError` names the problem."""
     p = Path(path)
     try:
-        top = _Section(_read_yaml(p), str(p))
+        top = load_section(p)
     except ConfigError as exc:
         raise BlmTableError(f"{exc} (the BLM table is written by `exoter campaign modes`)"
                             ) from None
@@ -227,7 +227,7 @@ def load_blm_table(path: str | Path) -> BlmTable:
         raise BlmTableError(str(exc)) from None
 
 
-def _parse(top: _Section, source: str) -> BlmTable:
+def _parse(top: Section, source: str) -> BlmTable:
     terrains = [t.integer("id", lo=1) for t in top.items("terrains")]
     if len(set(terrains)) != len(terrains):
         raise BlmTableError(f"{source}: 'terrains' lists an id twice: {terrains}")

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import yaml
 
-from exoter_core.config import ConfigError, _read_yaml, _Section, config_folder
+from exoter_core.config import ConfigError, config_folder, load_section
 from exoter_core.onboard.planning.gait import NORMAL_DRIVING, WHEEL_WALKING
 
 SWITCH_COSTS_FILE = "switch_costs.yaml"
@@ -93,7 +93,7 @@ def load_switch_costs(path: str | Path) -> SwitchCostTable:
     """Read and validate a switch-cost table; :class:`SwitchCostsError` names the problem."""
     p = Path(path)
     try:
-        top = _Section(_read_yaml(p), str(p))
+        top = load_section(p)
         costs = []
         for item in top.items("costs"):
             item.check_no_unknown({"terrain", "from", "to", "charge_as", "time_s",
