@@ -15,13 +15,13 @@ import math
 from dataclasses import dataclass, replace
 
 from exoter_core.config import LEGS
-from exoter_core.onboard.estimation.slip_pipeline import (
-    EstimatorPipeline,
-    SlipEstimate,
+from exoter_core.onboard.estimation.estimator_inputs import (
     TickInput,
     gait_sample_of_state,
     joint_sample,
 )
+from exoter_core.onboard.estimation.slip_estimate import SlipEstimate
+from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
 from exoter_core.onboard.planning.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitState, StepRecord
 from exoter_core.rover_model import walking_joint, wheel_joint
 from exoter_core.sensors.readings import VoSample

@@ -11,7 +11,9 @@ import pytest
 
 from exoter_core.config import load_project_config
 from exoter_core.evaluation.runs import run_planned
-from exoter_core.onboard.estimation.slip_pipeline import SOURCE_ND, EstimatorPipeline, tick_input
+from exoter_core.onboard.estimation.estimator_inputs import tick_input
+from exoter_core.onboard.estimation.slip_estimate import SOURCE_ND
+from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
 from exoter_core.onboard.planning.gait import NORMAL_DRIVING
 from exoter_core.onboard.selection.blm_table import blm_table_path, load_blm_table
 from exoter_core.onboard.selection.mode_selection import (

@@ -13,13 +13,8 @@ from builtin_interfaces.msg import Time
 from rclpy.serialization import deserialize_message, serialize_message
 
 from exoter_core.config import load_project_config
-from exoter_core.onboard.estimation.slip_pipeline import (
-    SOURCE_ND,
-    SOURCE_WW,
-    GaitStateError,
-    SlipEstimate,
-    gait_sample_of_state,
-)
+from exoter_core.onboard.estimation.estimator_inputs import GaitStateError, gait_sample_of_state
+from exoter_core.onboard.estimation.slip_estimate import SOURCE_ND, SOURCE_WW, SlipEstimate
 from exoter_core.onboard.planning.gait import (
     NORMAL_DRIVING,
     STOP,

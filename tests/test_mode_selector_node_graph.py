@@ -19,7 +19,7 @@ from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
-from exoter_core.onboard.estimation.slip_pipeline import SOURCE_ND, SlipEstimate
+from exoter_core.onboard.estimation.slip_estimate import SOURCE_ND, SlipEstimate
 from exoter_core.onboard.planning.gait import NORMAL_DRIVING, WHEEL_WALKING
 from exoter_core.onboard.selection.blm_table import BlmTable, TableLookup, load_blm_table
 from exoter_core.onboard.selection.mode_selection import (

@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 from exoter_core.config import load_project_config, with_accelerated_steps
+from exoter_core.onboard.estimation.estimator_inputs import tick_input
 from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
-from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline, tick_input
+from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
 from exoter_core.onboard.planning.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitPlanner
 from exoter_core.sensors.profile import IDEAL, load_sensor_profile
 from exoter_core.sensors.suite import SensorSuite

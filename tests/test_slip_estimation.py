@@ -10,6 +10,13 @@ import pytest
 from exoter_core.config import load_project_config
 from exoter_core.evaluation.runs import run_planned
 from exoter_core.geometry import Pose2D
+from exoter_core.onboard.estimation.estimator_inputs import (
+    GaitSample,
+    TickInput,
+    joint_sample,
+    tick_input,
+)
+from exoter_core.onboard.estimation.slip_estimate import SOURCE_ND
 from exoter_core.onboard.estimation.slip_estimation import (
     AcceleratedStepTracker,
     StepSnapshot,
@@ -17,14 +24,7 @@ from exoter_core.onboard.estimation.slip_estimation import (
     slope_from_specific_force,
     turning_radius_eq21,
 )
-from exoter_core.onboard.estimation.slip_pipeline import (
-    SOURCE_ND,
-    EstimatorPipeline,
-    GaitSample,
-    TickInput,
-    joint_sample,
-    tick_input,
-)
+from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
 from exoter_core.onboard.planning.gait import StepRecord
 from exoter_core.sensors.profile import IDEAL, load_sensor_profile
 from exoter_core.sensors.readings import VoSample

@@ -12,19 +12,14 @@ from slip_estimator_synthetic import accelerated_step, gait_state, nd_ticks
 
 from exoter_core.config import ConfigError, load_project_config, with_accelerated_steps
 from exoter_core.evaluation.slip_campaign import run_slip_estimation
+from exoter_core.onboard.estimation.estimator_inputs import TickInput, joint_sample
 from exoter_core.onboard.estimation.slip_correction import (
     CORRECTION_FILE,
     LinearCorrection,
     SlipCorrection,
 )
-from exoter_core.onboard.estimation.slip_pipeline import (
-    SOURCE_ND,
-    SOURCE_WW,
-    EstimatorPipeline,
-    SlipEstimate,
-    TickInput,
-    joint_sample,
-)
+from exoter_core.onboard.estimation.slip_estimate import SOURCE_ND, SOURCE_WW, SlipEstimate
+from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
 from exoter_core.onboard.planning.gait import (
     NORMAL_DRIVING,
     STOP,

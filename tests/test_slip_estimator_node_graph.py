@@ -22,16 +22,16 @@ from std_msgs.msg import String
 from exoter_bringup.orchestration.support import frozen
 from exoter_core.config import load_project_config, with_accelerated_steps
 from exoter_core.evaluation.slip_campaign import run_slip_estimation
-from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
-from exoter_core.onboard.estimation.slip_estimation import turning_radius_eq21
-from exoter_core.onboard.estimation.slip_pipeline import (
-    EstimatorPipeline,
+from exoter_core.onboard.estimation.estimator_inputs import (
     GaitStateError,
-    SlipEstimate,
     TickInput,
     gait_sample_of_state,
     joint_sample,
 )
+from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
+from exoter_core.onboard.estimation.slip_estimate import SlipEstimate
+from exoter_core.onboard.estimation.slip_estimation import turning_radius_eq21
+from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
 from exoter_core.onboard.planning.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitPlanner
 from exoter_core.sensors.profile import load_sensor_profile
 from exoter_core.sensors.suite import SensorSuite

@@ -18,7 +18,7 @@ import numpy as np
 from exoter_bringup.orchestration.registry import PATH_FOLLOWER_NODE, PLANNER_NODE, SIM_NODE
 from exoter_bringup.orchestration.summary import RunResult
 from exoter_cli.plots.traverse import TraverseTrace, plot_traverse
-from exoter_core.onboard.estimation.slip_pipeline import SOURCE_MODES
+from exoter_core.onboard.estimation.slip_estimate import SOURCE_MODES
 from exoter_core.onboard.planning.gait import NORMAL_DRIVING, WHEEL_WALKING
 from exoter_core.onboard.selection.blm_table import BLM_TABLE_FILE, load_blm_table
 from exoter_core.world.course import load_course

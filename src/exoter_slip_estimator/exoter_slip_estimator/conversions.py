@@ -10,7 +10,7 @@ from __future__ import annotations
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu, JointState
 
-from exoter_core.onboard.estimation.slip_pipeline import JointSample, TickInput, joint_sample
+from exoter_core.onboard.estimation.estimator_inputs import JointSample, TickInput, joint_sample
 from exoter_core.sensors.readings import VoSample
 from exoter_msgs.msg import GaitState
 from exoter_ros_common.conversions.gait_state import gait_sample_of

@@ -90,11 +90,9 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from sensor_msgs.msg import Imu, JointState
 
-from exoter_core.onboard.estimation.slip_pipeline import (
-    EstimatorPipeline,
-    GaitStateError,
-    SlipEstimate,
-)
+from exoter_core.onboard.estimation.estimator_inputs import GaitStateError
+from exoter_core.onboard.estimation.slip_estimate import SlipEstimate
+from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
 from exoter_msgs.msg import GaitState
 from exoter_msgs.msg import SlipEstimate as SlipEstimateMsg
 from exoter_ros_common import topics

@@ -22,7 +22,7 @@ from exoter_bringup.orchestration.scenario import Event
 from exoter_ros_common.tick_timing import PhaseTimer
 
 if TYPE_CHECKING:
-    from exoter_core.onboard.estimation.slip_pipeline import SlipEstimate
+    from exoter_core.onboard.estimation.slip_estimate import SlipEstimate
     from exoter_core.onboard.selection.mode_selection import Decision
 
 ODOM_DEPTH = 200  # the observer must not lose a pose while busy (it shares the CPU)

@@ -19,7 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from exoter_core.onboard.estimation.slip_pipeline import SOURCE_MODES  # noqa: E402
+from exoter_core.onboard.estimation.slip_estimate import SOURCE_MODES  # noqa: E402
 from exoter_core.onboard.selection.blm_table import BlmTable  # noqa: E402
 from exoter_core.palette import MODE_COLOURS, MODE_SHORT, TERRAIN_COLOURS  # noqa: E402
 from exoter_core.world.course import Course  # noqa: E402

@@ -18,8 +18,10 @@ import numpy as np
 from exoter_core.config import ProjectConfig
 from exoter_core.evaluation.runs import run_planned
 from exoter_core.metrics import driving_figures
+from exoter_core.onboard.estimation.estimator_inputs import tick_input
+from exoter_core.onboard.estimation.slip_estimate import SOURCE_ND
 from exoter_core.onboard.estimation.slip_estimation import rolling_resistance_eq6
-from exoter_core.onboard.estimation.slip_pipeline import SOURCE_ND, EstimatorPipeline, tick_input
+from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
 from exoter_core.onboard.planning.gait import NORMAL_DRIVING
 from exoter_core.protocols import MODE_RUN_S
 from exoter_core.sensors.profile import SensorProfile

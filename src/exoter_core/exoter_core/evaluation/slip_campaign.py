@@ -19,19 +19,16 @@ import numpy as np
 from exoter_core.config import ProjectConfig, with_accelerated_steps
 from exoter_core.evaluation.calibration import measure_flat_nd
 from exoter_core.evaluation.runs import run_planned
+from exoter_core.onboard.estimation.estimator_inputs import tick_input
 from exoter_core.onboard.estimation.slip_correction import (
     LinearCorrection,
     SlipCorrection,
     fit_line,
     leave_one_out,
 )
+from exoter_core.onboard.estimation.slip_estimate import SOURCE_WW, SlipEstimate
 from exoter_core.onboard.estimation.slip_estimation import turning_radius_eq21
-from exoter_core.onboard.estimation.slip_pipeline import (
-    SOURCE_WW,
-    EstimatorPipeline,
-    SlipEstimate,
-    tick_input,
-)
+from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
 from exoter_core.onboard.planning.gait import WHEEL_WALKING
 from exoter_core.protocols import SLIP_ACCELERATED_EVERY, SLIP_RUN_S, SLIP_SPEED_FACTORS
 from exoter_core.sensors.profile import IDEAL, SensorProfile, load_sensor_profile

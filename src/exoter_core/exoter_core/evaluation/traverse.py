@@ -32,12 +32,10 @@ from exoter_core.cost import charge_per_metre
 from exoter_core.evaluation.oracle import OracleSelector
 from exoter_core.evaluation.selector_protocols import CourseBaseline, OnboardSelector, is_onboard
 from exoter_core.geometry import yaw_of
+from exoter_core.onboard.estimation.estimator_inputs import tick_input
 from exoter_core.onboard.estimation.slip_correction import SlipCorrection
-from exoter_core.onboard.estimation.slip_pipeline import (
-    EstimatorPipeline,
-    SlipEstimate,
-    tick_input,
-)
+from exoter_core.onboard.estimation.slip_estimate import SlipEstimate
+from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
 from exoter_core.onboard.planning.gait import NORMAL_DRIVING, STOP, WHEEL_WALKING, GaitPlanner
 from exoter_core.onboard.planning.onboard_pose import onboard_pose_of, vo_variances
 from exoter_core.onboard.planning.path_following import PurePursuit

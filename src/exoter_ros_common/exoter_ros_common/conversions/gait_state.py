@@ -3,7 +3,7 @@
 The planner publishes :func:`gait_state_msg` of its
 :class:`~exoter_core.onboard.planning.gait.GaitState`; the slip estimator reads
 :func:`gait_sample_of`, which gives exactly what the in-process path
-(:func:`exoter_core.onboard.estimation.slip_pipeline.gait_sample_of_state`) gives for the same
+(:func:`exoter_core.onboard.estimation.estimator_inputs.gait_sample_of_state`) gives for the same
 state: the numbers travel as float64, unrounded.
 """
 
@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from builtin_interfaces.msg import Time
 
-from exoter_core.onboard.estimation.slip_pipeline import GaitSample, gait_sample_of_state
+from exoter_core.onboard.estimation.estimator_inputs import GaitSample, gait_sample_of_state
 from exoter_core.onboard.planning.gait import GaitState, StepRecord
 from exoter_msgs.msg import GaitState as GaitStateMsg
 from exoter_msgs.msg import WheelWalkingStep
@@ -64,7 +64,7 @@ def gait_state_of(msg: GaitStateMsg) -> GaitState:
 def gait_sample_of(msg: GaitStateMsg) -> GaitSample:
     """What the estimator takes from a gait state, exactly as the in-process path takes it
     from the planner's state
-    (:func:`exoter_core.onboard.estimation.slip_pipeline.gait_sample_of_state`);
-    :class:`~exoter_core.onboard.estimation.slip_pipeline.GaitStateError` names a field it cannot
+    (:func:`exoter_core.onboard.estimation.estimator_inputs.gait_sample_of_state`);
+    :class:`~exoter_core.onboard.estimation.estimator_inputs.GaitStateError` names a field it cannot
     use."""
     return gait_sample_of_state(gait_state_of(msg))

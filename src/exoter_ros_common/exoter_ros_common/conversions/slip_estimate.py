@@ -1,5 +1,5 @@
 """``exoter_msgs/SlipEstimate`` (the estimator's ``~/estimate`` and ``~/last_valid``) <->
-exoter_core's :class:`~exoter_core.onboard.estimation.slip_pipeline.SlipEstimate`.
+exoter_core's :class:`~exoter_core.onboard.estimation.slip_estimate.SlipEstimate`.
 
 Every field travels as float64 (NaN where a value is not available or does not apply:
 :func:`slip_estimate_of` gives back the same estimate). A reader that uses the estimate (the
@@ -12,7 +12,7 @@ import math
 
 from builtin_interfaces.msg import Time
 
-from exoter_core.onboard.estimation.slip_pipeline import SOURCE_MODES, SOURCE_WW, SlipEstimate
+from exoter_core.onboard.estimation.slip_estimate import SOURCE_MODES, SOURCE_WW, SlipEstimate
 from exoter_msgs.msg import SlipEstimate as SlipEstimateMsg
 from exoter_ros_common.stamps import stamp_seconds
 

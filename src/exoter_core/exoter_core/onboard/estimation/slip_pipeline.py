@@ -1,6 +1,9 @@
 """The slip estimator's logic without ROS: sensor streams in, estimates out.
 
-:class:`EstimatorPipeline` takes one :class:`TickInput` per control period (the encoders'
+:class:`EstimatorPipeline` takes one
+:class:`~exoter_core.onboard.estimation.estimator_inputs.TickInput` per control period (its
+input types and their checks are :mod:`~exoter_core.onboard.estimation.estimator_inputs`, its
+output :mod:`~exoter_core.onboard.estimation.slip_estimate`; the encoders'
 joint states with the torques from the sensed currents, the IMU and the planner's gait state
 of one stamp) and, separately and as they arrive, the visual-odometry updates
 (:meth:`EstimatorPipeline.add_visual_odometry`; stamped with their capture time, late by the
@@ -40,12 +43,19 @@ from __future__ import annotations
 
 import bisect
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 
-from exoter_core.config import LEGS, RoverConfig
+from exoter_core.config import RoverConfig
+from exoter_core.onboard.estimation.estimator_inputs import (
+    WHEEL_JOINTS,
+    GaitSample,
+    TickInput,
+    wheel_problem,
+)
 from exoter_core.onboard.estimation.imu_consistency import ImuConsistencyMonitor
 from exoter_core.onboard.estimation.slip_correction import SlipCorrection
+from exoter_core.onboard.estimation.slip_estimate import SOURCE_ND, SOURCE_WW, SlipEstimate
 from exoter_core.onboard.estimation.slip_estimation import (
     AcceleratedStepTracker,
     FinishedStep,
@@ -58,188 +68,20 @@ from exoter_core.onboard.estimation.slip_estimation import (
 )
 from exoter_core.onboard.estimation.vo_history import PoseEstimate, VoHistory, relative_variance
 from exoter_core.onboard.planning.gait import (
-    MODES,
     NORMAL_DRIVING,
     SIDES,
-    WHEEL_WALKING,
-    GaitState,
     StepRecord,
 )
-from exoter_core.rover_model import walking_joint_positions, wheel_joint
-from exoter_core.sensors.readings import SensorReadings, VoSample
+from exoter_core.rover_model import walking_joint_positions
+from exoter_core.sensors.readings import VoSample
 
-SOURCE_ND = "normal_driving"
-SOURCE_WW = "wheel_walking_step"
-SOURCE_MODES = {SOURCE_ND: NORMAL_DRIVING, SOURCE_WW: WHEEL_WALKING}  # the mode of a source
-WHEEL_JOINTS = tuple(wheel_joint(leg) for leg in LEGS)
 STEP_TIME_TOLERANCE_S = 1e-6  # a tick "is" a step's start / end within this (stamps: 1 ns)
 
 _NAN = math.nan
 
 
-class GaitStateError(ValueError):
-    """A gait state the estimator cannot use (the message names the field)."""
-
-
-@dataclass(frozen=True)
-class GaitSample:
-    """What the estimator takes from one gait state: the mode, the speed, the current step
-    and when the last completed step ended."""
-
-    active_mode: str
-    body_speed: float  # commanded body speed, m/s
-    step: StepRecord | None  # None outside wheel walking
-    last_step_index: int | None = None
-    last_step_end: float = _NAN
-
-
-def check_gait_sample(sample: GaitSample) -> GaitSample:
-    """``sample`` if the estimator can use it; :class:`GaitStateError` naming the field
-    that is not (an unknown mode, a negative or non-finite speed, a step with a bad side or
-    factor)."""
-    if sample.active_mode not in MODES:
-        raise GaitStateError(f"gait state active_mode = {sample.active_mode!r} is not one of "
-                             f"{list(MODES)}")
-    if not math.isfinite(sample.body_speed) or sample.body_speed < 0.0:
-        raise GaitStateError(f"gait state body_speed_mps = {sample.body_speed} is not a "
-                             "finite speed >= 0")
-    step = sample.step
-    if step is None:
-        return sample
-    for key, side in (("bracing_side", step.bracing_side), ("stepping_side", step.stepping_side)):
-        if side not in SIDES:
-            raise GaitStateError(f"gait state step.{key} = {side!r} is not one of "
-                                 f"{sorted(SIDES)}")
-    if step.bracing_side == step.stepping_side:
-        raise GaitStateError(f"gait state: bracing and stepping side are both "
-                             f"{step.bracing_side!r}")
-    if not math.isfinite(step.factor) or step.factor <= 0.0:
-        raise GaitStateError(f"gait state step.accel_factor = {step.factor} is not positive")
-    return sample
-
-
-def gait_sample_of_state(state: GaitState) -> GaitSample:
-    """The estimator's view of the planner's state, in-process: the same values the node
-    reads from an exoter_msgs/GaitState (the current step's end is not known yet: NaN)."""
-    last = state.last_step
-    return check_gait_sample(GaitSample(
-        state.active_mode, state.body_speed,
-        None if state.step is None else replace(state.step, end=_NAN),
-        None if last is None else last.index, _NAN if last is None else last.end))
-
-
-@dataclass(frozen=True)
-class JointSample:
-    """Joint angles (rad) and drive torques (N m) by name from one joint state message."""
-
-    positions: dict[str, float]
-    efforts: dict[str, float]
-    problem: str = ""  # why the message is unusable as a whole ("" = its shape is fine)
-
-
-def joint_sample(
-    names: Sequence[str], positions: Sequence[float], efforts: Sequence[float]
-) -> JointSample:
-    """Check the shape of a joint state (one position per name, efforts for all or none, no
-    name twice); which joints are needed and their finiteness is checked where they are used."""
-    names = list(names)
-    if len(positions) != len(names):
-        return JointSample({}, {}, f"joint states: {len(names)} names but {len(positions)} "
-                                   "positions")
-    if len(efforts) not in (0, len(names)):
-        return JointSample({}, {}, f"joint states: {len(names)} names but {len(efforts)} "
-                                   "efforts")
-    if len(set(names)) != len(names):
-        twice = sorted({n for n in names if names.count(n) > 1})
-        return JointSample({}, {}, f"joint states name {twice} twice")
-    return JointSample(
-        dict(zip(names, (float(p) for p in positions), strict=True)),
-        dict(zip(names, (float(e) for e in efforts), strict=True)) if efforts else {},
-    )
-
-
-@dataclass(frozen=True)
-class TickInput:
-    """Everything the estimator has for one stamp but visual odometry (IMU None when not
-    received)."""
-
-    t: float  # s, simulation time
-    gait: GaitSample
-    joints: JointSample
-    specific_force: tuple[float, float, float] | None  # m/s^2 in base_link (accelerometer)
-    angular_velocity: tuple[float, float, float] | None = None  # rad/s in base_link (gyro)
-    # the accelerometer's stated white-noise variance per axis, (m/s^2)^2 (sensor_msgs/Imu
-    # linear_acceleration_covariance[0]; 0: exact): the slope's uncertainty comes from it
-    specific_force_variance: float = 0.0
-
-
-def tick_input(readings: SensorReadings, state: GaitState) -> TickInput:
-    """The pipeline's input for one control tick from the sensors' readings and the
-    planner's state, as the node graph delivers it (the values of /joint_states, /imu and
-    exoter_msgs/GaitState; visual odometry goes in separately, as it arrives)."""
-    return TickInput(readings.t, gait_sample_of_state(state),
-                     joint_sample(readings.joint_names, readings.joint_position.tolist(),
-                                  readings.joint_effort.tolist()),
-                     readings.specific_force, readings.angular_velocity,
-                     readings.imu_linear_acceleration_variance)
-
-
-@dataclass(frozen=True)
-class SlipEstimate:
-    """One published estimate (NaN where a value is not available, None where it does not
-    apply to the source). ``t`` is the capture time of the odometry update that closed the
-    window (ND) or the step's end (WW)."""
-
-    t: float
-    source: str  # SOURCE_ND | SOURCE_WW
-    valid: bool
-    reason: str  # "" when valid
-    sigma: float  # ND: Eq. 1; WW: the corrected step estimate
-    rho: float = _NAN  # ND: Eq. 6 inverted
-    slope_deg: float = _NAN  # IMU: mean over the window (ND) or the step (WW)
-    sigma_eq20: float = _NAN  # WW: Eq. 20 before the correction
-    turn_radius_m: float = _NAN  # WW: Eqs. 21-22 with the corrected sigma
-    turn_radius_measured_m: float = _NAN  # WW: odometry arc / heading change over the step
-    speed_factor: float = _NAN  # WW: k of the step
-    step_index: int | None = None
-    stepping_side: str = ""
-    step_start: float = _NAN
-    step_end: float = _NAN
-    d_min: float = _NAN  # Eq. 18, m
-    d_max: float = _NAN  # Eq. 19, m
-    d_w: float = _NAN  # m
-    corrected: bool | None = None  # WW: sigma went through the correction line (None in ND)
-    note: str = ""  # remark on a valid estimate (e.g. "uncorrected")
-    # invalid as part of normal operation (settling after start or a mode change, the window
-    # filling), not a fault: the node does not warn about it
-    routine: bool = False
-    sigma_std: float = _NAN  # 1-sigma of sigma (odometry's relative covariance)
-    slope_std_deg: float = _NAN  # 1-sigma of slope_deg (standard error over the ticks)
-    rho_std: float = _NAN  # 1-sigma of rho (ND)
-
-
 def _finite(values: Sequence[float]) -> bool:
     return all(math.isfinite(v) for v in values)
-
-
-def _non_finite(table: Mapping[str, float], names: Sequence[str], what: str) -> list[str]:
-    return [f"{n} {what}" for n in names if not math.isfinite(table[n])]
-
-
-def _wheel_problem(joints: JointSample) -> str:
-    """Why this joint state cannot give the wheels' angles and torques ('' if it can)."""
-    if joints.problem:
-        return joints.problem
-    missing = [n for n in WHEEL_JOINTS if n not in joints.positions]
-    if missing:
-        return f"joint states miss {missing}"
-    if not joints.efforts:
-        return "joint states carry no effort (wheel torques, Eq. 6)"
-    bad = (_non_finite(joints.positions, WHEEL_JOINTS, "position")
-           + _non_finite(joints.efforts, WHEEL_JOINTS, "effort"))
-    if bad:
-        return f"non-finite joint states: {', '.join(bad)}"
-    return ""
 
 
 @dataclass(frozen=True)
@@ -413,7 +255,7 @@ class EstimatorPipeline:
         return out
 
     def _record(self, tick: TickInput, force: tuple[float, float, float] | None) -> None:
-        problem = _wheel_problem(tick.joints)
+        problem = wheel_problem(tick.joints)
         if problem:
             wheels, angle, torque = (), _NAN, _NAN
         else:

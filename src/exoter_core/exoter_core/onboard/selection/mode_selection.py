@@ -63,7 +63,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 from exoter_core.config import ConfigError
-from exoter_core.onboard.estimation.slip_pipeline import SOURCE_MODES, SlipEstimate
+from exoter_core.onboard.estimation.slip_estimate import SOURCE_MODES, SlipEstimate
 from exoter_core.onboard.planning.gait import MODES, NORMAL_DRIVING, STOP, WHEEL_WALKING
 from exoter_core.onboard.selection.blm_table import BlmTable, TableLookup
 from exoter_core.onboard.selection.progress import ProgressWindow
