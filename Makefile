@@ -40,7 +40,7 @@ PYTEST_ARGS ?=
 
 help:
 	@echo "make setup   venv (.venv) + pinned requirements + editable packages + colcon build (ros_ws/)"
-	@echo "make test    ruff check + pytest tests/ (PYTEST_ARGS='-m \"not graph\"' to skip DDS tests)"
+	@echo "make test    ruff check + mypy (exoter_core, strict) + pytest tests/ (PYTEST_ARGS='-m \"not graph\"' to skip DDS tests)"
 	@echo "make lint    ruff check"
 	@echo "make demo    the closed-loop traverse: mode selector + all nodes over DDS on the demo course, vs fixed ND and WW; demo.mp4"
 	@echo "make bench   exoter bench sim; exoter bench graph (sim + planner over DDS); exoter bench record; campaign modes"
@@ -86,10 +86,12 @@ $(STAMP_COLCON): $(STAMP_EDIT) $(STAMP_CMAKE) $(PKG_FILES) $(C_SOURCES) $(MSG_FI
 
 lint: $(STAMP_REQ)
 	$(ROS_ENV) ruff check .
+	$(ROS_ENV) mypy
 
 # pytest exit codes are not masked: 5 (no tests collected) fails `make test` like a failure.
 test: setup
 	$(ROS_ENV) ruff check .
+	$(ROS_ENV) mypy
 	$(ROS_ENV) python -m pytest $(PYTEST_ARGS)
 
 # The main job: the closed-loop traverse of the demo course, every node its own process over

@@ -203,7 +203,7 @@ def link_visuals(rover: RoverConfig) -> list[LinkVisual]:
     """The visuals of every link, in the URDF's order (the chassis first)."""
     r = rover
     chassis, leg_c, wheel_c = rgba(CHASSIS_COLOUR), rgba(LEG_COLOUR), rgba(WHEEL_COLOUR)
-    out = [LinkVisual("base_link", "box", tuple(r.chassis_size), (0.0, 0.0, 0.0),
+    out = [LinkVisual("base_link", "box", r.chassis_size, (0.0, 0.0, 0.0),
                       (0.0, 0.0, 0.0), chassis)]
     for name in ("left_bogie", "right_bogie", "rear_bogie"):
         out.append(LinkVisual(name, "box", (0.03, 0.03, 0.03), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0),

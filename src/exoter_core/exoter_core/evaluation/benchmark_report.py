@@ -36,7 +36,7 @@ PROFILE_TAUS = tuple(round(1.0 + 0.01 * k, 2) for k in range(0, 101))  # 1.00 ..
 STATISTICS = ("median", "iqm", "p90", "p95", "worst")
 
 
-def _ok(record: dict | None) -> bool:
+def _ok(record: dict[str, Any] | None) -> bool:
     return bool(record and record.get("completed") and record.get("as_per_m") is not None)
 
 
@@ -44,7 +44,7 @@ def _ok(record: dict | None) -> bool:
 class Instance:
     course: str
     seed: int
-    records: dict[str, dict]  # selector -> record
+    records: dict[str, dict[str, Any]]  # selector -> record
     reference_as_per_m: float  # inf: infeasible
     reference_time_s: float
     reference_by: str  # which baseline gave the reference A s/m
@@ -55,9 +55,9 @@ class Instance:
         return math.isfinite(self.reference_as_per_m)
 
 
-def instances(records: Sequence[dict], baselines: Sequence[str]) -> list[Instance]:
+def instances(records: Sequence[dict[str, Any]], baselines: Sequence[str]) -> list[Instance]:
     """The (course, seed) instances of ``records``, in course then seed order."""
-    grouped: dict[tuple[str, int], dict[str, dict]] = {}
+    grouped: dict[tuple[str, int], dict[str, dict[str, Any]]] = {}
     for r in records:
         grouped.setdefault((r["course"], int(r["seed"])), {})[r["selector"]] = r
     out = []
@@ -80,7 +80,7 @@ def ratios(insts: Sequence[Instance], selector: str, quantity: str = "as_per_m")
             continue
         r = inst.records.get(selector)
         ref = inst.reference_as_per_m if quantity == "as_per_m" else inst.reference_time_s
-        out.append(r[quantity] / ref if _ok(r) and ref > 0 else math.inf)
+        out.append(r[quantity] / ref if r is not None and _ok(r) and ref > 0 else math.inf)
     return np.asarray(out, dtype=float)
 
 
@@ -191,7 +191,7 @@ def selector_summary(insts: Sequence[Instance], selector: str) -> dict[str, Any]
     }
 
 
-def worst_instances(insts: Sequence[Instance], selector: str, n: int = 10) -> list[dict]:
+def worst_instances(insts: Sequence[Instance], selector: str, n: int = 10) -> list[dict[str, Any]]:
     """The ``n`` feasible instances with the selector's highest A s/m ratio, each with its
     course, the figures of every selector there and the selector's switch log."""
     rows = []
@@ -216,7 +216,7 @@ def worst_instances(insts: Sequence[Instance], selector: str, n: int = 10) -> li
     return out
 
 
-def plan_exceptions(insts: Sequence[Instance], tolerance: float = 0.0) -> list[dict]:
+def plan_exceptions(insts: Sequence[Instance], tolerance: float = 0.0) -> list[dict[str, Any]]:
     """Instances where ``plan`` is above the better fixed mode or the oracle, each with the
     figures and a reason in words."""
     out = []
@@ -240,7 +240,8 @@ def plan_exceptions(insts: Sequence[Instance], tolerance: float = 0.0) -> list[d
     return out
 
 
-def _plan_reason(plan: dict, rival: dict, rival_name: str, excess: float) -> str:
+def _plan_reason(plan: dict[str, Any], rival: dict[str, Any], rival_name: str,
+                 excess: float) -> str:
     if not _ok(plan):
         return f"plan did not complete (ended by {plan['ended_by']})"
     same_modes = [s["to"] for s in plan["switches"]] == [s["to"] for s in rival["switches"]]

@@ -18,6 +18,7 @@ import re
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import Any
 
 from exoter_core.config import ConfigError, ProjectConfig, TerrainConfig
 from exoter_core.evaluation.runs import RunSpec, run_normal_driving
@@ -101,7 +102,7 @@ class TerrainCalibration:
         return (abs(self.sigma_error) <= 0.03
                 and abs(self.rho_error) <= max(0.1 * self.rho_paper, 0.005))
 
-    def as_json(self) -> dict:
+    def as_json(self) -> dict[str, Any]:
         return {
             "id": self.terrain_id,
             "sigma": round(float(self.measured.sigma), 5),

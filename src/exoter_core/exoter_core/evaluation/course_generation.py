@@ -36,6 +36,7 @@ import math
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import yaml
@@ -64,7 +65,7 @@ class CourseDistribution:
     bend_fraction: float = 0.0
     max_turn_deg: float = 30.0
 
-    def describe(self) -> dict:
+    def describe(self) -> dict[str, Any]:
         out = asdict(self)
         out["max_up_deg"] = {str(k): v for k, v in self.max_up_deg.items()}
         return out

@@ -118,7 +118,7 @@ class CurrentAudit:
         """The planner's output of this tick (sets the bracing side for the coming period)."""
         st = output.state
         walking = st.active_mode == WHEEL_WALKING and st.step is not None
-        self._bracing = st.step.bracing_side if walking else None
+        self._bracing = st.step.bracing_side if walking and st.step is not None else None
         target = np.array([output.targets.get(n, last) for n, last
                            in zip(self.names, self._last_target, strict=True)])
         self._planned_rate = (target - self._last_target) / self.control_period
@@ -163,7 +163,7 @@ class CurrentAudit:
                 key = (self.group(name), cause)
                 t.charge[key] = t.charge.get(key, 0.0) + float(alloc[i])
         at_limit = np.abs(step.motor) >= drives.max_motor_torque * (1.0 - 1e-9)
-        for i in np.flatnonzero(at_limit):
+        for i in np.flatnonzero(at_limit).tolist():
             g = self.group(self.names[i])
             t.saturated[g] = t.saturated.get(g, 0.0) + dt
         t.duration += dt

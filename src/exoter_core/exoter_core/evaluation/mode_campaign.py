@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from typing import Any
 
 import numpy as np
 
@@ -65,7 +66,7 @@ class ModeResult:
     stuck: bool
     wheel_slip: float = math.nan  # ND: Eq. 1 over t >= STEADY_FROM_S; WW: NaN (legs move too)
 
-    def row(self) -> dict:
+    def row(self) -> dict[str, Any]:
         return asdict(self)
 
 

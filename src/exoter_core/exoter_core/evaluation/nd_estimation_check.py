@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -46,7 +47,7 @@ class NdCheck:
     slope_rms_error_deg: float
     sigma_std_mean: float  # the estimator's own 1-sigma, mean over the estimates
 
-    def row(self) -> dict:
+    def row(self) -> dict[str, Any]:
         return {k: (round(v, 5) if isinstance(v, float) else v)
                 for k, v in self.__dict__.items()}
 
@@ -85,10 +86,10 @@ def nd_check_task(config: ProjectConfig, profile: SensorProfile,
         float(np.mean([e.sigma_std for e in est])) if est else nan)
 
 
-def summarise(checks: list[NdCheck]) -> dict:
+def summarise(checks: list[NdCheck]) -> dict[str, Any]:
     """Per terrain and slope (over the seeds): the mean estimate's error and the single
     estimates' rms error, and the estimator's own mean 1-sigma."""
-    cells: dict = {}
+    cells: dict[tuple[int, float], list[NdCheck]] = {}
     for c in checks:
         cells.setdefault((c.terrain, c.slope_deg), []).append(c)
     out = []

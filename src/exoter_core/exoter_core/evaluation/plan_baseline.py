@@ -85,8 +85,8 @@ def make_plan(course: Course, table: BlmTable, switches: SwitchCostTable) -> Pla
                     charge += max(switches.charge(segs[i - 1].terrain_id, p, m), 0.0)
                 options.append(((stalls, charge), p))
             (stalls, charge), p = min(options, key=lambda o: (o[0], MODES.index(o[1])))
-            s, c = stretch(i, m)
-            row[m], came[m] = (stalls + s, charge + c), p
+            stalled, c = stretch(i, m)
+            row[m], came[m] = (stalls + stalled, charge + c), p
         best.append(row)
         back.append(came)
     last = min(MODES, key=lambda m: (best[-1][m], MODES.index(m)))

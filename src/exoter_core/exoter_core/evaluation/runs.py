@@ -83,7 +83,7 @@ def run_planned(config: ProjectConfig, terrain_id: int, slope_deg: float, mode: 
                 faults: Sequence[SensorFault] = (),
                 on_sim: Callable[[ExoterSim], None] | None = None,
                 on_output: Callable[[PlannerOutput], None] | None = None,
-                on_end: Callable[[ExoterSim], None] | None = None,
+                on_end: Callable[[ExoterSim], object] | None = None,
                 mode_changes: Sequence[tuple[float, str]] = ()) -> PlannedRun:
     """The planner closing the loop on the simulation in-process, at the control rate.
 

@@ -13,7 +13,7 @@ benchmark) can run.
 
 from __future__ import annotations
 
-from typing import Protocol, runtime_checkable
+from typing import Protocol, TypeGuard, runtime_checkable
 
 from exoter_core.onboard.selection.mode_selection import Decision, ModeEstimate
 
@@ -38,5 +38,6 @@ class CourseBaseline(Protocol):
     def update(self, t: float, x: float, active_mode: str) -> Decision | None: ...
 
 
-def is_onboard(selector: object) -> bool:
+def is_onboard(selector: object) -> TypeGuard[OnboardSelector]:
+    """Whether ``selector`` is an onboard selector (else a course baseline, or None)."""
     return isinstance(selector, OnboardSelector)

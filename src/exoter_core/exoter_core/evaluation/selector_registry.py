@@ -25,6 +25,7 @@ from __future__ import annotations
 import importlib
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 from exoter_core.evaluation.oracle import OracleSelector
 from exoter_core.evaluation.plan_baseline import PlanSelector, make_plan
@@ -59,7 +60,7 @@ class SelectorInputs:
     adaptive_settings: SelectorSettings  # adaptive
 
 
-def _custom_class(spec: str) -> Callable:
+def _custom_class(spec: str) -> Callable[..., Any]:
     module_name, _, attr = spec.partition(":")
     if not module_name or not attr:
         raise SelectorSpecError(f"unknown selector {spec!r}: not one of {list(BUILTIN)} and not "

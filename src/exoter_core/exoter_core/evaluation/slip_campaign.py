@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -69,7 +70,7 @@ def run_slip_estimation(config: ProjectConfig, terrain: int, factor: float,
                         duration: float = PAPER_RUN_S, every: int = SLIP_ACCELERATED_EVERY,
                         settings: SimSettings | None = None,
                         sensors: SensorProfile | None = None,
-                        estimator: Mapping[str, float] | None = None) -> SlipRun:
+                        estimator: Mapping[str, Any] | None = None) -> SlipRun:
     """One wheel-walking run with accelerated steps; the estimator's pipeline (uncorrected:
     Eq. 20) fed every control tick with the sensors of ``sensors`` (None: ``ideal``) and their
     visual odometry as it is delivered (it only reads the run, so it runs over the recorded
@@ -109,10 +110,10 @@ SLIP_ROW_COLUMNS = ("terrain", "speed_factor", "sigma_true", "sigma_est", "error
 class SlipCampaignResult:
     """The campaign's tables (rows of :data:`SLIP_ROW_COLUMNS`), correction lines, summary."""
 
-    rows: list[dict]  # leave-one-terrain-out corrected estimates (Table 5)
-    rows_eq20: list[dict]  # the raw Eq. 20 estimates
+    rows: list[dict[str, Any]]  # leave-one-terrain-out corrected estimates (Table 5)
+    rows_eq20: list[dict[str, Any]]  # the raw Eq. 20 estimates
     lines: dict[float, LinearCorrection]  # per k: the line fitted on all terrains
-    summary: dict  # per table: per factor max error and turning radius, the best factor
+    summary: dict[str, Any]  # per table: per factor max error and turning radius, the best factor
 
 
 def analyse_slip_campaign(config: ProjectConfig, terrains: list[int], factors: list[float],
@@ -124,8 +125,8 @@ def analyse_slip_campaign(config: ProjectConfig, terrains: list[int], factors: l
     truth = dict(zip(terrains, true_slips, strict=True))
     raw = {(r.terrain, r.speed_factor): r for r in runs}
     speed, half_track = config.locomotion.planned_body_speed, config.rover.wheel_y
-    rows: list[dict] = []
-    rows_eq20: list[dict] = []
+    rows: list[dict[str, Any]] = []
+    rows_eq20: list[dict[str, Any]] = []
     lines: dict[float, LinearCorrection] = {}
     for k in factors:
         raw_k = {t: raw[t, k].sigma_est for t in terrains}
@@ -141,7 +142,7 @@ def analyse_slip_campaign(config: ProjectConfig, terrains: list[int], factors: l
                 table.append({"terrain": t, "speed_factor": k, "sigma_true": round(truth[t], 5),
                               "sigma_est": round(est, 5), "error": round(abs(est - truth[t]), 5),
                               "turn_radius_m": round(radius, 4)})
-    summary: dict = {}
+    summary: dict[str, Any] = {}
     for label, table in (("corrected_loo", rows), ("eq20", rows_eq20)):
         per_k = {}
         for k in factors:
@@ -164,7 +165,7 @@ def analyse_slip_campaign(config: ProjectConfig, terrains: list[int], factors: l
 
 def analyse_slip_seeds(config: ProjectConfig, terrains: list[int], factors: list[float],
                        true_slips: list[float], runs: list[SlipRun]
-                       ) -> tuple[dict[int, SlipCampaignResult], dict]:
+                       ) -> tuple[dict[int, SlipCampaignResult], dict[str, Any]]:
     """Table 5 over several seeds (sensor noise and initial heading): each seed's campaign
     analysed on its own (:func:`analyse_slip_campaign`, its own leave-one-terrain-out lines),
     then per speed factor the mean and the max error over every terrain and seed, and the
@@ -173,7 +174,7 @@ def analyse_slip_seeds(config: ProjectConfig, terrains: list[int], factors: list
     seeds = sorted({r.seed for r in runs})
     per_seed = {s: analyse_slip_campaign(config, terrains, factors, true_slips,
                                          [r for r in runs if r.seed == s]) for s in seeds}
-    summary: dict = {"seeds": seeds}
+    summary: dict[str, Any] = {"seeds": seeds}
     for label in ("corrected_loo", "eq20"):
         per_k = {}
         for k in factors:
@@ -198,7 +199,8 @@ def analyse_slip_seeds(config: ProjectConfig, terrains: list[int], factors: list
     return per_seed, summary
 
 
-def errors_with_lines(rows_eq20: list[dict], correction: SlipCorrection) -> dict[str, dict]:
+def errors_with_lines(rows_eq20: list[dict[str, Any]],
+                      correction: SlipCorrection) -> dict[str, dict[str, Any]]:
     """Per speed factor, the mean and max error of the runs' Eq. 20 estimates (rows of
     ``slip_estimation_eq20.csv``) corrected with ``correction``'s lines: what the online
     estimator, which uses the installed lines, would have reported."""

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -27,6 +28,7 @@ from exoter_core.config import ProjectConfig, with_heading_hold
 from exoter_core.geometry import yaw_of
 from exoter_core.onboard.planning.gait import NORMAL_DRIVING, GaitPlanner
 from exoter_core.onboard.planning.steering import WheelBase
+from exoter_core.sensors.profile import SensorProfile
 from exoter_core.world.course import Course
 from exoter_core.world.sim import ExoterSim, SimSettings
 
@@ -152,12 +154,12 @@ def heading_tasks(seeds: int = 1) -> list[HeadingTask]:
     return tasks
 
 
-def summarise_heading(rows: list[dict]) -> list[dict]:
+def summarise_heading(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
     """Per configuration (label) over the seeds: the mean and the worst of each error."""
     out = []
     for label in dict.fromkeys(r["label"] for r in rows):
         mine = [r for r in rows if r["label"] == label]
-        entry: dict = {"label": label, "runs": len(mine),
+        entry: dict[str, Any] = {"label": label, "runs": len(mine),
                        "completed": sum(r["ended_by"] == "course_end" for r in mine)}
         for key in ("max_cross_track_m", "rms_cross_track_m", "final_heading_error_deg"):
             values = [abs(r[key]) for r in mine]
@@ -167,7 +169,8 @@ def summarise_heading(rows: list[dict]) -> list[dict]:
     return out
 
 
-def heading_task(config: ProjectConfig, course: Course, sensors, task: HeadingTask,  # noqa: ANN001
+def heading_task(config: ProjectConfig, course: Course, sensors: SensorProfile | None,
+                 task: HeadingTask,
                  max_duration_s: float = 400.0) -> dict[str, float | int | str | bool]:
     from exoter_core.evaluation.traverse import run_traverse
 

@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from typing import Any
 
 import numpy as np
 
@@ -64,7 +65,7 @@ class WindowFigures:
     advance_m: float
     transition_s: float  # from the request until the planner is in to_mode's steady gait
 
-    def row(self) -> dict:
+    def row(self) -> dict[str, Any]:
         return {**asdict(self.task), "charge_as": self.charge_as, "advance_m": self.advance_m,
                 "transition_s": self.transition_s}
 

@@ -110,7 +110,7 @@ class TraverseResult:
         return [d for d in self.decisions if d.switched]
 
 
-def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTable,
+def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTable | None,
                  correction: SlipCorrection | None, max_duration_s: float,
                  selector_settings: SelectorSettings | None = None,
                  no_progress_s: float = 30.0, seed: int = 0,
@@ -145,12 +145,19 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
     profile = sensors if sensors is not None else load_sensor_profile(cfg.config_dir, IDEAL)
     planner = GaitPlanner(cfg)
     pipeline = EstimatorPipeline(cfg.rover, correction=correction, **dict(estimator or {}))
-    if selector is None and mode == ADAPTIVE:
+    if selector is None and mode in (ADAPTIVE, ORACLE) and table is None:
+        raise ValueError(f"mode {mode} needs the BLM table")
+    if selector is None and mode == ADAPTIVE and table is not None:
         selector = ModeSelector(table, selector_settings or SelectorSettings(), switch_costs)
-    elif selector is None and mode == ORACLE:
+    elif selector is None and mode == ORACLE and table is not None:
         selector = OracleSelector(table, course)
     onboard = selector if is_onboard(selector) else None
-    oracle = selector if selector is not None and onboard is None else None
+    oracle: CourseBaseline | None = None
+    if selector is not None and onboard is None:
+        if not isinstance(selector, CourseBaseline):
+            raise TypeError(f"selector {selector!r} is neither an OnboardSelector nor a "
+                            "CourseBaseline (exoter_core.evaluation.selector_protocols)")
+        oracle = selector
     planner.request_mode(selector.mode if selector is not None else mode)
     period = 1.0 / cfg.locomotion.planner.control_rate
     ts, xs, ys, path_s, lateral, yaws, cur, charge, active = ([], [], [], [], [], [], [], [],
@@ -211,11 +218,11 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
                     ended_by = "stopped"
                     break
             if oracle is not None:
-                d = oracle.update(s.t, progress_s, out.state.active_mode)
-                if d is not None:
-                    decisions.append(d)
-                    if d.switched:
-                        planner.request_mode(d.mode)
+                told = oracle.update(s.t, progress_s, out.state.active_mode)
+                if told is not None:
+                    decisions.append(told)
+                    if told.switched:
+                        planner.request_mode(told.mode)
             if progress_s >= course.end_x:
                 ended_by = "course_end"
                 break

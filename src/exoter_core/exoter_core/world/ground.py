@@ -61,7 +61,8 @@ class Ground:
         self._starts_list = [s.start_x for s in segments[1:]]
         self._seg_params = [
             (float(self._x0[i]), float(self._h0[i]), float(self._tan[i]),
-             tuple(float(v) for v in self._normals[i]))
+             (float(self._normals[i][0]), float(self._normals[i][1]),
+              float(self._normals[i][2])))
             for i in range(len(segments))
         ]
 

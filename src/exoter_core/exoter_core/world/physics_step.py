@@ -37,6 +37,7 @@ from __future__ import annotations
 
 import threading
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 import pybullet as pb
@@ -59,9 +60,9 @@ except ImportError as exc:  # a source tree without its build step
 MODEL_CODES = {PHYSICAL: 0, PAPER_EQ8: 1, LOSSLESS_GEAR: 2}
 
 # pybullet's rows: getLinkStates(computeLinkVelocity=1) per wheel, getJointStates per drive
-LinkStates = tuple
-JointStates = Sequence[tuple] | None
-Forces = tuple  # per wheel: None, or (at_contact, contact_point, at_axle, centre)
+LinkStates = tuple[Any, ...]
+JointStates = Sequence[tuple[Any, ...]] | None
+Forces = tuple[Any, ...]  # per wheel: None, or (at_contact, contact_point, at_axle, centre)
 
 # the extension as a pybullet plugin: its entry points are initPlugin_exoter_step, ...
 PLUGIN_POSTFIX = "_exoter_step"
@@ -82,7 +83,7 @@ class CompiledStep:
 
     def __init__(self, n_wheels: int, radius: float, width: float, model: SoilModelConfig,
                  segment_soil: list[SoilParams], ground: Ground, drives: DriveBank,
-                 rcm_walk: Sequence[int]) -> None:
+                 rcm_walk: Sequence[int] | np.ndarray) -> None:
         self.shear = np.zeros((n_wheels, 2))  # the shear displacement j per wheel
         self.resistance = np.zeros(n_wheels)  # the compaction travel state s per wheel
         self.contacts = np.zeros((n_wheels, CONTACT_ROW))
@@ -187,7 +188,7 @@ class CompiledStep:
         first), whichever path stepped."""
         return self._kernel.transmitted_torques()
 
-    def step(self, links: LinkStates, joints: JointStates, dt: float) -> tuple[Forces, list]:
+    def step(self, links: LinkStates, joints: JointStates, dt: float) -> tuple[Forces, list[float]]:
         """One physics step of the soil model and the drives: (forces per wheel, the joint
         velocity targets). ``joints``: getJointStates after the last step (the gear's
         transmitted torques and the joint velocities), None before the first."""
@@ -198,7 +199,7 @@ class CompiledStep:
         grounds = [at(s[4][0], s[4][1]) for s in links]
         return self._kernel.step(links, joints, dt, grounds)
 
-    def soil(self, links: LinkStates, dt: float, grounds: list | None = None) -> Forces:
+    def soil(self, links: LinkStates, dt: float, grounds: list[Any] | None = None) -> Forces:
         """The soil half of :meth:`step` (the benchmark's breakdown, the tests); ``grounds``
         per wheel (height, normal, segment), None to look them up (a straight ground)."""
         if grounds is None and not self.straight:
@@ -207,7 +208,7 @@ class CompiledStep:
             return self._kernel.soil(links, dt)
         return self._kernel.soil(links, dt, grounds)
 
-    def drive(self, joints: JointStates, dt: float) -> list:
+    def drive(self, joints: JointStates, dt: float) -> list[float]:
         """The drive half of :meth:`step`: the joint velocity targets."""
         self.drives.step_dt = dt
         return self._kernel.drives(joints, dt)

@@ -87,13 +87,13 @@ def course_shapes(course: Course | None, ground: Ground) -> list[Shape]:
     out: list[Shape] = []
     line = course.centreline()
     s0 = course.start_x
-    for i, (seg, piece) in enumerate(zip(course.segments, line.pieces, strict=True)):
-        length = seg.length + (TAIL_M if i == len(course.segments) - 1 else 0.0)
+    for i, (part, piece) in enumerate(zip(course.segments, line.pieces, strict=True)):
+        length = part.length + (TAIL_M if i == len(course.segments) - 1 else 0.0)
         n = max(1, math.ceil(length / MAX_CHORD_M)) if piece.turn else 1
         # consecutive chords of an arc meet at an angle: each is lengthened at both ends by
         # half the width times tan(half that angle), so their outer corners overlap (no gap)
         overlap = SLAB_WIDTH_M / 2 * math.tan(abs(piece.turn) / n / 2) if piece.turn else 0.0
-        a = math.radians(seg.slope_deg)
+        a = math.radians(part.slope_deg)
         for k in range(n):
             u0, u1 = length * k / n, length * (k + 1) / n
             xa, ya, _ = line.point(s0 + u0)
@@ -106,11 +106,11 @@ def course_shapes(course: Course | None, ground: Ground) -> list[Shape]:
             out.append(_slab(f"segment {i}/{k}", xa, ya, heading,
                              (chord + 2 * overlap) / math.cos(a),
                              ground.height_along(s0 + u0) - overlap * math.tan(a),
-                             seg.slope_deg, seg.terrain_id))
-        xm, ym, hm = line.point(s0 + seg.length / 2)
-        out.append(_label(f"label {i}", xm, ym, hm, ground.height_along(s0 + seg.length / 2),
-                          seg.terrain_id, seg.slope_deg))
-        s0 += seg.length
+                             part.slope_deg, part.terrain_id))
+        xm, ym, hm = line.point(s0 + part.length / 2)
+        out.append(_label(f"label {i}", xm, ym, hm, ground.height_along(s0 + part.length / 2),
+                          part.terrain_id, part.slope_deg))
+        s0 += part.length
     return out
 
 

@@ -15,6 +15,7 @@ import tempfile
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 import pybullet as pb
@@ -160,7 +161,8 @@ class ExoterSim:
         self._physics = CompiledStep(n_wheels, rover.wheel_radius, rover.wheel_width,
                                      config.soil_model, segment_soil, ground, self.drives,
                                      self._rcm_walk)
-        self._observed_joints: tuple | None = None  # a step observer's post-step joint states
+        # a step observer's post-step joint states
+        self._observed_joints: tuple[Any, ...] | None = None
         # the pybullet I/O in C (physics_step.CompiledStep.run) where it applies: a DIRECT
         # connection on a straight ground; else pybullet's functions from Python
         if not self.settings.gui:

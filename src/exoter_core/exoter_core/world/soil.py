@@ -75,7 +75,8 @@ class WheelContact:
     @classmethod
     def from_row(cls, row: list[float]) -> WheelContact:
         """From the compiled step's contact row (:data:`CONTACT_ROW`: 15 floats)."""
-        return cls(tuple(row[0:3]), tuple(row[3:6]), tuple(row[6:9]), *row[9:15])
+        return cls((row[0], row[1], row[2]), (row[3], row[4], row[5]), (row[6], row[7], row[8]),
+                   *row[9:15])
 
 
 def bekker_sinkage(normal_force: float, modulus: float, n: float, width: float,
@@ -150,14 +151,14 @@ class WheelSoilModel:
         if penetration <= 0.0:
             j[0] = j[1] = 0.0
             self.resistance_state[k] = 0.0
-            contact.__init__()
+            contact.__init__()  # type: ignore[misc]  # reset in place: the caller holds it
             return contact
         n_force = m.normal_stiffness * penetration - m.normal_damping * (
             vx * nx + vy * ny + vz * nz)
         if n_force <= 0.0:
             j[0] = j[1] = 0.0
             self.resistance_state[k] = 0.0
-            contact.__init__()
+            contact.__init__()  # type: ignore[misc]  # reset in place: the caller holds it
             return contact
         # velocity of the rim point below the axle: v + omega x (-r n). The rim moves at
         # omega r: the penalty penetration is numerical compliance, not a smaller wheel.

@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import yaml
@@ -56,7 +57,7 @@ def leave_one_out(raw: dict[int, float], truth: dict[int, float],
 @dataclass(frozen=True)
 class SlipCorrection:
     lines: dict[float, LinearCorrection]
-    provenance: dict
+    provenance: dict[str, Any]
 
     def for_factor(self, factor: float) -> LinearCorrection | None:
         """The line of the closest fitted speed factor (within 1e-6), or None."""

@@ -45,6 +45,7 @@ import bisect
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 from exoter_core.config import RoverConfig
 from exoter_core.onboard.estimation.estimator_inputs import (
@@ -256,6 +257,7 @@ class EstimatorPipeline:
 
     def _record(self, tick: TickInput, force: tuple[float, float, float] | None) -> None:
         problem = wheel_problem(tick.joints)
+        wheels: tuple[float, ...]
         if problem:
             wheels, angle, torque = (), _NAN, _NAN
         else:
@@ -467,7 +469,7 @@ class EstimatorPipeline:
             yaw0 = start.pose.yaw
             var = relative_variance(start, end, math.cos(yaw0), math.sin(yaw0), lever)
             sigma_std_eq20 = math.sqrt(var) / (est.d_max - est.d_min)
-        common = {
+        common: dict[str, Any] = {
             "t": est.t_end, "source": SOURCE_WW, "slope_deg": slope_deg, "sigma_eq20": est.sigma,
             "turn_radius_measured_m": est.turn_radius_measured, "speed_factor": est.factor,
             "step_index": est.step_index, "stepping_side": est.stepping_side,

@@ -264,7 +264,7 @@ class GaitPlanner:
         if self._time is not None and t == self._time and self._last_output is not None:
             return self._last_output  # the same control period again: the same answer
         first = self._time is None
-        dt = 0.0 if first else t - self._time
+        dt = 0.0 if self._time is None else t - self._time
         self._time = t
         loc = self.config.locomotion
         g = self._gait

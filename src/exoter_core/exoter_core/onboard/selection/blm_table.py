@@ -31,6 +31,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import yaml
@@ -174,7 +175,7 @@ class BlmTable:
         return float(_lerp(row[j], row[j + 1], fj) if fj > 0 else row[j])
 
 
-def _lerp(a, b, f):  # noqa: ANN001, ANN202 - floats or arrays
+def _lerp(a: Any, b: Any, f: float) -> Any:  # floats or arrays
     return a + (b - a) * f
 
 
@@ -195,8 +196,8 @@ def blm_table_path(table_file: str | Path = "", config_dir: str | Path = "") -> 
     return config_folder(str(config_dir)) / BLM_TABLE_FILE
 
 
-def save_blm_table(path: Path, provenance: dict, terrains: list[dict],
-                   slopes_deg: list[float], cells: list[dict]) -> None:
+def save_blm_table(path: Path, provenance: dict[str, Any], terrains: list[dict[str, Any]],
+                   slopes_deg: list[float], cells: list[dict[str, Any]]) -> None:
     """Write the table :func:`load_blm_table` reads: ``cells`` one mapping per (terrain,
     slope) with ``CELL_KEYS`` and the campaign's AV / BLM columns."""
     table = {

@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import yaml
 
@@ -72,7 +73,7 @@ class SwitchCostTable:
         return sorted({c.terrain for c in self.costs})
 
 
-def save_switch_costs(path: Path, provenance: dict, costs: list[SwitchCost]) -> None:
+def save_switch_costs(path: Path, provenance: dict[str, Any], costs: list[SwitchCost]) -> None:
     body = {"provenance": provenance,
             "costs": [{"terrain": c.terrain, "from": c.from_mode, "to": c.to_mode,
                        "charge_as": c.charge_as, "time_s": c.time_s,
