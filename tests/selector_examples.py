@@ -8,13 +8,13 @@ from exoter_core.onboard.selection.mode_selection import Decision
 class AlwaysNormalDriving:
     """The smallest onboard selector: normal driving, whatever the estimates say."""
 
-    def __init__(self, table, switch_costs) -> None:  # noqa: ANN001 - the protocol's inputs
+    def __init__(self, table, switch_costs) -> None:
         self.mode = "normal_driving"
 
     def on_active_mode(self, t: float, active_mode: str) -> None:
         pass
 
-    def on_estimate(self, est) -> Decision | None:  # noqa: ANN001
+    def on_estimate(self, est) -> Decision | None:
         return None
 
     def on_pose(self, t: float, x: float, y: float) -> Decision | None:
@@ -32,5 +32,5 @@ class CrashesAfterOneSecond(AlwaysNormalDriving):
 
 
 class NotASelector:
-    def __init__(self, table, switch_costs) -> None:  # noqa: ANN001
+    def __init__(self, table, switch_costs) -> None:
         pass

@@ -163,8 +163,8 @@ def test_heading_hold_corrects_a_synthetic_yaw_error() -> None:
     assert abs(hold.reference) <= HOLD_WINDUP_RAD + 1e-12
 
 
-def _drive(p: GaitPlanner, ticks: int, heading, t: float = 0.0,  # noqa: ANN001
-           pos: dict[str, float] | None = None):  # noqa: ANN202
+def _drive(p: GaitPlanner, ticks: int, heading, t: float = 0.0,
+           pos: dict[str, float] | None = None):
     """Run the planner ``ticks`` control periods with ideal steering drives (the steering
     joints move as commanded); ``heading(t)`` is the onboard estimate."""
     pos = _neutral() if pos is None else pos
@@ -256,7 +256,7 @@ def test_a_centreline_with_bends() -> None:
     assert straight.project(1.3, -0.2)[:2] == (1.3, -0.2)
 
 
-def test_the_ground_follows_a_bend(tmp_path) -> None:  # noqa: ANN001
+def test_the_ground_follows_a_bend(tmp_path) -> None:
     path = tmp_path / "bend.yaml"
     path.write_text("start_x_m: -1.0\nsegments:\n"
                     "  - {length_m: 2.0, terrain: 1, slope_deg: 0}\n"
@@ -287,7 +287,7 @@ def test_the_ground_follows_a_bend(tmp_path) -> None:  # noqa: ANN001
     ("  - {length_m: 2.0, terrain: 1, slope_deg: 0}\n"
      "  - {length_m: 3.0, terrain: 1, slope_deg: 0, turn_deg: 10}\n", "last segment"),
 ])
-def test_bad_bends_are_refused_with_one_line(tmp_path, segments: str, message: str) -> None:  # noqa: ANN001
+def test_bad_bends_are_refused_with_one_line(tmp_path, segments: str, message: str) -> None:
     path = tmp_path / "bad.yaml"
     path.write_text("start_x_m: -1.0\nsegments:\n" + segments)
     with pytest.raises(ConfigError, match=message) as err:
@@ -360,7 +360,7 @@ def test_onboard_pose_weighs_the_gyro_against_vo_by_their_variances() -> None:
     assert noisy.x == pytest.approx(1.0, abs=0.002) and abs(noisy.y) < 0.002
 
 
-def _exoter(*args: str):  # noqa: ANN202
+def _exoter(*args: str):
     import subprocess
     import sys
 
@@ -368,7 +368,7 @@ def _exoter(*args: str):  # noqa: ANN202
                           capture_output=True, text=True, timeout=300)
 
 
-def test_the_steering_campaign_command(tmp_path) -> None:  # noqa: ANN001
+def test_the_steering_campaign_command(tmp_path) -> None:
     out = tmp_path / "steering"
     run = _exoter("campaign", "steering", "--out", str(out), "--parts", "turning",
                   "--terrains", "1", "--yaw-rates", "0.05", "--workers", "1")
@@ -389,7 +389,7 @@ def test_the_steering_campaign_command(tmp_path) -> None:  # noqa: ANN001
     (["--yaw-rates", "0.05", "0.05"], "--yaw-rates lists 0.05 twice"),
     (["--course", "nowhere"], "config file not found"),
 ])
-def test_the_steering_campaign_refuses_bad_input_with_one_line(tmp_path, args,  # noqa: ANN001
+def test_the_steering_campaign_refuses_bad_input_with_one_line(tmp_path, args,
                                                                message: str) -> None:
     run = _exoter("campaign", "steering", "--out", str(tmp_path / "x"), *args)
     assert run.returncode == 2 and message in run.stderr, run.stderr

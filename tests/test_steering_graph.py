@@ -56,7 +56,7 @@ def test_the_rover_follows_a_bend(tmp_path: Path) -> None:
     ({"course": "nowhere"}, "error: "),
     ({"course": "demo", "speed_mps": 1.0}, "error: parameter 'speed_mps' = 1.0 is outside"),
 ], ids=["no-course", "unknown-course", "speed"])
-def test_the_follower_refuses_bad_parameters_with_one_line(start_node, params,  # noqa: ANN001
+def test_the_follower_refuses_bad_parameters_with_one_line(start_node, params,
                                                           message: str) -> None:
     follower = start_node("exoter_planner", params, executable="exoter_path_follower")
     rc = follower.wait(20.0)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 # the physics rate the project runs at, and the shipped tables and fitted parameters were
@@ -16,8 +16,11 @@ class UsageError(Exception):
     """A mistake in what the user asked for."""
 
 
-def finite(kind: type, lo: float | None = None, hi: float | None = None):
-    def parse(text: str):
+def finite(kind: type, lo: float | None = None,
+           hi: float | None = None) -> Callable[[str], Any]:
+    """An argparse type: ``kind`` of the text, finite and within [lo, hi]."""
+
+    def parse(text: str) -> Any:
         try:
             value = kind(text)
         except ValueError as exc:

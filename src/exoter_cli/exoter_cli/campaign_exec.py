@@ -107,7 +107,7 @@ def run_or_report(fn: Callable, common: tuple, tasks: Sequence, workers: int,
     return None if failed else results
 
 
-def connect_dask(address: str, timeout: float = 5.0):
+def connect_dask(address: str, timeout: float = 5.0) -> Any:
     """A client of the Dask scheduler at ``address``; a clear error if it cannot be reached."""
     try:
         from distributed import Client

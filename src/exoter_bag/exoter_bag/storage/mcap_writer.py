@@ -63,7 +63,7 @@ class McapFileWriter:
         self.compression = compression
         self.chunk_size = chunk_size
         self._zstd = zstandard.ZstdCompressor(level=3) if compression == "zstd" else None
-        self._file = open(path, "xb", buffering=0)  # noqa: SIM115 - closed in close()
+        self._file = open(path, "xb", buffering=0)
         self._offset = 0
         self.schemas: dict[int, Schema] = {}
         self.channels: dict[int, Channel] = {}

@@ -115,7 +115,7 @@ class Bag:
                                  message.data)
         except BagError:
             raise
-        except Exception as exc:  # noqa: BLE001 - any failure while reading is damage
+        except Exception as exc:
             raise _damaged(self.mcap_path, exc) from exc
 
     def close(self) -> None:
@@ -150,7 +150,7 @@ def _read_summary(path: Path, stream: IO[bytes]) -> Summary:
     stream.seek(0)
     try:
         summary = SeekingReader(stream).get_summary()
-    except Exception as exc:  # noqa: BLE001 - any failure here is a damaged end
+    except Exception as exc:
         raise _damaged(path, exc) from exc
     if summary is None:
         raise _damaged(path, "no summary section")
@@ -175,7 +175,7 @@ def open_bag(path: str | Path) -> Bag:
                        "supported (MCAP chunk compression is)")
     mcap_path = folder / Path(meta.relative_file_paths[0]).name
     try:
-        stream = open(mcap_path, "rb")  # noqa: SIM115 - owned by the Bag
+        stream = open(mcap_path, "rb")
     except OSError as exc:
         raise BagError(f"{folder}: cannot open {mcap_path.name}: {exc.strerror}") from exc
     try:

@@ -10,6 +10,7 @@ import os
 import sys
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from exoter_cli.args import (
     PHYSICS_RATE_HZ,
@@ -26,6 +27,10 @@ from exoter_cli.args import (
 from exoter_cli.campaign_output import checked_terrains, git_commit, print_install
 from exoter_cli.csv_table import write_csv
 from exoter_core.protocols import SLIP_ACCELERATED_EVERY
+
+if TYPE_CHECKING:
+    from exoter_core.config import ProjectConfig
+    from exoter_core.evaluation.mode_campaign import ModeResult, ModeTask
 
 
 def cmd_campaign_slip(args: argparse.Namespace) -> int:
@@ -220,13 +225,13 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     add_switches_command(kinds)
 
 
-def _mode_task_in_process(config, task):
+def _mode_task_in_process(config: ProjectConfig, task: ModeTask) -> ModeResult:
     from exoter_core.evaluation.mode_campaign import run_mode_task
 
     return run_mode_task(config, task)
 
 
-def _mode_task_over_ros(config, task):
+def _mode_task_over_ros(config: ProjectConfig, task: ModeTask) -> ModeResult:
     """One task through the real node graph: sim + planner as processes started by the
     scenario runner, own domain, recorded into a temporary folder (removed once the figures
     are out; a failed run's folder stays, its name in the error)."""

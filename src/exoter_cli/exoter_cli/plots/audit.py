@@ -3,12 +3,16 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
 
 SHORT = {"normal_driving": "ND", "wheel_walking": "WW"}
 GROUP_COLORS = {"walking": "tab:cyan", "walking, bracing": "tab:blue",
@@ -20,7 +24,7 @@ CAUSE_COLORS = {"rotor_planned": "tab:red", "rotor_tracking": "lightsalmon",
                 "body_load": "tab:olive"}
 
 
-def _stack(ax, labels: list[str], parts: dict[str, np.ndarray], colors: dict[str, str],
+def _stack(ax: Axes, labels: list[str], parts: dict[str, np.ndarray], colors: dict[str, str],
            totals: np.ndarray) -> tuple[float, float]:
     """Stacked bars (parts above and below zero apart); returns the data's (bottom, top)."""
     x = np.arange(len(labels))

@@ -9,9 +9,9 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
-from exoter_core.evaluation.benchmark_report import PROFILE_TAUS, Instance  # noqa: E402
+from exoter_core.evaluation.benchmark_report import PROFILE_TAUS, Instance
 
 STYLE = {"normal_driving": ("tab:orange", "--"), "wheel_walking": ("tab:blue", "--"),
          "oracle": ("tab:gray", ":"), "plan": ("black", "-"),

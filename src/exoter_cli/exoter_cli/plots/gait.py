@@ -8,14 +8,14 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from exoter_core.config import ProjectConfig  # noqa: E402
-from exoter_core.evaluation.runs import run_planned  # noqa: E402
-from exoter_core.onboard.planning.gait import WHEEL_WALKING  # noqa: E402
-from exoter_core.rover_model import walking_joint, wheel_joint  # noqa: E402
-from exoter_core.world.sim import SimSettings  # noqa: E402
+from exoter_core.config import ProjectConfig
+from exoter_core.evaluation.runs import run_planned
+from exoter_core.onboard.planning.gait import WHEEL_WALKING
+from exoter_core.rover_model import walking_joint, wheel_joint
+from exoter_core.world.sim import SimSettings
 
 
 def plot_gait(config: ProjectConfig, out: Path, terrain: int = 1, duration: float = 10.0,

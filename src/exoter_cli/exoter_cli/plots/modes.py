@@ -8,11 +8,11 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.colors import ListedColormap  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.colors import ListedColormap
 
-from exoter_core.palette import MODE_COLOURS, MODE_SHORT  # noqa: E402
+from exoter_core.palette import MODE_COLOURS, MODE_SHORT
 
 MODES = {m: (MODE_SHORT[m], MODE_COLOURS[m]) for m in ("normal_driving", "wheel_walking")}
 

@@ -9,7 +9,7 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
 BASELINES = {"oracle": ("oracle", "tab:green"), "normal_driving": ("fixed ND", "tab:orange"),
              "wheel_walking": ("fixed WW", "tab:blue")}

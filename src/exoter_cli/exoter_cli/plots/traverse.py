@@ -16,13 +16,13 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from exoter_core.onboard.estimation.slip_estimate import SOURCE_MODES  # noqa: E402
-from exoter_core.onboard.selection.blm_table import BlmTable  # noqa: E402
-from exoter_core.palette import MODE_COLOURS, MODE_SHORT, TERRAIN_COLOURS  # noqa: E402
-from exoter_core.world.course import Course  # noqa: E402
+from exoter_core.onboard.estimation.slip_estimate import SOURCE_MODES
+from exoter_core.onboard.selection.blm_table import BlmTable
+from exoter_core.palette import MODE_COLOURS, MODE_SHORT, TERRAIN_COLOURS
+from exoter_core.world.course import Course
 
 # the shared palette (exoter_core.palette): the same colours as the markers and the videos
 MODE_STYLE = {mode: (MODE_SHORT[mode], colour) for mode, colour in MODE_COLOURS.items()}

@@ -28,7 +28,7 @@ def default_config_dir() -> Path:
         from ament_index_python.packages import get_package_share_directory
 
         return Path(get_package_share_directory("exoter_core")) / "config"
-    except Exception as exc:  # noqa: BLE001 - any failure means "not found"
+    except Exception as exc:
         raise ConfigError(
             "cannot find the config folder: set EXOTER_CONFIG_DIR or pass config_dir"
         ) from exc
