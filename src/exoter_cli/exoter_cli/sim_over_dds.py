@@ -51,7 +51,7 @@ class GraphRun:
     charge: np.ndarray  # cumulative total charge, A s
 
 
-def graph_scenario(config: ProjectConfig, terrain: int, slope: float, speed: float,
+def graph_scenario(config: ProjectConfig, *, terrain: int, slope: float, speed: float,
                    duration: float, physics_rate: float, seed: int, mode: str) -> Scenario:
     """The scenario of one sim + planner run, recorded (validated as a scenario file is)."""
     cdir = str(config.config_dir)
@@ -72,17 +72,17 @@ def graph_scenario(config: ProjectConfig, terrain: int, slope: float, speed: flo
     }, source="exoter sim --ros", config_dir=config.config_dir)
 
 
-def run_graph(config: ProjectConfig, terrain: int, slope: float, speed: float,
-              duration: float, physics_rate: float, seed: int, domain_id: int | None,
-              mode: str, out_dir: str | Path) -> GraphRun:
+def run_graph(config: ProjectConfig, *, terrain: int, slope: float, speed: float,
+              duration: float, physics_rate: float, seed: int, mode: str,
+              out_dir: str | Path, domain_id: int | None = None) -> GraphRun:
     """Run sim + planner through the scenario runner for ``duration`` s of sim time, the run
     (bag, logs, summary.json) in ``out_dir``.
 
     Raises :class:`GraphFailure` when the run fails or its bag cannot be read; a mistake
     found before anything starts raises as in :func:`run_scenario` (a ConfigError).
     """
-    scenario = graph_scenario(config, terrain, slope, speed, duration, physics_rate, seed,
-                              mode)
+    scenario = graph_scenario(config, terrain=terrain, slope=slope, speed=speed,
+                              duration=duration, physics_rate=physics_rate, seed=seed, mode=mode)
     result = run_scenario(scenario, out_dir, domain_id=domain_id)
     logs = Path(out_dir) / "logs"
     if not result.ok:
@@ -141,15 +141,16 @@ def _wheel_joint_states(bag_dir: Path | None) -> dict[int, tuple[list[float], li
     return out
 
 
-def run_sim_over_dds(config: ProjectConfig, terrain: int, slope: float, speed: float,
-                     duration: float, physics_rate: float, seed: int,
-                     domain_id: int | None, mode: str, out: str | None = None) -> int:
+def run_sim_over_dds(config: ProjectConfig, *, terrain: int, slope: float, speed: float,
+                     duration: float, physics_rate: float, seed: int, mode: str,
+                     out: str | None = None, domain_id: int | None = None) -> int:
     """`exoter sim --ros`: run the graph, recorded into ``out`` (default a new temporary
     folder), and print the same report as in-process."""
     out_dir = Path(out) if out else Path(tempfile.mkdtemp(prefix="exoter-sim-ros-"))
     try:
-        run = run_graph(config, terrain, slope, speed, duration, physics_rate, seed,
-                        domain_id, mode, out_dir)
+        run = run_graph(config, terrain=terrain, slope=slope, speed=speed, duration=duration,
+                        physics_rate=physics_rate, seed=seed, mode=mode, out_dir=out_dir,
+                        domain_id=domain_id)
     except GraphFailure as exc:
         print(f"error: {exc}")
         return 1

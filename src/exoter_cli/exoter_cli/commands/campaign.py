@@ -242,8 +242,10 @@ def _mode_task_over_ros(config: ProjectConfig, task: ModeTask) -> ModeResult:
     from exoter_core.evaluation.mode_campaign import mode_result
 
     out = Path(tempfile.mkdtemp(prefix="exoter-mode-task-"))
-    run = run_graph(config, task.terrain, task.slope_deg, config.locomotion.planned_body_speed,
-                    task.duration_s, task.physics_rate_hz, task.rep, None, task.mode, out)
+    run = run_graph(config, terrain=task.terrain, slope=task.slope_deg,
+                    speed=config.locomotion.planned_body_speed, duration=task.duration_s,
+                    physics_rate=task.physics_rate_hz, seed=task.rep, mode=task.mode,
+                    out_dir=out)
     shutil.rmtree(out, ignore_errors=True)
     return mode_result(task, run.t, run.position, run.charge, run.wheel_angles,
                        config.rover.wheel_radius)

@@ -28,9 +28,10 @@ def cmd_sim(args: argparse.Namespace) -> int:
     if args.ros:
         from exoter_cli.sim_over_dds import run_sim_over_dds
 
-        return run_sim_over_dds(config, args.terrain, args.slope, speed, args.duration,
-                                args.physics_rate, args.seed, args.domain_id, args.mode,
-                                args.out)
+        return run_sim_over_dds(config, terrain=args.terrain, slope=args.slope, speed=speed,
+                                duration=args.duration, physics_rate=args.physics_rate,
+                                seed=args.seed, mode=args.mode, out=args.out,
+                                domain_id=args.domain_id)
     settings = SimSettings(physics_rate_hz=args.physics_rate, seed=args.seed)
     t0 = time.perf_counter()
     try:

@@ -49,7 +49,7 @@ class BlmTableError(ConfigError):
     """The BLM table is missing or malformed (the message names the file and the key)."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class TableLookup:
     """Where an estimate falls in the table and what each mode costs there."""
 
@@ -133,8 +133,10 @@ class BlmTable:
                   (self.speed_nd, self.speed_ww, self.current_nd, self.current_ww)]
         v_nd, v_ww, i_nd, i_ww = values
         nearest = (self.terrain_ids[int(round(u))], self.slopes_deg[j + int(round(fj))])
-        return TableLookup(sigma, slope, clamped, u, saturated, v_nd, v_ww, i_nd, i_ww,
-                           self._av(i_nd, v_nd), self._av(i_ww, v_ww), nearest)
+        return TableLookup(sigma=sigma, slope_deg=slope, slope_clamped=clamped, terrain_coord=u,
+                           saturated=saturated, speed_nd=v_nd, speed_ww=v_ww, current_nd=i_nd,
+                           current_ww=i_ww, av_nd=self._av(i_nd, v_nd),
+                           av_ww=self._av(i_ww, v_ww), nearest_cell=nearest)
 
     def cell(self, terrain_id: int, slope_deg: float) -> TableLookup:
         """The table at a known terrain and slope (the oracle's view, for evaluation only:
@@ -150,9 +152,11 @@ class BlmTable:
                                   (self.speed_nd, self.speed_ww, self.current_nd,
                                    self.current_ww))
         sigma = self._bilinear(self.nd_slip, u, j, fj)
-        return TableLookup(sigma, slope, slope != slope_deg, u, False, v_nd, v_ww, i_nd, i_ww,
-                           self._av(i_nd, v_nd), self._av(i_ww, v_ww),
-                           (terrain_id, self.slopes_deg[j + int(round(fj))]))
+        return TableLookup(sigma=sigma, slope_deg=slope, slope_clamped=slope != slope_deg,
+                           terrain_coord=u, saturated=False, speed_nd=v_nd, speed_ww=v_ww,
+                           current_nd=i_nd, current_ww=i_ww, av_nd=self._av(i_nd, v_nd),
+                           av_ww=self._av(i_ww, v_ww),
+                           nearest_cell=(terrain_id, self.slopes_deg[j + int(round(fj))]))
 
     def steady_nd_slip(self, terrain_id: int, slope_deg: float) -> float:
         """The steady normal-driving slip the campaign measured on ``terrain_id`` at
