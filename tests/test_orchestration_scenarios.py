@@ -726,3 +726,29 @@ def test_the_path_follower_is_checked_when_the_scenario_loads() -> None:
         with pytest.raises(ScenarioError, match=message) as err:
             parse_scenario(data, "inline")
         assert "\n" not in str(err.value)
+
+
+def test_the_checks_read_the_nodes_and_change_nothing(tmp_path: Path,
+                                                      monkeypatch: pytest.MonkeyPatch) -> None:
+    """Every file a node reads is made absolute once, before the checks (the nodes run in
+    another folder); the follower takes the sim's course file; the checks only read, so
+    their order does not matter."""
+    from exoter_bringup.orchestration import scenario as sc_mod
+
+    shutil.copy(default_config_dir() / "courses" / "demo.yaml", tmp_path / "mine.yaml")
+    monkeypatch.chdir(tmp_path)
+    data = _selector(nodes=_nodes(
+        sim={"course": "mine.yaml"}, exoter_slip_estimator={}, exoter_mode_selector={},
+        exoter_path_follower={}))
+    sc = parse_scenario(data, "inline")
+    assert sc.nodes["exoter_sim_node"]["course"] == str(tmp_path / "mine.yaml")
+    assert sc.nodes["exoter_path_follower"]["course"] == str(tmp_path / "mine.yaml")
+    v = sc_mod._Validator("inline")
+    nodes, files = sc_mod._parse_nodes(v, data["nodes"], default_config_dir())
+    nodes = sc_mod._with_absolute_paths(nodes, files)
+    before = json.dumps(nodes, sort_keys=True)
+    sc_mod._check_sensors(v, nodes, files, default_config_dir())
+    sc_mod._check_follower(v, nodes, (), default_config_dir())
+    sc_mod._check_course(v, nodes, default_config_dir())
+    sc_mod._check_selector(v, nodes, files, default_config_dir())
+    assert json.dumps(nodes, sort_keys=True) == before

@@ -296,9 +296,8 @@ class _Run:
                                "process")
             for event in at_zero:
                 self._send(obs, event, wait_for_listener=bool(drivers or listeners))
-            settle_until = time.monotonic() + DISCOVERY_SETTLE_S
-            while drivers and time.monotonic() < settle_until:
-                obs.spin_once(0.05)
+            if drivers:
+                self._spin_until(obs, lambda: False, DISCOVERY_SETTLE_S, check_alive=False)
         self.run_start_wall = time.monotonic()
         stops = [c for c, on in (("the end of the course", sc.stop_when.course_end),
                                  (f"no progress over {sc.stop_when.no_progress_s} s",
@@ -312,10 +311,8 @@ class _Run:
         their first messages), the run goes on."""
         wanted = {topic for spec in specs for topic in spec.up_topics}
         recorder = self.procs[RECORDER.name]
-        deadline = time.monotonic() + RECORDER_MATCH_TIMEOUT_S
-        while not wanted <= matched_topics(recorder) and time.monotonic() < deadline:
-            obs.spin_once(0.05)
-            self._check_alive(obs)
+        self._spin_until(obs, lambda: wanted <= matched_topics(recorder),
+                         RECORDER_MATCH_TIMEOUT_S)
         missing = sorted(wanted - matched_topics(recorder))
         if missing:
             self.log(f"warning: {RECORDER.name} is not matched on {', '.join(missing)} after "
@@ -327,29 +324,36 @@ class _Run:
         within RECORDER_MATCH_TIMEOUT_S fails the run (it would miss the run's start)."""
         published = {topic for spec in specs for topic in spec.up_topics}
         wanted = {spec.name: set(spec.matches) & published for spec in specs if spec.matches}
-        deadline = time.monotonic() + RECORDER_MATCH_TIMEOUT_S
-        while True:
-            missing = {name: sorted(topics - matched_topics(self.procs[name]))
-                       for name, topics in wanted.items()}
-            missing = {name: topics for name, topics in missing.items() if topics}
-            if not missing:
-                return
-            if time.monotonic() > deadline:
-                name, topics = next(iter(missing.items()))
-                self._fail_withlog_tail(name, f"{name} did not match the publishers of "
-                                        f"{', '.join(topics)} within "
-                                        f"{RECORDER_MATCH_TIMEOUT_S:.0f} s")
-            obs.spin_once(0.05)
-            self._check_alive(obs)
+
+        def missing() -> dict[str, list[str]]:
+            gaps = {name: sorted(topics - matched_topics(self.procs[name]))
+                    for name, topics in wanted.items()}
+            return {name: topics for name, topics in gaps.items() if topics}
+
+        if not self._spin_until(obs, lambda: not missing(), RECORDER_MATCH_TIMEOUT_S):
+            name, topics = next(iter(missing().items()))
+            self._fail_withlog_tail(name, f"{name} did not match the publishers of "
+                                    f"{', '.join(topics)} within "
+                                    f"{RECORDER_MATCH_TIMEOUT_S:.0f} s")
 
     def _wait_for(self, obs: Observer, name: str, done: Callable[[], bool],
                   failure: str) -> None:
-        deadline = time.monotonic() + UP_TIMEOUT_S
+        if not self._spin_until(obs, done, UP_TIMEOUT_S):
+            self._fail_withlog_tail(name, f"{failure} within {UP_TIMEOUT_S:.0f} s")
+
+    def _spin_until(self, obs: Observer, done: Callable[[], bool], timeout_s: float,
+                    period_s: float = 0.05, check_alive: bool = True) -> bool:
+        """The one way the runner waits: spin the observer (``period_s`` at a time) until
+        ``done()`` or ``timeout_s`` of wall time have passed; whether it is done. With
+        ``check_alive`` a process that died fails the run at once."""
+        deadline = time.monotonic() + timeout_s
         while not done():
-            obs.spin_once(0.05)
-            self._check_alive(obs)
             if time.monotonic() > deadline:
-                self._fail_withlog_tail(name, f"{failure} within {UP_TIMEOUT_S:.0f} s")
+                return False
+            obs.spin_once(period_s)
+            if check_alive:
+                self._check_alive(obs)
+        return True
 
     def _start(self, spec: NodeSpec, params: dict[str, ParamValue]) -> None:
         params_file = parameter_file(spec, self.scenario.config_dir)
@@ -362,20 +366,19 @@ class _Run:
         self.log(f"started {spec.name} (pid {proc.pid}), log {log_path}")
 
     def _wait_up(self, obs: Observer, specs: list[NodeSpec]) -> None:
-        deadline = time.monotonic() + UP_TIMEOUT_S
         waiting = list(specs)
-        while waiting:
-            obs.spin_once(0.05)
-            self._check_alive(obs)
-            missing = {spec.name: obs.missing(spec) for spec in waiting}
-            for spec in [s for s in waiting if not missing[s.name]]:
+
+        def all_up() -> bool:
+            for spec in [s for s in waiting if not obs.missing(s)]:
                 waiting.remove(spec)
                 self.log(f"{spec.name} is up")
-            if waiting and time.monotonic() > deadline:
-                spec = waiting[0]
-                self._fail_withlog_tail(
-                    spec.name, f"{spec.name} did not come up within {UP_TIMEOUT_S:.0f} s "
-                    f"(missing on the graph: {', '.join(missing[spec.name])})")
+            return not waiting
+
+        if not self._spin_until(obs, all_up, UP_TIMEOUT_S):
+            spec = waiting[0]
+            self._fail_withlog_tail(
+                spec.name, f"{spec.name} did not come up within {UP_TIMEOUT_S:.0f} s "
+                f"(missing on the graph: {', '.join(obs.missing(spec))})")
 
     # -- the run -------------------------------------------------------------------------
     def _follow(self, obs: Observer) -> None:
@@ -413,9 +416,7 @@ class _Run:
         timing.tick()
         self.result.observer_timing = timing.summary()
         self.result.ended_by = "duration" if stopped is None else stopped[0]
-        drain_until = time.monotonic() + DRAIN_S
-        while time.monotonic() < drain_until:
-            obs.spin_once(0.01)
+        self._spin_until(obs, lambda: False, DRAIN_S, period_s=0.01, check_alive=False)
         if stopped is None:
             self.log(f"reached {self.scenario.duration_s} s of simulated time")
         else:
@@ -424,9 +425,8 @@ class _Run:
 
     def _send(self, obs: Observer, event: Event, wait_for_listener: bool) -> None:
         if wait_for_listener:  # before the sim starts: make sure the message gets there
-            deadline = time.monotonic() + LISTENER_TIMEOUT_S
-            while obs.listeners(event) == 0 and time.monotonic() < deadline:
-                obs.spin_once(0.05)
+            self._spin_until(obs, lambda: obs.listeners(event) > 0, LISTENER_TIMEOUT_S,
+                             check_alive=False)
         obs.send(event)
         sent_at = max(obs.sim_ns, 0) * 1e-9
         self.result.events_sent.append(SentEvent(event, sent_at))

@@ -196,6 +196,7 @@ def parse_scenario(data: Any, source: str = "<scenario>", default_name: str = "s
         v.fail("duration_s", f"must be > 0, got {duration}")
     record = v.boolean(data.get("record", True), "record")
     nodes, files = _parse_nodes(v, data.get("nodes"), cdir)
+    nodes = _with_absolute_paths(nodes, files)  # the checks below only read
     _check_selector(v, nodes, files, cdir)
     events = _parse_events(v, data.get("events"), duration, cdir,
                            selector=MODE_SELECTOR_NODE in nodes)
@@ -324,18 +325,12 @@ def _check_selector(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
     except SelectorSettingsError as exc:
         v.fail(f"nodes.{MODE_SELECTOR_NODE}", str(exc))
     table_file = str(selector.get("table_file") or "")
-    if table_file:  # made absolute: the nodes run in another folder
-        nodes[MODE_SELECTOR_NODE]["table_file"] = table_file = str(
-            Path(table_file).expanduser().resolve())
     try:
         load_blm_table(blm_table_path(table_file, str(selector.get("config_dir") or cdir)))
     except ConfigError as exc:
         v.fail(f"nodes.{MODE_SELECTOR_NODE}.table_file", f"no usable BLM table: {_one_line(exc)}")
     if selector.get("rule") == EXPECTED_SAVING:  # the measured switch costs it weighs
         costs_file = str(selector.get("switch_costs_file") or "")
-        if costs_file:  # made absolute: the nodes run in another folder
-            nodes[MODE_SELECTOR_NODE]["switch_costs_file"] = costs_file = str(
-                Path(costs_file).expanduser().resolve())
         try:
             load_switch_costs(switch_costs_path(costs_file,
                                                 str(selector.get("config_dir") or cdir)))
@@ -363,28 +358,51 @@ def _one_line(exc: Exception) -> str:
                     if line.strip() and line.strip() != "^")
 
 
+def _with_absolute_paths(nodes: Mapping[str, Mapping[str, ParamValue]],
+                         files: Mapping[str, Mapping[str, ParamValue]]
+                         ) -> dict[str, dict[str, ParamValue]]:
+    """``nodes`` (a new mapping) with every file its nodes will read made absolute, since the
+    nodes run in another folder: the sim's and the follower's course when it is a file (else
+    a name in config/courses), the selector's BLM table and switch costs, the sim's fault
+    file; the path follower follows the sim's course unless it names its own. The checks
+    then read the result and change nothing, in any order."""
+    out = {name: dict(params) for name, params in nodes.items()}
+
+    def absolute(name: str, key: str, files_only_if_named: bool = False) -> None:
+        if name not in out:
+            return
+        value = str({**files.get(name, {}), **out[name]}.get(key) or "")
+        if not value:
+            return
+        path = Path(value)
+        if files_only_if_named and not (path.suffix or path.is_file()):
+            return  # a name in config/courses
+        out[name][key] = str(path.expanduser().resolve())
+
+    absolute(SIM_NODE, "course", files_only_if_named=True)
+    follower = out.get(PATH_FOLLOWER_NODE)
+    if follower is not None and not follower.get("course") and out[SIM_NODE].get("course"):
+        follower["course"] = out[SIM_NODE]["course"]
+    absolute(PATH_FOLLOWER_NODE, "course", files_only_if_named=True)
+    absolute(MODE_SELECTOR_NODE, "table_file")
+    absolute(MODE_SELECTOR_NODE, "switch_costs_file")
+    absolute(SIM_NODE, "sensor_faults_file")
+    return out
+
+
 def _check_course(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
                   cdir: Path) -> Course | None:
-    """The sim's course (None without one), checked with load_course; a file path made
-    absolute in ``nodes`` (the nodes run in another folder). The path follower, if in the
-    scenario, follows the same course unless it names its own."""
+    """The sim's course (None without one), checked with load_course."""
     sim = nodes[SIM_NODE]
     course = sim.get("course", "")
     if not course:
         return None
     assert isinstance(course, str)  # checked against the parameter file
-    path = Path(course)
-    if path.suffix or path.is_file():  # a file (else a name in config/courses)
-        sim["course"] = course = str(path.expanduser().resolve())
     config_dir = sim.get("config_dir") or cdir
     try:
-        loaded = load_course(course, load_project_config(str(config_dir)))
+        return load_course(course, load_project_config(str(config_dir)))
     except ConfigError as exc:
         v.fail(f"nodes.{SIM_NODE}.course", f"not a valid course: {_one_line(exc)}")
-    follower = nodes.get(PATH_FOLLOWER_NODE)
-    if follower is not None and not follower.get("course"):
-        follower["course"] = course
-    return loaded
 
 
 def _check_follower(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
@@ -404,9 +422,6 @@ def _check_follower(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
     if not course:
         v.fail(f"nodes.{PATH_FOLLOWER_NODE}.course", "the course to follow is missing: set it, "
                f"or set nodes.{SIM_NODE}.course (the follower then follows the sim's course)")
-    path = Path(course)
-    if path.suffix or path.is_file():
-        follower["course"] = course = str(path.expanduser().resolve())
     config_dir = follower.get("config_dir") or cdir
     try:
         load_course(course, load_project_config(str(config_dir)))
@@ -427,8 +442,7 @@ def _check_drive_model(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
 
 def _check_sensors(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
                    files: dict[str, dict[str, ParamValue]], cdir: Path) -> None:
-    """The sim's sensor profile and fault file, checked as the sim node loads them; a fault
-    file path made absolute in ``nodes`` (the nodes run in another folder)."""
+    """The sim's sensor profile and fault file, checked as the sim node loads them."""
     from exoter_core.sensors.faults import load_sensor_faults
     from exoter_core.sensors.profile import load_sensor_profile
 
@@ -442,10 +456,8 @@ def _check_sensors(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
     faults = str(sim.get("sensor_faults_file") or "")
     if not faults:
         return
-    path = Path(faults).expanduser().resolve()
-    nodes[SIM_NODE]["sensor_faults_file"] = str(path)
     try:
-        load_sensor_faults(path)
+        load_sensor_faults(Path(faults))
     except (ConfigError, OSError) as exc:
         v.fail(f"nodes.{SIM_NODE}.sensor_faults_file", _one_line(exc))
 
