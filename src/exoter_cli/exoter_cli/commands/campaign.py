@@ -10,7 +10,7 @@ import os
 import sys
 import time
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from exoter_cli.args import (
     PHYSICS_RATE_HZ,
@@ -31,19 +31,12 @@ from exoter_core.protocols import SLIP_ACCELERATED_EVERY
 if TYPE_CHECKING:
     from exoter_core.config import ProjectConfig
     from exoter_core.evaluation.mode_campaign import ModeResult, ModeTask
+    from exoter_core.sensors.profile import SensorProfile
 
 
 def cmd_campaign_slip(args: argparse.Namespace) -> int:
-    from exoter_cli.campaign_exec import TaskFailure, run_tasks
-    from exoter_cli.plots.slip import plot_slip_figures
-    from exoter_core.evaluation.slip_campaign import (
-        SLIP_ROW_COLUMNS,
-        analyse_slip_campaign,
-        analyse_slip_seeds,
-        slip_run_task,
-        true_slip_task,
-    )
-    from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
+    """``exoter campaign slip``: check the request, run it, write and report the results."""
+    from exoter_cli.campaign_exec import TaskFailure
     from exoter_core.sensors.profile import load_sensor_profile
 
     config = load_config(args)
@@ -53,40 +46,77 @@ def cmd_campaign_slip(args: argparse.Namespace) -> int:
         raise UsageError("the leave-one-terrain-out correction needs at least 3 terrains")
     sensors = load_sensor_profile(config.config_dir, args.sensor_profile)
     if args.write:
-        from exoter_core.protocols import SLIP_RUN_S, SLIP_SPEED_FACTORS
-
-        # What config/slip_correction.yaml was made with (see its provenance). Every option
-        # that changes the fitted lines must be the paper's; --workers only schedules.
-        partial = []
-        if sorted(terrains) != sorted(config.terrains):  # the lines are fitted on all terrains
-            partial.append(f"--terrains {shown(terrains)} (full: {shown(sorted(config.terrains))})")
-        if sorted(args.factors) != sorted(SLIP_SPEED_FACTORS):  # one line per speed factor
-            partial.append(f"--factors {shown(args.factors)} (full: {shown(SLIP_SPEED_FACTORS)})")
-        if args.duration != SLIP_RUN_S:  # the run's length sets its number of steps
-            partial.append(f"--duration {args.duration:g} (full: {SLIP_RUN_S:g})")
-        if args.every != SLIP_ACCELERATED_EVERY:  # which steps are accelerated: every estimate
-            partial.append(f"--every {args.every} (full: {SLIP_ACCELERATED_EVERY})")
-        if args.physics_rate != PHYSICS_RATE_HZ:  # the slip tasks ignore it and run at 500 Hz:
-            # a table asked for at another rate would not be what it claims
-            partial.append(f"--physics-rate {args.physics_rate:g} (full: {PHYSICS_RATE_HZ:g})")
-        if sensors.name != "ideal":  # the shipped lines are the method's, with exact signals
-            partial.append(f"--sensor-profile {sensors.name} (full: ideal)")
-        if args.seeds != 1:  # one line per factor from one campaign
-            partial.append(f"--seeds {args.seeds} (full: 1)")
-        partial += drive_model_deviation(args, config)  # the lines go with the config's model
-        refuse_partial_write(f"{config.config_dir / CORRECTION_FILE}", partial)
+        _check_slip_write(args, config, terrains, sensors.name)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    slips = run_tasks(true_slip_task, (config,), terrains, args.workers,
-                      label="campaign slip: true slips")
-    tasks = [(t, k, seed) for seed in range(args.seeds) for t in terrains for k in args.factors]
-    runs = run_tasks(slip_run_task, (config, args.duration, args.every, sensors), tasks,
-                     args.workers, label="campaign slip: runs")
+    slips, runs = _run_slip_campaign(args, config, terrains, sensors)
     failed = [r for r in (*slips, *runs) if isinstance(r, TaskFailure)]
     for f in failed:
         print(f"error: task {f.task} crashed: {f.error}", file=sys.stderr)
     if failed:
         return 1
+    written, summary = _write_slip_campaign(args, config, terrains, sensors.name, out, slips,
+                                            runs)
+    _report_slip_campaign(args, config, out, summary, written)
+    return 0
+
+
+def _check_slip_write(args: argparse.Namespace, config: ProjectConfig, terrains: list[int],
+                      sensor_profile: str) -> None:
+    """--write replaces config/slip_correction.yaml: only with the paper's full protocol."""
+    from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE
+    from exoter_core.protocols import SLIP_RUN_S, SLIP_SPEED_FACTORS
+
+    # What config/slip_correction.yaml was made with (see its provenance). Every option
+    # that changes the fitted lines must be the paper's; --workers only schedules.
+    partial = []
+    if sorted(terrains) != sorted(config.terrains):  # the lines are fitted on all terrains
+        partial.append(f"--terrains {shown(terrains)} (full: {shown(sorted(config.terrains))})")
+    if sorted(args.factors) != sorted(SLIP_SPEED_FACTORS):  # one line per speed factor
+        partial.append(f"--factors {shown(args.factors)} (full: {shown(SLIP_SPEED_FACTORS)})")
+    if args.duration != SLIP_RUN_S:  # the run's length sets its number of steps
+        partial.append(f"--duration {args.duration:g} (full: {SLIP_RUN_S:g})")
+    if args.every != SLIP_ACCELERATED_EVERY:  # which steps are accelerated: every estimate
+        partial.append(f"--every {args.every} (full: {SLIP_ACCELERATED_EVERY})")
+    if args.physics_rate != PHYSICS_RATE_HZ:  # the slip tasks ignore it and run at 500 Hz:
+        # a table asked for at another rate would not be what it claims
+        partial.append(f"--physics-rate {args.physics_rate:g} (full: {PHYSICS_RATE_HZ:g})")
+    if sensor_profile != "ideal":  # the shipped lines are the method's, with exact signals
+        partial.append(f"--sensor-profile {sensor_profile} (full: ideal)")
+    if args.seeds != 1:  # one line per factor from one campaign
+        partial.append(f"--seeds {args.seeds} (full: 1)")
+    partial += drive_model_deviation(args, config)  # the lines go with the config's model
+    refuse_partial_write(f"{config.config_dir / CORRECTION_FILE}", partial)
+
+
+def _run_slip_campaign(args: argparse.Namespace, config: ProjectConfig, terrains: list[int],
+                       sensors: SensorProfile) -> tuple[list[Any], list[Any]]:
+    """The true slips per terrain, then every (seed, terrain, factor) run: results or
+    TaskFailures, in the tasks' order."""
+    from exoter_cli.campaign_exec import run_tasks
+    from exoter_core.evaluation.slip_campaign import slip_run_task, true_slip_task
+
+    slips = run_tasks(true_slip_task, (config,), terrains, args.workers,
+                      label="campaign slip: true slips")
+    tasks = [(t, k, seed) for seed in range(args.seeds) for t in terrains for k in args.factors]
+    runs = run_tasks(slip_run_task, (config, args.duration, args.every, sensors), tasks,
+                     args.workers, label="campaign slip: runs")
+    return slips, runs
+
+
+def _write_slip_campaign(args: argparse.Namespace, config: ProjectConfig, terrains: list[int],
+                         sensor_profile: str, out: Path, slips: list[Any], runs: list[Any]
+                         ) -> tuple[list[Path], dict[str, Any]]:
+    """The tables, the summary, the figures and the correction lines into ``out`` (and into
+    the config folder with --write): the files written and the summary."""
+    from exoter_cli.plots.slip import plot_slip_figures
+    from exoter_core.evaluation.slip_campaign import (
+        SLIP_ROW_COLUMNS,
+        analyse_slip_campaign,
+        analyse_slip_seeds,
+    )
+    from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
+
     if args.seeds == 1:
         result = analyse_slip_campaign(config, terrains, args.factors, slips, runs)
         rows, rows_eq20, lines, summary = (result.rows, result.rows_eq20, result.lines,
@@ -106,8 +136,8 @@ def cmd_campaign_slip(args: argparse.Namespace) -> int:
             w.writerows(table)
     summary["protocol"] = {"duration_s": args.duration, "accelerated_step_every": args.every,
                            "factors": args.factors, "terrains": terrains}
-    if sensors.name != "ideal" or args.seeds != 1:  # (the shipped ideal summary stays as it was)
-        summary["protocol"].update({"sensor_profile": sensors.name, "seeds": args.seeds})
+    if sensor_profile != "ideal" or args.seeds != 1:  # (the shipped ideal summary stays)
+        summary["protocol"].update({"sensor_profile": sensor_profile, "seeds": args.seeds})
     (out / "slip_summary.json").write_text(json.dumps(summary, indent=2, default=float) + "\n")
     figs = plot_slip_figures(out, [r for r in rows if r.get("seed", 0) == 0],
                              [r for r in rows_eq20 if r.get("seed", 0) == 0], args.factors)
@@ -117,9 +147,18 @@ def cmd_campaign_slip(args: argparse.Namespace) -> int:
                     f"{args.every} full steps, {args.duration} s per run",
         "terrains": terrains, "drive_model": config.rover.drive_model})
     correction.save(out / CORRECTION_FILE)  # to inspect, or to install by hand
-    installed = config.config_dir / CORRECTION_FILE
     if args.write:
-        correction.save(installed)
+        correction.save(config.config_dir / CORRECTION_FILE)
+    written = [out / "slip_estimation.csv", out / "slip_estimation_eq20.csv",
+               out / "slip_summary.json", *figs, out / CORRECTION_FILE]
+    return written, summary
+
+
+def _report_slip_campaign(args: argparse.Namespace, config: ProjectConfig, out: Path,
+                          summary: dict[str, Any], written: list[Path]) -> None:
+    """The best speed factor of each estimate, the files, and whether the table was installed."""
+    from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE
+
     for label, s in summary.items():
         if label in ("corrected_loo", "eq20"):
             radius = (f", turning radius (Eqs. 21-22) {s['best_turn_radius_m']:.2f} m"
@@ -127,11 +166,9 @@ def cmd_campaign_slip(args: argparse.Namespace) -> int:
                       f", mean error {s['best_mean_error'] * 100:.2f} % over {args.seeds} seeds")
             print(f"{label}: best speed factor x{s['best_factor']:g}: max error "
                   f"{s['best_max_error'] * 100:.2f} %{radius}")
-    for p in (out / "slip_estimation.csv", out / "slip_estimation_eq20.csv",
-              out / "slip_summary.json", *figs, out / CORRECTION_FILE):
+    for p in written:
         print(f"wrote {p}")
-    print_install(installed, out / CORRECTION_FILE, args.write)
-    return 0
+    print_install(config.config_dir / CORRECTION_FILE, out / CORRECTION_FILE, args.write)
 
 
 def cmd_campaign_nd_estimator(args: argparse.Namespace) -> int:
@@ -252,12 +289,8 @@ def _mode_task_over_ros(config: ProjectConfig, task: ModeTask) -> ModeResult:
 
 
 def cmd_campaign_modes(args: argparse.Namespace) -> int:
-
-    from exoter_cli.campaign_exec import TaskFailure, run_tasks
-    from exoter_cli.plots.modes import plot_mode_figures
-    from exoter_core.evaluation.mode_campaign import blm_table, campaign_tasks
-    from exoter_core.onboard.selection.blm_table import BLM_TABLE_FILE, save_blm_table
-    from exoter_core.protocols import STUCK_SPEED_MPS
+    """``exoter campaign modes``: check the request, run it, write and report the results."""
+    from exoter_cli.campaign_exec import TaskFailure
 
     config = load_config(args)
     if args.drive_model is not None and args.transport == "ros":
@@ -267,34 +300,69 @@ def cmd_campaign_modes(args: argparse.Namespace) -> int:
     no_repeats("--slopes", args.slopes)
     args.slopes = sorted(args.slopes)  # the table's slope axis ascends
     if args.write:
-        from exoter_core.protocols import MODE_REPS, MODE_RUN_S, MODE_SLOPES_DEG
-
-        # What config/blm_table.yaml was made with (see its provenance). Allowed as they are:
-        # --transport (ros gives the same CSVs as in-process), --workers and --scheduler
-        # (they only place the tasks; same seeds give byte-identical results).
-        partial = []
-        if sorted(terrains) != sorted(config.terrains):  # the table's slip axis
-            partial.append(f"--terrains {shown(terrains)} (full: {shown(sorted(config.terrains))})")
-        if args.slopes != sorted(MODE_SLOPES_DEG):  # the table's slope axis
-            partial.append(f"--slopes {shown(args.slopes)} (full: {shown(MODE_SLOPES_DEG)})")
-        if args.reps != MODE_REPS:  # the cells average over the repetitions
-            partial.append(f"--reps {args.reps} (full: {MODE_REPS})")
-        if args.duration != MODE_RUN_S:  # speed, current and stuck are measured over the run
-            partial.append(f"--duration {args.duration:g} (full: {MODE_RUN_S:g})")
-        if args.physics_rate != PHYSICS_RATE_HZ:  # the nodes run the physics at 500 Hz
-            partial.append(f"--physics-rate {args.physics_rate:g} (full: {PHYSICS_RATE_HZ:g})")
-        partial += drive_model_deviation(args, config)  # the table goes with the config's
-        refuse_partial_write(f"{config.config_dir / BLM_TABLE_FILE}", partial)
+        _check_modes_write(args, config, terrains)
     out = Path(args.out)
-    tasks = campaign_tasks(terrains, args.slopes, args.reps, args.duration, args.physics_rate)
-    fn = _mode_task_over_ros if args.transport == "ros" else _mode_task_in_process
-    workers = args.workers
-    t0 = time.perf_counter()
-    results = run_tasks(fn, (config,), tasks, workers, args.scheduler, label="campaign modes")
-    wall = time.perf_counter() - t0
+    results, wall = _run_mode_campaign(args, config, terrains)
     failed = [r for r in results if isinstance(r, TaskFailure)]
     ok = [r for r in results if not isinstance(r, TaskFailure)]
     out.mkdir(parents=True, exist_ok=True)
+    cells, figs = _write_mode_results(args, terrains, out, ok)
+    simulated = len(ok) * args.duration
+    print(f"{len(ok)} runs ({simulated:.0f} s simulated) in {wall:.0f} s wall: real-time "
+          f"factor {simulated / wall:.1f} with "
+          f"{args.workers if not args.scheduler else 'dask'} worker(s)")
+    for f in failed:
+        print(f"error: task {f.task} crashed: {f.error}", file=sys.stderr)
+    tables = _write_mode_table(args, config, terrains, out, cells, ok, failed, wall)
+    _report_mode_campaign(args, config, out, figs, tables, failed)
+    return 1 if failed else 0
+
+
+def _check_modes_write(args: argparse.Namespace, config: ProjectConfig,
+                       terrains: list[int]) -> None:
+    """--write replaces config/blm_table.yaml: only with the paper's full protocol."""
+    from exoter_core.onboard.selection.blm_table import BLM_TABLE_FILE
+    from exoter_core.protocols import MODE_REPS, MODE_RUN_S, MODE_SLOPES_DEG
+
+    # What config/blm_table.yaml was made with (see its provenance). Allowed as they are:
+    # --transport (ros gives the same CSVs as in-process), --workers and --scheduler
+    # (they only place the tasks; same seeds give byte-identical results).
+    partial = []
+    if sorted(terrains) != sorted(config.terrains):  # the table's slip axis
+        partial.append(f"--terrains {shown(terrains)} (full: {shown(sorted(config.terrains))})")
+    if args.slopes != sorted(MODE_SLOPES_DEG):  # the table's slope axis
+        partial.append(f"--slopes {shown(args.slopes)} (full: {shown(MODE_SLOPES_DEG)})")
+    if args.reps != MODE_REPS:  # the cells average over the repetitions
+        partial.append(f"--reps {args.reps} (full: {MODE_REPS})")
+    if args.duration != MODE_RUN_S:  # speed, current and stuck are measured over the run
+        partial.append(f"--duration {args.duration:g} (full: {MODE_RUN_S:g})")
+    if args.physics_rate != PHYSICS_RATE_HZ:  # the nodes run the physics at 500 Hz
+        partial.append(f"--physics-rate {args.physics_rate:g} (full: {PHYSICS_RATE_HZ:g})")
+    partial += drive_model_deviation(args, config)  # the table goes with the config's
+    refuse_partial_write(f"{config.config_dir / BLM_TABLE_FILE}", partial)
+
+
+def _run_mode_campaign(args: argparse.Namespace, config: ProjectConfig,
+                       terrains: list[int]) -> tuple[list[Any], float]:
+    """Every (terrain, slope, mode, rep) run, in-process or over ROS: the results (or
+    TaskFailures) in the tasks' order, and the wall time."""
+    from exoter_cli.campaign_exec import run_tasks
+    from exoter_core.evaluation.mode_campaign import campaign_tasks
+
+    tasks = campaign_tasks(terrains, args.slopes, args.reps, args.duration, args.physics_rate)
+    fn = _mode_task_over_ros if args.transport == "ros" else _mode_task_in_process
+    t0 = time.perf_counter()
+    results = run_tasks(fn, (config,), tasks, args.workers, args.scheduler,
+                        label="campaign modes")
+    return results, time.perf_counter() - t0
+
+
+def _write_mode_results(args: argparse.Namespace, terrains: list[int], out: Path,
+                        ok: list[ModeResult]) -> tuple[list[dict[str, Any]], list[Path]]:
+    """modes.csv (every run), blm.csv (the cells) and the figures: the cells and the figures."""
+    from exoter_cli.plots.modes import plot_mode_figures
+    from exoter_core.evaluation.mode_campaign import blm_table
+
     rows = [r.row() for r in ok]
     write_csv(out / "modes.csv", ["terrain", "slope_deg", "mode", "rep", "speed_mps",
                                    "current_a", "charge_as", "distance_m", "as_per_m", "stuck",
@@ -305,20 +373,25 @@ def cmd_campaign_modes(args: argparse.Namespace) -> int:
               "current_nd_a": c.current_nd, "current_ww_a": c.current_ww}
              for c in blm_table(ok)]
     write_csv(out / "blm.csv", list(cells[0]) if cells else ["terrain"], cells)
+    figs = plot_mode_figures(out, rows, cells, terrains, args.slopes) if cells else []
+    return cells, figs
+
+
+def _write_mode_table(args: argparse.Namespace, config: ProjectConfig, terrains: list[int],
+                      out: Path, cells: list[dict[str, Any]], ok: list[ModeResult],
+                      failed: list[Any], wall: float) -> list[Path]:
+    """The BLM table (into ``out``, and the config folder with --write; none when a run
+    crashed: a table with holes is no table) and campaign_modes.json: the tables written."""
+    from exoter_core.onboard.selection.blm_table import BLM_TABLE_FILE, save_blm_table
+    from exoter_core.protocols import STUCK_SPEED_MPS
+
     protocol = {"terrains": terrains, "slopes_deg": args.slopes, "reps": args.reps,
                 "duration_s": args.duration, "physics_rate_hz": args.physics_rate,
                 "transport": args.transport, "stuck_speed_mps": STUCK_SPEED_MPS,
                 "drive_model": config.rover.drive_model}
-    figs = plot_mode_figures(out, rows, cells, terrains, args.slopes) if cells else []
-    simulated = len(ok) * args.duration
-    print(f"{len(ok)} runs ({simulated:.0f} s simulated) in {wall:.0f} s wall: real-time "
-          f"factor {simulated / wall:.1f} with {workers if not args.scheduler else 'dask'} "
-          "worker(s)")
-    for f in failed:
-        print(f"error: task {f.task} crashed: {f.error}", file=sys.stderr)
     installed = config.config_dir / BLM_TABLE_FILE
     tables = []
-    if not failed:  # a table with holes is no table: neither in --out nor in config/
+    if not failed:
         tables = [out / BLM_TABLE_FILE, *([installed] if args.write else [])]
     for path in tables:
         save_blm_table(
@@ -328,9 +401,19 @@ def cmd_campaign_modes(args: argparse.Namespace) -> int:
             [{"id": t, "sigma": config.terrains[t].sigma_paper,
               "rho": config.terrains[t].rho_paper} for t in terrains],
             args.slopes, cells)
+    simulated = len(ok) * args.duration
     (out / "campaign_modes.json").write_text(json.dumps(
         {"protocol": protocol, "wall_s": wall, "runs": len(ok), "failed": len(failed),
          "real_time_factor": simulated / wall if wall > 0 else None}, indent=2) + "\n")
+    return tables
+
+
+def _report_mode_campaign(args: argparse.Namespace, config: ProjectConfig, out: Path,
+                          figs: list[Path], tables: list[Path], failed: list[Any]) -> None:
+    """The files written, and whether the table was installed."""
+    from exoter_core.onboard.selection.blm_table import BLM_TABLE_FILE
+
+    installed = config.config_dir / BLM_TABLE_FILE
     for p in (out / "modes.csv", out / "blm.csv", *figs, out / "campaign_modes.json",
               *tables[:1]):
         print(f"wrote {p}")
@@ -339,7 +422,6 @@ def cmd_campaign_modes(args: argparse.Namespace) -> int:
               "as it is")
     else:
         print_install(installed, out / BLM_TABLE_FILE, args.write)
-    return 1 if failed else 0
 
 
 def add_mode_commands(kinds: argparse._SubParsersAction) -> None:
