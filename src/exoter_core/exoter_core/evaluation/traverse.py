@@ -53,7 +53,7 @@ from exoter_core.sensors.faults import SensorFault
 from exoter_core.sensors.profile import IDEAL, SensorProfile, load_sensor_profile
 from exoter_core.sensors.suite import SensorSuite
 from exoter_core.world.course import Course
-from exoter_core.world.sim import ExoterSim, SimSettings
+from exoter_core.world.sim import ExoterSim, SimSettings, SimState
 
 ADAPTIVE = "adaptive"
 ORACLE = "oracle"
@@ -145,23 +145,12 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
     profile = sensors if sensors is not None else load_sensor_profile(cfg.config_dir, IDEAL)
     planner = GaitPlanner(cfg)
     pipeline = EstimatorPipeline(cfg.rover, correction=correction, **dict(estimator or {}))
-    if selector is None and mode in (ADAPTIVE, ORACLE) and table is None:
-        raise ValueError(f"mode {mode} needs the BLM table")
-    if selector is None and mode == ADAPTIVE and table is not None:
-        selector = ModeSelector(table, selector_settings or SelectorSettings(), switch_costs)
-    elif selector is None and mode == ORACLE and table is not None:
-        selector = OracleSelector(table, course)
-    onboard = selector if is_onboard(selector) else None
-    oracle: CourseBaseline | None = None
-    if selector is not None and onboard is None:
-        if not isinstance(selector, CourseBaseline):
-            raise TypeError(f"selector {selector!r} is neither an OnboardSelector nor a "
-                            "CourseBaseline (exoter_core.evaluation.selector_protocols)")
-        oracle = selector
-    planner.request_mode(selector.mode if selector is not None else mode)
+    onboard, oracle = _what_drives(mode, course, table, selector_settings, switch_costs,
+                                   selector)
+    driver = onboard if onboard is not None else oracle
+    planner.request_mode(driver.mode if driver is not None else mode)
     period = 1.0 / cfg.locomotion.planner.control_rate
-    ts, xs, ys, path_s, lateral, yaws, cur, charge, active = ([], [], [], [], [], [], [], [],
-                                                              [])
+    log = _TraverseLog()
     pose = onboard_pose_of(cfg)
     pf = cfg.locomotion.path_follower
     follower = (PurePursuit(course.centreline(), pf.lookahead, pf.max_yaw_rate)
@@ -190,15 +179,7 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
             body_speed = out.state.body_speed
             x, y = float(s.base_position[0]), float(s.base_position[1])  # ground truth
             progress_s, off, _h, _i = centreline.project(x, y)
-            ts.append(s.t)
-            xs.append(x)
-            ys.append(y)
-            path_s.append(progress_s)
-            lateral.append(off)
-            yaws.append(yaw_of(tuple(s.base_orientation_xyzw)))
-            cur.append(float(np.sum(s.drive_current)))
-            charge.append(float(np.sum(s.drive_charge)))
-            active.append(out.state.active_mode)
+            log.add(s, x, y, progress_s, off, out.state.active_mode)
             for vo in readings.vo:
                 pipeline.add_visual_odometry(vo)
             new = pipeline.update(tick_input(readings, out.state))
@@ -208,21 +189,13 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
                 made = [onboard.on_estimate(mode_estimate_of(e)) for e in new]
                 made += [onboard.on_pose(vo.t_capture, vo.x, vo.y) for vo in readings.vo]
                 made.append(onboard.tick(s.t))
-                for d in (d for d in made if d is not None):
-                    decisions.append(d)
-                    if d.switched:
-                        planner.request_mode(d.mode)
-                    if d.request_step:
-                        planner.request_accelerated_step()
+                _obey([d for d in made if d is not None], planner, decisions)
                 if onboard.mode == STOP and out.state.active_mode == STOP:
                     ended_by = "stopped"
                     break
             if oracle is not None:
                 told = oracle.update(s.t, progress_s, out.state.active_mode)
-                if told is not None:
-                    decisions.append(told)
-                    if told.switched:
-                        planner.request_mode(told.mode)
+                _obey([told] if told is not None else [], planner, decisions)
             if progress_s >= course.end_x:
                 ended_by = "course_end"
                 break
@@ -231,7 +204,72 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
                 break
             sim.set_velocity_targets(out.targets)
             sim.advance(period)
-    return TraverseResult(mode, ended_by, np.array(ts), np.array(xs), np.array(ys),
-                          np.array(path_s),
-                          np.array(lateral), np.unwrap(np.array(yaws)), np.array(cur),
-                          np.array(charge), active, estimates, decisions)
+    return log.result(mode, ended_by, estimates, decisions)
+
+
+def _what_drives(mode: str, course: Course, table: BlmTable | None,
+                 selector_settings: SelectorSettings | None,
+                 switch_costs: SwitchCostTable | None,
+                 selector: OnboardSelector | CourseBaseline | None
+                 ) -> tuple[OnboardSelector | None, CourseBaseline | None]:
+    """The run's onboard selector or course baseline (both None: a fixed mode): ``selector``
+    as given, else the one ``mode`` names (the selector of ``selector_settings``, the
+    oracle)."""
+    if selector is None and mode in (ADAPTIVE, ORACLE) and table is None:
+        raise ValueError(f"mode {mode} needs the BLM table")
+    if selector is None and mode == ADAPTIVE and table is not None:
+        selector = ModeSelector(table, selector_settings or SelectorSettings(), switch_costs)
+    elif selector is None and mode == ORACLE and table is not None:
+        selector = OracleSelector(table, course)
+    if selector is None:
+        return None, None
+    if is_onboard(selector):
+        return selector, None
+    if not isinstance(selector, CourseBaseline):
+        raise TypeError(f"selector {selector!r} is neither an OnboardSelector nor a "
+                        "CourseBaseline (exoter_core.evaluation.selector_protocols)")
+    return None, selector
+
+
+def _obey(made: list[Decision], planner: GaitPlanner, decisions: list[Decision]) -> None:
+    """Log the decisions and pass what they command on to the planner."""
+    for d in made:
+        decisions.append(d)
+        if d.switched:
+            planner.request_mode(d.mode)
+        if d.request_step:
+            planner.request_accelerated_step()
+
+
+@dataclass
+class _TraverseLog:
+    """What a traverse keeps of each control tick (ground truth, for its figures)."""
+
+    ts: list[float] = field(default_factory=list)
+    xs: list[float] = field(default_factory=list)
+    ys: list[float] = field(default_factory=list)
+    path_s: list[float] = field(default_factory=list)
+    lateral: list[float] = field(default_factory=list)
+    yaws: list[float] = field(default_factory=list)
+    cur: list[float] = field(default_factory=list)
+    charge: list[float] = field(default_factory=list)
+    active: list[str] = field(default_factory=list)
+
+    def add(self, s: SimState, x: float, y: float, path_s: float, lateral: float,
+            active_mode: str) -> None:
+        self.ts.append(s.t)
+        self.xs.append(x)
+        self.ys.append(y)
+        self.path_s.append(path_s)
+        self.lateral.append(lateral)
+        self.yaws.append(yaw_of(tuple(s.base_orientation_xyzw)))
+        self.cur.append(float(np.sum(s.drive_current)))
+        self.charge.append(float(np.sum(s.drive_charge)))
+        self.active.append(active_mode)
+
+    def result(self, mode: str, ended_by: str, estimates: list[SlipEstimate],
+               decisions: list[Decision]) -> TraverseResult:
+        return TraverseResult(mode, ended_by, np.array(self.ts), np.array(self.xs),
+                              np.array(self.ys), np.array(self.path_s), np.array(self.lateral),
+                              np.unwrap(np.array(self.yaws)), np.array(self.cur),
+                              np.array(self.charge), self.active, estimates, decisions)
