@@ -1,0 +1,6 @@
+# generated: exoter courses generate --seed 23 (course 111)
+name: gen-s23-0111
+start_x_m: -0.5
+segments:
+- {length_m: 1.105, terrain: 4, slope_deg: 5.5}
+- {length_m: 0.519, terrain: 3, slope_deg: 0.0}

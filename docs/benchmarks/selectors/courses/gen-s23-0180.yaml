@@ -1,0 +1,6 @@
+# generated: exoter courses generate --seed 23 (course 180)
+name: gen-s23-0180
+start_x_m: -0.5
+segments:
+- {length_m: 1.124, terrain: 3, slope_deg: 0.0}
+- {length_m: 0.787, terrain: 1, slope_deg: 0.0}
