@@ -20,6 +20,8 @@ from exoter_ros_common.graph_client import GraphClient
 
 pytestmark = [pytest.mark.graph, pytest.mark.timeout(180)]
 
+# what rmw reports as an endpoint's node namespace before it has discovered that node
+UNKNOWN_NAMESPACE = "_NODE_NAMESPACE_UNKNOWN_"
 ROVERS = {"rover1": 1, "rover2": 6}  # namespace -> terrain (firm ground vs loose sand)
 SIM_S = 3.0
 MATCH_MARGIN_S = 2.0  # simulated time both sims run after the recorders match the planners
@@ -124,11 +126,20 @@ def test_two_rovers_share_a_domain(start_node, ros_domain_id: int, tmp_path: Pat
             n = observer.node
             # this observer's own view of the graph fills in as it discovers each endpoint
             # (discovery is not symmetric: the recorders matching the planners does not mean
-            # it has seen their publishers yet): wait until it sees one on every topic
-            observer.spin_until(
-                lambda: all(n.get_publishers_info_by_topic(name)
-                            for ns in ROVERS for name in names_in(ns)), 30.0,
-                "this observer seeing a publisher on each rover's topics")
+            # it has seen their publishers yet), and an endpoint can be known before the node
+            # that owns it (rmw then names its namespace _NODE_NAMESPACE_UNKNOWN_): wait until
+            # it sees a publisher on every topic and knows the node of every endpoint
+            def graph_known() -> bool:
+                names = [name for ns in ROVERS for name in names_in(ns)]
+                if not all(n.get_publishers_info_by_topic(name) for name in names):
+                    return False
+                return all(i.node_namespace != UNKNOWN_NAMESPACE for name in names
+                           for i in (*n.get_publishers_info_by_topic(name),
+                                     *n.get_subscriptions_info_by_topic(name)))
+
+            observer.spin_until(graph_known, 30.0,
+                                "this observer knowing the publishers and readers of each "
+                                "rover's topics")
             for ns in ROVERS:
                 for name in names_in(ns):
                     pubs = n.get_publishers_info_by_topic(name)

@@ -19,9 +19,15 @@ import os
 import sys
 import time
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from exoter_cli.args import UsageError, finite, load_config, no_repeats
+
+if TYPE_CHECKING:
+    from exoter_core.config import ProjectConfig
+    from exoter_core.evaluation.selector_benchmark import BenchmarkSetup, BenchmarkTask
+    from exoter_core.evaluation.selector_registry import SelectorInputs
+    from exoter_core.world.course import Course
 
 SETUP_FILE = "setup.json"
 RUNS_DIR = "runs"
@@ -129,23 +135,34 @@ def _inputs(config: Any) -> Any:
 
 
 def cmd_benchmark_selectors(args: argparse.Namespace) -> int:
-    from exoter_cli.benchmark_files import write_report
-    from exoter_cli.campaign_exec import TaskFailure, connect_dask, run_tasks
-    from exoter_cli.commands.traverse import estimator_settings, switch_costs_file
-    from exoter_core.evaluation.selector_benchmark import (
-        BenchmarkSetup,
-        BenchmarkTask,
-        crash_record,
-        run_record,
-    )
-    from exoter_core.evaluation.selector_registry import (
-        SelectorSpecError,
-        check_selector,
-        make_selector,
-    )
-    from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
-    from exoter_core.sensors.profile import load_sensor_profile
+    """``exoter benchmark selectors``: check the request, run what is not recorded yet (each
+    record written as it finishes), then the report."""
+    from exoter_cli.campaign_exec import connect_dask
+    from exoter_core.evaluation.selector_benchmark import BenchmarkTask
 
+    out = _checked_out(args)
+    config = load_config(args)
+    inputs = _inputs(config)
+    setup, setup_record = _checked_setup(args, config, inputs, out)
+    if args.scheduler:  # reachable before anything is written
+        connect_dask(args.scheduler).close()
+    courses = _courses(args, out, config)
+    _check_selectors_make(args.selectors, inputs, courses[0])
+    runs = out / RUNS_DIR
+    runs.mkdir(parents=True, exist_ok=True)
+    (out / SETUP_FILE).write_text(json.dumps(setup_record, indent=2) + "\n")
+    tasks = [BenchmarkTask(c, s, k) for c in courses for s in args.selectors
+             for k in range(args.seeds)]
+    todo = [t for t in tasks if not _recorded(runs / f"{t.key}.json", t)]
+    print(f"{len(courses)} courses x {len(args.selectors)} selectors x {args.seeds} seed(s): "
+          f"{len(tasks)} runs, {len(tasks) - len(todo)} already recorded in {runs}, "
+          f"{len(todo)} to run; sensors {setup.sensors.name}", flush=True)
+    wall = _run_benchmark(args, setup, todo, runs)
+    return _report_benchmark(args, out, runs, tasks, len(todo), wall)
+
+
+def _checked_out(args: argparse.Namespace) -> Path:
+    """--out, checked against --resume before anything is read or run."""
     no_repeats("--selectors", args.selectors)
     out = Path(args.out)
     if out.exists() and not out.is_dir():
@@ -155,8 +172,19 @@ def cmd_benchmark_selectors(args: argparse.Namespace) -> int:
     if not args.resume and out.exists() and any(out.iterdir()):
         raise UsageError(f"--out {out}: not empty (add --resume to go on with the benchmark "
                          "in it, or choose a new folder)")
-    config = load_config(args)
-    inputs = _inputs(config)
+    return out
+
+
+def _checked_setup(args: argparse.Namespace, config: ProjectConfig, inputs: SelectorInputs,
+                   out: Path) -> tuple[BenchmarkSetup, dict[str, str]]:
+    """The selectors named, the sensors, the correction, and what every record depends on
+    besides its course (a resume must run with the same)."""
+    from exoter_cli.commands.traverse import estimator_settings, switch_costs_file
+    from exoter_core.evaluation.selector_benchmark import BenchmarkSetup
+    from exoter_core.evaluation.selector_registry import SelectorSpecError, check_selector
+    from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
+    from exoter_core.sensors.profile import load_sensor_profile
+
     for spec in args.selectors:
         try:
             check_selector(spec, inputs)
@@ -164,7 +192,6 @@ def cmd_benchmark_selectors(args: argparse.Namespace) -> int:
             raise UsageError(str(exc)) from None
     sensors = load_sensor_profile(config.config_dir, args.sensor_profile)
     correction = SlipCorrection.load(config.config_dir / CORRECTION_FILE)
-    # what every record depends on besides its course: a resume must run with the same
     setup_record = {"sensor_profile": sensors.name, "drive_model": config.rover.drive_model}
     setup_record |= {name: _digest(config.config_dir / name) for name in SETUP_FILES}
     setup_record["switch_costs"] = _digest(switch_costs_file(config.config_dir))
@@ -175,25 +202,27 @@ def cmd_benchmark_selectors(args: argparse.Namespace) -> int:
         if changed:
             raise UsageError(f"--resume: {out} was run with another set-up ({'; '.join(changed)})"
                              "; its records would not compare: choose a new folder")
-    if args.scheduler:  # reachable before anything is written
-        connect_dask(args.scheduler).close()
-    courses = _courses(args, out, config)
-    for spec in args.selectors:  # what each selector is made of, checked once, here
-        try:
-            make_selector(spec, inputs, courses[0])
-        except ValueError as exc:  # a selector's settings against the tables
-            raise UsageError(f"selector {spec}: {exc}") from None
     setup = BenchmarkSetup(config, inputs, correction, sensors,
                            estimator_settings(config.config_dir))
-    runs = out / RUNS_DIR
-    runs.mkdir(parents=True, exist_ok=True)
-    (out / SETUP_FILE).write_text(json.dumps(setup_record, indent=2) + "\n")
-    tasks = [BenchmarkTask(c, s, k) for c in courses for s in args.selectors
-             for k in range(args.seeds)]
-    todo = [t for t in tasks if not _recorded(runs / f"{t.key}.json", t)]
-    print(f"{len(courses)} courses x {len(args.selectors)} selectors x {args.seeds} seed(s): "
-          f"{len(tasks)} runs, {len(tasks) - len(todo)} already recorded in {runs}, "
-          f"{len(todo)} to run; sensors {sensors.name}", flush=True)
+    return setup, setup_record
+
+
+def _check_selectors_make(selectors: list[str], inputs: SelectorInputs, course: Course) -> None:
+    """What each selector is made of, checked once, before anything runs."""
+    from exoter_core.evaluation.selector_registry import make_selector
+
+    for spec in selectors:
+        try:
+            make_selector(spec, inputs, course)
+        except ValueError as exc:  # a selector's settings against the tables
+            raise UsageError(f"selector {spec}: {exc}") from None
+
+
+def _run_benchmark(args: argparse.Namespace, setup: BenchmarkSetup, todo: list[BenchmarkTask],
+                   runs: Path) -> float:
+    """Every task of ``todo``, each record written whole as it finishes: the wall time."""
+    from exoter_cli.campaign_exec import TaskFailure, run_tasks
+    from exoter_core.evaluation.selector_benchmark import crash_record, run_record
 
     def write(i: int, result: Any) -> None:
         task = todo[i]
@@ -207,12 +236,20 @@ def cmd_benchmark_selectors(args: argparse.Namespace) -> int:
     if todo:
         run_tasks(run_record, (setup,), todo, args.workers, args.scheduler,
                   label="benchmark selectors", on_result=write)
-    wall = time.perf_counter() - start
+    return time.perf_counter() - start
+
+
+def _report_benchmark(args: argparse.Namespace, out: Path, runs: Path,
+                      tasks: list[BenchmarkTask], ran: int, wall: float) -> int:
+    """The report of every task's record, the timing, the files and the crashed runs: exit 1
+    while any record is a crash."""
+    from exoter_cli.benchmark_files import write_report
+
     records = [json.loads((runs / f"{t.key}.json").read_text()) for t in tasks]
     crashed = [t for t, r in zip(tasks, records, strict=True) if r.get("error")]
     written = write_report(out, records, args.selectors)
     (out / "timing.json").write_text(json.dumps(
-        {"runs": len(todo), "wall_s": wall, "workers": "dask" if args.scheduler
+        {"runs": ran, "wall_s": wall, "workers": "dask" if args.scheduler
          else args.workers}, indent=2) + "\n")
     for p in written:
         print(f"wrote {p}")
