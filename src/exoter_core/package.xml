@@ -10,7 +10,7 @@
   <maintainer email="exoter-emulator@example.com">ExoTeR emulator developers</maintainer>
   <license>Apache-2.0</license>
 
-  <!-- the compiled physics step (exoter_core/_step_kernel.c, setup.py ext_modules): a C
+  <!-- the compiled physics step (exoter_core/world/_step_kernel.c, setup.py ext_modules): a C
        compiler and the Python headers -->
   <buildtool_depend>python3-setuptools</buildtool_depend>
   <build_depend>python3-dev</build_depend>

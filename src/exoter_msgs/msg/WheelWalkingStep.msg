@@ -1,4 +1,4 @@
-# One wheel-walking step of the gait planner (exoter_core.gait.StepRecord).
+# One wheel-walking step of the gait planner (exoter_core.onboard.planning.gait.StepRecord).
 # Sides are the strings "left" or "right".
 
 int32 index            # running step index (entry and exit half-steps count)

@@ -330,8 +330,15 @@ class _Run:
                     for name, topics in wanted.items()}
             return {name: topics for name, topics in gaps.items() if topics}
 
-        if not self._spin_until(obs, lambda: not missing(), RECORDER_MATCH_TIMEOUT_S):
-            name, topics = next(iter(missing().items()))
+        gaps: dict[str, list[str]] = {}
+
+        def all_matched() -> bool:
+            nonlocal gaps
+            gaps = missing()  # one snapshot: the logs grow while the run waits
+            return not gaps
+
+        if not self._spin_until(obs, all_matched, RECORDER_MATCH_TIMEOUT_S):
+            name, topics = next(iter(gaps.items()))
             self._fail_withlog_tail(name, f"{name} did not match the publishers of "
                                     f"{', '.join(topics)} within "
                                     f"{RECORDER_MATCH_TIMEOUT_S:.0f} s")
@@ -367,9 +374,12 @@ class _Run:
 
     def _wait_up(self, obs: Observer, specs: list[NodeSpec]) -> None:
         waiting = list(specs)
+        missing: dict[str, list[str]] = {}
 
         def all_up() -> bool:
-            for spec in [s for s in waiting if not obs.missing(s)]:
+            missing.clear()
+            missing.update({spec.name: obs.missing(spec) for spec in waiting})
+            for spec in [s for s in waiting if not missing[s.name]]:
                 waiting.remove(spec)
                 self.log(f"{spec.name} is up")
             return not waiting
@@ -378,7 +388,7 @@ class _Run:
             spec = waiting[0]
             self._fail_withlog_tail(
                 spec.name, f"{spec.name} did not come up within {UP_TIMEOUT_S:.0f} s "
-                f"(missing on the graph: {', '.join(obs.missing(spec))})")
+                f"(missing on the graph: {', '.join(missing[spec.name])})")
 
     # -- the run -------------------------------------------------------------------------
     def _follow(self, obs: Observer) -> None:

@@ -31,9 +31,10 @@ in the nodes the selector commands /locomotion_mode: ``mode`` events are refused
 BLM table and the planner's step factor (it needs a correction line) are checked here, as
 the node would at start-up. With ``exoter_path_follower`` the follower commands /cmd_vel:
 ``speed_mps`` events are refused, ``exoter_planner`` is required, and its ``course`` is the
-sim's unless it names one (checked here). A course of the sim, its ``sensor_faults_file`` or
-a selector ``table_file`` given as a file path relative to the current folder is made
-absolute (the nodes run in the repository folder); a course, the sim's ``sensor_profile`` (a
+sim's unless it names one (checked here). A course of the sim or the follower, the sim's
+``sensor_faults_file``, the selector's ``table_file`` or ``switch_costs_file`` given as a
+file path relative to the current folder is made absolute, once, before the checks (the
+nodes run in the repository folder); a course, the sim's ``sensor_profile`` (a
 profile of config/sensors.yaml; '' = its default) and its sensor faults are checked when the
 scenario is loaded. Every mistake is a :class:`ScenarioError` whose one-line message names
 the file and the key.
@@ -363,29 +364,33 @@ def _with_absolute_paths(nodes: Mapping[str, Mapping[str, ParamValue]],
                          ) -> dict[str, dict[str, ParamValue]]:
     """``nodes`` (a new mapping) with every file its nodes will read made absolute, since the
     nodes run in another folder: the sim's and the follower's course when it is a file (else
-    a name in config/courses), the selector's BLM table and switch costs, the sim's fault
-    file; the path follower follows the sim's course unless it names its own. The checks
-    then read the result and change nothing, in any order."""
+    a name in config/courses; the scenario's course only, as the nodes' parameter files name
+    none), the selector's BLM table and, with the expected-saving rule, its switch costs,
+    the sim's fault file; the path follower follows the sim's course unless it names its
+    own. The checks then read the result and change nothing, in any order."""
     out = {name: dict(params) for name, params in nodes.items()}
 
-    def absolute(name: str, key: str, files_only_if_named: bool = False) -> None:
+    def absolute(name: str, key: str, course: bool = False) -> None:
         if name not in out:
             return
-        value = str({**files.get(name, {}), **out[name]}.get(key) or "")
+        given = out[name] if course else {**files.get(name, {}), **out[name]}
+        value = str(given.get(key) or "")
         if not value:
             return
         path = Path(value)
-        if files_only_if_named and not (path.suffix or path.is_file()):
+        if course and not (path.suffix or path.is_file()):
             return  # a name in config/courses
         out[name][key] = str(path.expanduser().resolve())
 
-    absolute(SIM_NODE, "course", files_only_if_named=True)
+    absolute(SIM_NODE, "course", course=True)
     follower = out.get(PATH_FOLLOWER_NODE)
     if follower is not None and not follower.get("course") and out[SIM_NODE].get("course"):
         follower["course"] = out[SIM_NODE]["course"]
-    absolute(PATH_FOLLOWER_NODE, "course", files_only_if_named=True)
+    absolute(PATH_FOLLOWER_NODE, "course", course=True)
     absolute(MODE_SELECTOR_NODE, "table_file")
-    absolute(MODE_SELECTOR_NODE, "switch_costs_file")
+    selector = {**files.get(MODE_SELECTOR_NODE, {}), **out.get(MODE_SELECTOR_NODE, {})}
+    if selector.get("rule") == EXPECTED_SAVING:  # the measured switch costs it weighs
+        absolute(MODE_SELECTOR_NODE, "switch_costs_file")
     absolute(SIM_NODE, "sensor_faults_file")
     return out
 

@@ -195,7 +195,7 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
                     break
             if oracle is not None:
                 told = oracle.update(s.t, progress_s, out.state.active_mode)
-                _obey([told] if told is not None else [], planner, decisions)
+                _obey([told] if told is not None else [], planner, decisions, steps=False)
             if progress_s >= course.end_x:
                 ended_by = "course_end"
                 break
@@ -231,13 +231,16 @@ def _what_drives(mode: str, course: Course, table: BlmTable | None,
     return None, selector
 
 
-def _obey(made: list[Decision], planner: GaitPlanner, decisions: list[Decision]) -> None:
-    """Log the decisions and pass what they command on to the planner."""
+def _obey(made: list[Decision], planner: GaitPlanner, decisions: list[Decision],
+          steps: bool = True) -> None:
+    """Log the decisions and pass what they command on to the planner (``steps``: their
+    requests for an accelerated step too; a course baseline's are not: it needs no
+    estimates)."""
     for d in made:
         decisions.append(d)
         if d.switched:
             planner.request_mode(d.mode)
-        if d.request_step:
+        if steps and d.request_step:
             planner.request_accelerated_step()
 
 
