@@ -12,11 +12,12 @@ import pytest
 from exoter_core.config import load_project_config
 from exoter_core.evaluation.runs import run_planned
 from exoter_core.onboard.estimation.estimator_inputs import tick_input
-from exoter_core.onboard.estimation.slip_estimate import SOURCE_ND
+from exoter_core.onboard.estimation.slip_estimate import SOURCE_ND, InvalidReason
 from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
 from exoter_core.onboard.planning.gait import NORMAL_DRIVING
 from exoter_core.onboard.selection.blm_table import blm_table_path, load_blm_table
 from exoter_core.onboard.selection.mode_selection import (
+    DecisionCode,
     ModeSelector,
     SelectorSettings,
     mode_estimate_of,
@@ -80,41 +81,49 @@ def test_same_seed_same_estimates_other_seed_other_noise(config, realistic):
     a, _ = _drive(config, realistic, duration=8.0, seed=3)
     b, _ = _drive(config, realistic, duration=8.0, seed=3)
     c, _ = _drive(config, realistic, duration=8.0, seed=4)
-    assert [(e.t, e.sigma, e.reason) for e in a] == [(e.t, e.sigma, e.reason) for e in b]
+    assert [(e.t, e.sigma, e.reason_code, e.reason) for e in a] == [
+        (e.t, e.sigma, e.reason_code, e.reason) for e in b]
     assert [e.sigma for e in a if e.valid] != [e.sigma for e in c if e.valid]
 
 
-def _held_because(decisions, words: str) -> bool:
-    return any(not d.switched and d.reason.startswith("hold ND") and words in d.reason
+def _held_because(decisions, code: InvalidReason) -> bool:
+    return any(not d.switched and d.mode == NORMAL_DRIVING
+               and d.code is DecisionCode.HOLD_INVALID and d.estimate_code is code
                for d in decisions)
+
+
+def _codes(estimates) -> set[InvalidReason]:
+    return {e.reason_code for e in estimates}
 
 
 def test_visual_odometry_outage(config, realistic):
     faults = (SensorFault("vo_outage", 6.0, 6.0),)
     est, dec = _drive(config, realistic, duration=20.0, faults=faults)
     lost = [e for e in est if 9.5 < e.t < 12.0]
-    assert lost and all(not e.valid and "no visual odometry for" in e.reason for e in lost)
+    assert lost and _codes(lost) == {InvalidReason.VO_TIMEOUT}
     gap = [e for e in est if 12.0 <= e.t <= 14.5 and not e.valid]
-    assert any("visual-odometry gap" in e.reason for e in gap)
+    assert InvalidReason.VO_GAP in _codes(gap)
     assert _valid_after(est, 15.0)  # back once the window is past the gap
-    assert _held_because(dec, "no visual odometry") and not any(d.switched for d in dec)
+    assert _held_because(dec, InvalidReason.VO_TIMEOUT) and not any(d.switched for d in dec)
 
 
 def test_frozen_wheel_encoder(config, realistic):
     faults = (SensorFault("encoder_freeze", 6.0, math.inf, "fl_wheel_joint"),)
     est, dec = _drive(config, realistic, duration=12.0, faults=faults)
     after = [e for e in est if e.t > 7.0]
-    assert after and all(not e.valid and "fl_wheel_joint frozen" in e.reason for e in after)
-    assert _held_because(dec, "frozen") and not any(d.switched for d in dec)
+    assert after and _codes(after) == {InvalidReason.ENCODER_FROZEN}
+    assert all("fl_wheel_joint" in e.reason for e in after)  # the words name the wheel
+    assert _held_because(dec, InvalidReason.ENCODER_FROZEN) and not any(d.switched for d in dec)
 
 
 def test_current_sensor_dropout(config, realistic):
     faults = (SensorFault("current_dropout", 6.0, 3.0, "mr_wheel_joint"),)
     est, dec = _drive(config, realistic, duration=16.0, faults=faults)
     during = [e for e in est if 6.0 <= e.t < 9.0]
-    assert during and all(not e.valid and "mr_wheel_joint effort" in e.reason for e in during)
+    assert during and _codes(during) == {InvalidReason.JOINT_STATES}
+    assert all("mr_wheel_joint effort" in e.reason for e in during)  # named, in words
     assert _valid_after(est, 12.0)
-    assert _held_because(dec, "effort") and not any(d.switched for d in dec)
+    assert _held_because(dec, InvalidReason.JOINT_STATES) and not any(d.switched for d in dec)
 
 
 def test_accelerometer_bias_step_is_flagged_then_corrected(config, realistic):
@@ -122,8 +131,8 @@ def test_accelerometer_bias_step_is_flagged_then_corrected(config, realistic):
     faults = (SensorFault("imu_bias_step", 8.0, math.inf, accel_bias=(0.6, 0.0, 0.0)),)
     est, dec = _drive(config, realistic, duration=20.0, faults=faults)
     flagged = [e for e in est if 8.0 <= e.t <= 10.0 and not e.valid]
-    assert flagged and all("IMU suspect" in e.reason for e in flagged)
-    assert _held_because(dec, "IMU suspect")
+    assert flagged and _codes(flagged) == {InvalidReason.IMU_SUSPECT}
+    assert _held_because(dec, InvalidReason.IMU_SUSPECT)
     late = _valid_after(est, 14.0)
     assert late and all("slope corrected" in e.note for e in late)
     true_slope = _valid_after(exact, 14.0)[-1].slope_deg
@@ -170,22 +179,25 @@ def _switch_time(decisions):
 
 def test_without_a_fault_the_loose_slope_switches_at_the_second_estimate(config, realistic):
     _, dec = _loose_slope(config, realistic, duration=6.0)
-    assert any("WW preferred, confirming" in d.reason and d.t == 3.0 for d in dec)
+    assert any(d.code is DecisionCode.CONFIRMING and d.t == 3.0 for d in dec)
     assert _switch_time(dec) == 4.0 and [d.mode for d in dec if d.switched] == ["wheel_walking"]
 
 
 @pytest.mark.parametrize(("fault", "says", "held_until"), [
-    (SensorFault("vo_outage", FAULT_AT, 5.0), "no visual odometry", FAULT_AT + 5.0),
-    (SensorFault("encoder_freeze", FAULT_AT, math.inf, "fl_wheel_joint"), "frozen", math.inf),
-    (SensorFault("current_dropout", FAULT_AT, 4.0, "mr_wheel_joint"), "effort", FAULT_AT + 4.0),
+    (SensorFault("vo_outage", FAULT_AT, 5.0), InvalidReason.VO_TIMEOUT, FAULT_AT + 5.0),
+    (SensorFault("encoder_freeze", FAULT_AT, math.inf, "fl_wheel_joint"),
+     InvalidReason.ENCODER_FROZEN, math.inf),
+    (SensorFault("current_dropout", FAULT_AT, 4.0, "mr_wheel_joint"),
+     InvalidReason.JOINT_STATES, FAULT_AT + 4.0),
     (SensorFault("imu_bias_step", FAULT_AT, math.inf, accel_bias=(0.6, 0.0, 0.0)),
-     "IMU suspect", FAULT_AT + 2.0),
+     InvalidReason.IMU_SUSPECT, FAULT_AT + 2.0),
 ], ids=["vo_outage", "encoder_freeze", "current_dropout", "imu_bias_step"])
 def test_a_fault_drops_the_pending_switch_and_holds_the_mode(config, realistic, fault, says,
                                                              held_until):
     _, dec = _loose_slope(config, realistic, faults=(fault,))
-    holds = [d for d in dec if d.reason.startswith("hold ND") and says in d.reason]
-    assert holds, [d.reason for d in dec]
+    holds = [d for d in dec if d.code is DecisionCode.HOLD_INVALID and d.estimate_code is says]
+    assert holds, [(d.code, d.estimate_code, d.reason) for d in dec]
+    assert holds[0].mode == NORMAL_DRIVING
     assert "WW no longer pending" in holds[0].reason  # the pending switch was dropped
     switched = _switch_time(dec)
     assert switched is None or switched > held_until, (switched, [d.reason for d in dec])

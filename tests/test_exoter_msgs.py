@@ -19,6 +19,8 @@ from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from exoter_bag.storage import qos as qos_mod
 from exoter_bag.storage.msgdefs import DELIMITER, full_definition
 from exoter_bag.storage.writer import BagWriter
+from exoter_core.onboard.estimation.slip_estimate import InvalidReason
+from exoter_core.onboard.selection.mode_selection import DecisionCode
 from exoter_msgs.msg import (
     GaitState,
     ModeDecision,
@@ -39,12 +41,14 @@ EXPECTED_FIELDS = {
     "GaitState": ["header", "requested_mode", "active_mode", "gait_rate", "body_speed_mps",
                   "yaw_rate_radps", "waiting_for_steering", "in_step", "step", "step_phase",
                   "has_last_step", "last_step"],
-    "SlipEstimate": ["header", "source", "valid", "reason", "routine", "note", "sigma",
+    "SlipEstimate": ["header", "source", "valid", "reason", "reason_code", "routine", "note",
+                     "sigma",
                      "sigma_std", "sigma_eq20", "rho", "rho_std", "slope_deg", "slope_std_deg",
                      "turn_radius_m", "turn_radius_measured_m",
                      "speed_factor", "step_index", "step_start_s", "step_end_s", "d_min_m",
                      "d_max_m", "d_w_m", "stepping_side", "corrected"],
-    "ModeDecision": ["header", "mode", "switched", "active_mode", "request_step", "reason",
+    "ModeDecision": ["header", "mode", "switched", "active_mode", "request_step", "code",
+                     "estimate_reason_code", "reason",
                      "has_lookup", "sigma", "slope_deg", "slope_clamped", "terrain_coord",
                      "saturated", "nearest_terrain", "nearest_slope_deg", "speed_nd_mps",
                      "speed_ww_mps", "current_nd_a", "current_ww_a", "av_nd_as_per_m",
@@ -58,7 +62,9 @@ EXPECTED_CONSTANTS = {
     "GaitState": {"NORMAL_DRIVING": "normal_driving", "WHEEL_WALKING": "wheel_walking",
                   "STOP": "stop"},
     "SlipEstimate": {"SOURCE_NORMAL_DRIVING": "normal_driving",
-                     "SOURCE_WHEEL_WALKING_STEP": "wheel_walking_step"},
+                     "SOURCE_WHEEL_WALKING_STEP": "wheel_walking_step"}
+                    | {f"REASON_{c.name}": c.value for c in InvalidReason if c.value},
+    "ModeDecision": {f"CODE_{c.name}": c.value for c in DecisionCode},
 }
 
 # .msg type -> the type string of get_fields_and_field_types()

@@ -14,6 +14,7 @@ from exoter_core.onboard.planning.gait import (
     WHEEL_WALKING,
     GaitPlanner,
     PlannerInputError,
+    Refusal,
     gait_offset,
     walking_joint_rate,
     wheel_rate,
@@ -135,7 +136,8 @@ def test_commands_respect_the_slew_limit(config):
 def test_accelerated_step_on_request_and_every_nth(config):
     planner = GaitPlanner(config)
     planner.request_mode(WHEEL_WALKING)
-    assert planner.request_accelerated_step()  # entering WW counts as walking
+    assert GaitPlanner(config).request_accelerated_step() is Refusal.NOT_WALKING
+    assert planner.request_accelerated_step() is None  # entering WW counts as walking
     log, _, _ = _drive(planner, 6.0)
     accelerated = {out.state.step.index for _, out, _ in log
                    if out.state.step is not None and out.state.step.accelerated}
@@ -196,27 +198,33 @@ def test_stop_ramps_everything_to_zero_and_marks_the_step(config):
 @pytest.mark.parametrize("mode", ["driving", "", "WHEEL_WALKING"])
 def test_unknown_mode_is_rejected(config, mode):
     planner = GaitPlanner(config)
-    with pytest.raises(PlannerInputError, match="unknown locomotion mode"):
+    with pytest.raises(PlannerInputError, match="unknown locomotion mode") as err:
         planner.request_mode(mode)
+    assert err.value.code is Refusal.UNKNOWN_MODE
     assert planner.requested_mode == NORMAL_DRIVING
 
 
-@pytest.mark.parametrize("speed", [-0.01, 5.0, math.nan, math.inf])
-def test_bad_speed_is_rejected(config, speed):
+@pytest.mark.parametrize(("speed", "code"), [
+    (-0.01, Refusal.SPEED_OUT_OF_RANGE), (5.0, Refusal.SPEED_OUT_OF_RANGE),
+    (math.nan, Refusal.BAD_SPEED), (math.inf, Refusal.BAD_SPEED)])
+def test_bad_speed_is_rejected(config, speed, code):
     planner = GaitPlanner(config)
-    with pytest.raises(PlannerInputError, match="body speed"):
+    with pytest.raises(PlannerInputError, match="body speed") as err:
         planner.set_speed(speed)
+    assert err.value.code is code
     assert planner.speed == 0.08
 
 
 def test_joint_states_missing_joints_are_rejected(config):
     planner = GaitPlanner(config)
-    with pytest.raises(PlannerInputError, match="miss joint"):
+    with pytest.raises(PlannerInputError, match="miss joint") as err:
         planner.update(0.0, {"fl_walking_joint": 0.0})
+    assert err.value.code is Refusal.JOINTS_MISSING
     positions = {n: 0.0 for n in planner._joints.actuated}
     positions["fr_walking_joint"] = math.nan
-    with pytest.raises(PlannerInputError, match="non-finite"):
+    with pytest.raises(PlannerInputError, match="fr_walking_joint") as err:
         planner.update(0.0, positions)
+    assert err.value.code is Refusal.JOINT_NOT_FINITE
 
 
 def test_repeated_stamp_gives_the_same_answer_and_time_cannot_go_back(config):
@@ -226,8 +234,9 @@ def test_repeated_stamp_gives_the_same_answer_and_time_cannot_go_back(config):
     a = planner.update(0.02, positions)
     b = planner.update(0.02, positions)
     assert a is b
-    with pytest.raises(PlannerInputError, match="backwards"):
+    with pytest.raises(PlannerInputError, match="backwards") as err:
         planner.update(0.01, positions)
+    assert err.value.code is Refusal.TIME_BACKWARDS
 
 
 def test_restart_is_a_new_planner_with_the_same_requests(config):
@@ -260,5 +269,6 @@ def test_hold_makes_the_next_command_ramp_from_rest(config):
 def test_bad_initial_mode_and_bool_speed_are_rejected(config):
     with pytest.raises(PlannerInputError, match="unknown locomotion mode"):
         GaitPlanner(config, requested_mode="fly")
-    with pytest.raises(PlannerInputError, match="body speed"):
+    with pytest.raises(PlannerInputError, match="body speed") as err:
         GaitPlanner(config).set_speed(True)  # type: ignore[arg-type]
+    assert err.value.code is Refusal.BAD_SPEED

@@ -14,7 +14,12 @@ from rclpy.serialization import deserialize_message, serialize_message
 
 from exoter_core.config import load_project_config
 from exoter_core.onboard.estimation.estimator_inputs import GaitStateError, gait_sample_of_state
-from exoter_core.onboard.estimation.slip_estimate import SOURCE_ND, SOURCE_WW, SlipEstimate
+from exoter_core.onboard.estimation.slip_estimate import (
+    SOURCE_ND,
+    SOURCE_WW,
+    InvalidReason,
+    SlipEstimate,
+)
 from exoter_core.onboard.planning.gait import (
     NORMAL_DRIVING,
     STOP,
@@ -26,6 +31,7 @@ from exoter_core.onboard.planning.gait import (
 from exoter_core.onboard.selection.blm_table import BlmTable
 from exoter_core.onboard.selection.mode_selection import (
     Decision,
+    DecisionCode,
     ModeEstimate,
     ModeSelector,
     SelectorSettings,
@@ -35,6 +41,7 @@ from exoter_core.sensors.readings import VoSample
 from exoter_mode_selector.conversions import mode_estimate_of_msg
 from exoter_msgs.msg import GaitState as GaitStateMsg
 from exoter_msgs.msg import ModeDecision
+from exoter_msgs.msg import SlipEstimate as SlipEstimateMsg
 from exoter_ros_common.conversions.gait_state import (
     gait_sample_of,
     gait_state_msg,
@@ -177,15 +184,18 @@ WW_ESTIMATE = SlipEstimate(7.54, SOURCE_WW, True, "", 0.4788, slope_deg=0.1, sig
     ND_ESTIMATE,
     WW_ESTIMATE,
     dataclasses.replace(ND_ESTIMATE, valid=False, reason="settling (2.0 s after a mode change)",
-                        sigma=math.nan, rho=math.nan, slope_deg=math.nan, routine=True),
+                        sigma=math.nan, rho=math.nan, slope_deg=math.nan,
+                        reason_code=InvalidReason.SETTLING),
     dataclasses.replace(WW_ESTIMATE, corrected=False, note="Eq. 20, uncorrected"),
     dataclasses.replace(WW_ESTIMATE, valid=False, reason="odometry missing inside the step",
-                        sigma=math.nan, turn_radius_m=math.nan, corrected=False),
+                        sigma=math.nan, turn_radius_m=math.nan, corrected=False,
+                        reason_code=InvalidReason.VO_GAP),
 ], ids=["nd", "ww", "nd-invalid-routine", "ww-uncorrected", "ww-invalid"])
 def test_slip_estimate_reads_back(est: SlipEstimate) -> None:
     stamp = Time(sec=int(est.t), nanosec=round((est.t % 1) * 1e9))
     msg = _through_cdr(slip_estimate_msg(stamp, est))
     assert msg.source == est.source and msg.valid == est.valid
+    assert (msg.reason_code, msg.routine) == (est.reason_code, est.routine)
     assert _same(slip_estimate_of(msg), est)
     if est.source == SOURCE_ND:
         assert msg.step_index == -1 and math.isnan(msg.step_start_s)
@@ -203,16 +213,17 @@ def test_the_selector_reads_an_estimate_as_the_in_process_path_does() -> None:
         stamp = Time(sec=int(est.t), nanosec=round((est.t % 1) * 1e9))
         got = mode_estimate_of(checked_slip_estimate_of(slip_estimate_msg(stamp, est)))
         assert _same(got, mode_estimate_of(est))
-        # the node's conversion carries the uncertainties and routine too
+        # the node's conversion carries the uncertainties and the reason code too
         node_view = mode_estimate_of_msg(slip_estimate_msg(stamp, est))
         assert _same(node_view, dataclasses.replace(
             mode_estimate_of(est), sigma_std=est.sigma_std, slope_std_deg=est.slope_std_deg,
-            routine=est.routine))
+            reason_code=est.reason_code))
         assert node_view.sigma_std == est.sigma_std
         assert node_view.slope_std_deg == pytest.approx(est.slope_std_deg, nan_ok=True)
     routine = dataclasses.replace(ND_ESTIMATE, valid=False, reason="settling", sigma=math.nan,
-                                  routine=True)
-    assert mode_estimate_of_msg(slip_estimate_msg(Time(sec=4), routine)).routine is True
+                                  reason_code=InvalidReason.WINDOW_FILLING)
+    view = mode_estimate_of_msg(slip_estimate_msg(Time(sec=4), routine))
+    assert (view.routine, view.reason_code) == (True, InvalidReason.WINDOW_FILLING)
     assert _same(mode_estimate_of(WW_ESTIMATE), ModeEstimate(
         7.54, WHEEL_WALKING, True, 0.4788, 0.1, sigma_std=0.07, slope_std_deg=math.nan))
 
@@ -223,6 +234,8 @@ def test_the_selector_reads_an_estimate_as_the_in_process_path_does() -> None:
         ({"source": "flying"}, "source = 'flying' is not one of"),
         ({"sigma": math.nan}, "valid estimate with sigma = nan"),
         ({"slope_deg": math.inf}, "slope_deg = inf"),
+        ({"reason_code": "tired"}, "reason_code = 'tired' is not one of"),
+        ({"reason_code": "vo_gap"}, "valid estimate with reason_code = 'vo_gap'"),
     ],
 )
 def test_an_estimate_the_selector_cannot_use_is_refused(change, message) -> None:
@@ -232,8 +245,34 @@ def test_an_estimate_the_selector_cannot_use_is_refused(change, message) -> None
     with pytest.raises(EstimateMessageError, match=message):
         checked_slip_estimate_of(msg)
     invalid = slip_estimate_msg(Time(sec=4), dataclasses.replace(
-        ND_ESTIMATE, valid=False, reason="no odometry", sigma=math.nan))
-    assert checked_slip_estimate_of(invalid).reason == "no odometry"  # invalid, but readable
+        ND_ESTIMATE, valid=False, reason="no odometry", sigma=math.nan,
+        reason_code=InvalidReason.VO_TIMEOUT))
+    # invalid, but readable
+    assert checked_slip_estimate_of(invalid).reason_code is InvalidReason.VO_TIMEOUT
+    invalid.reason_code = ""
+    with pytest.raises(EstimateMessageError, match="invalid estimate with reason_code = ''"):
+        checked_slip_estimate_of(invalid)
+
+
+def test_an_estimate_needs_a_reason_code_exactly_when_invalid() -> None:
+    with pytest.raises(ValueError, match="an invalid estimate with reason code"):
+        dataclasses.replace(ND_ESTIMATE, valid=False, sigma=math.nan)
+    with pytest.raises(ValueError, match="a valid estimate with reason code"):
+        dataclasses.replace(ND_ESTIMATE, reason_code=InvalidReason.VO_GAP)
+
+
+def _constants(msg_type: type, prefix: str) -> dict[str, str]:
+    return {name: getattr(msg_type, name) for name in dir(msg_type)
+            if name.startswith(prefix) and name.isupper()}
+
+
+def test_the_messages_codes_are_the_cores() -> None:
+    """One definition of each code: the message constants are the enums' values, name for
+    name (a code added on one side only fails here)."""
+    assert _constants(SlipEstimateMsg, "REASON_") == {
+        f"REASON_{c.name}": c.value for c in InvalidReason if c is not InvalidReason.NONE}
+    assert _constants(ModeDecision, "CODE_") == {f"CODE_{c.name}": c.value
+                                                 for c in DecisionCode}
 
 
 # -- mode decisions ----------------------------------------------------------------------------
@@ -265,21 +304,31 @@ def test_a_decision_with_its_table_lookup_reads_back() -> None:
     assert (msg.header.stamp.sec, msg.header.stamp.nanosec) == (1, 500_000_000)
     assert (msg.mode, msg.switched, msg.active_mode, msg.request_step, msg.has_lookup) == (
         WHEEL_WALKING, True, NORMAL_DRIVING, False, True)
-    assert msg.reason.startswith("switch to WW: ND makes no progress here")
+    assert msg.code == ModeDecision.CODE_SWITCH == DecisionCode.SWITCH
+    assert msg.estimate_reason_code == ""
     assert (msg.saturated, msg.nearest_terrain, msg.av_nd_as_per_m) == (True, 2, math.inf)
     assert msg.blm_as_per_m == -math.inf  # AV_WW - inf
     assert decision_of(msg) == d
 
 
 def test_a_decision_without_lookup_reads_back() -> None:
-    request = Decision(20.0, WHEEL_WALKING, False, "no step estimate yet in WW: requesting an "
-                       "accelerated step", WHEEL_WALKING, None, request_step=True)
+    request = Decision(t=20.0, mode=WHEEL_WALKING, switched=False,
+                       code=DecisionCode.REQUEST_STEP, reason="no step estimate yet in WW: "
+                       "requesting an accelerated step", active_mode=WHEEL_WALKING,
+                       request_step=True)
     msg = _through_cdr(mode_decision_msg(request))
     assert not msg.has_lookup and math.isnan(msg.sigma) and math.isnan(msg.blm_as_per_m)
     assert msg.nearest_terrain == -1  # no cell (0 could read as a terrain id)
     assert decision_of(msg) == request
-    stop = Decision(30.0, STOP, True, "neither mode makes progress here", WHEEL_WALKING)
+    stop = Decision(t=30.0, mode=STOP, switched=True, code=DecisionCode.NO_PROGRESS_STOP,
+                    reason="neither mode makes progress here", active_mode=WHEEL_WALKING)
     assert decision_of(_through_cdr(mode_decision_msg(stop))) == stop
+    hold = Decision(t=31.0, mode=WHEEL_WALKING, switched=False, code=DecisionCode.HOLD_INVALID,
+                    reason="hold WW: estimate invalid: frozen", active_mode=WHEEL_WALKING,
+                    estimate_code=InvalidReason.ENCODER_FROZEN)
+    msg = _through_cdr(mode_decision_msg(hold))
+    assert (msg.code, msg.estimate_reason_code) == ("hold_invalid", "encoder_frozen")
+    assert decision_of(msg) == hold
     assert isinstance(mode_decision_msg(stop), ModeDecision)
 
 

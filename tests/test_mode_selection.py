@@ -10,8 +10,10 @@ import pytest
 import yaml
 
 from exoter_core.config import default_config_dir
+from exoter_core.onboard.estimation.slip_estimate import InvalidReason
 from exoter_core.onboard.selection.blm_table import BlmTableError, load_blm_table, save_blm_table
 from exoter_core.onboard.selection.mode_selection import (
+    DecisionCode,
     ModeEstimate,
     ModeSelector,
     SelectorSettings,
@@ -57,8 +59,11 @@ def table(tmp_path: Path):
 
 def nd(t: float, sigma: float, slope: float = 0.0, valid: bool = True, reason: str = "",
        sigma_std: float = math.nan, slope_std: float = math.nan,
-       routine: bool = False) -> ModeEstimate:
-    return ModeEstimate(t, ND, valid, sigma, slope, reason, sigma_std, slope_std, routine)
+       code: InvalidReason | None = None) -> ModeEstimate:
+    """An ND estimate; an invalid one's code defaults to a fault (the VO timeout)."""
+    if code is None:
+        code = InvalidReason.NONE if valid else InvalidReason.VO_TIMEOUT
+    return ModeEstimate(t, ND, valid, sigma, slope, reason, sigma_std, slope_std, code)
 
 
 def ww(t: float, sigma: float, slope: float = 0.0) -> ModeEstimate:
@@ -188,7 +193,7 @@ def test_crossing_a_boundary_with_noisy_estimates_switches_once(table):
             active(sel, t + 0.5, WW)  # the planner gets there
             break
     assert len(switches) == 1 and switches[0].mode == WW
-    assert "switch to WW" in switches[0].reason and "terrain" in switches[0].reason
+    assert switches[0].code is DecisionCode.SWITCH and "terrain" in switches[0].reason
     # back and forth around the boundary in WW: no switch within the dwell time
     t0 = switches[0].t
     flips = [sel.on_estimate(ww(t0 + 1.0 + 0.5 * k, 0.30 if k % 2 else 0.1)) for k in range(12)]
@@ -208,14 +213,14 @@ def test_no_switch_inside_the_hysteresis_band(table):
         pytest.fail("no slip inside the band")
     decisions = [sel.on_estimate(nd(0.1 * i, sigma)) for i in range(50)]
     assert all(not d.switched for d in decisions)
-    assert "stay in ND" in decisions[-1].reason
+    assert decisions[-1].code is DecisionCode.STAY and decisions[-1].mode == ND
 
 
 def test_a_switch_needs_confirmation_over_time_and_two_estimates(table):
     sel = ModeSelector(table, SelectorSettings(confirm_s=1.0))
     active(sel, 0.0, ND)
     first = sel.on_estimate(nd(0.0, 0.5))
-    assert not first.switched and "confirming" in first.reason
+    assert not first.switched and first.code is DecisionCode.CONFIRMING
     assert not sel.on_estimate(nd(0.5, 0.5)).switched
     assert not sel.on_estimate(nd(0.9, 0.1)).switched  # back to ND: the count starts again
     assert not sel.on_estimate(nd(1.0, 0.5)).switched
@@ -229,7 +234,8 @@ def test_estimates_of_another_mode_or_from_before_the_mode_are_ignored(table):
     active(sel, 5.0, ND)
     assert sel.on_estimate(ww(6.0, 0.5)) is None
     assert sel.on_estimate(nd(4.0, 0.5)) is None  # older than the mode
-    assert sel.on_estimate(nd(6.0, 0.5, valid=False, routine=True)) is None  # settling
+    settling = nd(6.0, 0.5, valid=False, code=InvalidReason.SETTLING)
+    assert settling.routine and sel.on_estimate(settling) is None
     assert sel.on_estimate(nd(6.0, 0.5)) is not None
 
 
@@ -239,10 +245,11 @@ def test_stale_wheel_walking_estimate_requests_an_accelerated_step(table):
     assert sel.tick(0.0) is None  # the planner is not wheel walking yet
     active(sel, 1.0, WW)
     d = sel.tick(1.0)
-    assert d is not None and d.request_step and "no step estimate yet" in d.reason
+    assert d is not None and d.request_step and d.code is DecisionCode.REQUEST_STEP
+    assert "no step estimate yet" in d.reason  # the words say why
     assert sel.tick(3.0) is None and sel.tick(6.9) is None  # one request at a time
     again = sel.tick(7.1)  # no estimate stale_after_s after the request: asks again
-    assert again.request_step and "no step estimate yet" in again.reason
+    assert again.request_step and again.code is DecisionCode.REQUEST_STEP
     sel.on_estimate(ww(8.0, 0.5))  # terrain 2: WW stays
     assert sel.tick(9.0) is None and sel.tick(13.9) is None
     late = sel.tick(14.1)
@@ -259,7 +266,7 @@ def test_a_cell_where_neither_mode_progresses_stops_the_rover(table):
     active(sel, 0.0, ND)
     d = [sel.on_estimate(nd(0.1 * k, 1.0, 10.0)) for k in range(10)]
     stop = next(x for x in d if x.switched)
-    assert stop.mode == STOP and "neither mode makes progress" in stop.reason
+    assert stop.mode == STOP and stop.code is DecisionCode.STOP
     assert sel.mode == STOP
     assert sel.on_estimate(nd(2.0, 0.1)) is None  # stays stopped
 
@@ -270,14 +277,16 @@ def test_no_progress_on_odometry_vetoes_the_mode_then_stops(table):
     active(sel, 0.0, ND)
     out = [sel.on_pose(0.1 * k, 0.001 * k * 0.1, 0.0) for k in range(101)]  # 1 mm/s
     switch = next(d for d in out if d is not None)
-    assert switch.switched and switch.mode == WW and "no progress in ND" in switch.reason
+    assert switch.switched and switch.mode == WW
+    assert switch.code is DecisionCode.NO_PROGRESS_SWITCH
     # the table prefers ND (terrain 1), but ND is vetoed here
     active(sel, 10.5, WW)
     keep = sel.on_estimate(ww(11.0, 0.1))
-    assert keep.mode == WW and not keep.switched and "made no progress" in keep.reason
+    assert keep.mode == WW and not keep.switched and keep.code is DecisionCode.STAY
+    assert "made no progress" in keep.reason
     out = [sel.on_pose(10.5 + 0.1 * k, 0.01, 0.0) for k in range(101)]
     stop = next(d for d in out if d is not None)
-    assert stop.mode == STOP and "neither mode" in stop.reason
+    assert stop.mode == STOP and stop.code is DecisionCode.NO_PROGRESS_STOP
 
 
 def test_progress_clears_the_veto(table):
@@ -338,17 +347,24 @@ def test_a_fault_holds_the_mode_cancels_a_pending_switch_and_says_why(table):
     sel = ModeSelector(table, SelectorSettings(confirm_s=1.0, min_dwell_s=0.0,
                                                hold_report_interval_s=1.0))
     active(sel, 0.0, ND)
-    assert "confirming" in sel.on_estimate(nd(1.0, 0.9, slope=8.0)).reason  # WW preferred
+    confirming = sel.on_estimate(nd(1.0, 0.9, slope=8.0))  # WW preferred
+    assert confirming.code is DecisionCode.CONFIRMING
     d = sel.on_estimate(nd(1.5, math.nan, valid=False,
                            reason="no visual odometry for 3.10 s (timeout 3.00 s)"))
     assert d is not None and not d.switched and d.mode == ND
-    assert "hold ND, WW no longer pending" in d.reason and "no visual odometry" in d.reason
-    # the same reason again within the interval: no new report; after it: one
-    assert sel.on_estimate(nd(1.6, math.nan, valid=False,
-                              reason="no visual odometry for 3.20 s (timeout 3.00 s)")) is None
-    again = sel.on_estimate(nd(2.6, math.nan, valid=False,
+    assert (d.code, d.estimate_code) == (DecisionCode.HOLD_INVALID, InvalidReason.VO_TIMEOUT)
+    assert "WW no longer pending" in d.reason  # the words say what was dropped
+    # the same reason code again within the interval, whatever its words: no new report
+    assert sel.on_estimate(nd(1.6, math.nan, valid=False, reason="VO lost")) is None
+    # another code is a new reason: reported at once
+    frozen = sel.on_estimate(nd(1.7, math.nan, valid=False, reason="wheel encoder frozen",
+                                code=InvalidReason.ENCODER_FROZEN))
+    assert frozen is not None and frozen.estimate_code is InvalidReason.ENCODER_FROZEN
+    assert sel.on_estimate(nd(1.8, math.nan, valid=False, reason="still frozen",
+                              code=InvalidReason.ENCODER_FROZEN)) is None
+    again = sel.on_estimate(nd(2.8, math.nan, valid=False,
                                reason="no visual odometry for 4.20 s (timeout 3.00 s)"))
-    assert again is not None and "hold ND" in again.reason
+    assert again is not None and again.code is DecisionCode.HOLD_INVALID
     # the pending switch starts over: one good estimate after the fault does not switch
     assert not sel.on_estimate(nd(3.0, 0.9, slope=8.0)).switched
     assert not sel.on_estimate(nd(3.5, 0.9, slope=8.0)).switched
@@ -360,7 +376,7 @@ def test_a_too_uncertain_estimate_is_not_used(table):
                                                max_sigma_std=0.1))
     active(sel, 0.0, ND)
     d = sel.on_estimate(nd(1.0, 0.9, slope=8.0, sigma_std=0.2))
-    assert d is not None and not d.switched and "too uncertain" in d.reason
+    assert d is not None and not d.switched and d.code is DecisionCode.HOLD_UNCERTAIN
     assert sel.on_estimate(nd(1.5, 0.9, slope=8.0, sigma_std=0.2)) is None  # said already
     assert sel.mode == ND
 
@@ -381,5 +397,5 @@ def test_a_switch_needs_the_preference_to_hold_within_the_uncertainty(table):
     for t in (1.0, 2.0, 3.0):
         certain.on_estimate(nd(t, 0.9, slope=8.0, sigma_std=0.001))
         d = unsure.on_estimate(nd(t, 0.9, slope=8.0, sigma_std=0.3, slope_std=4.0))
-        assert not d.switched and "not confident" in d.reason
+        assert not d.switched and d.code is DecisionCode.NOT_CONFIDENT
     assert certain.mode == WW and unsure.mode == ND

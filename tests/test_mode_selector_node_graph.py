@@ -24,6 +24,7 @@ from exoter_core.onboard.planning.gait import NORMAL_DRIVING, WHEEL_WALKING
 from exoter_core.onboard.selection.blm_table import BlmTable, TableLookup, load_blm_table
 from exoter_core.onboard.selection.mode_selection import (
     Decision,
+    DecisionCode,
     ModeEstimate,
     ModeSelector,
     SelectorSettings,
@@ -146,16 +147,17 @@ def test_stuck_normal_driving_switches_to_walking_and_requests_a_step(
     planner.spin_until(lambda: planner.modes[-1] == WHEEL_WALKING, 10.0,
                        "wheel_walking on /locomotion_mode")
     assert planner.modes == [NORMAL_DRIVING, WHEEL_WALKING]
-    decisions = [(t, d) for t, d in planner.decisions if not d.reason.startswith("initial")]
+    assert planner.decisions[0][1].code is DecisionCode.INITIAL
+    decisions = [(t, d) for t, d in planner.decisions if d.code is not DecisionCode.INITIAL]
     t_sw, sw = next((t, d) for t, d in decisions if d.switched)
     assert (sw.mode, sw.active_mode, sw.request_step) == (WHEEL_WALKING, NORMAL_DRIVING, False)
-    assert sw.reason.startswith("switch to WW: ND makes no progress here")
+    assert sw.code is DecisionCode.SWITCH and "ND makes no progress here" in sw.reason
     assert look.describe(table.terrain_ids) in sw.reason, sw.reason  # the cell
     assert sw.lookup == look  # every number of the table lookup, exactly
     # Before it: one "confirming" decision per estimate, over confirm_s of estimates (the
     # default of the parameter file, which the node was started with).
     before = [(t, v) for t, v in decisions if t < t_sw]
-    assert before and all(d.reason.startswith("WW preferred, confirming") and not d.switched
+    assert before and all(d.code is DecisionCode.CONFIRMING and not d.switched
                           for _, d in before)
     assert t_sw - before[0][0] == round(SelectorSettings().confirm_s * 1e9)
     # The same estimates in-process (the selector saw the active mode before the first one
@@ -187,7 +189,7 @@ def test_stuck_normal_driving_switches_to_walking_and_requests_a_step(
     planner.spin_until(requested, DISCOVERY_S, "an accelerated-step request")
     t_req, req = next((t, d) for t, d in planner.decisions if d.request_step)
     assert (req.mode, req.active_mode, req.switched) == (WHEEL_WALKING, WHEEL_WALKING, False)
-    assert req.reason.endswith(": requesting an accelerated step"), req.reason
+    assert req.code is DecisionCode.REQUEST_STEP, req.reason
     assert req.lookup is None
     # a timer decision on simulation time, between the walking report and the service call
     assert walking_since - 0.5 <= t_req / 1e9 <= planner.step_requests[0] + 1e-9
@@ -238,7 +240,8 @@ def test_no_progress_on_visual_odometry_vetoes_the_mode(start_selector, planner:
     planner.spin_until(update_until_vetoed, DISCOVERY_S, "a no-progress veto")
     t_sw, sw = next((t, d) for t, d in planner.decisions if d.switched)
     assert sw.mode == WHEEL_WALKING and sw.lookup is None
-    assert sw.reason.startswith("no progress in ND (ND advanced 0.000 m in 2.0 s)"), sw.reason
+    assert sw.code is DecisionCode.NO_PROGRESS_SWITCH, sw.reason
+    assert "ND advanced 0.000 m in 2.0 s" in sw.reason  # the words give the figures
     assert t_sw in captured  # the capture stamp of the update
     assert selector.stop() == 0, selector.output()
 

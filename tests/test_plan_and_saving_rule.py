@@ -13,6 +13,7 @@ from exoter_core.onboard.selection.blm_table import load_blm_table
 from exoter_core.onboard.selection.mode_selection import (
     EXPECTED_SAVING,
     PAPER_EQ23,
+    DecisionCode,
     ModeSelector,
     SelectorSettings,
     SelectorSettingsError,
@@ -69,7 +70,8 @@ def test_switch_points_lead_the_boundary_by_the_transition_distance(table):
     assert sel.mode == ND
     assert sel.update(0.0, 0.5, ND) is None
     d = sel.update(10.0, 0.9, ND)
-    assert d is not None and d.switched and d.mode == WW and "boundary at 1.00" in d.reason
+    assert d is not None and d.switched and d.mode == WW and d.code is DecisionCode.PLANNED
+    assert "boundary at 1.00" in d.reason
     assert sel.update(11.0, 0.95, WW) is None
     assert sel.update(50.0, 2.95, WW).mode == ND
 
@@ -97,11 +99,12 @@ def test_expected_saving_switches_only_when_the_saving_over_the_horizon_pays(tab
     assert not any(d.switched for d in (small.on_estimate(nd(0.1 * i, sigma))
                                         for i in range(10)))
     last = small.on_estimate(nd(1.1, sigma))
-    assert "not the switch's 2.5 A s" in last.reason
+    assert last.code is DecisionCode.STAY and "not the switch's 2.5 A s" in last.reason
     big = saving_selector(table, horizon=2.0, charge=2.5)  # saves > 6 A s: switches
     switched = [d for d in (big.on_estimate(nd(0.1 * i, sigma)) for i in range(10))
                 if d is not None and d.switched]
-    assert switched and switched[0].mode == WW and "more than the switch's" in switched[0].reason
+    assert switched and switched[0].mode == WW and switched[0].code is DecisionCode.SWITCH
+    assert "more than the switch's" in switched[0].reason
 
 
 def test_a_negative_switch_charge_is_no_reason_to_switch(table):

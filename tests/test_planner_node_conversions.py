@@ -9,7 +9,12 @@ from builtin_interfaces.msg import Time
 from sensor_msgs.msg import JointState
 
 from exoter_core.config import ConfigError, load_project_config
-from exoter_core.onboard.planning.gait import WHEEL_WALKING, GaitPlanner, PlannerInputError
+from exoter_core.onboard.planning.gait import (
+    WHEEL_WALKING,
+    GaitPlanner,
+    PlannerInputError,
+    Refusal,
+)
 from exoter_core.rover_model import joint_sets
 from exoter_planner import conversions
 from exoter_planner.parameters import PlannerNodeSettings, planner_config, validate
@@ -23,10 +28,12 @@ def config():
 def test_joint_positions_check_the_message_shape() -> None:
     msg = JointState(name=["a", "b"], position=[0.1, 0.2])
     assert conversions.joint_positions(msg) == {"a": 0.1, "b": 0.2}
-    with pytest.raises(PlannerInputError, match="2 joint names but 1 positions"):
+    with pytest.raises(PlannerInputError, match="2 joint names but 1 positions") as err:
         conversions.joint_positions(JointState(name=["a", "b"], position=[0.1]))
-    with pytest.raises(PlannerInputError, match=r"joint\(s\) \['a'\] named twice"):
+    assert err.value.code is Refusal.MALFORMED_JOINT_STATES
+    with pytest.raises(PlannerInputError, match=r"joint\(s\) \['a'\] named twice") as err:
         conversions.joint_positions(JointState(name=["a", "a"], position=[0.1, 0.2]))
+    assert err.value.code is Refusal.MALFORMED_JOINT_STATES
 
 
 def test_commands_name_every_actuated_joint(config) -> None:

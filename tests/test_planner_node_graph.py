@@ -23,6 +23,7 @@ from std_srvs.srv import Trigger
 
 from exoter_core.config import load_project_config
 from exoter_core.evaluation.runs import run_planned
+from exoter_core.onboard.planning.gait import Refusal
 from exoter_core.rover_model import joint_sets
 from exoter_core.world.sim import SimSettings
 from exoter_msgs.msg import GaitState
@@ -147,7 +148,7 @@ def test_drive_then_walk_with_an_accelerated_step(start_node, operator: Operator
         "normal_driving", False, False)
 
     refused = operator.request_accelerated_step()
-    assert not refused.success and "not walking" in refused.message
+    assert not refused.success and refused.message.startswith(f"{Refusal.NOT_WALKING}: ")
 
     operator.request_mode("wheel_walking")
     operator.node.spin_until(
@@ -204,18 +205,21 @@ def test_bad_requests_are_rejected_and_the_node_keeps_running(
     sim, planner = start_graph(start_node, operator, LOCKSTEP)
     operator.request_mode("fly")
     planner.wait_for_output(
-        r"rejected /locomotion_mode: unknown locomotion mode 'fly'.*; still normal_driving", 10.0
+        r"rejected /locomotion_mode \[unknown_mode\]: unknown locomotion mode 'fly'.*; still "
+        r"normal_driving", 10.0
     )
     for speed, log_line in (
-        (-0.1, r"rejected /cmd_vel: body speed -0.1 m/s outside \[0, 0.25\]"),
-        (math.nan, r"rejected /cmd_vel: body speed must be a finite number, got nan"),
-        (5.0, r"rejected /cmd_vel: body speed 5.0 m/s outside"),
+        (-0.1, r"rejected /cmd_vel \[speed_out_of_range\]: body speed -0.1 m/s outside "
+               r"\[0, 0.25\]"),
+        (math.nan, r"rejected /cmd_vel \[bad_speed\]: body speed must be a finite number"),
+        (5.0, r"rejected /cmd_vel \[speed_out_of_range\]: body speed 5.0 m/s outside"),
     ):
         operator.send_cmd_vel(speed)
         planner.wait_for_output(log_line + r".*; still 0.08 m/s", 10.0)
     operator.send_cmd_vel(0.05, angular_z=2.0)  # a yaw rate beyond the planner's limit
     planner.wait_for_output(
-        r"rejected /cmd_vel: yaw rate 2.0 rad/s outside \[-0.5, 0.5\].*; still 0.08 m/s", 10.0)
+        r"rejected /cmd_vel \[yaw_rate_out_of_range\]: yaw rate 2.0 rad/s outside "
+        r"\[-0.5, 0.5\].*; still 0.08 m/s", 10.0)
     operator.send_cmd_vel(0.05, angular_z=0.02, linear_y=0.1)  # accepted; sideways ignored
     planner.wait_for_output(r"only linear.x .* and angular.z .* are supported", 10.0)
     planner.wait_for_output(r"planned body speed 0.05 m/s \(was 0.08\)", 10.0)
@@ -269,7 +273,8 @@ def test_bad_joint_states_get_a_zero_command_with_their_stamp(
     zero = answer(_joint_state(1_020_000_000, partial, [0.0] * len(partial)))
     assert list(zero.name) == ACTUATED and list(zero.velocity) == [0.0] * len(ACTUATED)
     planner.wait_for_output(
-        r"rejected /joint_states stamped 1020000000 ns: joint states miss joint\(s\) "
+        r"rejected /joint_states stamped 1020000000 ns \[joints_missing\]: joint states miss "
+        r"joint\(s\) "
         r"\['fl_walking_joint'\]; commanding zero velocities", 5.0
     )
     nan = [math.nan if n == "mr_walking_joint" else 0.0 for n in ALL_JOINTS]

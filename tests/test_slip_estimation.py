@@ -16,7 +16,7 @@ from exoter_core.onboard.estimation.estimator_inputs import (
     joint_sample,
     tick_input,
 )
-from exoter_core.onboard.estimation.slip_estimate import SOURCE_ND
+from exoter_core.onboard.estimation.slip_estimate import SOURCE_ND, InvalidReason
 from exoter_core.onboard.estimation.slip_estimation import (
     AcceleratedStepTracker,
     StepSnapshot,
@@ -79,7 +79,7 @@ def test_odometry_that_stops_gives_no_estimate(config, ideal):
     run = run_planned(config, 3, 0.0, "normal_driving", 8.0, sensors=ideal)
     est = _nd_estimates(config, run, drop_odometry_after=4.0)
     after = [e for e in est if e.t > 7.1]
-    assert after and all(not e.valid and "no visual odometry for" in e.reason
+    assert after and all(not e.valid and e.reason_code is InvalidReason.VO_TIMEOUT
                          and math.isnan(e.sigma) for e in after)
     assert any(e.valid for e in est if e.t <= 4.0)
 
@@ -94,8 +94,9 @@ def test_nan_joint_states_are_not_estimated(config):
         pipeline.add_visual_odometry(VoSample(t, t, 0.05 * t, 0.0, 0.0, 0.0))
         out += pipeline.update(TickInput(t, gait, joint_sample(wheels, [math.nan] * 6,
                                                                [0.1] * 6), (0.0, 0.0, 9.8)))
-    assert out and all(not e.valid and math.isnan(e.sigma) and "non-finite" in e.reason
-                       for e in out)
+    assert out and all(not e.valid and math.isnan(e.sigma)
+                       and e.reason_code is InvalidReason.JOINT_STATES for e in out)
+    assert all("non-finite" in e.reason for e in out)  # the words say what is wrong
 
 
 def test_slope_from_specific_force():
@@ -142,7 +143,8 @@ def test_step_cut_short_by_a_stop_is_reported(config):
     tracker.update(1.0, _step(), joints, 0.08)
     tracker.update(1.2, _step(interrupted=True), joints, 0.08)
     out = tracker.update(1.4, None, joints, 0.08)
-    assert out is not None and "stop" in out.reason
+    assert out is not None and out.code is InvalidReason.STEP_INCOMPLETE
+    assert "stop" in out.reason
     assert out.start.t == 1.0 and out.end.t == 1.4 and out.start.pose is None
 
 
@@ -153,7 +155,8 @@ def test_step_joined_midway_is_reported(config):
     tracker.update(1.3, _step(), joints, 0.08)  # the step started at 1.0
     end = {k: (-0.2 if "walking" in k else 3.0) for k in joints}
     out = tracker.update(1.75, _step(index=5, factor=1.0), end, 0.08)
-    assert out is not None and "not observed" in out.reason
+    assert out is not None and out.code is InvalidReason.STEP_INCOMPLETE
+    assert "not observed" in out.reason
 
 
 def test_frozen_walking_encoder_gives_no_step_estimate(config):
@@ -165,4 +168,4 @@ def test_frozen_walking_encoder_gives_no_step_estimate(config):
     j1 = dict(j0) | {f"{leg}_wheel_joint": 0.18 / r for leg in legs}
     est = estimate_step(config.rover, StepSnapshot(1.0, Pose2D(0, 0, 0), j0),
                         StepSnapshot(1.75, Pose2D(0.06, 0, 0), j1), _step(), 0.08)
-    assert not est.valid and "frozen" in est.reason
+    assert not est.valid and est.code is InvalidReason.ENCODER_FROZEN

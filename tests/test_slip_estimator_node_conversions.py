@@ -18,7 +18,12 @@ from exoter_core.onboard.estimation.slip_correction import (
     LinearCorrection,
     SlipCorrection,
 )
-from exoter_core.onboard.estimation.slip_estimate import SOURCE_ND, SOURCE_WW, SlipEstimate
+from exoter_core.onboard.estimation.slip_estimate import (
+    SOURCE_ND,
+    SOURCE_WW,
+    InvalidReason,
+    SlipEstimate,
+)
 from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
 from exoter_core.onboard.planning.gait import (
     NORMAL_DRIVING,
@@ -184,9 +189,11 @@ def test_nd_settles_after_start_and_after_every_mode_change(config) -> None:
     out = _run(p, nd_ticks(0, 100, sigma=0.25))  # 0 .. 1.98 s
     assert all(e.source == SOURCE_ND for e in out) and len(out) == 100
     settling = [e for e in out if e.t < 0.5 - 1e-9]
-    assert all(not e.valid and e.reason.startswith("settling after") for e in settling)
-    assert not out[25].valid and out[25].reason == "too few samples"
+    assert all(not e.valid and e.reason_code is InvalidReason.SETTLING for e in settling)
+    assert not out[25].valid and out[25].reason_code is InvalidReason.WINDOW_FILLING
+    assert out[25].reason == "too few samples"
     assert out[40].reason == "window not full yet"  # 0.3 s of samples < half the window
+    assert out[40].reason_code is InvalidReason.WINDOW_FILLING
     assert all(e.routine for e in out[:41])  # normal operation: the node does not warn
     assert out[60].valid and out[60].sigma == pytest.approx(0.25, abs=1e-9)
     assert out[-1].valid and abs(out[-1].slope_deg) < 1e-9
@@ -195,7 +202,7 @@ def test_nd_settles_after_start_and_after_every_mode_change(config) -> None:
             for t in nd_ticks(2_000 * MS, 5, sigma=0.25, x0=0.12, wheel0=2.28)]
     assert _run(p, stop) == []  # nothing published while stopped
     again = _run(p, nd_ticks(2_100 * MS, 80, sigma=0.1, x0=0.121, wheel0=2.3))
-    assert not again[0].valid and "settling" in again[0].reason
+    assert not again[0].valid and again[0].reason_code is InvalidReason.SETTLING
     late = again[-1]
     assert late.valid and late.sigma == pytest.approx(0.1, abs=1e-9)  # no sample from before
 
@@ -215,12 +222,15 @@ def test_nd_bad_joint_states_and_lost_odometry(config) -> None:
     out = _run(p, ticks)
     by_tick = {round(e.t / 0.02): e for e in out}  # one ND estimate per update or outage
     assert by_tick[59].valid
+    assert {by_tick[k].reason_code for k in (60, 61, 62)} == {InvalidReason.JOINT_STATES}
     assert by_tick[60].reason == "non-finite joint states: ml_wheel_joint position"
     assert by_tick[61].reason.startswith("joint states carry no effort")
     assert "12 names but 3 positions" in by_tick[62].reason
     assert by_tick[70].valid  # one bad tick leaves a short gap: tolerated
     assert by_tick[79].valid and 85 not in by_tick  # no update, no estimate, until ...
+    assert by_tick[95].reason_code is InvalidReason.VO_TIMEOUT
     assert by_tick[95].reason == "no visual odometry for 0.32 s (timeout 0.30 s)"
+    assert by_tick[101].reason_code is InvalidReason.VO_GAP
     assert by_tick[101].reason == ("visual-odometry gap of 0.44 s in the window (more than "
                                    "0.20 s)")
     assert not by_tick[139].valid  # the gap is in the 1 s window until 3.02 s
@@ -253,6 +263,7 @@ def test_step_without_a_correction_line_gives_only_eq20(config) -> None:
     p = EstimatorPipeline(config.rover, correction=only_k1)
     est = _run(p, accelerated_step(1_000 * MS, index=4, factor=2.5))[0]
     assert not est.valid and math.isnan(est.sigma) and math.isnan(est.turn_radius_m)
+    assert est.reason_code is InvalidReason.NO_CORRECTION
     assert est.sigma_eq20 == pytest.approx(2 / 3)
     assert est.reason.startswith("no correction line for k = 2.5 in slip_correction.yaml "
                                  "(has 1): only the Eq. 20 value")
@@ -268,18 +279,20 @@ def test_step_faults_give_no_estimate(config, correction) -> None:
     for k in range(5, 25):  # no odometry inside the step
         ticks[k].pose = None
     est = _run(p, ticks)[0]
-    assert not est.valid and est.reason == "visual-odometry gap of 0.42 s inside the step"
+    assert not est.valid and est.reason_code is InvalidReason.VO_GAP
+    assert est.reason == "visual-odometry gap of 0.42 s inside the step"
     tolerant = EstimatorPipeline(config.rover, correction=correction)  # max gap 2.5 s
     assert _run(tolerant, ticks)[0].valid  # the poses at the step's ends are there
     ticks = accelerated_step(3_000 * MS, index=8, factor=2.0)
     ticks[0].positions[7] = math.nan  # fr_walking_joint at the step's start
     est = _run(p, ticks)[0]
-    assert not est.valid and est.reason == "non-finite joint or odometry values"
+    assert not est.valid and est.reason_code is InvalidReason.NON_FINITE
     ticks = accelerated_step(5_000 * MS, index=12, factor=2.0)
     ticks[-1] = dataclasses.replace(ticks[-1], gait=gait_state(NORMAL_DRIVING, None))
     out = _run(p, ticks)
     assert [e.source for e in out] == [SOURCE_WW, SOURCE_ND]
-    assert not out[0].valid and "mode change" in out[0].reason
+    assert not out[0].valid and out[0].reason_code is InvalidReason.STEP_INCOMPLETE
+    assert "mode change" in out[0].reason
 
 
 def test_step_not_seen_from_start_to_end_gives_no_estimate(config, correction) -> None:
@@ -287,6 +300,7 @@ def test_step_not_seen_from_start_to_end_gives_no_estimate(config, correction) -
     joined_late = accelerated_step(1_000 * MS, index=4, factor=2.0)[5:]  # node started late
     (est,) = _run(p, joined_late)
     assert not est.valid and est.source == SOURCE_WW and est.step_index == 4
+    assert est.reason_code is InvalidReason.STEP_INCOMPLETE
     assert est.reason == "the step's start at 1.000 s was not observed (first tick at 1.100 s)"
     assert (est.step_start, est.step_end) == pytest.approx((1.0, 1.6))
     ticks = accelerated_step(3_000 * MS, index=8, factor=2.0)
@@ -294,6 +308,7 @@ def test_step_not_seen_from_start_to_end_gives_no_estimate(config, correction) -
     later = dataclasses.replace(boundary, t_ns=boundary.t_ns + 20 * MS)  # ... the next one came
     (est,) = _run(p, [*ticks, later])
     assert not est.valid and math.isnan(est.sigma) and est.step_index == 8
+    assert est.reason_code is InvalidReason.STEP_INCOMPLETE
     assert est.reason == "the step's end at 3.600 s was not observed (next tick at 3.620 s)"
     fine = _run(p, accelerated_step(5_000 * MS, index=12, factor=2.0))
     assert len(fine) == 1 and fine[0].valid

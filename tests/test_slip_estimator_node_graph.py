@@ -29,7 +29,7 @@ from exoter_core.onboard.estimation.estimator_inputs import (
     joint_sample,
 )
 from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
-from exoter_core.onboard.estimation.slip_estimate import SlipEstimate
+from exoter_core.onboard.estimation.slip_estimate import InvalidReason, SlipEstimate
 from exoter_core.onboard.estimation.slip_estimation import turning_radius_eq21
 from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
 from exoter_core.onboard.planning.gait import NORMAL_DRIVING, WHEEL_WALKING, GaitPlanner
@@ -195,7 +195,7 @@ def test_estimates_in_the_graph_equal_the_in_process_run(start_node, observer: O
     assert stamps[-1] == max(t for t, g in observer.gait if g.active_mode == NORMAL_DRIVING)
     for t, v in nd_est:
         if t < settle_end:
-            assert not v.valid and v.routine and v.reason.startswith("settling after"), v
+            assert not v.valid and v.reason_code is InvalidReason.SETTLING and v.routine, v
         elif t >= window_full:
             assert v.valid, v
             assert abs(v.sigma - FLAT_SLIP) <= 0.03, (t, v.sigma)
@@ -272,8 +272,8 @@ def test_walking_from_the_start_gives_the_slip_campaigns_step_estimates(
     ours = observer.of("wheel_walking_step")
     assert [v.step_index for _, v in ours] == sorted(theirs)
     missed = [v for _, v in ours if not v.valid]
-    assert len(missed) <= 1 and all(v.reason.startswith("the step's start at 2.280 s was "
-                                                           "not observed") for v in missed)
+    assert len(missed) <= 1 and all(v.reason_code is InvalidReason.STEP_INCOMPLETE
+                                    and "start at 2.280 s" in v.reason for v in missed)
     ours = [(t, v) for t, v in ours if v.valid]
     line = SlipCorrection.load(CONFIG.config_dir / CORRECTION_FILE).for_factor(k)
     for t, v in ours:
@@ -417,6 +417,10 @@ def test_faulty_input_gives_invalid_estimates_with_reasons(start_node, observer:
     good = [v for t, v in nd.items() if 720 * ms <= t < 1_200 * ms]  # 0.2 s + 0.5 s
     assert good and all(v.valid for v in good)
     assert all(v.sigma == pytest.approx(0.25, abs=1e-9) for v in good)
+    codes = {k: nd[k * ms].reason_code for k in (1_440, 1_500, 2_400, 2_420, 2_440)}
+    assert codes == {1_440: InvalidReason.VO_TIMEOUT, 1_500: InvalidReason.VO_GAP,
+                     2_400: InvalidReason.JOINT_STATES, 2_420: InvalidReason.JOINT_STATES,
+                     2_440: InvalidReason.JOINT_STATES}
     assert nd[1_440 * ms].reason == "no visual odometry for 0.26 s (timeout 0.25 s)"
     assert nd[1_500 * ms].reason == ("visual-odometry gap of 0.32 s in the window (more than "
                                      "0.20 s)")
@@ -429,6 +433,8 @@ def test_faulty_input_gives_invalid_estimates_with_reasons(start_node, observer:
 
     steps = [v for t, vs in by_stamp.items() for v in vs if v.source == "wheel_walking_step"]
     assert [(v.step_index, v.valid) for v in steps] == [(4, False), (6, True), (8, False)]
+    assert [v.reason_code for v in steps] == [InvalidReason.VO_GAP, InvalidReason.NONE,
+                                              InvalidReason.NO_CORRECTION]
     assert steps[0].reason == "visual-odometry gap of 0.42 s inside the step"
     line = SlipCorrection.load(CONFIG.config_dir / CORRECTION_FILE).for_factor(1.0)
     assert steps[1].sigma_eq20 == pytest.approx(2 / 3)

@@ -16,6 +16,7 @@ from exoter_core.onboard.planning.gait import (
     WHEEL_WALKING,
     GaitPlanner,
     PlannerInputError,
+    Refusal,
 )
 from exoter_core.onboard.planning.onboard_pose import OnboardPose, yaw_rate
 from exoter_core.onboard.planning.path_following import PurePursuit
@@ -136,10 +137,12 @@ def test_the_wheels_wait_for_the_steering_and_the_steering_rate_is_limited() -> 
 
 def test_a_yaw_rate_request_is_checked() -> None:
     p = _planner()
-    with pytest.raises(PlannerInputError, match="yaw rate"):
+    with pytest.raises(PlannerInputError, match="yaw rate") as err:
         p.set_yaw_rate(math.nan)
-    with pytest.raises(PlannerInputError, match="max_yaw_rate_radps"):
+    assert err.value.code is Refusal.BAD_YAW_RATE
+    with pytest.raises(PlannerInputError, match="max_yaw_rate_radps") as err:
         p.set_yaw_rate(10.0)
+    assert err.value.code is Refusal.YAW_RATE_OUT_OF_RANGE
     assert p.yaw_rate == 0.0
 
 

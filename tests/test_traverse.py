@@ -13,6 +13,7 @@ from exoter_core.config import default_config_dir, load_project_config
 from exoter_core.evaluation.traverse import ADAPTIVE, ORACLE, run_traverse
 from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
 from exoter_core.onboard.selection.blm_table import load_blm_table
+from exoter_core.onboard.selection.mode_selection import DecisionCode
 from exoter_core.sensors.profile import load_sensor_profile
 from exoter_core.world.course import load_course
 
@@ -43,6 +44,7 @@ def test_adaptive_run_switches_once_to_wheel_walking_on_the_loose_slope(setup):
     (switch,) = run.switches
     x_at_switch = run.x[int(round(switch.t * 50))]
     assert x_at_switch > 0.5  # on the slope (it starts at x = 0.5)
+    assert switch.code is DecisionCode.SWITCH
     assert "terrain 5" in switch.reason or "terrains 4 and 5" in switch.reason
     assert run.active_mode[-1] == "wheel_walking"
     assert any(d.request_step for d in run.decisions)  # it asked for accelerated steps
@@ -67,7 +69,7 @@ def test_the_oracle_switches_where_the_ground_changes(setup):
     run = run_traverse(config, course, ORACLE, table, correction, max_duration_s=25.0)
     assert [d.mode for d in run.switches] == ["wheel_walking"]
     (switch,) = run.switches
-    assert "terrain 5, slope 6 deg" in switch.reason
+    assert switch.code is DecisionCode.PLANNED and "terrain 5, slope 6 deg" in switch.reason
     assert run.x[int(round(switch.t * 50))] == pytest.approx(0.5, abs=0.01)
     assert not run.estimates or all(e.source for e in run.estimates)
 

@@ -8,6 +8,7 @@ import math
 import pytest
 
 from exoter_core.onboard.estimation.imu_consistency import ImuConsistencyMonitor
+from exoter_core.onboard.estimation.slip_estimate import InvalidReason
 from exoter_core.onboard.estimation.vo_history import PoseEstimate, VoHistory, relative_variance
 from exoter_core.sensors.readings import VoSample
 
@@ -21,14 +22,14 @@ def test_lookup_at_an_update_interpolation_between_and_the_reasons_when_not():
     for t in (0.0, 1.0, 2.0, 5.0):
         assert h.add(_vo(t, 0.1 * t, var=1e-6 * t))
     assert not h.add(_vo(1.0, 9.0))  # not newer: ignored
-    exact, why = h.at(1.0, 2.5)
-    assert why == "" and exact.pose.x == 0.1
-    mid, _ = h.at(1.25, 2.5)
+    exact, code, why = h.at(1.0, 2.5)
+    assert (code, why) == (InvalidReason.NONE, "") and exact.pose.x == 0.1
+    mid, _, _ = h.at(1.25, 2.5)
     assert mid.pose.x == pytest.approx(0.125) and mid.covariance[0] == pytest.approx(1.25e-6)
-    none, why = h.at(3.0, 2.5)
-    assert none is None and "gap of 3.00 s" in why
-    assert h.at(-1.0, 2.5)[1].startswith("no visual odometry before")
-    assert h.at(6.0, 2.5)[1].endswith("yet")
+    none, code, why = h.at(3.0, 2.5)
+    assert none is None and code is InvalidReason.VO_GAP and "gap of 3.00 s" in why
+    assert h.at(-1.0, 2.5)[1] is InvalidReason.VO_MISSING
+    assert h.at(6.0, 2.5)[1:] == (InvalidReason.VO_MISSING, "no visual odometry after 6.000 s yet")
     assert h.max_gap(0.0, 5.0) == pytest.approx(3.0)
     assert [s.t_capture for s in h.window(5.0, 2.0, 0.0)] == [2.0, 5.0]
     assert [s.t_capture for s in h.window(2.0, 1.0, 0.0)] == [1.0, 2.0]
@@ -39,7 +40,7 @@ def test_the_heading_between_updates_follows_the_gyro():
     h.add(_vo(0.0, 0.0, yaw=0.0))
     h.add(_vo(1.0, 0.1, yaw=0.0))  # the body yawed out and back between the updates
     gyro = {0.0: (1, 0.0), 0.5: (1, 0.08)}
-    pose, _ = h.at(0.5, 2.5, gyro.get)
+    pose, _, _ = h.at(0.5, 2.5, gyro.get)
     assert pose.pose.yaw == pytest.approx(0.08)
     assert h.at(0.5, 2.5)[0].pose.yaw == 0.0  # without the gyro: linear in time
     # the gyro's integral restarted between the two instants (an IMU gap): not used

@@ -54,8 +54,9 @@ simulation's terrain or soil parameters: only the table.
 /exoter_mode_selector/decision: an exoter_msgs/ModeDecision (header.stamp = the decision's time: the
 estimate's stamp or the VO update's capture stamp, or the node clock's time for a timer decision):
 the commanded ``mode``, ``switched`` (then /locomotion_mode too), the planner's ``active_mode`` as
-last reported, ``request_step``, the ``reason`` in words, and with ``has_lookup`` the table lookup
-behind it: the slip and slope looked up, ``terrain_coord`` (the estimate's place along the table's
+last reported, ``request_step``, the ``code`` (what the decision is: the message's CODE_*
+constants; ``estimate_reason_code`` on a hold), the ``reason`` in words, and with
+``has_lookup`` the table lookup behind it: the slip and slope looked up, ``terrain_coord`` (the estimate's place along the table's
 terrains), ``saturated``, the nearest cell, each mode's interpolated speed and current,
 ``av_nd_as_per_m`` / ``av_ww_as_per_m`` (inf for a mode that makes no progress) and ``blm_as_per_m``
 (Eq. 23; nan when neither mode makes progress). A decision without a lookup (a timer request, a
@@ -78,6 +79,7 @@ from std_srvs.srv import Trigger
 from exoter_core.config import ConfigError
 from exoter_core.onboard.selection.mode_selection import (
     Decision,
+    DecisionCode,
     ModeSelector,
     SelectorSettingsError,
 )
@@ -156,9 +158,9 @@ class ModeSelectorNode(Node):
     def _start(self) -> None:
         mode = self.selector.mode
         self._mode_pub.publish(String(data=mode))
-        decision = Decision(self._now(), mode, False,
-                            f"initial mode {mode} (parameter initial_mode)",
-                            self.selector.active_mode)
+        decision = Decision(t=self._now(), mode=mode, switched=False, code=DecisionCode.INITIAL,
+                            reason=f"initial mode {mode} (parameter initial_mode)",
+                            active_mode=self.selector.active_mode)
         self._decision_pub.publish(mode_decision_msg(decision))
         self.get_logger().info(f"initial mode {mode} on {self.shown[MODE_TOPIC]}")
 

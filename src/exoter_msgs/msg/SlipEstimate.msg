@@ -7,11 +7,28 @@
 string SOURCE_NORMAL_DRIVING=normal_driving
 string SOURCE_WHEEL_WALKING_STEP=wheel_walking_step
 
+# Why an estimate is invalid, as a code (reason_code; '' when valid). The routine ones are
+# settling and window_filling.
+string REASON_SETTLING=settling
+string REASON_WINDOW_FILLING=window_filling
+string REASON_JOINT_STATES=joint_states
+string REASON_ENCODER_FROZEN=encoder_frozen
+string REASON_WHEELS_TOO_SLOW=wheels_too_slow
+string REASON_VO_GAP=vo_gap
+string REASON_VO_TIMEOUT=vo_timeout
+string REASON_VO_MISSING=vo_missing
+string REASON_IMU_MISSING=imu_missing
+string REASON_IMU_SUSPECT=imu_suspect
+string REASON_STEP_INCOMPLETE=step_incomplete
+string REASON_NO_CORRECTION=no_correction
+string REASON_NON_FINITE=non_finite
+
 std_msgs/Header header          # stamp = the odometry update's capture, or the tick in an outage (normal driving); the step's end (wheel walking)
 string source                   # normal_driving | wheel_walking_step: one of the sources above
 bool valid                      # the estimate is valid: sigma holds it
-string reason                   # why the estimate is invalid ('' when valid)
-bool routine                    # invalid for a routine cause (settling after a mode change, window filling)
+string reason                   # why the estimate is invalid, in words ('' when valid)
+string reason_code              # why, as a code: one of the REASON_ constants above ('' when valid)
+bool routine                    # invalid for a routine cause (reason_code settling or window_filling)
 string note                     # a remark on a valid estimate ('' if none)
 float64 sigma                   # slip ratio, 1: Eq. 1 over the window (ND), the corrected step estimate (WW); NaN when invalid
 float64 sigma_std               # 1-sigma uncertainty of sigma, 1 (NaN when not known)

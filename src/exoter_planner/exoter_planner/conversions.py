@@ -11,7 +11,7 @@ from collections.abc import Mapping, Sequence
 from builtin_interfaces.msg import Time
 from sensor_msgs.msg import JointState
 
-from exoter_core.onboard.planning.gait import PlannerInputError
+from exoter_core.onboard.planning.gait import PlannerInputError, Refusal
 from exoter_ros_common.stamps import stamp_ns, stamp_seconds  # noqa: F401 (re-exported)
 
 
@@ -25,13 +25,14 @@ def joint_positions(msg: JointState) -> dict[str, float]:
     positions = list(msg.position)
     if len(positions) != len(names):
         raise PlannerInputError(
+            Refusal.MALFORMED_JOINT_STATES,
             f"{len(names)} joint names but {len(positions)} positions "
             "(position must have one entry per name)"
         )
     out = dict(zip(names, (float(p) for p in positions), strict=True))
     if len(out) != len(names):
         twice = sorted({n for n in names if names.count(n) > 1})
-        raise PlannerInputError(f"joint(s) {twice} named twice")
+        raise PlannerInputError(Refusal.MALFORMED_JOINT_STATES, f"joint(s) {twice} named twice")
     return out
 
 

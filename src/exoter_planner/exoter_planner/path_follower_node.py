@@ -92,12 +92,12 @@ class PathFollowerNode(Node):
     def _on_vo(self, msg: Odometry) -> None:
         why = self.feed.on_visual_odometry(msg)
         if why:
-            self.get_logger().warning(why, throttle_duration_sec=1.0)
+            self.get_logger().warning(str(why), throttle_duration_sec=1.0)
 
     def _on_imu(self, msg: Imu) -> None:
         taken, why = self.feed.on_imu(msg, self._body_speed)
         if why:
-            self.get_logger().warning(why, throttle_duration_sec=1.0)
+            self.get_logger().warning(str(why), throttle_duration_sec=1.0)
         if not taken:
             return
         pose = self.feed.pose

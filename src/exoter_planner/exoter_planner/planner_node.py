@@ -23,7 +23,8 @@ Publishes:
                                            stamp (RELIABLE, depth 100; below)
 Service:
   ~/request_accelerated_step  std_srvs/Trigger  make the next full wheel-walking step an
-                                           accelerated one; success false when not walking; the
+                                           accelerated one; success false when not walking (the
+                                           message then starts with the code not_walking); the
                                            message names the simulation time of the request
 
 ``~/`` is the node's own name: /exoter_planner/gait_state in the root namespace.
@@ -166,7 +167,8 @@ class PlannerNode(Node):
             self.planner.request_mode(msg.data)
         except PlannerInputError as exc:
             self.get_logger().warning(
-                f"rejected {self.shown[topics.LOCOMOTION_MODE]}: {exc}; still {previous}"
+                f"rejected {self.shown[topics.LOCOMOTION_MODE]} [{exc.code}]: {exc}; still "
+                f"{previous}"
             )
             return
         if msg.data != previous:
@@ -188,7 +190,7 @@ class PlannerNode(Node):
         except PlannerInputError as exc:
             self.planner.set_yaw_rate(previous_yaw)
             self.get_logger().warning(
-                f"rejected {self.shown[topics.CMD_VEL]}: {exc}; still {previous} m/s, "
+                f"rejected {self.shown[topics.CMD_VEL]} [{exc.code}]: {exc}; still {previous} m/s, "
                 f"{previous_yaw} rad/s")
             return
         if self.planner.speed != previous:
@@ -205,7 +207,7 @@ class PlannerNode(Node):
             self._answer(state)
         _taken, why = self.feed.on_imu(msg, self.planner.body_speed)
         if why:
-            self.get_logger().warning(why, throttle_duration_sec=REJECT_LOG_THROTTLE_S)
+            self.get_logger().warning(str(why), throttle_duration_sec=REJECT_LOG_THROTTLE_S)
         for state in self.gate.due_after_imu(t_ns):
             self._answer(state)
 
@@ -213,22 +215,23 @@ class PlannerNode(Node):
         t0 = time.perf_counter()
         why = self.feed.on_visual_odometry(msg)
         if why:
-            self.get_logger().warning(why, throttle_duration_sec=REJECT_LOG_THROTTLE_S)
+            self.get_logger().warning(str(why), throttle_duration_sec=REJECT_LOG_THROTTLE_S)
         self.timing.add("vo", time.perf_counter() - t0)
 
     def _on_accelerated_step_request(
         self, request: Trigger.Request, response: Trigger.Response
     ) -> Trigger.Response:
-        response.success = self.planner.request_accelerated_step()
+        refusal = self.planner.request_accelerated_step()
+        response.success = refusal is None
         at = "" if self._last_ns is None else f" at t = {self._last_ns / 1e9:.9f} s"
-        if response.success:
+        if refusal is None:
             k = self.config.locomotion.wheel_walking.accelerated_step_factor
             response.message = (
                 f"the next full wheel-walking step will be accelerated (k = {k}); requested{at}"
             )
         else:
             response.message = (
-                f"not walking (active mode {self.planner.active_mode}, requested "
+                f"{refusal}: not walking (active mode {self.planner.active_mode}, requested "
                 f"{self.planner.requested_mode}){at}: accelerated steps belong to wheel walking"
             )
         self.get_logger().info(f"accelerated step requested: {response.message}")
@@ -268,7 +271,8 @@ class PlannerNode(Node):
             out = self.planner.update(conversions.stamp_seconds(stamp), positions, heading)
         except PlannerInputError as exc:
             self.get_logger().warning(
-                f"rejected {self.shown[topics.JOINT_STATES]} stamped {t_ns} ns: {exc}; commanding "
+                f"rejected {self.shown[topics.JOINT_STATES]} stamped {t_ns} ns [{exc.code}]: "
+                f"{exc}; commanding "
                 "zero velocities "
                 "(rover stopped) for that stamp",
                 throttle_duration_sec=REJECT_LOG_THROTTLE_S,

@@ -66,8 +66,9 @@ slip_correction.yaml.
 
 /exoter_slip_estimator/estimate: an exoter_msgs/SlipEstimate (header.stamp = the estimate's time:
 the odometry update's capture (or the tick, in an outage) for normal driving, the step's end for a
-step): ``source`` (normal_driving | wheel_walking_step), ``valid``, ``reason`` (why not),
-``routine`` (invalid for a routine cause: settling, the window filling), ``note``; the slip
+step): ``source`` (normal_driving | wheel_walking_step), ``valid``, ``reason`` (why not, in
+words), ``reason_code`` (why not, as a code: the message's ``REASON_*`` constants), ``routine``
+(invalid for a routine cause: settling, the window filling), ``note``; the slip
 ``sigma`` (Eq. 1 over the window in ND, the corrected step estimate in WW), ``sigma_std`` (its
 1-sigma uncertainty, from the odometry's covariance), ``sigma_eq20``, ``rho`` (ND, Eq. 6 solved for
 rho) and ``rho_std``, ``slope_deg`` (IMU) and ``slope_std_deg``, ``turn_radius_m`` (Eqs. 21-22) and
@@ -80,7 +81,6 @@ definition). Conversion: :mod:`exoter_ros_common.conversions.slip_estimate`.
 from __future__ import annotations
 
 import math
-import re
 import sys
 import time
 from typing import Any
@@ -245,8 +245,8 @@ class SlipEstimatorNode(Node):
     # -- logging ----------------------------------------------------------------------------
     def _log(self, est: SlipEstimate) -> None:
         """Log a change to valid estimates, and every invalid step estimate (a few per
-        minute at most); an invalid normal-driving estimate (one per tick) once per kind of
-        reason every LOG_THROTTLE_S. Routine reasons (settling, window filling) are not
+        minute at most); an invalid normal-driving estimate (one per tick) once per reason code
+        every LOG_THROTTLE_S. Routine reasons (settling, window filling) are not
         logged."""
         was_valid = self._valid.get(est.source)
         self._valid[est.source] = est.valid
@@ -259,7 +259,7 @@ class SlipEstimatorNode(Node):
         if est.routine:
             return
         if est.step_index is None:
-            kind = (est.source, re.sub(r"[0-9.]+", "#", est.reason))
+            kind = (est.source, est.reason_code)
             now = time.monotonic()
             if now - self._logged.get(kind, -math.inf) < LOG_THROTTLE_S:
                 return
@@ -267,7 +267,8 @@ class SlipEstimatorNode(Node):
         what = ("step " + str(est.step_index)) if est.step_index is not None else est.source
         sigma = (f" (Eq. 20 gave {est.sigma_eq20:.4f})"
                  if math.isfinite(est.sigma_eq20) else "")
-        log.warning(f"no slip estimate ({what}) at t = {est.t:.3f} s: {est.reason}{sigma}")
+        log.warning(f"no slip estimate ({what}) at t = {est.t:.3f} s [{est.reason_code}]: "
+                    f"{est.reason}{sigma}")
 
 
 def main(args: list[str] | None = None) -> int:

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 from exoter_core.onboard.planning.gait import NORMAL_DRIVING, WHEEL_WALKING
 from exoter_core.onboard.selection.blm_table import BlmTable
-from exoter_core.onboard.selection.mode_selection import SHORT, Decision
+from exoter_core.onboard.selection.mode_selection import SHORT, Decision, DecisionCode
 from exoter_core.world.course import Course
 
 
@@ -42,4 +42,5 @@ class OracleSelector:
         reason = (f"oracle: terrain {seg.terrain_id}, slope {seg.slope_deg:g} deg under the "
                   f"rover (x {x:.2f} m): AV_ND {look.av_nd:.1f}, AV_WW {look.av_ww:.1f} A s/m "
                   f"-> {SHORT[best]}")
-        return Decision(t, best, switched, reason, active_mode, look)
+        return Decision(t=t, mode=best, switched=switched, code=DecisionCode.PLANNED,
+                        reason=reason, active_mode=active_mode, lookup=look)

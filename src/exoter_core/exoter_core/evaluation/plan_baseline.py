@@ -34,7 +34,7 @@ from dataclasses import dataclass, field
 
 from exoter_core.onboard.planning.gait import NORMAL_DRIVING, WHEEL_WALKING
 from exoter_core.onboard.selection.blm_table import BlmTable
-from exoter_core.onboard.selection.mode_selection import SHORT, Decision
+from exoter_core.onboard.selection.mode_selection import SHORT, Decision, DecisionCode
 from exoter_core.onboard.selection.switch_costs import SwitchCostTable
 from exoter_core.world.course import Course
 
@@ -135,6 +135,7 @@ class PlanSelector:
             self._next += 1
             switched = s.to_mode != self.mode
             self.mode = s.to_mode
-            decision = Decision(t, s.to_mode, switched, f"{s.reason} (x {x:.2f} m)",
-                                active_mode)
+            decision = Decision(t=t, mode=s.to_mode, switched=switched,
+                                code=DecisionCode.PLANNED, reason=f"{s.reason} (x {x:.2f} m)",
+                                active_mode=active_mode)
         return decision

@@ -8,8 +8,9 @@ from __future__ import annotations
 
 import math
 
+from exoter_core.onboard.estimation.slip_estimate import InvalidReason
 from exoter_core.onboard.selection.blm_table import TableLookup
-from exoter_core.onboard.selection.mode_selection import Decision
+from exoter_core.onboard.selection.mode_selection import Decision, DecisionCode
 from exoter_msgs.msg import ModeDecision
 from exoter_ros_common.stamps import stamp_seconds, to_stamp
 
@@ -22,6 +23,8 @@ def mode_decision_msg(decision: Decision) -> ModeDecision:
     msg = ModeDecision(mode=decision.mode, switched=bool(decision.switched),
                        active_mode=decision.active_mode,
                        request_step=bool(decision.request_step), reason=decision.reason,
+                       code=str(decision.code),
+                       estimate_reason_code=str(decision.estimate_code),
                        has_lookup=decision.lookup is not None)
     msg.header.stamp = to_stamp(decision.t)
     look = decision.lookup
@@ -57,6 +60,7 @@ def decision_of(msg: ModeDecision) -> Decision:
             av_ww=float(msg.av_ww_as_per_m),
             nearest_cell=(int(msg.nearest_terrain), float(msg.nearest_slope_deg)))
     return Decision(t=stamp_seconds(msg.header.stamp), mode=msg.mode,
-                    switched=bool(msg.switched), reason=msg.reason,
+                    switched=bool(msg.switched), code=DecisionCode(msg.code),
+                    estimate_code=InvalidReason(msg.estimate_reason_code), reason=msg.reason,
                     active_mode=msg.active_mode, lookup=lookup,
                     request_step=bool(msg.request_step))

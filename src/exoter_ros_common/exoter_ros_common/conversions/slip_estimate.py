@@ -12,7 +12,12 @@ import math
 
 from builtin_interfaces.msg import Time
 
-from exoter_core.onboard.estimation.slip_estimate import SOURCE_MODES, SOURCE_WW, SlipEstimate
+from exoter_core.onboard.estimation.slip_estimate import (
+    SOURCE_MODES,
+    SOURCE_WW,
+    InvalidReason,
+    SlipEstimate,
+)
 from exoter_msgs.msg import SlipEstimate as SlipEstimateMsg
 from exoter_ros_common.stamps import stamp_seconds
 
@@ -26,7 +31,8 @@ class EstimateMessageError(ValueError):
 def slip_estimate_msg(stamp: Time, est: SlipEstimate) -> SlipEstimateMsg:
     """``est`` as a message stamped ``stamp`` (the tick's, or the step's end)."""
     msg = SlipEstimateMsg(
-        source=est.source, valid=bool(est.valid), reason=est.reason, routine=bool(est.routine),
+        source=est.source, valid=bool(est.valid), reason=est.reason,
+        reason_code=str(est.reason_code), routine=bool(est.routine),
         note=est.note, sigma=float(est.sigma), sigma_std=float(est.sigma_std),
         sigma_eq20=float(est.sigma_eq20), rho=float(est.rho), rho_std=float(est.rho_std),
         slope_deg=float(est.slope_deg), slope_std_deg=float(est.slope_std_deg),
@@ -56,15 +62,23 @@ def slip_estimate_of(msg: SlipEstimateMsg) -> SlipEstimate:
         stepping_side=msg.stepping_side, step_start=float(msg.step_start_s),
         step_end=float(msg.step_end_s), d_min=float(msg.d_min_m), d_max=float(msg.d_max_m),
         d_w=float(msg.d_w_m), corrected=bool(msg.corrected) if step else None,
-        note=msg.note, routine=bool(msg.routine))
+        note=msg.note, reason_code=InvalidReason(msg.reason_code))
 
 
 def checked_slip_estimate_of(msg: SlipEstimateMsg) -> SlipEstimate:
     """:func:`slip_estimate_of`, refusing with :class:`EstimateMessageError` an unknown
-    source and a valid estimate whose slip or slope is not finite."""
+    source, an unknown reason code or one that contradicts ``valid``, and a valid estimate
+    whose slip or slope is not finite."""
     if msg.source not in SOURCE_MODES:
         raise EstimateMessageError(f"estimate source = {msg.source!r} is not one of "
                                    f"{list(SOURCE_MODES)}")
+    codes = [str(c) for c in InvalidReason]
+    if msg.reason_code not in codes:
+        raise EstimateMessageError(f"estimate reason_code = {msg.reason_code!r} is not one of "
+                                   f"{codes}")
+    if bool(msg.valid) != (msg.reason_code == InvalidReason.NONE):
+        raise EstimateMessageError(f"{'valid' if msg.valid else 'invalid'} estimate with "
+                                   f"reason_code = {msg.reason_code!r}")
     if msg.valid and not (math.isfinite(msg.sigma) and math.isfinite(msg.slope_deg)):
         raise EstimateMessageError(f"valid estimate with sigma = {msg.sigma!r}, "
                                    f"slope_deg = {msg.slope_deg!r} (must be finite)")

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 from exoter_core.config import RoverConfig
 from exoter_core.geometry import Pose2D, yaw_of  # noqa: F401 - re-exported
 from exoter_core.metrics import slip_ratio
+from exoter_core.onboard.estimation.slip_estimate import InvalidReason
 from exoter_core.onboard.planning.gait import SIDES, StepRecord
 from exoter_core.rover_model import walking_joint, walking_joint_positions, wheel_joint
 
@@ -64,7 +65,7 @@ class NormalDrivingEstimate:
     slope: float  # rad
     valid: bool
     reason: str = ""
-    routine: bool = False  # invalid as part of normal operation (the window filling), no fault
+    code: InvalidReason = InvalidReason.NONE  # why it is invalid, as a code
     sigma_std: float = math.nan  # 1-sigma of sigma from the odometry's relative covariance
     slope_std: float = math.nan  # rad, standard error of the mean accelerometer pitch
     rho_std: float = math.nan
@@ -122,13 +123,15 @@ def estimate_normal_driving(rover: RoverConfig, w: NDWindow, window_s: float,
     specific force and Eq. 6 solved for rho, over one window; with 1-sigma uncertainties."""
     nan = math.nan
     if len(w.t) < 2:
-        return NormalDrivingEstimate(t, nan, nan, nan, False, "too few samples", routine=True)
+        return NormalDrivingEstimate(t, nan, nan, nan, False, "too few samples",
+                                     InvalidReason.WINDOW_FILLING)
     if not w.fx:
-        return NormalDrivingEstimate(t, nan, nan, nan, False, "no IMU reading in the window")
+        return NormalDrivingEstimate(t, nan, nan, nan, False, "no IMU reading in the window",
+                                     InvalidReason.IMU_MISSING)
     span = w.t[-1] - w.t[0]
     if span < 0.5 * window_s - 1e-9:
         return NormalDrivingEstimate(t, nan, nan, nan, False, "window not full yet",
-                                     routine=True)
+                                     InvalidReason.WINDOW_FILLING)
     r = rover.wheel_radius
     v_d = r * (w.wheel_angle[-1] - w.wheel_angle[0]) / span
     v_r = math.hypot(w.x[-1] - w.x[0], w.y[-1] - w.y[0]) / span
@@ -155,6 +158,7 @@ def estimate_normal_driving(rover: RoverConfig, w: NDWindow, window_s: float,
     if v_d < MIN_WHEEL_SPEED:
         return NormalDrivingEstimate(t, nan, rho, slope, False,
                                      f"wheels too slow ({v_d:.4f} m/s) for Eq. 1",
+                                     InvalidReason.WHEELS_TOO_SLOW,
                                      slope_std=slope_std, rho_std=rho_std)
     sigma = slip_ratio(v_d, v_r)  # Eq. 1
     sigma_std = math.sqrt(max(w.position_variance, 0.0)) / (v_d * span)
@@ -186,6 +190,7 @@ class StepSlipEstimate:
     turn_radius_measured: float  # odometry: arc length / heading change, m
     valid: bool
     reason: str = ""
+    code: InvalidReason = InvalidReason.NONE  # why it is invalid, as a code
 
 
 def turning_radius_eq21(speed: float, factor: float, sigma: float, half_track: float) -> float:
@@ -206,12 +211,12 @@ def estimate_step(rover: RoverConfig, start: StepSnapshot, end: StepSnapshot, st
     legs = SIDES[step.stepping_side]
     nan = math.nan
 
-    def invalid(reason: str) -> StepSlipEstimate:
+    def invalid(code: InvalidReason, reason: str) -> StepSlipEstimate:
         return StepSlipEstimate(start.t, end.t, step.index, step.stepping_side, step.factor,
-                                nan, nan, nan, nan, nan, nan, False, reason)
+                                nan, nan, nan, nan, nan, nan, False, reason, code)
 
     if start.pose is None or end.pose is None:
-        return invalid("no visual odometry at the step's start or end")
+        return invalid(InvalidReason.VO_MISSING, "no visual odometry at the step's start or end")
     leg_l, r = rover.leg_length, rover.wheel_radius
     mounts = walking_joint_positions(rover)
     heading = (math.cos(start.pose.yaw), math.sin(start.pose.yaw))
@@ -221,7 +226,7 @@ def estimate_step(rover: RoverConfig, start: StepSnapshot, end: StepSnapshot, st
             th0, th1 = start.joints[walking_joint(leg)], end.joints[walking_joint(leg)]
             w0, w1 = start.joints[wheel_joint(leg)], end.joints[wheel_joint(leg)]
         except KeyError as exc:
-            return invalid(f"joint states miss {exc.args[0]}")
+            return invalid(InvalidReason.JOINT_STATES, f"joint states miss {exc.args[0]}")
         # Eq. 18: the leg swings from theta(0) behind the joint to theta(t_wf) ahead of it
         # (the paper measures both angles as magnitudes on either side of the vertical)
         d_min = leg_l * (math.sin(th0) - math.sin(th1))
@@ -230,18 +235,18 @@ def estimate_step(rover: RoverConfig, start: StepSnapshot, end: StepSnapshot, st
         joint_advance = (j1[0] - j0[0]) * heading[0] + (j1[1] - j0[1]) * heading[1]
         d_w = joint_advance + d_min  # odometry + leg kinematics: the wheel centre's advance
         if th1 == th0:
-            return invalid(f"walking-joint encoder of leg {leg} frozen (no change over the "
-                           "step)")
+            return invalid(InvalidReason.ENCODER_FROZEN, f"walking-joint encoder of leg {leg} "
+                           "frozen (no change over the step)")
         if d_max - d_min <= 1e-4:
-            return invalid(f"wheel {leg} did not roll during the step (or its encoder is "
-                           "frozen)")
+            return invalid(InvalidReason.ENCODER_FROZEN, f"wheel {leg} did not roll during the "
+                           "step (or its encoder is frozen)")
         sig.append((d_max - d_w) / (d_max - d_min))  # Eq. 20
         dmins.append(d_min)
         dmaxs.append(d_max)
         dws.append(d_w)
     sigma = sum(sig) / len(sig)
     if not math.isfinite(sigma):
-        return invalid("non-finite joint or odometry values")
+        return invalid(InvalidReason.NON_FINITE, "non-finite joint or odometry values")
     dyaw = math.remainder(end.pose.yaw - start.pose.yaw, math.tau)
     arc = math.hypot(end.pose.x - start.pose.x, end.pose.y - start.pose.y)
     measured = arc / abs(dyaw) if abs(dyaw) > 1e-9 else math.inf
@@ -262,6 +267,7 @@ class FinishedStep:
     end: StepSnapshot
     speed: float  # planned body speed at its start, m/s
     reason: str = ""
+    code: InvalidReason = InvalidReason.NONE  # why it cannot give an estimate, as a code
 
 
 @dataclass
@@ -299,7 +305,7 @@ class AcceleratedStepTracker:
         step, start = self._step, self._start
         assert step is not None and start is not None
         self._step = self._start = None
-        reason = ""
+        reason, code = "", InvalidReason.STEP_INCOMPLETE
         if self._partial:
             reason = "the step's start was not observed"
         elif self._interrupted:
@@ -307,4 +313,4 @@ class AcceleratedStepTracker:
         elif next_step is None:
             reason = "the step was cut short by a mode change"
         return FinishedStep(step, start, StepSnapshot(t, None, dict(joints)), self._speed,
-                            reason)
+                            reason, code if reason else InvalidReason.NONE)

@@ -56,7 +56,12 @@ from exoter_core.onboard.estimation.estimator_inputs import (
 )
 from exoter_core.onboard.estimation.imu_consistency import ImuConsistencyMonitor
 from exoter_core.onboard.estimation.slip_correction import SlipCorrection
-from exoter_core.onboard.estimation.slip_estimate import SOURCE_ND, SOURCE_WW, SlipEstimate
+from exoter_core.onboard.estimation.slip_estimate import (
+    SOURCE_ND,
+    SOURCE_WW,
+    InvalidReason,
+    SlipEstimate,
+)
 from exoter_core.onboard.estimation.slip_estimation import (
     AcceleratedStepTracker,
     FinishedStep,
@@ -222,7 +227,7 @@ class EstimatorPipeline:
                 f"the step's start at {missed.start:.3f} s was not observed (first tick at "
                 f"{first:.3f} s)", _NAN, speed_factor=missed.factor, step_index=missed.index,
                 stepping_side=missed.stepping_side, step_start=missed.start, step_end=tick.t,
-                corrected=False))
+                corrected=False, reason_code=InvalidReason.STEP_INCOMPLETE))
         finished = self._tracker.update(tick.t, tracked, tick.joints.positions,
                                         tick.gait.body_speed)
         if finished is not None:
@@ -315,20 +320,21 @@ class EstimatorPipeline:
     def _on_visual_odometry(self, vo: VoSample) -> SlipEstimate | None:
         t = vo.t_capture
 
-        def invalid(reason: str, routine: bool = False) -> SlipEstimate:
-            return SlipEstimate(t, SOURCE_ND, False, reason, _NAN, routine=routine)
+        def invalid(code: InvalidReason, reason: str) -> SlipEstimate:
+            return SlipEstimate(t, SOURCE_ND, False, reason, _NAN, reason_code=code)
 
         if t < self._mode_since - STEP_TIME_TOLERANCE_S or self._mode != NORMAL_DRIVING:
             return None  # captured in another mode
         rec = self._tick_at(t)
         if rec is None:
-            return invalid(f"no joint state at the odometry's capture time {t:.3f} s")
+            return invalid(InvalidReason.JOINT_STATES,
+                           f"no joint state at the odometry's capture time {t:.3f} s")
         if rec.problem:
-            return invalid(rec.problem)
+            return invalid(InvalidReason.JOINT_STATES, rec.problem)
         if t < self._settle_until - 1e-9:
             left = self._settle_until - t
-            return invalid(f"settling after the switch to {SOURCE_ND} ({left:.2f} s left)",
-                           routine=True)
+            return invalid(InvalidReason.SETTLING,
+                           f"settling after the switch to {SOURCE_ND} ({left:.2f} s left)")
         points = self._nd_points
         points.append(_NDPoint(vo, rec))
         # keep exactly one point at or before t - window (the reference), as the window
@@ -338,7 +344,8 @@ class EstimatorPipeline:
         gap = max((b.vo.t_capture - a.vo.t_capture for a, b in zip(points, points[1:],
                                                                   strict=False)), default=0.0)
         if gap > self.max_vo_gap_s:
-            return invalid(f"visual-odometry gap of {gap:.2f} s in the window (more than "
+            return invalid(InvalidReason.VO_GAP,
+                           f"visual-odometry gap of {gap:.2f} s in the window (more than "
                            f"{self.max_vo_gap_s:.2f} s)")
         recent = self._tick_before(t - FROZEN_CHECK_S)
         for since in (first.tick, recent):  # the whole window, and its last half second
@@ -346,11 +353,11 @@ class EstimatorPipeline:
                 continue
             frozen = _frozen_wheel(since.wheels, last.tick.wheels)
             if frozen:
-                return invalid(f"{frozen} over {t - since.t:.2f} s")
+                return invalid(InvalidReason.ENCODER_FROZEN, f"{frozen} over {t - since.t:.2f} s")
         ticks = [k for k in self._ticks_between(first.vo.t_capture, t)
                  if k.nd_ok and k.force is not None]
         if any(k.imu_suspect for k in ticks) or self._imu_rising():
-            return invalid(self._imu_reason())
+            return invalid(InvalidReason.IMU_SUSPECT, self._imu_reason())
         dx, dy = last.vo.x - first.vo.x, last.vo.y - first.vo.y
         dist = math.hypot(dx, dy)
         ux, uy = ((dx / dist, dy / dist) if dist > 1e-9 else
@@ -365,7 +372,7 @@ class EstimatorPipeline:
             sum(k.force_variance for k in ticks) / len(ticks) if ticks else 0.0)
         est = estimate_normal_driving(self.rover, window, self.nd_window_s, t)
         return SlipEstimate(t, SOURCE_ND, est.valid, est.reason, est.sigma, rho=est.rho,
-                            slope_deg=math.degrees(est.slope), routine=est.routine,
+                            slope_deg=math.degrees(est.slope), reason_code=est.code,
                             note=self._imu_note() if est.valid else "",
                             sigma_std=est.sigma_std, slope_std_deg=math.degrees(est.slope_std),
                             rho_std=est.rho_std)
@@ -382,7 +389,7 @@ class EstimatorPipeline:
         what = ("no visual odometry yet" if latest is None else
                 f"no visual odometry for {t - latest.t_capture:.2f} s")
         return SlipEstimate(t, SOURCE_ND, False, f"{what} (timeout {self.vo_timeout_s:.2f} s)",
-                            _NAN)
+                            _NAN, reason_code=InvalidReason.VO_TIMEOUT)
 
     def _imu_rising(self) -> bool:
         """The consistency check is suspect now, or its mismatch is past half its threshold:
@@ -436,23 +443,29 @@ class EstimatorPipeline:
     def _step_estimate(self, p: _PendingStep) -> SlipEstimate:
         fin = p.finished
         t0, t1 = fin.start.t, fin.end.t
-        start, why0 = self._vo.at(t0, self.max_vo_gap_s, self._gyro_yaw_at)
-        end, why1 = self._vo.at(t1, self.max_vo_gap_s, self._gyro_yaw_at)
+        start, code0, why0 = self._vo.at(t0, self.max_vo_gap_s, self._gyro_yaw_at)
+        end, code1, why1 = self._vo.at(t1, self.max_vo_gap_s, self._gyro_yaw_at)
         if not why1 and end is None:
+            code1 = InvalidReason.VO_TIMEOUT
             why1 = f"no visual odometry within {self.vo_timeout_s:.2f} s after the step's end"
         gap = self._vo.max_gap(t0, t1)
         gap_reason = (f"visual-odometry gap of {gap:.2f} s inside the step"
                       if gap > self.max_vo_gap_s else "")
         est = estimate_step(self.rover, replace(fin.start, pose=start.pose if start else None),
                             replace(fin.end, pose=end.pose if end else None), fin.step, p.speed)
-        reason = fin.reason or gap_reason or why0 or why1
-        if reason:
-            est = replace(est, sigma=_NAN, turn_radius=_NAN, valid=False, reason=reason)
+        # the first reason that applies, in this order
+        for code, reason in ((fin.code, fin.reason), (InvalidReason.VO_GAP, gap_reason),
+                             (code0, why0), (code1, why1)):
+            if reason:
+                est = replace(est, sigma=_NAN, turn_radius=_NAN, valid=False, reason=reason,
+                              code=code)
+                break
         if est.valid and p.end_reason:
-            est = replace(est, sigma=_NAN, turn_radius=_NAN, valid=False, reason=p.end_reason)
+            est = replace(est, sigma=_NAN, turn_radius=_NAN, valid=False, reason=p.end_reason,
+                          code=InvalidReason.STEP_INCOMPLETE)
         if est.valid and p.imu.suspect:
             est = replace(est, sigma=_NAN, turn_radius=_NAN, valid=False,
-                          reason=self._imu_reason())
+                          reason=self._imu_reason(), code=InvalidReason.IMU_SUSPECT)
         imu = p.imu
         n = imu.n
         slope_deg = slope_std = _NAN
@@ -478,7 +491,7 @@ class EstimatorPipeline:
         }
         if not est.valid:
             return SlipEstimate(valid=False, reason=est.reason, sigma=_NAN, corrected=False,
-                                **common)
+                                reason_code=est.code, **common)
         imu_note = self._imu_note()
         if self.correction is None:
             sigma, corrected, note = est.sigma, False, "Eq. 20, uncorrected (use_correction false)"
@@ -490,7 +503,7 @@ class EstimatorPipeline:
                     valid=False, sigma=_NAN, corrected=False,
                     reason=(f"{self.correction.no_line_for(est.factor)}: only the Eq. 20 value "
                             "(sigma_eq20) is given"),
-                    **common)
+                    reason_code=InvalidReason.NO_CORRECTION, **common)
             sigma, corrected, note = line.apply(est.sigma), True, ""
             sigma_std = abs(line.gain) * sigma_std_eq20
         note = "; ".join(n for n in (note, imu_note) if n)

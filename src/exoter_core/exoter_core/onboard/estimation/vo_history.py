@@ -23,6 +23,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from exoter_core.geometry import Pose2D
+from exoter_core.onboard.estimation.slip_estimate import InvalidReason
 from exoter_core.sensors.readings import VoSample
 
 STAMP_TOLERANCE_S = 1e-6  # an update "is" at an instant within this (stamps: 1 ns)
@@ -101,24 +102,24 @@ class VoHistory:
 
     def at(self, t: float, max_gap_s: float,
            gyro_yaw: Callable[[float], tuple[int, float] | None] | None = None
-           ) -> tuple[PoseEstimate | None, str]:
+           ) -> tuple[PoseEstimate | None, InvalidReason, str]:
         """The pose at ``t``: the update captured then, or the linear interpolation of the
         two around it (no further apart than ``max_gap_s``), its heading from the earlier one
         and the gyro when ``gyro_yaw`` (instant -> (integral segment, integrated yaw)) knows
-        both instants in one segment; None and why not."""
+        both instants in one segment; None and why not (a code and words)."""
         i = bisect.bisect_left(self._t, t - STAMP_TOLERANCE_S)
         if i < len(self._t) and abs(self._t[i] - t) <= STAMP_TOLERANCE_S:
             s = self._samples[i]
-            return PoseEstimate(t, s.pose, s.covariance), ""
+            return PoseEstimate(t, s.pose, s.covariance), InvalidReason.NONE, ""
         if i == 0:
-            return None, f"no visual odometry before {t:.3f} s"
+            return None, InvalidReason.VO_MISSING, f"no visual odometry before {t:.3f} s"
         if i == len(self._t):
-            return None, f"no visual odometry after {t:.3f} s yet"
+            return None, InvalidReason.VO_MISSING, f"no visual odometry after {t:.3f} s yet"
         a, b = self._samples[i - 1], self._samples[i]
         gap = b.t_capture - a.t_capture
         if gap > max_gap_s:
-            return None, (f"visual-odometry gap of {gap:.2f} s around {t:.3f} s (more than "
-                          f"{max_gap_s:.2f} s)")
+            return None, InvalidReason.VO_GAP, (f"visual-odometry gap of {gap:.2f} s around "
+                                                f"{t:.3f} s (more than {max_gap_s:.2f} s)")
         f = (t - a.t_capture) / gap
         yaw = a.yaw + f * math.remainder(b.yaw - a.yaw, math.tau)
         cov = [ca + f * (cb - ca) for ca, cb in zip(a.covariance, b.covariance, strict=True)]
@@ -128,4 +129,4 @@ class VoHistory:
                 yaw = a.yaw + (g_t[1] - g_a[1])
                 cov[8] = a.covariance[8]  # the gyro adds next to nothing over a second
         return PoseEstimate(t, Pose2D(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), yaw),
-                            tuple(cov)), ""
+                            tuple(cov)), InvalidReason.NONE, ""

@@ -41,6 +41,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from enum import StrEnum
 
 from exoter_core.config import LEGS, ProjectConfig
 from exoter_core.onboard.planning.steering import (
@@ -61,8 +62,29 @@ SIDES = {"left": ("fl", "ml", "rl"), "right": ("fr", "mr", "rr")}
 NEUTRAL_TOLERANCE_RAD = 0.02
 
 
+class Refusal(StrEnum):
+    """Why the planner refuses a request or an input, as a code (the error's words say it
+    for people)."""
+
+    UNKNOWN_MODE = "unknown_mode"  # a locomotion mode it does not know
+    BAD_SPEED = "bad_speed"  # a body speed that is not a finite number
+    SPEED_OUT_OF_RANGE = "speed_out_of_range"  # outside [0, planner.max_body_speed]
+    BAD_YAW_RATE = "bad_yaw_rate"  # a yaw rate that is not a finite number
+    YAW_RATE_OUT_OF_RANGE = "yaw_rate_out_of_range"  # beyond steering.max_yaw_rate
+    MALFORMED_JOINT_STATES = "malformed_joint_states"  # names and positions do not match
+    JOINTS_MISSING = "joints_missing"  # joint states without a joint the planner needs
+    JOINT_NOT_FINITE = "joint_not_finite"  # a non-finite joint position
+    TIME_BACKWARDS = "time_backwards"  # an input older than the last one
+    NOT_WALKING = "not_walking"  # an accelerated step asked for outside wheel walking
+
+
 class PlannerInputError(ValueError):
-    """A request or input the planner cannot act on (the message names the problem)."""
+    """A request or input the planner cannot act on: ``code`` says which kind, the message
+    names the problem."""
+
+    def __init__(self, code: Refusal, message: str) -> None:
+        super().__init__(message)
+        self.code = code
 
 
 def bracing_offset_rate(v: float, gait_rate: float) -> float:
@@ -193,16 +215,19 @@ class GaitPlanner:
 
     def request_mode(self, mode: str) -> None:
         if mode not in MODES:
-            raise PlannerInputError(f"unknown locomotion mode {mode!r}; known: {list(MODES)}")
+            raise PlannerInputError(Refusal.UNKNOWN_MODE,
+                                    f"unknown locomotion mode {mode!r}; known: {list(MODES)}")
         self.requested_mode = mode
 
     def set_speed(self, speed: float) -> None:
         limit = self.config.locomotion.planner.max_body_speed
         if (isinstance(speed, bool) or not isinstance(speed, (int, float))
                 or not math.isfinite(speed)):
-            raise PlannerInputError(f"body speed must be a finite number, got {speed!r}")
+            raise PlannerInputError(Refusal.BAD_SPEED,
+                                    f"body speed must be a finite number, got {speed!r}")
         if speed < 0.0 or speed > limit:
             raise PlannerInputError(
+                Refusal.SPEED_OUT_OF_RANGE,
                 f"body speed {speed} m/s outside [0, {limit}] m/s (backward driving is not "
                 "supported; planner.max_body_speed_mps in config/locomotion.yaml)")
         self._speed = float(speed)
@@ -225,19 +250,22 @@ class GaitPlanner:
         limit = self.config.locomotion.steering.max_yaw_rate
         if (isinstance(yaw_rate, bool) or not isinstance(yaw_rate, (int, float))
                 or not math.isfinite(yaw_rate)):
-            raise PlannerInputError(f"yaw rate must be a finite number, got {yaw_rate!r}")
+            raise PlannerInputError(Refusal.BAD_YAW_RATE,
+                                    f"yaw rate must be a finite number, got {yaw_rate!r}")
         if abs(yaw_rate) > limit:
             raise PlannerInputError(
+                Refusal.YAW_RATE_OUT_OF_RANGE,
                 f"yaw rate {yaw_rate} rad/s outside [-{limit}, {limit}] rad/s "
                 "(steering.max_yaw_rate_radps in config/locomotion.yaml)")
         self._yaw_rate = float(yaw_rate)
 
-    def request_accelerated_step(self) -> bool:
-        """Make the next full wheel-walking step an accelerated one; False if not walking."""
+    def request_accelerated_step(self) -> Refusal | None:
+        """Make the next full wheel-walking step an accelerated one: None when it will be,
+        Refusal.NOT_WALKING when the planner is not walking (nor asked to)."""
         if WHEEL_WALKING not in (self.active_mode, self.requested_mode):
-            return False
+            return Refusal.NOT_WALKING
         self._gait.accelerate_next = True
-        return True
+        return None
 
     @property
     def active_mode(self) -> str:
@@ -254,13 +282,16 @@ class GaitPlanner:
         estimate, the yaw rate is commanded open loop)."""
         missing = [n for n in self._joints.walking + self._joints.steering if n not in positions]
         if missing:
-            raise PlannerInputError(f"joint states miss joint(s) {missing}")
+            raise PlannerInputError(Refusal.JOINTS_MISSING,
+                                    f"joint states miss joint(s) {missing}")
         bad = [n for n in self._joints.walking + self._joints.steering
                if not math.isfinite(positions[n])]
         if bad:
-            raise PlannerInputError(f"non-finite joint position for {bad}")
+            raise PlannerInputError(Refusal.JOINT_NOT_FINITE,
+                                    f"non-finite joint position for {bad}")
         if self._time is not None and t < self._time:
-            raise PlannerInputError(f"time went backwards ({self._time} s -> {t} s)")
+            raise PlannerInputError(Refusal.TIME_BACKWARDS,
+                                    f"time went backwards ({self._time} s -> {t} s)")
         if self._time is not None and t == self._time and self._last_output is not None:
             return self._last_output  # the same control period again: the same answer
         first = self._time is None

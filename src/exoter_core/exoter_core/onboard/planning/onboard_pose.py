@@ -38,6 +38,9 @@ heading (slip makes it run ahead by ``slip x v x`` the time since the last captu
 The first VO capture places the estimate in the odom frame (:attr:`OnboardPose.anchored`);
 before it, the pose is in the rover's own start frame (``psi = G(t)``, position from 0): a
 heading hold or a path follower waits for the fix (it is a change of frame, not an error).
+
+A reading the estimate cannot take is refused with a :class:`Rejected`: its code
+(:class:`FeedRejection`) and its words; the nodes log it.
 """
 
 from __future__ import annotations
@@ -45,11 +48,32 @@ from __future__ import annotations
 import bisect
 import math
 from dataclasses import dataclass
+from enum import StrEnum
 
 from exoter_core.config import ProjectConfig
 from exoter_core.geometry import Pose2D
 
 HISTORY_S = 30.0  # s of gyro history kept to place a late VO sample
+
+
+class FeedRejection(StrEnum):
+    """Why the onboard pose did not take a reading, as a code."""
+
+    IMU_NOT_FINITE = "imu_not_finite"  # non-finite rates or specific force
+    VO_UNREADABLE = "vo_unreadable"  # a visual-odometry message that cannot be read
+    VO_NOT_FINITE = "vo_not_finite"  # a non-finite visual-odometry pose
+    VO_NOT_PLACED = "vo_not_placed"  # captured before the gyro history kept (or any tick)
+
+
+@dataclass(frozen=True)
+class Rejected:
+    """A reading not taken: why, as a code and in words."""
+
+    code: FeedRejection
+    text: str
+
+    def __str__(self) -> str:
+        return f"[{self.code}] {self.text}"
 
 
 def onboard_pose_of(config: ProjectConfig) -> OnboardPose:
@@ -146,17 +170,21 @@ class OnboardPose:
             self._times.pop(0)
 
     def add_vo(self, t_capture: float, x: float, y: float, yaw: float,
-               yaw_variance: float = 0.0, position_variance: float = 0.0) -> None:
+               yaw_variance: float = 0.0, position_variance: float = 0.0) -> Rejected | None:
         """A visual-odometry pose captured at ``t_capture`` with its accumulated yaw variance
-        and position variance per axis (from its covariance; 0 = exact)."""
+        and position variance per axis (from its covariance; 0 = exact); Rejected when it
+        cannot be placed (no tick yet, or captured before the gyro history kept)."""
         if not self._ticks or t_capture < self._times[0]:
-            return  # none yet, or captured before the gyro history kept: it cannot be placed
+            since = (f"the gyro history kept (from {self._times[0]:.3f} s)" if self._ticks
+                     else "the first IMU tick")
+            return Rejected(FeedRejection.VO_NOT_PLACED, f"visual odometry captured at "
+                            f"{t_capture:.3f} s, before {since}: not used")
         i = bisect.bisect_right(self._times, t_capture) - 1
         tick, vo = self._ticks[i], Pose2D(x, y, yaw)
         prev = self._fix
         if prev is None:  # the first fix: the odom frame
             self._fix = _Fix(vo, tick, vo, yaw_variance, position_variance)
-            return
+            return None
         # the heading change: the gyro's and the VO's, by their variances
         gyro_change = tick.gyro_yaw - prev.tick.gyro_yaw
         span = max(tick.t - prev.tick.t, 0.0)
@@ -186,6 +214,7 @@ class OnboardPose:
                       prev.pose.y + math.sin(h) * bx + math.cos(h) * by,
                       _wrap(prev.pose.yaw + change))
         self._fix = _Fix(pose, tick, vo, yaw_variance, position_variance)
+        return None
 
     def pose(self) -> Pose2D:
         """The estimate at the last tick."""

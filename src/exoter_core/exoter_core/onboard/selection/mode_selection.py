@@ -50,20 +50,26 @@ Two rules decide when the other mode is cheaper *enough* (``rule``):
   :mod:`exoter_core.cost`), and both need the preference to hold over the estimate's uncertainty
   (the corners above).
 
-Every call returns a :class:`Decision` (or None when there is nothing new) with the reason
-in words, so the node can publish why it did what it did.
+Every call returns a :class:`Decision` (or None when there is nothing new) with its reason
+as a code (:class:`DecisionCode`, for programs: a repeated hold is recognised by it) and in
+words (for people), so the node can publish why it did what it did.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
-import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from enum import StrEnum
 
 from exoter_core.config import ConfigError
-from exoter_core.onboard.estimation.slip_estimate import SOURCE_MODES, SlipEstimate
+from exoter_core.onboard.estimation.slip_estimate import (
+    ROUTINE_REASONS,
+    SOURCE_MODES,
+    InvalidReason,
+    SlipEstimate,
+)
 from exoter_core.onboard.planning.gait import MODES, NORMAL_DRIVING, STOP, WHEEL_WALKING
 from exoter_core.onboard.selection.blm_table import BlmTable, TableLookup
 from exoter_core.onboard.selection.progress import ProgressWindow
@@ -73,6 +79,26 @@ SHORT = {NORMAL_DRIVING: "ND", WHEEL_WALKING: "WW", STOP: "stop"}
 MIN_CONFIRM_ESTIMATES = 2
 PAPER_EQ23, EXPECTED_SAVING = "paper_eq23", "expected_saving"
 RULES = (PAPER_EQ23, EXPECTED_SAVING)
+
+
+class DecisionCode(StrEnum):
+    """What a decision is, as a code (its ``reason`` says why in words). The values are
+    exoter_msgs/ModeDecision's ``CODE_*`` constants."""
+
+    STAY = "stay"  # the table prefers the current mode (or the other is cheaper within the band)
+    STAY_PENDING = "stay_pending"  # within the band while a switch is pending: neither way
+    NOT_CONFIDENT = "not_confident"  # the preference flips within the estimate's uncertainty
+    CONFIRMING = "confirming"  # the other mode preferred, the switch being confirmed
+    MIN_DWELL = "min_dwell"  # the other mode preferred, the minimum dwell not yet over
+    SWITCH = "switch"  # switched: the table prefers the other mode
+    STOP = "stop"  # stopped: neither mode makes progress in the table's cell
+    NO_PROGRESS_SWITCH = "no_progress_switch"  # switched: no progress on odometry in this mode
+    NO_PROGRESS_STOP = "no_progress_stop"  # stopped: no progress on odometry in either mode
+    HOLD_INVALID = "hold_invalid"  # held: the estimate is invalid for a fault
+    HOLD_UNCERTAIN = "hold_uncertain"  # held: the estimate is too uncertain to use
+    REQUEST_STEP = "request_step"  # asks the planner for an accelerated step
+    INITIAL = "initial"  # the initial mode (the node's first decision)
+    PLANNED = "planned"  # a baseline's decision from the course (oracle, plan): not onboard
 
 
 class SelectorSettingsError(ConfigError):
@@ -142,25 +168,32 @@ class ModeEstimate:
     reason: str = ""  # why it is invalid
     sigma_std: float = math.nan  # 1-sigma of sigma (NaN: not known, taken as 0)
     slope_std_deg: float = math.nan  # 1-sigma of slope_deg
-    routine: bool = False  # invalid for a routine cause (settling, window filling)
+    reason_code: InvalidReason = InvalidReason.NONE  # why it is invalid, as a code
+
+    @property
+    def routine(self) -> bool:
+        """Invalid for a routine cause (settling, the window filling)."""
+        return self.reason_code in ROUTINE_REASONS
 
 
 def mode_estimate_of(est: SlipEstimate) -> ModeEstimate:
     """The selector's view of one slip estimate (the node reads the same from an
     exoter_msgs/SlipEstimate)."""
     return ModeEstimate(est.t, SOURCE_MODES[est.source], est.valid, est.sigma, est.slope_deg,
-                        est.reason, est.sigma_std, est.slope_std_deg, est.routine)
+                        est.reason, est.sigma_std, est.slope_std_deg, est.reason_code)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Decision:
     t: float
     mode: str  # the commanded mode after this decision
     switched: bool  # the commanded mode changed now
-    reason: str
+    code: DecisionCode  # what the decision is
+    reason: str  # why, in words
     active_mode: str  # the planner's, as last reported
     lookup: TableLookup | None = None
     request_step: bool = False  # ask the planner for an accelerated step now
+    estimate_code: InvalidReason = InvalidReason.NONE  # HOLD_INVALID: the estimate's reason
 
     @property
     def blm(self) -> float:
@@ -188,7 +221,8 @@ class ModeSelector:
     _last_request_t: float = field(init=False, default=-math.inf)
     _progress: ProgressWindow = field(init=False)  # odometry since the mode became active
     _vetoes: dict[str, tuple[float, float, float]] = field(init=False, default_factory=dict)
-    _hold_report: tuple[str, float] = field(init=False, default=("", -math.inf))
+    _hold_report: tuple[tuple[DecisionCode, InvalidReason] | None, float] = field(
+        init=False, default=(None, -math.inf))
 
     def __post_init__(self) -> None:
         if self.settings.rule == EXPECTED_SAVING:
@@ -221,14 +255,18 @@ class ModeSelector:
                 or est.t < self._active_since):
             return None
         if not est.valid:
-            return None if est.routine else self._hold(est.t, f"estimate invalid: {est.reason}")
+            if est.routine:
+                return None
+            return self._hold(est.t, DecisionCode.HOLD_INVALID, est.reason_code,
+                              f"estimate invalid: {est.reason}")
         if not (math.isfinite(est.sigma) and math.isfinite(est.slope_deg)):
             return None
         s = self.settings
         sigma_std = est.sigma_std if math.isfinite(est.sigma_std) else 0.0
         slope_std = est.slope_std_deg if math.isfinite(est.slope_std_deg) else 0.0
         if sigma_std > s.max_sigma_std:
-            return self._hold(est.t, f"estimate too uncertain (sigma {est.sigma:.3f} +- "
+            return self._hold(est.t, DecisionCode.HOLD_UNCERTAIN, InvalidReason.NONE,
+                              f"estimate too uncertain (sigma {est.sigma:.3f} +- "
                               f"{sigma_std:.3f} > {s.max_sigma_std:.3f})", cancel=False)
         self._last_valid_t = est.t
         look = self.table.lookup(est.sigma, est.slope_deg)
@@ -245,8 +283,8 @@ class ModeSelector:
                        f"{'/'.join(sorted(SHORT[c] for c in corners - {candidate}))}")
                 if candidate != self.mode:
                     # neither confirms nor cancels a pending switch
-                    return self._decision(est.t, False, f"stay in {SHORT[self.mode]} ({why})",
-                                          look)
+                    return self._decision(est.t, False, DecisionCode.NOT_CONFIDENT,
+                                          f"stay in {SHORT[self.mode]} ({why})", look)
         where = look.describe(self.table.terrain_ids)
         ests = f"sigma {est.sigma:.3f}"
         if sigma_std > 0.0:
@@ -256,27 +294,31 @@ class ModeSelector:
         if candidate == self.mode:
             if self._pending is not None and in_band:
                 # inside the band: neither a reason to switch nor evidence against it
-                return self._decision(est.t, False, f"stay in {SHORT[self.mode]} ({why}, "
+                return self._decision(est.t, False, DecisionCode.STAY_PENDING,
+                                      f"stay in {SHORT[self.mode]} ({why}, "
                                       f"{SHORT[self._pending.mode]} pending); {costs}", look)
             self._pending = None
-            return self._decision(est.t, False, f"stay in {SHORT[self.mode]} ({why}); {costs}",
-                                  look)
+            return self._decision(est.t, False, DecisionCode.STAY,
+                                  f"stay in {SHORT[self.mode]} ({why}); {costs}", look)
         return self._consider(est.t, candidate, f"{why}; {costs}", look)
 
-    def _hold(self, t: float, why: str, cancel: bool = True) -> Decision | None:
+    def _hold(self, t: float, code: DecisionCode, estimate_code: InvalidReason, why: str,
+              cancel: bool = True) -> Decision | None:
         """Hold the mode on an unusable estimate (``cancel``: a pending switch is dropped);
-        a decision saying so when the reason is new or ``hold_report_interval_s`` passed."""
+        a decision saying so when the reason (the hold's code and the estimate's) is new or
+        ``hold_report_interval_s`` passed."""
         dropped = ""
         if cancel and self._pending is not None:
             dropped = f", {SHORT[self._pending.mode]} no longer pending"
             self._pending = None
-        kind = re.sub(r"[-+]?[0-9][0-9.]*", "#", why)  # the reason without its numbers
+        kind = (code, estimate_code)
         last_kind, last_t = self._hold_report
         if not dropped and kind == last_kind and (
                 t - last_t < self.settings.hold_report_interval_s - 1e-9):
             return None
         self._hold_report = (kind, t)
-        return self._decision(t, False, f"hold {SHORT[self.mode]}{dropped}: {why}", None)
+        return self._decision(t, False, code, f"hold {SHORT[self.mode]}{dropped}: {why}", None,
+                              estimate_code=estimate_code)
 
     def on_pose(self, t: float, x: float, y: float) -> Decision | None:
         """Odometry: a mode that makes no progress over the window is vetoed here."""
@@ -293,9 +335,11 @@ class ModeSelector:
         other = WHEEL_WALKING if mode == NORMAL_DRIVING else NORMAL_DRIVING
         seen = f"{SHORT[mode]} advanced {moved:.3f} m in {s.progress_window_s:.1f} s"
         if other in self._vetoes:
-            return self._switch(t, STOP, f"neither mode makes progress here ({seen}; "
+            return self._switch(t, STOP, DecisionCode.NO_PROGRESS_STOP,
+                                f"neither mode makes progress here ({seen}; "
                                 f"{SHORT[other]} made none here either): stopping", None)
-        return self._switch(t, other, f"no progress in {SHORT[mode]} ({seen}): trying "
+        return self._switch(t, other, DecisionCode.NO_PROGRESS_SWITCH,
+                            f"no progress in {SHORT[mode]} ({seen}): trying "
                             f"{SHORT[other]}", None)
 
     def tick(self, t: float) -> Decision | None:
@@ -312,7 +356,8 @@ class ModeSelector:
         self._last_request_t = t
         what = ("no step estimate yet in WW" if self._last_valid_t < self._active_since else
                 f"the last valid step estimate is {t - self._last_valid_t:.1f} s old")
-        return self._decision(t, False, f"{what}: requesting an accelerated step", None,
+        return self._decision(t, False, DecisionCode.REQUEST_STEP,
+                              f"{what}: requesting an accelerated step", None,
                               request_step=True)
 
     # -- the rules -------------------------------------------------------------------------
@@ -371,24 +416,31 @@ class ModeSelector:
             p.count += 1
         target = SHORT[candidate]
         if t - p.since < s.confirm_s - 1e-9 or p.count < MIN_CONFIRM_ESTIMATES:
-            return self._decision(t, False, f"{target} preferred, confirming ({t - p.since:.1f}"
+            return self._decision(t, False, DecisionCode.CONFIRMING,
+                                  f"{target} preferred, confirming ({t - p.since:.1f}"
                                   f" of {s.confirm_s:.1f} s, {p.count} estimate(s)): {why}",
                                   look)
         dwell_left = self._switched_at + s.min_dwell_s - t
         if dwell_left > 1e-9:
-            return self._decision(t, False, f"{target} preferred, holding {SHORT[self.mode]} "
+            return self._decision(t, False, DecisionCode.MIN_DWELL,
+                                  f"{target} preferred, holding {SHORT[self.mode]} "
                                   f"for the minimum dwell ({dwell_left:.1f} s left): {why}",
                                   look)
-        verb = "stopping" if candidate == STOP else f"switch to {target}"
-        return self._switch(t, candidate, f"{verb}: {why}", look)
+        if candidate == STOP:
+            return self._switch(t, STOP, DecisionCode.STOP, f"stopping: {why}", look)
+        return self._switch(t, candidate, DecisionCode.SWITCH, f"switch to {target}: {why}", look)
 
-    def _switch(self, t: float, mode: str, reason: str, look: TableLookup | None) -> Decision:
+    def _switch(self, t: float, mode: str, code: DecisionCode, reason: str,
+                look: TableLookup | None) -> Decision:
         self.mode, self._switched_at, self._pending = mode, t, None
-        return self._decision(t, True, reason, look)
+        return self._decision(t, True, code, reason, look)
 
-    def _decision(self, t: float, switched: bool, reason: str, look: TableLookup | None,
-                  request_step: bool = False) -> Decision:
-        return Decision(t, self.mode, switched, reason, self.active_mode, look, request_step)
+    def _decision(self, t: float, switched: bool, code: DecisionCode, reason: str,
+                  look: TableLookup | None, request_step: bool = False,
+                  estimate_code: InvalidReason = InvalidReason.NONE) -> Decision:
+        return Decision(t=t, mode=self.mode, switched=switched, code=code, reason=reason,
+                        active_mode=self.active_mode, lookup=look, request_step=request_step,
+                        estimate_code=estimate_code)
 
 
 def _av(value: float) -> str:
