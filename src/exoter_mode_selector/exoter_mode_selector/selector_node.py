@@ -54,10 +54,10 @@ simulation's terrain or soil parameters: only the table.
 /exoter_mode_selector/decision: an exoter_msgs/ModeDecision (header.stamp = the decision's time: the
 estimate's stamp or the VO update's capture stamp, or the node clock's time for a timer decision):
 the commanded ``mode``, ``switched`` (then /locomotion_mode too), the planner's ``active_mode`` as
-last reported, ``request_step``, the ``code`` (what the decision is: the message's CODE_*
-constants; ``estimate_reason_code`` on a hold), the ``reason`` in words, and with
-``has_lookup`` the table lookup behind it: the slip and slope looked up, ``terrain_coord``
-(the estimate's place along the table's terrains), ``saturated``, the nearest cell, each mode's interpolated speed and current,
+last reported, ``request_step``, the ``code`` (what the decision is: the message's CODE_* constants;
+``estimate_reason_code`` on a hold), the ``reason`` in words, and with ``has_lookup`` the table
+lookup behind it: the slip and slope looked up, ``terrain_coord`` (the estimate's place along the
+table's terrains), ``saturated``, the nearest cell, each mode's interpolated speed and current,
 ``av_nd_as_per_m`` / ``av_ww_as_per_m`` (inf for a mode that makes no progress) and ``blm_as_per_m``
 (Eq. 23; nan when neither mode makes progress). A decision without a lookup (a timer request, a
 no-progress veto, the initial decision) has NaN there. Conversion:
