@@ -7,5 +7,6 @@
     settle_s: 2.0           # after a mode change (and at start): no sample enters the window (s)
     vo_timeout_s: 3.0       # no visual-odometry update captured for this long: odometry stopped (s)
     max_vo_gap_s: 2.5       # a longer gap between two VO updates breaks a window or a step (s)
+    nd_source: window       # ND slip: window (Eq. 1 over nd_window_s) | filter (the localization filter, per VO update)
     use_correction: true    # step estimates corrected per speed factor (slip_correction.yaml)
     config_dir: ""          # "" = default config folder (reads rover.yaml, slip_correction.yaml)

@@ -22,6 +22,7 @@ string REASON_IMU_SUSPECT=imu_suspect
 string REASON_STEP_INCOMPLETE=step_incomplete
 string REASON_NO_CORRECTION=no_correction
 string REASON_NON_FINITE=non_finite
+string REASON_VO_REJECTED=vo_rejected
 
 std_msgs/Header header          # stamp = the odometry update's capture, or the tick in an outage (normal driving); the step's end (wheel walking)
 string source                   # normal_driving | wheel_walking_step: one of the sources above

@@ -56,4 +56,6 @@ def tick_input(
         specific_force=specific_force_of(imu) if imu is not None else None,
         angular_velocity=angular_velocity_of(imu) if imu is not None else None,
         specific_force_variance=specific_force_variance_of(imu) if imu is not None else 0.0,
+        angular_velocity_variance=(float(imu.angular_velocity_covariance[0])
+                                   if imu is not None else 0.0),
     )

@@ -129,10 +129,11 @@ class SlipEstimatorNode(Node):
         super().__init__(NODE_NAME)
         self.settings: EstimatorNodeSettings = declare_and_read(self)
         s = self.settings
-        rover, correction = load_inputs(s)
+        rover, correction, localization = load_inputs(s)
         self.pipeline = EstimatorPipeline(rover, s.nd_window_s, s.settle_s, correction,
                                           vo_timeout_s=s.vo_timeout_s,
-                                          max_vo_gap_s=s.max_vo_gap_s)
+                                          max_vo_gap_s=s.max_vo_gap_s,
+                                          nd_source=s.nd_source, localization=localization)
         self.buffer = sync.TickBuffer()
         self.vo = sync.VoQueue()
         self._newest_joint_t = -math.inf  # s, the newest /joint_states stamp heard

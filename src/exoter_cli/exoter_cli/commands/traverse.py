@@ -50,6 +50,10 @@ def add_commands(sub: Any) -> None:
                    help="the estimator's vo_timeout_s (default: its parameter file's)")
     p.add_argument("--max-vo-gap", type=finite(float, 0.05, 600.0), default=None,
                    help="the estimator's max_vo_gap_s (default: its parameter file's)")
+    p.add_argument("--nd-source", choices=("window", "filter"), default=None,
+                   help="the estimator's nd_source: the normal-driving slip by Eq. 1 over a "
+                   "window, or from the localization filter per VO update (default: its "
+                   "parameter file's)")
     p.add_argument("--no-follow", action="store_true",
                    help="without the path follower (the yaw rate stays 0: open loop, or the "
                         "heading hold alone)")
@@ -101,15 +105,25 @@ def selector_switch_costs(config_dir: Path, settings: Any) -> Any:
     return load_switch_costs(switch_costs_file(config_dir))
 
 
-def estimator_settings(config_dir: Path, **overrides: float | None) -> dict[str, float]:
+def estimator_settings(config_dir: Path, nd_source: str | None = None,
+                       **overrides: float | None) -> dict[str, Any]:
     """The slip estimator's odometry settings of config/exoter_slip_estimator.yaml (those
-    the in-process pipeline takes), with ``overrides``."""
+    the in-process pipeline takes), with ``overrides`` (and ``nd_source``); with nd_source
+    filter the localization filter's settings too, as the node reads them."""
     from exoter_bringup.orchestration.registry import NODES, SLIP_ESTIMATOR_NODE, known_parameters
+    from exoter_core.config import load_locomotion, load_rover_config
+    from exoter_core.onboard.localization.settings import localization_settings
 
     params = known_parameters(NODES[SLIP_ESTIMATOR_NODE], config_dir)
     names = ("nd_window_s", "settle_s", "vo_timeout_s", "max_vo_gap_s")
-    out = {k: float(params[k]) for k in names if k in params}
+    out: dict[str, Any] = {k: float(params[k]) for k in names if k in params}
     out.update({k: float(v) for k, v in overrides.items() if v is not None})
+    source = nd_source if nd_source is not None else str(params.get("nd_source", "window"))
+    if source != "window":
+        out["nd_source"] = source
+        out["localization"] = localization_settings(
+            load_rover_config(config_dir / "rover.yaml"),
+            load_locomotion(config_dir / "locomotion.yaml").steering)
     return out
 
 
@@ -142,14 +156,14 @@ def cmd_traverse(args: argparse.Namespace) -> int:
                          "estimates would all be invalid")
     settings = selector_settings(config.config_dir, stale_after_s=args.stale_after,
                                  request_interval_s=args.request_interval)
-    estimator = estimator_settings(config.config_dir, vo_timeout_s=args.vo_timeout,
-                                   max_vo_gap_s=args.max_vo_gap)
+    estimator = estimator_settings(config.config_dir, args.nd_source,
+                                   vo_timeout_s=args.vo_timeout, max_vo_gap_s=args.max_vo_gap)
     sensors = load_sensor_profile(config.config_dir, args.sensor_profile)
     faults = load_sensor_faults(Path(args.sensor_faults)) if args.sensor_faults else ()
     print(f"course {course.name}: {len(course.segments)} segments, end x = {course.end_x:.2f} m;"
           f" k = {args.factor:g}, every {args.every}; selector stale_after_s "
           f"{settings.stale_after_s:g}, request_interval_s {settings.request_interval_s:g}, "
-          f"rule {settings.rule}; "
+          f"rule {settings.rule}; estimator nd_source {estimator.get('nd_source', 'window')}; "
           f"sensors {sensors.name}" + (f", faults {args.sensor_faults}" if faults else ""))
     runs = {}
     print(f"{'mode':<16}{'ended by':>12}{'distance m':>12}{'time s':>9}{'charge A s':>12}"

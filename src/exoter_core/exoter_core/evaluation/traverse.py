@@ -24,6 +24,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -118,7 +119,7 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
                  accelerated_step_every: int = 0,
                  sensors: SensorProfile | None = None,
                  faults: Sequence[SensorFault] = (),
-                 estimator: Mapping[str, float] | None = None,
+                 estimator: Mapping[str, Any] | None = None,
                  heading_hold: bool | None = None,
                  follow_path: bool = True,
                  selector: OnboardSelector | CourseBaseline | None = None,

@@ -113,6 +113,9 @@ class TickInput:
     # the accelerometer's stated white-noise variance per axis, (m/s^2)^2 (sensor_msgs/Imu
     # linear_acceleration_covariance[0]; 0: exact): the slope's uncertainty comes from it
     specific_force_variance: float = 0.0
+    # the gyro's stated white-noise variance per axis, (rad/s)^2 (angular_velocity_covariance[0];
+    # 0: exact): the localization filter's heading noise
+    angular_velocity_variance: float = 0.0
 
 
 def tick_input(readings: SensorReadings, state: GaitState) -> TickInput:
@@ -123,7 +126,8 @@ def tick_input(readings: SensorReadings, state: GaitState) -> TickInput:
                      joint_sample(readings.joint_names, readings.joint_position.tolist(),
                                   readings.joint_effort.tolist()),
                      readings.specific_force, readings.angular_velocity,
-                     readings.imu_linear_acceleration_variance)
+                     readings.imu_linear_acceleration_variance,
+                     readings.imu_angular_velocity_variance)
 
 
 def _non_finite(table: Mapping[str, float], names: Sequence[str], what: str) -> list[str]:

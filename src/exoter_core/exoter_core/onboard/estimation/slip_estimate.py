@@ -34,6 +34,7 @@ class InvalidReason(StrEnum):
     STEP_INCOMPLETE = "step_incomplete"  # the step was cut short or not observed whole
     NO_CORRECTION = "no_correction"  # no correction line for the step's speed factor
     NON_FINITE = "non_finite"  # non-finite joint or odometry values
+    VO_REJECTED = "vo_rejected"  # the localization filter gated the update out (an outlier)
 
 
 ROUTINE_REASONS = frozenset({InvalidReason.SETTLING, InvalidReason.WINDOW_FILLING})

@@ -55,6 +55,7 @@ from exoter_core.onboard.estimation.estimator_inputs import (
     wheel_problem,
 )
 from exoter_core.onboard.estimation.imu_consistency import ImuConsistencyMonitor
+from exoter_core.onboard.estimation.nd_from_filter import filter_nd_estimate, vo_timeout
 from exoter_core.onboard.estimation.slip_correction import SlipCorrection
 from exoter_core.onboard.estimation.slip_estimate import (
     SOURCE_ND,
@@ -73,15 +74,23 @@ from exoter_core.onboard.estimation.slip_estimation import (
     turning_radius_eq21,
 )
 from exoter_core.onboard.estimation.vo_history import PoseEstimate, VoHistory, relative_variance
+from exoter_core.onboard.localization.filter import (
+    LocalizationFilter,
+    LocalizationSettings,
+    no_slip_advance,
+)
 from exoter_core.onboard.planning.gait import (
     NORMAL_DRIVING,
     SIDES,
     StepRecord,
 )
+from exoter_core.onboard.planning.onboard_pose import yaw_rate
 from exoter_core.rover_model import walking_joint_positions
 from exoter_core.sensors.readings import VoSample
 
 STEP_TIME_TOLERANCE_S = 1e-6  # a tick "is" a step's start / end within this (stamps: 1 ns)
+ND_WINDOW, ND_FILTER = "window", "filter"  # the normal-driving slip's sources (nd_source)
+ND_SOURCES = (ND_WINDOW, ND_FILTER)
 
 _NAN = math.nan
 
@@ -152,6 +161,14 @@ class EstimatorPipeline:
     vo_timeout_s: float = 3.0  # no odometry update captured for this long: odometry stopped
     max_vo_gap_s: float = 2.5  # a longer gap between two updates breaks a window or a step
     history_s: float = 30.0  # ticks kept (odometry comes late; a step waits for it)
+    # "window": ND slip by Eq. 1 over a window between two odometry updates (one estimate
+    # per update); "filter": from the localization filter's slip state at every tick
+    # (:mod:`~exoter_core.onboard.estimation.nd_from_filter`)
+    nd_source: str = ND_WINDOW
+    # the localization filter's figures (localization_settings(config)); "filter" needs them
+    localization: LocalizationSettings | None = None
+    filter: LocalizationFilter | None = field(init=False, default=None)  # in "filter" mode
+    _filter_odometry: _FilterOdometry = field(init=False)
     _tracker: AcceleratedStepTracker = field(init=False)
     _vo: VoHistory = field(init=False)
     _imu: ImuConsistencyMonitor = field(init=False)
@@ -173,6 +190,15 @@ class EstimatorPipeline:
 
     def reset(self) -> None:
         """Forget everything (a restarted simulation)."""
+        if self.nd_source not in ND_SOURCES:
+            raise ValueError(f"nd_source = {self.nd_source!r} must be one of {list(ND_SOURCES)}")
+        if self.nd_source == ND_FILTER and self.localization is None:
+            raise ValueError("nd_source = 'filter' needs the localization filter's settings "
+                             "(localization_settings(config))")
+        self.filter = (LocalizationFilter(self.localization)
+                       if self.nd_source == ND_FILTER and self.localization is not None
+                       else None)
+        self._filter_odometry = _FilterOdometry()
         self._tracker = AcceleratedStepTracker()
         self._vo = VoHistory(keep_s=self.history_s)
         self._imu = ImuConsistencyMonitor()
@@ -243,6 +269,9 @@ class EstimatorPipeline:
             self._nd_points.clear()
             self._settle_until = tick.t + self.settle_s
         self._record(tick, force)
+        if self.filter is not None:
+            self._filter_odometry.predict(self.filter, tick, force, gyro,
+                                          self.rover.wheel_radius)
 
         nd: list[SlipEstimate] = []
         ready = [s for s in self._vo_queue if s.t_capture <= tick.t + STEP_TIME_TOLERANCE_S]
@@ -250,7 +279,11 @@ class EstimatorPipeline:
             self._vo_queue = [s for s in self._vo_queue if s not in ready]
             for sample in sorted(ready, key=lambda s: s.t_capture):
                 if self._vo.add(sample):
-                    est = self._on_visual_odometry(sample)
+                    if self.filter is None:
+                        est = self._on_visual_odometry(sample)
+                    else:
+                        est = self._filter_nd(self.filter, sample.t_capture,
+                                              self.filter.add_vo(sample))
                     if est is not None:
                         nd.append(est)
         out.extend(self._resolve_steps(tick.t))
@@ -379,17 +412,72 @@ class EstimatorPipeline:
 
     def _outage(self, t: float) -> SlipEstimate | None:
         """An invalid ND estimate while no odometry update has been captured for longer
-        than ``vo_timeout_s`` (counted from the end of the settling at the earliest)."""
-        if self._mode != NORMAL_DRIVING or t < self._settle_until - 1e-9:
+        than ``vo_timeout_s`` (counted from the end of the settling at the earliest; with
+        ``nd_source = "filter"`` from the mode change, and the timeout at least 2.5 of the
+        odometry's usual intervals)."""
+        settled = self._mode_since if self.nd_source == ND_FILTER else self._settle_until
+        if self._mode != NORMAL_DRIVING or t < settled - 1e-9:
             return None
         latest = self._vo.latest
-        since = max(latest.t_capture if latest is not None else -math.inf, self._settle_until)
-        if t - since <= self.vo_timeout_s:
+        since = max(latest.t_capture if latest is not None else -math.inf, settled)
+        timeout = self._vo_timeout()
+        if t - since <= timeout:
             return None
         what = ("no visual odometry yet" if latest is None else
                 f"no visual odometry for {t - latest.t_capture:.2f} s")
-        return SlipEstimate(t, SOURCE_ND, False, f"{what} (timeout {self.vo_timeout_s:.2f} s)",
+        return SlipEstimate(t, SOURCE_ND, False, f"{what} (timeout {timeout:.2f} s)",
                             _NAN, reason_code=InvalidReason.VO_TIMEOUT)
+
+    def _vo_timeout(self) -> float:
+        if self.nd_source == ND_WINDOW:
+            return self.vo_timeout_s
+        return vo_timeout(self._vo.intervals(), self.vo_timeout_s)
+
+    def _filter_nd(self, filt: LocalizationFilter, t: float,
+                   used: bool) -> SlipEstimate | None:
+        """The filter-mode ND estimate at a VO capture at ``t`` (``used``: the filter took
+        it): the filter's posterior there (None when captured in another mode)."""
+        if t < self._mode_since - STEP_TIME_TOLERANCE_S or self._mode != NORMAL_DRIVING:
+            return None
+
+        def invalid(code: InvalidReason, reason: str) -> SlipEstimate:
+            return SlipEstimate(t, SOURCE_ND, False, reason, _NAN, reason_code=code)
+
+        rec = self._tick_at(t)
+        if rec is None:
+            return invalid(InvalidReason.JOINT_STATES,
+                           f"no joint state at the odometry's capture time {t:.3f} s")
+        if not used:
+            return invalid(InvalidReason.VO_REJECTED, f"the localization filter did not use "
+                           f"the odometry captured at {t:.3f} s ({filt.status})")
+        if rec.problem:
+            return invalid(InvalidReason.JOINT_STATES, rec.problem)
+        for back in (self.nd_window_s, FROZEN_CHECK_S):
+            since_tick = self._tick_before(t - back)
+            if since_tick is None or since_tick.problem or not since_tick.wheels:
+                continue
+            frozen = _frozen_wheel(since_tick.wheels, rec.wheels)
+            if frozen:
+                return invalid(InvalidReason.ENCODER_FROZEN,
+                               f"{frozen} over {t - since_tick.t:.2f} s")
+        # the slope and Eq. 6 over the same interval as the slip: since the previous capture
+        previous = self._vo.before(t)
+        start = max(previous.t_capture if previous is not None else t, self._mode_since)
+        ticks = [k for k in self._ticks_between(start, t)
+                 if k.mode == NORMAL_DRIVING and not k.problem and k.force is not None]
+        if any(k.imu_suspect for k in ticks) or self._imu_rising():
+            return invalid(InvalidReason.IMU_SUSPECT, self._imu_reason())
+        state = filt.state_at(t)
+        if state is None:
+            return None
+        window = NDWindow(
+            [k.t for k in ticks], [k.wheel_angle for k in ticks], [0.0] * len(ticks),
+            [0.0] * len(ticks), [k.torque for k in ticks],
+            [k.force[0] for k in ticks], [k.force[2] for k in ticks],  # type: ignore[index]
+            [self._imu.correction_at(k.t) for k in ticks], 0.0,
+            sum(k.force_variance for k in ticks) / len(ticks) if ticks else 0.0)
+        est = filter_nd_estimate(self.rover, t, state, window, t - start)
+        return replace(est, note=self._imu_note()) if est.valid else est
 
     def _imu_rising(self) -> bool:
         """The consistency check is suspect now, or its mismatch is past half its threshold:
@@ -543,3 +631,41 @@ def _frozen_wheel(first: tuple[float, ...], last: tuple[float, ...]) -> str:
         return ""
     return (f"wheel encoder of {', '.join(frozen)} frozen: no count while the others turned "
             f"{median:.2f} rad")
+
+
+@dataclass
+class _FilterOdometry:
+    """Feeds the localization filter one tick at a time: the gyro's yaw rate, the no-slip
+    advance since the last tick (the wheels' median in ND; the gait's commanded speed in WW,
+    as commanded at the previous tick), the mode."""
+
+    _t: float | None = None
+    _wheels: dict[str, float] = field(default_factory=dict)
+    _speed: float = 0.0  # the body speed commanded at the previous tick
+    _rate: float = 0.0
+    _advance: float = 0.0  # the last usable ND advance (kept over a bad tick)
+
+    def predict(self, filt: LocalizationFilter, tick: TickInput,
+                force: tuple[float, float, float] | None,
+                gyro: tuple[float, float, float] | None, wheel_radius: float) -> None:
+        if self._t is not None and tick.t <= self._t + STEP_TIME_TOLERANCE_S:
+            return  # not newer
+        dt = 0.0 if self._t is None else tick.t - self._t
+        if gyro is not None:
+            self._rate = yaw_rate(gyro, force if force is not None else (0.0, 0.0, 0.0))
+        wheels = {n: tick.joints.positions[n] for n in WHEEL_JOINTS
+                  if n in tick.joints.positions and math.isfinite(tick.joints.positions[n])}
+        mode = tick.gait.active_mode
+        if mode == NORMAL_DRIVING:
+            deltas = [wheels[n] - self._wheels[n] for n in wheels if n in self._wheels]
+            if len(deltas) >= len(WHEEL_JOINTS) // 2 + 1:
+                self._advance = no_slip_advance(mode, deltas, wheel_radius, 0.0, dt)
+            advance = self._advance
+        else:
+            advance = no_slip_advance(mode, [], wheel_radius, self._speed, dt)
+        variance = tick.angular_velocity_variance
+        filt.predict(tick.t, self._rate, variance if math.isfinite(variance) else 0.0,
+                     advance, mode)
+        self._t, self._speed = tick.t, tick.gait.body_speed
+        self._wheels.update(wheels)
+

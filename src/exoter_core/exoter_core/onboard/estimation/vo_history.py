@@ -94,6 +94,16 @@ class VoHistory:
         ref = bisect.bisect_right(self._t, t_end - span_s + 1e-9) - 1
         return self._samples[max(lo, ref):hi] if ref >= lo else self._samples[lo:hi]
 
+    def before(self, t: float) -> VoSample | None:
+        """The latest update captured before ``t``."""
+        i = bisect.bisect_left(self._t, t - STAMP_TOLERANCE_S) - 1
+        return self._samples[i] if i >= 0 else None
+
+    def intervals(self, n: int = 5) -> list[float]:
+        """The last ``n`` intervals between consecutive captures, s."""
+        ts = self._t[-(n + 1):]
+        return [b - a for a, b in zip(ts, ts[1:], strict=False)]
+
     def max_gap(self, t0: float, t1: float) -> float:
         """The longest time between consecutive updates captured in [t0, t1], s."""
         ts = self._t[bisect.bisect_left(self._t, t0 - STAMP_TOLERANCE_S):
