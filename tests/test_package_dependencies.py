@@ -39,7 +39,8 @@ REPO_ROOT = Path(__file__).resolve().parents[1]
 SRC = REPO_ROOT / "src"
 
 NODE_PACKAGES = frozenset(
-    {"exoter_sim_node", "exoter_planner", "exoter_slip_estimator", "exoter_mode_selector"})
+    {"exoter_sim_node", "exoter_planner", "exoter_slip_estimator", "exoter_mode_selector",
+     "exoter_localization"})
 # project packages every node package may import
 NODE_MAY_IMPORT = frozenset({"exoter_core", "exoter_ros_common"})
 # package -> the subfolders of its Python package that must not import ROS ("" = all of it)
@@ -356,7 +357,7 @@ CORE_MAY_IMPORT: dict[str, frozenset[str]] = {
 }
 # the onboard node packages: they run on the rover, so they keep the onboard rule
 ONBOARD_NODE_PACKAGES = frozenset({"exoter_planner", "exoter_slip_estimator",
-                                   "exoter_mode_selector"})
+                                   "exoter_mode_selector", "exoter_localization"})
 # Known exceptions, (file relative to src/, imported module) -> why. Nothing else belongs here.
 KNOWN_CORE_EXCEPTIONS: dict[tuple[str, str], str] = {
     ("exoter_planner/exoter_planner/path_follower_node.py", "exoter_core.world.course"):

@@ -35,7 +35,7 @@ from exoter_core.sensors.profile import load_sensor_profile
 from exoter_core.sensors.readings import VoSample
 from exoter_core.sensors.suite import SensorSuite
 from exoter_core.world.sim import ExoterSim, SimSettings
-from exoter_slip_estimator import sync
+from exoter_ros_common import tick_sync as sync
 from exoter_slip_estimator.parameters import EstimatorNodeSettings, load_inputs
 
 
@@ -331,10 +331,10 @@ def test_the_node_path_matches_the_in_process_slip_campaign(config, correction) 
     (joint states, IMU, VO updates, gait state; the node's conversions both ways): the same
     steps, the same Eq. 20 numbers, bit for bit (the turn radius to 1e-12)."""
     from exoter_ros_common.conversions.gait_state import gait_state_msg
+    from exoter_ros_common.conversions.tick_input import tick_input, vo_sample_of
     from exoter_ros_common.conversions.visual_odometry import visual_odometry_msg
     from exoter_ros_common.stamps import ns_to_stamp, seconds_to_ns
     from exoter_sim_node.conversions import imu_msg, joint_state_msg
-    from exoter_slip_estimator.conversions import tick_input, vo_sample_of
 
     duration, terrain, k = 5.4, 4, 1.0
     settings = SimSettings(physics_rate_hz=500.0, seed=0)

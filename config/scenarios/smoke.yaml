@@ -12,7 +12,9 @@
 #                          exoter_path_follower (needs the planner; it commands /cmd_vel, so
 #                          no speed events; it follows the sim's course unless given one),
 #                          exoter_path_marker (for viewers: the true path by the planner's
-#                          mode as markers, ground_truth/path_markers);
+#                          mode as markers, ground_truth/path_markers), exoter_localization
+#                          (the localization filter: odometry/filtered; its ticks need the
+#                          planner's gait state);
 #                          a node takes the parameters of its file config/<node>.yaml (plus
 #                          use_sim_time), each of the type given there. The run adds
 #                          lockstep: true and real_time_factor: 0.0 to the sim and

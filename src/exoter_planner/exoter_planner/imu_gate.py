@@ -33,7 +33,7 @@ from typing import Generic, TypeVar
 
 T = TypeVar("T")
 
-MAX_WAIT_WALL_S = 1.0  # as the slip estimator's tick buffer (exoter_slip_estimator.sync)
+MAX_WAIT_WALL_S = 1.0  # as the slip estimator's tick buffer (exoter_ros_common.tick_sync)
 
 
 @dataclass

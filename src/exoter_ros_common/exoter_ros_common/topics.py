@@ -25,6 +25,7 @@ PLANNER_NODE = "exoter_planner"
 SLIP_ESTIMATOR_NODE = "exoter_slip_estimator"
 MODE_SELECTOR_NODE = "exoter_mode_selector"
 PATH_FOLLOWER_NODE = "exoter_path_follower"
+LOCALIZATION_NODE = "exoter_localization"
 
 CLOCK = "/clock"
 
@@ -35,6 +36,7 @@ IMU = "imu"  # gyro and accelerometer (orientation only if the IMU gives one)
 MOTOR_CURRENTS = "motor_currents"  # sensed drive currents and the charge integrated onboard
 VISUAL_ODOMETRY = "visual_odometry"  # one message per VO update, stamped with its capture
 JOINT_COMMANDS = "joint_commands"
+FILTERED_ODOMETRY = "odometry/filtered"  # the localization filter (as robot_localization)
 # the URDF the simulation builds (std_msgs/String, transient local), as robot_state_publisher
 # publishes it
 ROBOT_DESCRIPTION = "robot_description"

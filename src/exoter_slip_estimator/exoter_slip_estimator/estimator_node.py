@@ -17,7 +17,8 @@ Publishes:
   ~/last_valid  the same type: a copy of the last valid estimate (RELIABLE, TRANSIENT_LOCAL,
                 depth 1: a late joiner such as the mode selector gets it)
 
-Synchronization (:mod:`exoter_slip_estimator.sync`): the tick messages are grouped by header
+Synchronization (:mod:`exoter_ros_common.tick_sync`, through
+:class:`exoter_ros_common.tick_inputs.TickInputs`): the tick messages are grouped by header
 stamp (the simulation stamps /joint_states and /imu of a tick alike, the planner stamps its
 gait state with the /joint_states stamp it answers). A tick is processed, in stamp order, once
 its /joint_states and /exoter_planner/gait_state are there and /imu is there or known not to
@@ -83,41 +84,23 @@ from __future__ import annotations
 import math
 import sys
 import time
-from typing import Any
 
-from nav_msgs.msg import Odometry
-from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
-from sensor_msgs.msg import Imu, JointState
 
-from exoter_core.onboard.estimation.estimator_inputs import GaitStateError
+from exoter_core.onboard.estimation.estimator_inputs import TickInput
 from exoter_core.onboard.estimation.slip_estimate import SlipEstimate
 from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
-from exoter_msgs.msg import GaitState
 from exoter_msgs.msg import SlipEstimate as SlipEstimateMsg
 from exoter_ros_common import topics
 from exoter_ros_common.conversions.slip_estimate import slip_estimate_msg
-from exoter_ros_common.matching import MatchLog
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_ros_common.stamps import to_stamp
-from exoter_slip_estimator import conversions, sync
+from exoter_ros_common.tick_inputs import TickInputs
 from exoter_slip_estimator.parameters import EstimatorNodeSettings, declare_and_read, load_inputs
 
 NODE_NAME = "exoter_slip_estimator"
 LOG_THROTTLE_S = 2.0  # wall seconds between repeated warnings of one kind
-FLUSH_PERIOD_S = 0.2  # wall seconds between checks for ticks that waited long enough
-TOPIC_NAMES = {  # the tick topics (sync.TickBuffer)
-    sync.JOINT_STATES: topics.JOINT_STATES,
-    sync.GAIT_STATE: topics.PLANNER_GAIT_STATE,
-    sync.IMU: topics.IMU,
-}
-TOPIC_TYPES = {
-    sync.JOINT_STATES: JointState,
-    sync.GAIT_STATE: GaitState,
-    sync.IMU: Imu,
-}
-VO_TOPIC = topics.VISUAL_ODOMETRY  # apart (sync.VoQueue)
 INPUT_QOS = reliable(50)
 ESTIMATE_QOS = INPUT_QOS
 
@@ -134,105 +117,29 @@ class SlipEstimatorNode(Node):
                                           vo_timeout_s=s.vo_timeout_s,
                                           max_vo_gap_s=s.max_vo_gap_s,
                                           nd_source=s.nd_source, localization=localization)
-        self.buffer = sync.TickBuffer()
-        self.vo = sync.VoQueue()
-        self._newest_joint_t = -math.inf  # s, the newest /joint_states stamp heard
-        self._first_vo = True
         self._valid: dict[str, bool] = {}  # per source: was the last estimate valid
         self._logged: dict[tuple[str, str], float] = {}  # wall time a kind was last logged
-        self._first_input = True
-        # the input names as resolved in this node's namespace, for the log
-        self.shown = {key: self.resolve_topic_name(name) for key, name in TOPIC_NAMES.items()}
-        self.shown[sync.VISUAL_ODOMETRY] = self.resolve_topic_name(VO_TOPIC)
         self._estimate_pub = self.create_publisher(
             SlipEstimateMsg, topics.private(topics.ESTIMATE), ESTIMATE_QOS)
         self._last_valid_pub = self.create_publisher(
             SlipEstimateMsg, topics.private(topics.LAST_VALID), LATCHED_QOS)
-        # The odometry's subscription first. The events executor (the default) dispatches in
-        # the order the messages arrived: the sim sends a tick's VO update before its /imu,
-        # which the tick waits for. The SingleThreadedExecutor (EXOTER_EXECUTOR=single) takes
-        # the ready messages in the order the subscriptions were made: the update first too.
-        matches = MatchLog(self)
-        matches.watch(self.create_subscription(Odometry, VO_TOPIC, self._on_visual_odometry,
-                                               INPUT_QOS))
-        for key, topic in TOPIC_NAMES.items():
-            matches.watch(self.create_subscription(
-                TOPIC_TYPES[key], topic, lambda msg, key=key: self._on_input(key, msg),
-                INPUT_QOS))
-        # Ticks whose /imu never came are flushed on wall time, whatever the ROS clock.
-        steady = Clock(clock_type=ClockType.STEADY_TIME)
-        self.create_timer(FLUSH_PERIOD_S, self._drain, clock=steady)
+        self.inputs = TickInputs(self, INPUT_QOS, self._process,
+                                 self.pipeline.add_visual_odometry, self._restart)
         lines = ("none (use_correction false)" if correction is None else
                  "k = " + ", ".join(f"{k:g}" for k in sorted(correction.lines)))
         self.get_logger().info(
-            f"normal driving: window {s.nd_window_s} s, settle {s.settle_s} s; visual "
-            f"odometry: timeout {s.vo_timeout_s} s, largest gap {s.max_vo_gap_s} s; "
-            f"step correction lines: {lines}; waiting for {self.shown[sync.JOINT_STATES]}, "
-            f"{self.shown[sync.GAIT_STATE]} and {self.shown[sync.VISUAL_ODOMETRY]}"
+            f"normal driving: {s.nd_source}, window {s.nd_window_s} s, settle {s.settle_s} s; "
+            f"visual odometry: timeout {s.vo_timeout_s} s, largest gap {s.max_vo_gap_s} s; "
+            f"step correction lines: {lines}; waiting for {self.inputs.waiting_for()}"
         )
 
-    # -- input ------------------------------------------------------------------------------
-    def _on_input(self, key: str, msg: Any) -> None:
-        t_ns = conversions.stamp_ns(msg.header.stamp)
-        if key == sync.JOINT_STATES:
-            if self._first_input:
-                self._first_input = False
-                self.get_logger().info(f"first {self.shown[sync.JOINT_STATES]}, stamped "
-                                       f"{t_ns / 1e9:.3f} s")
-        result = self.buffer.add(key, t_ns, msg, time.monotonic())
-        if result == sync.RESTART:  # the buffer restarted itself, with this message
-            self._restart(f"{self.shown[key]} went back in time (to {t_ns} ns)")
-            self.vo.clear()
-        if key == sync.JOINT_STATES and result != sync.STALE:
-            self._newest_joint_t = max(self._newest_joint_t, conversions.ns_to_seconds(t_ns))
-        self._drain()
-
-    def _on_visual_odometry(self, msg: Odometry) -> None:
-        sample = conversions.vo_sample_of(msg, self._newest_joint_t)
-        if self._first_vo:
-            self._first_vo = False
-            self.get_logger().info(
-                f"first {self.shown[sync.VISUAL_ODOMETRY]}, captured {sample.t_capture:.3f} s, "
-                f"taken at {sample.t_delivery:.3f} s")
-        if self.vo.add(sample) == sync.RESTART:  # the queue restarted itself, with it
-            self._restart(f"{self.shown[sync.VISUAL_ODOMETRY]} went back in time (to "
-                          f"{sample.t_capture:.3f} s)")
-            self.buffer.clear()
-        self._drain()
-
     def _restart(self, why: str) -> None:
-        """A restarted simulation: the pipeline forgets everything (the caller empties the
-        other input's buffer)."""
+        """A restarted simulation: the pipeline forgets everything."""
         self.get_logger().warning(f"{why}: restarting the estimator")
         self.pipeline.reset()
-        self._newest_joint_t = -math.inf
         self._valid.clear()
 
-
-    def _drain(self) -> None:
-        due, dropped = self.buffer.pop(time.monotonic())
-        for tick in dropped:
-            missing = [k for k in sync.REQUIRED if k not in tick.messages]
-            self.get_logger().warning(
-                f"tick {tick.stamp_ns} ns dropped: no {' or '.join(missing)} for it",
-                throttle_duration_sec=LOG_THROTTLE_S,
-            )
-        for tick in due:
-            self._process(tick)
-
-    def _process(self, tick: sync.Tick) -> None:
-        for sample in self.vo.due(conversions.ns_to_seconds(tick.stamp_ns)):
-            self.pipeline.add_visual_odometry(sample)
-        try:
-            inputs = conversions.tick_input(
-                tick.stamp_ns, tick.get(sync.JOINT_STATES), tick.get(sync.GAIT_STATE),
-                tick.get(sync.IMU))
-        except GaitStateError as exc:
-            self.get_logger().warning(
-                f"tick {tick.stamp_ns} ns dropped: unusable gait state: {exc}",
-                throttle_duration_sec=LOG_THROTTLE_S,
-            )
-            return
+    def _process(self, inputs: TickInput) -> None:
         for est in self.pipeline.update(inputs):
             # stamped with its own time (an ND estimate: its odometry update's capture; a
             # step's: the step's end), which comes a tick or more before this one when the

@@ -31,6 +31,7 @@ PLANNER_NODE = topics.PLANNER_NODE
 SLIP_ESTIMATOR_NODE = topics.SLIP_ESTIMATOR_NODE
 MODE_SELECTOR_NODE = topics.MODE_SELECTOR_NODE
 PATH_FOLLOWER_NODE = topics.PATH_FOLLOWER_NODE
+LOCALIZATION_NODE = topics.LOCALIZATION_NODE
 PATH_MARKER_NODE = "exoter_path_marker"
 FOXGLOVE_BRIDGE_NODE = "exoter_foxglove_bridge"
 BUILTIN_PARAMETERS: dict[str, ParamValue] = {"use_sim_time": False}
@@ -79,6 +80,16 @@ NODES: dict[str, NodeSpec] = {
             SLIP_ESTIMATOR_NODE, "exoter_slip_estimator", "exoter_slip_estimator",
             "exoter_slip_estimator.yaml",
             up_topics=_root(topics.SLIP_ESTIMATE, topics.SLIP_LAST_VALID),
+            defaults={"use_sim_time": True},
+            matches=_root(topics.JOINT_STATES, topics.VISUAL_ODOMETRY, topics.IMU,
+                          topics.PLANNER_GAIT_STATE),
+        ),
+        # a listener (odometry/filtered for the bag and the viewers): up before the sim, so
+        # its filter starts at t = 0
+        NodeSpec(
+            LOCALIZATION_NODE, "exoter_localization", "exoter_localization",
+            "exoter_localization.yaml",
+            up_topics=_root(topics.FILTERED_ODOMETRY),
             defaults={"use_sim_time": True},
             matches=_root(topics.JOINT_STATES, topics.VISUAL_ODOMETRY, topics.IMU,
                           topics.PLANNER_GAIT_STATE),

@@ -74,17 +74,13 @@ from exoter_core.onboard.estimation.slip_estimation import (
     turning_radius_eq21,
 )
 from exoter_core.onboard.estimation.vo_history import PoseEstimate, VoHistory, relative_variance
-from exoter_core.onboard.localization.filter import (
-    LocalizationFilter,
-    LocalizationSettings,
-    no_slip_advance,
-)
+from exoter_core.onboard.localization.feed import FilterFeed
+from exoter_core.onboard.localization.filter import LocalizationFilter, LocalizationSettings
 from exoter_core.onboard.planning.gait import (
     NORMAL_DRIVING,
     SIDES,
     StepRecord,
 )
-from exoter_core.onboard.planning.onboard_pose import yaw_rate
 from exoter_core.rover_model import walking_joint_positions
 from exoter_core.sensors.readings import VoSample
 
@@ -168,7 +164,7 @@ class EstimatorPipeline:
     # the localization filter's figures (localization_settings(config)); "filter" needs them
     localization: LocalizationSettings | None = None
     filter: LocalizationFilter | None = field(init=False, default=None)  # in "filter" mode
-    _filter_odometry: _FilterOdometry = field(init=False)
+    _filter_odometry: FilterFeed = field(init=False)
     _tracker: AcceleratedStepTracker = field(init=False)
     _vo: VoHistory = field(init=False)
     _imu: ImuConsistencyMonitor = field(init=False)
@@ -198,7 +194,7 @@ class EstimatorPipeline:
         self.filter = (LocalizationFilter(self.localization)
                        if self.nd_source == ND_FILTER and self.localization is not None
                        else None)
-        self._filter_odometry = _FilterOdometry()
+        self._filter_odometry = FilterFeed()
         self._tracker = AcceleratedStepTracker()
         self._vo = VoHistory(keep_s=self.history_s)
         self._imu = ImuConsistencyMonitor()
@@ -631,41 +627,4 @@ def _frozen_wheel(first: tuple[float, ...], last: tuple[float, ...]) -> str:
         return ""
     return (f"wheel encoder of {', '.join(frozen)} frozen: no count while the others turned "
             f"{median:.2f} rad")
-
-
-@dataclass
-class _FilterOdometry:
-    """Feeds the localization filter one tick at a time: the gyro's yaw rate, the no-slip
-    advance since the last tick (the wheels' median in ND; the gait's commanded speed in WW,
-    as commanded at the previous tick), the mode."""
-
-    _t: float | None = None
-    _wheels: dict[str, float] = field(default_factory=dict)
-    _speed: float = 0.0  # the body speed commanded at the previous tick
-    _rate: float = 0.0
-    _advance: float = 0.0  # the last usable ND advance (kept over a bad tick)
-
-    def predict(self, filt: LocalizationFilter, tick: TickInput,
-                force: tuple[float, float, float] | None,
-                gyro: tuple[float, float, float] | None, wheel_radius: float) -> None:
-        if self._t is not None and tick.t <= self._t + STEP_TIME_TOLERANCE_S:
-            return  # not newer
-        dt = 0.0 if self._t is None else tick.t - self._t
-        if gyro is not None:
-            self._rate = yaw_rate(gyro, force if force is not None else (0.0, 0.0, 0.0))
-        wheels = {n: tick.joints.positions[n] for n in WHEEL_JOINTS
-                  if n in tick.joints.positions and math.isfinite(tick.joints.positions[n])}
-        mode = tick.gait.active_mode
-        if mode == NORMAL_DRIVING:
-            deltas = [wheels[n] - self._wheels[n] for n in wheels if n in self._wheels]
-            if len(deltas) >= len(WHEEL_JOINTS) // 2 + 1:
-                self._advance = no_slip_advance(mode, deltas, wheel_radius, 0.0, dt)
-            advance = self._advance
-        else:
-            advance = no_slip_advance(mode, [], wheel_radius, self._speed, dt)
-        variance = tick.angular_velocity_variance
-        filt.predict(tick.t, self._rate, variance if math.isfinite(variance) else 0.0,
-                     advance, mode)
-        self._t, self._speed = tick.t, tick.gait.body_speed
-        self._wheels.update(wheels)
 

@@ -1,4 +1,6 @@
-"""Conversions between the estimator's input messages and its pipeline's inputs.
+"""Conversions between the onboard tick messages (/joint_states, /imu,
+/exoter_planner/gait_state, /visual_odometry) and the cores' per-tick inputs (the slip
+estimator's pipeline, the localization filter).
 
 The gait state it reads and the estimates it publishes are exoter_msgs messages, converted
 where every reader finds them: :mod:`exoter_ros_common.conversions`. The visual odometry's

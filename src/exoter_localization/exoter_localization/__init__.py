@@ -1,0 +1,1 @@
+"""rclpy node around the onboard localization filter (exoter_core.onboard.localization)."""

@@ -1,0 +1,151 @@
+"""exoter_localization: the onboard localization filter as a ROS 2 node (a thin shell around
+:mod:`exoter_core.onboard.localization`).
+
+Subscribes (RELIABLE, depth 50; relative names, so a namespace moves a rover):
+  joint_states                sensor_msgs/JointState  the wheel encoders (normal driving's
+                                                      no-slip advance: the median wheel)
+  exoter_planner/gait_state   exoter_msgs/GaitState   the active mode and the commanded body
+                                                      speed (wheel walking's planned advance)
+  imu                         sensor_msgs/Imu         the gyro (and its stated noise)
+  visual_odometry             nav_msgs/Odometry       each update at its capture time (late
+                                                      by the VO's latency: the ticks since are
+                                                      propagated again)
+Publishes:
+  odometry/filtered           nav_msgs/Odometry       one per control tick, odom -> base_link
+                                                      (REP-105), pose and twist with their
+                                                      covariances (RELIABLE, depth 50)
+
+The ticks are synchronized as the slip estimator's are (:class:`exoter_ros_common.tick_inputs.
+TickInputs`); the slip estimator with ``nd_source`` filter runs the same filter on the same
+inputs, so its slip and this node's state come from one computation. Parameters (named as
+robot_localization names them where they mean the same): ``world_frame`` and ``odom_frame``
+(``odom``), ``base_link_frame`` (``base_link``), ``two_d_mode`` (true: the filter is planar),
+``smooth_lagged_data`` (true: a late capture is applied at its capture time; false: a capture
+older than the last tick is not used), ``history_length`` (s of inputs kept for late captures),
+``config_dir`` (reads rover.yaml and locomotion.yaml: the filter's figures). Message
+convention: :mod:`exoter_ros_common.conversions.filtered_odometry`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import sys
+from typing import Any
+
+from nav_msgs.msg import Odometry
+from rclpy.node import Node
+
+from exoter_core.config import ConfigError, config_folder, load_locomotion, load_rover_config
+from exoter_core.onboard.estimation.estimator_inputs import TickInput
+from exoter_core.onboard.localization.feed import FilterFeed
+from exoter_core.onboard.localization.filter import FilterStatus, LocalizationFilter
+from exoter_core.onboard.localization.settings import localization_settings
+from exoter_core.sensors.readings import VoSample
+from exoter_ros_common import topics
+from exoter_ros_common.conversions.filtered_odometry import filtered_odometry_msg
+from exoter_ros_common.node_main import run_node
+from exoter_ros_common.parameters import BOOL, DOUBLE, STRING, declare
+from exoter_ros_common.qos import reliable
+from exoter_ros_common.stamps import to_stamp
+from exoter_ros_common.tick_inputs import TickInputs
+
+NODE_NAME = topics.LOCALIZATION_NODE
+INPUT_QOS = reliable(50)
+OUTPUT_QOS = reliable(50)
+
+# name: (default, type, description, (lo, hi) for doubles or None)
+PARAMETERS: dict[str, tuple[Any, int, str, tuple[float, float] | None]] = {
+    "world_frame": ("odom", STRING, "the frame the pose is in (REP-105: odom)", None),
+    "odom_frame": ("odom", STRING, "the odometry frame (header.frame_id)", None),
+    "base_link_frame": ("base_link", STRING, "the body frame (child_frame_id)", None),
+    "two_d_mode": (True, BOOL, "the filter is planar (x, y, yaw); false is not supported",
+                   None),
+    "smooth_lagged_data": (True, BOOL, "apply a late visual-odometry capture at its capture "
+                           "time and propagate the ticks since again", None),
+    "history_length": (30.0, DOUBLE, "s of inputs kept for late captures", (0.0, 600.0)),
+    "config_dir": ("", STRING, "project config folder (rover.yaml, locomotion.yaml); '' = the "
+                   "default (EXOTER_CONFIG_DIR, source tree or share)", None),
+}
+
+
+class LocalizationNode(Node):
+    """Runs the filter on each tick and publishes its state."""
+
+    def __init__(self) -> None:
+        super().__init__(NODE_NAME)
+        p = {name: declare(self, name, default, ptype, description, value_range)
+             for name, (default, ptype, description, value_range) in PARAMETERS.items()}
+        if not p["two_d_mode"]:
+            raise ConfigError("two_d_mode = false: only the planar filter is implemented")
+        if p["world_frame"] != p["odom_frame"]:
+            raise ConfigError(f"world_frame = {p['world_frame']!r}: only the odom frame "
+                              f"({p['odom_frame']!r}) is estimated here (REP-105)")
+        self.params = p
+        cdir = config_folder(p["config_dir"])
+        rover = load_rover_config(cdir / "rover.yaml")
+        settings = localization_settings(rover, load_locomotion(cdir / "locomotion.yaml").steering)
+        self.settings = dataclasses.replace(settings, history_s=max(p["history_length"], 0.5))
+        self.wheel_radius = rover.wheel_radius
+        self._reset()
+        self._pub = self.create_publisher(Odometry, topics.FILTERED_ODOMETRY, OUTPUT_QOS)
+        self.inputs = TickInputs(self, INPUT_QOS, self._on_tick, self._on_vo, self._restart)
+        self._status: FilterStatus | None = None
+        self.get_logger().info(
+            f"localization filter: slip state walk {self.settings.slip_walk_per_m:.4f} /m, "
+            f"side slip {self.settings.lateral_slip_std} m/sqrt(m), gyro bias "
+            f"{self.settings.gyro_bias_std:.2e} rad/s; publishing "
+            f"{self.resolve_topic_name(topics.FILTERED_ODOMETRY)}; waiting for "
+            f"{self.inputs.waiting_for()}")
+
+    def _reset(self) -> None:
+        self.filter = LocalizationFilter(self.settings)
+        self.feed = FilterFeed()
+        self._pending: list[VoSample] = []
+
+    def _restart(self, why: str) -> None:
+        self.get_logger().warning(f"{why}: restarting the filter")
+        self._reset()
+
+    def _on_vo(self, sample: VoSample) -> None:
+        if all(math.isfinite(v) for v in (sample.x, sample.y, sample.yaw, *sample.covariance)):
+            self._pending.append(sample)
+        else:
+            self.get_logger().warning(f"non-finite visual odometry captured at "
+                                      f"{sample.t_capture:.3f} s: not used")
+
+    def _on_tick(self, tick: TickInput) -> None:
+        force = tick.specific_force
+        gyro = tick.angular_velocity
+        if force is not None and not all(math.isfinite(v) for v in force):
+            force = None
+        if gyro is not None and not all(math.isfinite(v) for v in gyro):
+            gyro = None
+        self.feed.predict(self.filter, tick, force, gyro, self.wheel_radius)
+        ready = [s for s in self._pending if s.t_capture <= tick.t + 1e-6]
+        self._pending = [s for s in self._pending if s not in ready]
+        for sample in sorted(ready, key=lambda s: s.t_capture):
+            if not self.params["smooth_lagged_data"] and sample.t_capture < tick.t - 1e-6:
+                continue
+            self.filter.add_vo(sample)
+        state = self.filter.state()
+        if state is None:
+            return
+        if state.status != self._status:
+            self._status = state.status
+            self.get_logger().info(f"t = {tick.t:.3f} s: {state.status} (rejected "
+                                   f"{self.filter.rejected}, re-anchored "
+                                   f"{self.filter.reanchors})")
+        msg = filtered_odometry_msg(to_stamp(tick.t), state)
+        msg.header.frame_id = self.params["odom_frame"]
+        msg.child_frame_id = self.params["base_link_frame"]
+        self._pub.publish(msg)
+
+
+def main(args: list[str] | None = None) -> int:
+    """Run until SIGINT or SIGTERM; 0 on a normal stop, 2 on a bad parameter."""
+    return run_node(NODE_NAME, LocalizationNode, args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,109 @@
+"""exoter_localization over DDS (issue 25): the sim, the planner and the localization node as
+their own processes, recorded; every odometry/filtered message of the bag is what the core's
+filter gives on the bag's own inputs, number for number (one implementation), in the REP-105
+frames, and it tracks the ground truth. A bad parameter ends the node with one line."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from nav_msgs.msg import Odometry
+from rclpy.serialization import deserialize_message
+from rosbags.highlevel import AnyReader
+from sensor_msgs.msg import Imu, JointState
+
+from exoter_bringup.orchestration import load_scenario, run_scenario
+from exoter_core.config import load_project_config
+from exoter_core.onboard.localization.feed import FilterFeed
+from exoter_core.onboard.localization.filter import LocalizationFilter
+from exoter_core.onboard.localization.settings import localization_settings
+from exoter_msgs.msg import GaitState
+from exoter_ros_common.conversions.tick_input import tick_input, vo_sample_of
+from exoter_ros_common.stamps import stamp_ns
+
+pytestmark = [pytest.mark.graph, pytest.mark.timeout(300)]
+
+TOPICS = {"/joint_states": JointState, "/imu": Imu, "/exoter_planner/gait_state": GaitState,
+          "/visual_odometry": Odometry, "/odometry/filtered": Odometry,
+          "/ground_truth/odom": Odometry}
+
+
+def _messages(bag: Path) -> dict[str, dict[int, object]]:
+    """Each topic's messages by header stamp (ns), as rclpy messages."""
+    out: dict[str, dict[int, object]] = {t: {} for t in TOPICS}
+    with AnyReader([bag]) as reader:
+        conns = [c for c in reader.connections if c.topic in TOPICS]
+        for conn, _t, raw in reader.messages(connections=conns):
+            msg = deserialize_message(raw, TOPICS[conn.topic])
+            out[conn.topic][stamp_ns(msg.header.stamp)] = msg
+    return out
+
+
+def test_the_published_estimate_is_the_cores_on_the_same_inputs(tmp_path: Path) -> None:
+    scenario = tmp_path / "loc.yaml"
+    scenario.write_text(yaml.safe_dump({
+        "name": "loc", "duration_s": 5.0, "record": True,
+        "nodes": {"exoter_sim_node": {"terrain": 3, "sensor_profile": "ideal"},
+                  "exoter_planner": {"initial_mode": "normal_driving"},
+                  "exoter_localization": {}},
+        "events": [{"at_s": 3.0, "mode": "wheel_walking"}]}, sort_keys=False))
+    result = run_scenario(load_scenario(scenario), tmp_path / "run")
+    summary = json.loads(result.summary_path.read_text())
+    assert result.ok and summary["ok"] is True, summary["error"]
+    m = _messages(tmp_path / "run" / "bag")
+    filtered = m["/odometry/filtered"]
+    assert len(filtered) > 200
+    first = next(iter(filtered.values()))
+    assert (first.header.frame_id, first.child_frame_id) == ("odom", "base_link")
+
+    # the core on the bag's inputs: the ideal profile delivers each VO update at its
+    # capture tick, before that tick (as the node's tick synchronizer hands it over)
+    config = load_project_config()
+    filt = LocalizationFilter(localization_settings(config.rover, config.locomotion.steering))
+    feed = FilterFeed()
+    compared = 0
+    for t_ns in sorted(m["/joint_states"]):
+        gait = m["/exoter_planner/gait_state"].get(t_ns)
+        if gait is None:
+            continue  # no tick without the planner's state, as in the node
+        vo = m["/visual_odometry"].get(t_ns)
+        tick = tick_input(t_ns, m["/joint_states"][t_ns], gait, m["/imu"].get(t_ns))
+        feed.predict(filt, tick, tick.specific_force, tick.angular_velocity,
+                     config.rover.wheel_radius)
+        if vo is not None:
+            filt.add_vo(vo_sample_of(vo, tick.t))
+        if t_ns not in filtered:
+            continue
+        st, msg = filt.state(), filtered[t_ns]
+        p = msg.pose.pose.position
+        assert (p.x, p.y) == pytest.approx((st.x, st.y), abs=1e-12), t_ns
+        assert [msg.pose.covariance[i] for i in (0, 1, 5, 7, 35)] == pytest.approx(
+            [st.covariance[i] for i in (0, 1, 2, 4, 8)], abs=1e-15)
+        assert msg.twist.twist.linear.x == pytest.approx(st.speed, abs=1e-12)
+        compared += 1
+    assert compared >= len(filtered) - 2
+    # it tracks the truth (the ideal VO: exact), in both modes
+    truth = m["/ground_truth/odom"]
+    errors = [math.hypot(filtered[t].pose.pose.position.x - truth[t].pose.pose.position.x,
+                         filtered[t].pose.pose.position.y - truth[t].pose.pose.position.y)
+              for t in filtered if t in truth and t > 1_000_000_000]
+    assert errors and float(np.max(errors)) < 0.01
+
+
+@pytest.mark.parametrize(("params", "message"), [
+    ({"two_d_mode": False}, "error: two_d_mode = false: only the planar filter"),
+    ({"world_frame": "map"}, "error: world_frame = 'map': only the odom frame"),
+    ({"history_length": -1.0}, "error: parameter 'history_length'"),
+], ids=["3d", "map", "history"])
+def test_a_bad_parameter_ends_the_node_with_one_line(start_node, params, message) -> None:
+    node = start_node("exoter_localization", params)
+    rc = node.wait(20.0)
+    out = node.output()
+    assert rc == 2, out
+    node.wait_for_output(message, 1.0)
+    assert "Traceback" not in out
