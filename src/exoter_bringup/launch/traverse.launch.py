@@ -1,5 +1,6 @@
 """The whole graph, as `exoter run` starts it (registry.NODES and registry.RECORDER): the
-simulation, the planner, the slip estimator, the mode selector, the path follower (on the
+simulation, the planner, the slip estimator, the localization filter, the mode selector, the
+path follower (on the
 sim's course) when ``follow_path`` is true, the path marker (the true path by mode, for
 viewers) when ``markers`` is true, the Foxglove bridge (ws://127.0.0.1:8765) when ``foxglove``
 is true, and the recorder when ``record`` is true.
@@ -37,6 +38,8 @@ def generate_launch_description() -> LaunchDescription:
     clock_in_namespace = [("/clock", "clock")]  # relative: <namespace>/clock
     estimator_params = os.path.join(get_package_share_directory("exoter_slip_estimator"), "config",
                                     "exoter_slip_estimator.yaml")
+    localization_params = os.path.join(get_package_share_directory("exoter_localization"),
+                                       "config", "exoter_localization.yaml")
     selector_params = os.path.join(get_package_share_directory("exoter_mode_selector"), "config",
                                    "exoter_mode_selector.yaml")
     sim_params = os.path.join(get_package_share_directory("exoter_sim_node"), "config",
@@ -92,6 +95,13 @@ def generate_launch_description() -> LaunchDescription:
             name="exoter_slip_estimator",
             namespace=namespace, output="screen",
             parameters=[estimator_params, {"use_sim_time": use_sim_time}],
+            remappings=clock_in_namespace,
+        ),
+        Node(
+            package="exoter_localization", executable="exoter_localization",
+            name="exoter_localization",
+            namespace=namespace, output="screen",
+            parameters=[localization_params, {"use_sim_time": use_sim_time}],
             remappings=clock_in_namespace,
         ),
         Node(
