@@ -6,6 +6,7 @@ cannot."""
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import pytest
 from slip_estimator_synthetic import gait_state, nd_ticks
@@ -79,3 +80,72 @@ def test_filter_needs_its_settings_and_a_known_source(config) -> None:
         EstimatorPipeline(config.rover, nd_source="filter")
     with pytest.raises(ValueError, match="nd_source = 'kalman' must be one of"):
         EstimatorPipeline(config.rover, nd_source="kalman")
+
+
+# -- faults: the estimator marks its estimates, the selector holds and says why ------------
+def _drive_faults(config, faults, duration=16.0):
+    from exoter_core.evaluation.runs import run_planned
+    from exoter_core.onboard.estimation.estimator_inputs import tick_input
+    from exoter_core.onboard.planning.gait import NORMAL_DRIVING
+    from exoter_core.onboard.selection.blm_table import blm_table_path, load_blm_table
+    from exoter_core.onboard.selection.mode_selection import (
+        ModeSelector,
+        SelectorSettings,
+        mode_estimate_of,
+    )
+    from exoter_core.sensors.profile import load_sensor_profile
+    from exoter_core.world.sim import SimSettings
+
+    run = run_planned(config, 3, 0.0, NORMAL_DRIVING, duration, SimSettings(seed=0),
+                      sensors=load_sensor_profile(config.config_dir, "realistic"),
+                      faults=faults)
+    pipeline = _filter_pipeline(config)
+    selector = ModeSelector(load_blm_table(blm_table_path()),
+                            SelectorSettings(confirm_s=0.0, min_dwell_s=0.0))
+    estimates, decisions = [], []
+    for readings, planned in zip(run.readings, run.outputs, strict=True):
+        for vo in readings.vo:
+            pipeline.add_visual_odometry(vo)
+        new = [e for e in pipeline.update(tick_input(readings, planned.state))
+               if e.source == SOURCE_ND]
+        estimates += new
+        selector.on_active_mode(readings.t, planned.state.active_mode)
+        decisions += [d for d in (selector.on_estimate(mode_estimate_of(e)) for e in new)
+                      if d is not None]
+    return estimates, decisions
+
+
+@pytest.mark.parametrize(("fault", "window", "code"), [
+    (("vo_outage", 6.0, 6.0), (9.5, 12.0), InvalidReason.VO_TIMEOUT),
+    (("encoder_freeze", 6.0, math.inf, "fl_wheel_joint"), (7.0, 16.0),
+     InvalidReason.ENCODER_FROZEN),
+    (("current_dropout", 6.0, 3.0, "mr_wheel_joint"), (6.0, 9.0), InvalidReason.JOINT_STATES),
+], ids=["vo_outage", "encoder_freeze", "current_dropout"])
+def test_a_fault_marks_the_filters_estimates_and_holds_the_selector(config, fault, window,
+                                                                    code) -> None:
+    from exoter_core.onboard.selection.mode_selection import DecisionCode
+    from exoter_core.sensors.faults import SensorFault
+
+    estimates, decisions = _drive_faults(config, (SensorFault(*fault),))
+    assert any(e.valid for e in estimates if e.t < fault[1])  # valid before the fault
+    during = [e for e in estimates if window[0] <= e.t < window[1]]
+    assert during and {e.reason_code for e in during} == {code}
+    assert any(d.code is DecisionCode.HOLD_INVALID and d.estimate_code is code
+               for d in decisions)
+    assert not any(d.switched for d in decisions)
+    if math.isfinite(fault[2]):  # a fault that ends: valid estimates again
+        assert any(e.valid for e in estimates if e.t >= window[1] + 1.0)
+
+
+def test_an_accelerometer_bias_step_is_flagged_then_corrected(config) -> None:
+    from exoter_core.onboard.selection.mode_selection import DecisionCode
+    from exoter_core.sensors.faults import SensorFault
+
+    fault = SensorFault("imu_bias_step", 8.0, math.inf, accel_bias=(0.6, 0.0, 0.0))
+    estimates, decisions = _drive_faults(config, (fault,), duration=20.0)
+    flagged = [e for e in estimates if 8.0 <= e.t <= 10.0 and not e.valid]
+    assert flagged and {e.reason_code for e in flagged} == {InvalidReason.IMU_SUSPECT}
+    assert any(d.code is DecisionCode.HOLD_INVALID
+               and d.estimate_code is InvalidReason.IMU_SUSPECT for d in decisions)
+    late = [e for e in estimates if e.t >= 14.0 and e.valid]
+    assert late and all("slope corrected" in e.note for e in late)
