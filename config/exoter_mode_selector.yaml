@@ -19,5 +19,6 @@
     veto_distance_m: 0.3        # m the rover must move before a vetoed mode is allowed again
     max_sigma_std: 0.15         # an estimate with a larger 1-sigma slip uncertainty is not used
     confidence_sigmas: 1.0      # a preference must hold at the estimate +- this many sigmas
+    single_estimate_sigmas: 0.0 # > 0: one estimate holding at +- this many sigmas confirms alone
     hold_report_interval_s: 1.0 # s between two "holding: no usable estimate" decisions
     tick_rate_hz: 2.0           # timer on the node clock (sim time with use_sim_time), Hz

@@ -116,6 +116,13 @@ PARAMETERS: dict[str, tuple[Any, int, str, tuple[float, float] | None]] = {
         "and slope)",
         None,
     ),
+    "single_estimate_sigmas": (
+        _DEFAULTS.single_estimate_sigmas,
+        DOUBLE,
+        "> 0: one estimate confirms a switch by itself when the preference holds at the "
+        "estimate +- this many sigmas; 0: two estimates over confirm_s are always needed",
+        None,
+    ),
     "hold_report_interval_s": (
         _DEFAULTS.hold_report_interval_s,
         DOUBLE,

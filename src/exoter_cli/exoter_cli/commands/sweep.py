@@ -1,7 +1,8 @@
 """``exoter sweep-vo``: the visual-odometry sensitivity sweep on a course (in-process).
 
-The adaptive selector on the course with the VO's errors x0.5 .. x4 and its rate 0.1 .. 2 Hz
-(:mod:`exoter_core.evaluation.vo_sweep`), beside the oracle and the fixed modes; writes
+The adaptive selector on the course with the VO's errors x0.5 .. x4 and its rate 0.05 .. 2 Hz
+(:mod:`exoter_core.evaluation.vo_sweep`), for each of the estimator's normal-driving sources
+(``--nd-sources``), beside the oracle and the fixed modes; writes
 ``sweep.csv``, ``sweep.json`` and ``vo_sweep.png`` into ``--out``.
 """
 
@@ -14,15 +15,16 @@ import math
 from pathlib import Path
 from typing import Any
 
-from exoter_cli.args import UsageError, add_drive_model, finite, load_config
+from exoter_cli.args import UsageError, add_drive_model, finite, load_config, no_repeats
 
 
 def add_commands(sub: Any) -> None:
     p = sub.add_parser(
         "sweep-vo", help="visual-odometry sensitivity sweep of the adaptive selector on a course",
         description="Drive a course in-process with the adaptive mode selector while the "
-        "visual odometry's errors are scaled (x0.5, x1, x2, x4) and its rate changed (0.1, "
-        "0.5, 1, 2 Hz), beside the oracle and the fixed modes; writes sweep.csv, sweep.json "
+        "visual odometry's errors are scaled (x0.5, x1, x2, x4) and its rate changed (0.05, "
+        "0.1, 0.2, 0.5, 1, 2 Hz), for each normal-driving source of the estimator, beside the "
+        "oracle and the fixed modes; writes sweep.csv, sweep.json "
         "and vo_sweep.png into --out.")
     p.add_argument("--out", required=True, help="folder for the results (made if missing)")
     p.add_argument("--course", default="demo", help="a course name or file (default demo)")
@@ -30,6 +32,10 @@ def add_commands(sub: Any) -> None:
                    help="the profile swept (default: config/sensors.yaml's default_profile)")
     p.add_argument("--max-duration", type=finite(float, 1.0, 3600.0), default=400.0)
     p.add_argument("--seed", type=finite(int, 0), default=0)
+    p.add_argument("--nd-sources", nargs="+", choices=("window", "filter"),
+                   default=["window", "filter"],
+                   help="the estimator's normal-driving sources of the adaptive runs (default "
+                   "both: Eq. 1 over a window, and the localization filter)")
     p.add_argument("--workers", type=finite(int, 1, 64), default=2)
     p.add_argument("--config-dir", default=None, help="config folder (default: the project's)")
     add_drive_model(p)
@@ -59,7 +65,8 @@ def cmd_sweep_vo(args: argparse.Namespace) -> int:
                          "there is nothing to scale")
     settings = selector_settings(config.config_dir)
     switch_costs = selector_switch_costs(config.config_dir, settings)
-    points = sweep_points(profile)
+    no_repeats("--nd-sources", args.nd_sources)
+    points = sweep_points(profile, tuple(args.nd_sources))
     results = run_tasks(sweep_task, (config, course, table, correction, settings,
                                      switch_costs, profile,
                                      args.max_duration, args.seed), points, args.workers,
@@ -70,7 +77,9 @@ def cmd_sweep_vo(args: argparse.Namespace) -> int:
     if failed:
         return 1
     out.mkdir(parents=True, exist_ok=True)
-    rows = [{"mode": r.point.mode, "vo_error_scale": r.point.error_scale,
+    rows = [{"mode": r.point.mode,
+             "nd_source": r.point.nd_source if r.point.mode == "adaptive" else "",
+             "vo_error_scale": r.point.error_scale,
              "vo_rate_hz": r.point.rate_hz, "ended_by": r.ended_by,
              "distance_m": round(r.distance_m, 4), "time_s": round(r.duration_s, 2),
              "charge_as": round(r.charge_as, 2),
@@ -85,10 +94,10 @@ def cmd_sweep_vo(args: argparse.Namespace) -> int:
     (out / "sweep.json").write_text(json.dumps({
         "course": course.name, "sensor_profile": profile.name, "seed": args.seed,
         "rows": rows}, indent=2, default=float) + "\n")
-    print(f"{'mode':<16}{'VO x':>6}{'Hz':>6}{'ended by':>13}{'time s':>9}{'A s':>9}"
+    print(f"{'mode':<16}{'ND':>8}{'VO x':>6}{'Hz':>6}{'ended by':>13}{'time s':>9}{'A s':>9}"
           f"{'A s/m':>9}{'switches':>10}")
     for r in rows:
-        print(f"{r['mode']:<16}{r['vo_error_scale']:>6g}{r['vo_rate_hz']:>6g}"
+        print(f"{r['mode']:<16}{r['nd_source']:>8}{r['vo_error_scale']:>6g}{r['vo_rate_hz']:>6g}"
               f"{r['ended_by']:>13}{r['time_s']:>9.1f}{r['charge_as']:>9.1f}"
               f"{r['as_per_m']:>9.2f}{r['switches']:>10}")
     for p in (out / "sweep.csv", out / "sweep.json", plot_vo_sweep(out, rows)):

@@ -15,29 +15,45 @@ BASELINES = {"oracle": ("oracle", "tab:green"), "normal_driving": ("fixed ND", "
              "wheel_walking": ("fixed WW", "tab:blue")}
 
 
+SOURCES = {"window": ("adaptive, ND window (before)", "k", "o-", 0.93),
+           "filter": ("adaptive, ND filter (after)", "tab:purple", "s-", 0.78)}
+
+
 def plot_vo_sweep(out: Path, rows: list[dict]) -> Path:
-    adaptive = [r for r in rows if r["mode"] == "adaptive"]
     base_rate = next(r["vo_rate_hz"] for r in rows if r["mode"] != "adaptive")
-    by_scale = sorted((r for r in adaptive if r["vo_rate_hz"] == base_rate),
-                      key=lambda r: r["vo_error_scale"])
-    by_rate = sorted((r for r in adaptive if r["vo_error_scale"] == 1.0),
-                     key=lambda r: r["vo_rate_hz"])
-    fig, axes = plt.subplots(2, 2, figsize=(10, 7), sharey="row")
-    for col, (series, key, label) in enumerate((
-            (by_scale, "vo_error_scale", f"VO error scale (at {base_rate:g} Hz)"),
-            (by_rate, "vo_rate_hz", "VO rate, Hz (errors x1)"))):
+    fig, axes = plt.subplots(2, 2, figsize=(11, 7.5), sharey="row")
+    for source, (name, color, style, mark_y) in SOURCES.items():
+        adaptive = [r for r in rows if r["mode"] == "adaptive"
+                    and r.get("nd_source", "window") == source]
+        if not adaptive:
+            continue
+        by_scale = sorted((r for r in adaptive if r["vo_rate_hz"] == base_rate),
+                          key=lambda r: r["vo_error_scale"])
+        by_rate = sorted((r for r in adaptive if r["vo_error_scale"] == 1.0),
+                         key=lambda r: r["vo_rate_hz"])
+        for col, (series, key) in enumerate(((by_scale, "vo_error_scale"),
+                                             (by_rate, "vo_rate_hz"))):
+            for row, metric in enumerate(("as_per_m", "time_s")):
+                ax = axes[row][col]
+                xs = [r[key] for r in series]
+                ys = [r[metric] if r["ended_by"] == "course_end" else math.nan for r in series]
+                ax.plot(xs, ys, style, color=color, label=f"{name}, completed")
+                for r in (r for r in series if r["ended_by"] != "course_end"):
+                    # a run that did not complete has no A s/m and no course time
+                    ax.plot([r[key]], [mark_y], "x", color=color, ms=10, mew=2,
+                            transform=ax.get_xaxis_transform())
+                    ax.annotate(f"{source}: did not complete\n({r['ended_by']}, x = "
+                                f"{r['distance_m']:.2f} m)", (r[key], mark_y - 0.04),
+                                xycoords=("data", "axes fraction"), ha="left", va="top",
+                                fontsize=7, color=color)
+    for col, (key, label) in enumerate((
+            ("vo_error_scale", f"VO error scale (at {base_rate:g} Hz)"),
+            ("vo_rate_hz", "VO rate, Hz (errors x1)"))):
         for row, (metric, unit) in enumerate((("as_per_m", "A s/m"), ("time_s", "time, s"))):
             ax = axes[row][col]
-            xs = [r[key] for r in series]
-            ys = [r[metric] if r["ended_by"] == "course_end" else math.nan for r in series]
-            ax.plot(xs, ys, "o-", color="k", label="adaptive (completed)")
-            failed = [r for r in series if r["ended_by"] != "course_end"]
-            for r in failed:  # a run that did not complete has no A s/m and no course time
-                ax.plot([r[key]], [0.93], "x", color="tab:red", ms=10, mew=2,
-                        transform=ax.get_xaxis_transform())
-                ax.annotate(f"did not complete\n({r['ended_by']}, x = {r['distance_m']:.2f} m)",
-                            (r[key], 0.88), xycoords=("data", "axes fraction"), ha="left",
-                            va="top", fontsize=8, color="tab:red")
+            xs = sorted({r[key] for r in rows if r["mode"] == "adaptive"
+                         and (r["vo_error_scale"] == 1.0 if key == "vo_rate_hz"
+                              else r["vo_rate_hz"] == base_rate)})
             for r in rows:
                 if r["mode"] in BASELINES:
                     name, color = BASELINES[r["mode"]]

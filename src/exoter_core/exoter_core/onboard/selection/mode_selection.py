@@ -120,6 +120,9 @@ class SelectorSettings:
     hold_report_interval_s: float = 1.0  # s between two "holding: no usable estimate" reports
     rule: str = PAPER_EQ23  # when the other mode is cheaper enough (module docstring)
     horizon_m: float = 1.0  # expected_saving: m the measured ground is expected to last
+    # > 0: one estimate confirms a switch alone when the table's preference holds at the
+    # estimate +- this many sigmas (all corners); 0: two estimates over confirm_s always
+    single_estimate_sigmas: float = 0.0
 
     @classmethod
     def from_parameters(cls, values: Mapping[str, object]) -> SelectorSettings:
@@ -137,7 +140,8 @@ class SelectorSettings:
         if not 0.0 <= self.hysteresis < 1.0:
             raise SelectorSettingsError(f"hysteresis = {self.hysteresis} must be in [0, 1)")
         for name in ("confirm_s", "min_dwell_s", "stale_after_s", "request_interval_s",
-                     "veto_distance_m", "confidence_sigmas", "hold_report_interval_s"):
+                     "veto_distance_m", "confidence_sigmas", "hold_report_interval_s",
+                     "single_estimate_sigmas"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0.0):
                 raise SelectorSettingsError(f"{name} = {value} must be finite and >= 0")
@@ -300,7 +304,17 @@ class ModeSelector:
             self._pending = None
             return self._decision(est.t, False, DecisionCode.STAY,
                                   f"stay in {SHORT[self.mode]} ({why}); {costs}", look)
-        return self._consider(est.t, candidate, f"{why}; {costs}", look)
+        alone = (s.single_estimate_sigmas > 0.0 and (sigma_std > 0.0 or slope_std > 0.0)
+                 and self._holds_within(est, candidate, s.single_estimate_sigmas, sigma_std,
+                                        slope_std))
+        return self._consider(est.t, candidate, f"{why}; {costs}", look, alone)
+
+    def _holds_within(self, est: ModeEstimate, candidate: str, k: float, sigma_std: float,
+                      slope_std: float) -> bool:
+        """The table prefers ``candidate`` at every corner of the estimate +- k sigmas."""
+        return {self._preferred(self.table.lookup(est.sigma + a * k * sigma_std,
+                                                  est.slope_deg + b * k * slope_std))[0]
+                for a in (-1.0, 1.0) for b in (-1.0, 1.0)} == {candidate}
 
     def _hold(self, t: float, code: DecisionCode, estimate_code: InvalidReason, why: str,
               cancel: bool = True) -> Decision | None:
@@ -407,7 +421,10 @@ class ModeSelector:
                          f"the switch's {cost:.1f} A s"), True
         return cur, f"BLM {margin:+.1f} A s/m", False
 
-    def _consider(self, t: float, candidate: str, why: str, look: TableLookup) -> Decision:
+    def _consider(self, t: float, candidate: str, why: str, look: TableLookup,
+                  alone: bool = False) -> Decision:
+        """A switch to ``candidate`` once confirmed (``alone``: this estimate is confident
+        enough by itself, ``single_estimate_sigmas``)."""
         s = self.settings
         p = self._pending
         if p is None or p.mode != candidate:
@@ -415,7 +432,7 @@ class ModeSelector:
         else:
             p.count += 1
         target = SHORT[candidate]
-        if t - p.since < s.confirm_s - 1e-9 or p.count < MIN_CONFIRM_ESTIMATES:
+        if not alone and (t - p.since < s.confirm_s - 1e-9 or p.count < MIN_CONFIRM_ESTIMATES):
             return self._decision(t, False, DecisionCode.CONFIRMING,
                                   f"{target} preferred, confirming ({t - p.since:.1f}"
                                   f" of {s.confirm_s:.1f} s, {p.count} estimate(s)): {why}",
