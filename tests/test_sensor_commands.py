@@ -35,6 +35,11 @@ def test_nd_estimator_campaign_reports_errors_against_ground_truth(tmp_path):
      "unknown sensor profile"),
     (["campaign", "nd-estimator", "--out", "OUT", "--sensor-profile", "perfect"],
      "unknown sensor profile"),
+    (["sweep-vo", "--out", "OUT", "--nd-sources", "filter", "filter"], "--nd-sources"),
+    (["campaign", "localization", "--out", "OUT", "--sensor-profiles", "perfect"],
+     "unknown sensor profile"),
+    (["campaign", "localization", "--out", "OUT", "--terrains", "9"], "terrain"),
+    (["traverse", "--nd-source", "kalman"], "invalid choice"),
     (["plot", "slip-seeds", "--out", "OUT"], "slip-seeds needs --summaries"),
     (["plot", "slip-seeds", "--out", "OUT", "--summaries", "/nonexistent.json"],
      "cannot read it"),
@@ -48,6 +53,18 @@ def test_bad_sensor_input_is_one_clear_error(tmp_path, args, message):
     assert len(err) == 1 and err[0].startswith("error:") and message in err[0], run.stderr
     assert "Traceback" not in run.stderr
     assert not (tmp_path / "o").exists()
+
+
+def test_localization_campaign_reports_the_filters_consistency(tmp_path):
+    run = _exoter("campaign", "localization", "--sensor-profiles", "realistic", "--terrains",
+                  "3", "--seeds", "2", "--workers", "1", "--out", str(tmp_path))
+    assert run.returncode == 0, run.stderr
+    summary = json.loads((tmp_path / "localization.json").read_text())
+    s = summary["profiles"]["realistic"]
+    assert s["runs"] == 2 and s["slip_estimates"] > 50
+    # the slip's 1-sigma is honest here (a broken one covers 0 % or 100 %)
+    assert 0.4 < s["slip_coverage_1sigma"] < 0.9 and 0.3 < s["slip_nees"] < 3.0
+    assert s["pose_nees_mean"] < 3 * s["pose_nees_band_95"][1]
 
 
 def test_plot_slip_seeds_applies_the_installed_lines_to_the_raw_estimates(tmp_path):

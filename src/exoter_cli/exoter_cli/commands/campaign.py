@@ -260,6 +260,9 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     from exoter_cli.commands.switches import add_switches_command
 
     add_switches_command(kinds)
+    from exoter_cli.commands.localization import add_localization_command
+
+    add_localization_command(kinds)
 
 
 def _mode_task_in_process(config: ProjectConfig, task: ModeTask) -> ModeResult:
