@@ -63,13 +63,14 @@ def cmd_campaign_localization(args: argparse.Namespace) -> int:
                             "mode": "normal_driving", "nd_source": "filter"}}
     (out / "localization.json").write_text(json.dumps(summary, indent=2, default=float) + "\n")
     print(f"{'profile':<13}{'runs':>5}{'estimates':>10}{'covered':>9}{'slip NEES':>10}"
-          f"{'pose NEES':>10}  95 % band")
+          f"{'pose NEES':>10}{'VO NEES':>9}  95 % band")
     for name, s in summary["profiles"].items():
         cov = s["slip_coverage_1sigma"]
         print(f"{name:<13}{s['runs']:>5}{s['slip_estimates']:>10}"
               f"{(f'{cov:.1%}' if cov is not None else '-'):>9}"
               f"{s['slip_nees'] if s['slip_nees'] is not None else '-':>10}"
               f"{s['pose_nees_mean'] if s['pose_nees_mean'] is not None else '-':>10}"
+              f"{s['vo_nees_mean'] if s['vo_nees_mean'] is not None else '-':>9}"
               f"  {s['pose_nees_band_95']}")
     for name in ("localization_runs.csv", "localization.json"):
         print(f"wrote {out / name}")

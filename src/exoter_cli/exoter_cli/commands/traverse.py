@@ -38,6 +38,9 @@ def add_commands(sub: Any) -> None:
                    help="every n-th full WW step accelerated; 0 = only when the selector asks")
     p.add_argument("--stale-after", type=finite(float, 0.0, 600.0), default=None,
                    help="the selector's stale_after_s (default: config/exoter_mode_selector.yaml)")
+    p.add_argument("--single-estimate-sigmas", type=finite(float, 0.0, 10.0), default=None,
+                   help="the selector's single_estimate_sigmas (default: its parameter "
+                   "file's)")
     p.add_argument("--request-interval", type=finite(float, 0.0, 600.0), default=None,
                    help="the selector's request_interval_s (default: the parameter file's)")
     p.add_argument("--seed", type=finite(int, 0), default=0,
@@ -155,7 +158,8 @@ def cmd_traverse(args: argparse.Namespace) -> int:
         raise UsageError(f"--factor {args.factor:g}: {why} in {config.config_dir}: the step "
                          "estimates would all be invalid")
     settings = selector_settings(config.config_dir, stale_after_s=args.stale_after,
-                                 request_interval_s=args.request_interval)
+                                 request_interval_s=args.request_interval,
+                                 single_estimate_sigmas=args.single_estimate_sigmas)
     estimator = estimator_settings(config.config_dir, args.nd_source,
                                    vo_timeout_s=args.vo_timeout, max_vo_gap_s=args.max_vo_gap)
     sensors = load_sensor_profile(config.config_dir, args.sensor_profile)

@@ -14,7 +14,8 @@ truth of the same run:
 * the pose: the filter's (x, y, yaw) at the run's last tick against the truth, its NEES with
   the filter's covariance (3 degrees of freedom; the visual odometry starts at the true pose,
   so the odom frame is the world's at t = 0). The runs are independent, so the mean over them
-  has a chi-square band.
+  has a chi-square band. Beside it, the last VO update's own NEES with its stated
+  covariance: the filter's position is VO's, so its NEES cannot be better than VO's.
 """
 
 from __future__ import annotations
@@ -52,6 +53,7 @@ class LocalizationCheck:
     slip_rms_error: float
     slip_std_mean: float
     pose_nees: float  # at the last tick (3 dof)
+    vo_nees: float  # the last VO update's own, with its stated covariance (a reference)
 
     def row(self) -> dict[str, Any]:
         return {k: (round(v, 6) if isinstance(v, float) else v)
@@ -90,9 +92,11 @@ def localization_check_task(config: ProjectConfig, profiles: dict[str, SensorPro
     states = {round(s.t, 6): s for s in run.states}
     errors, stds = [], []
     previous: tuple[float, InvalidReason] | None = None
+    last_vo = None
     for readings, out in zip(run.readings, run.outputs, strict=True):
         for vo in readings.vo:
             pipeline.add_visual_odometry(vo)
+            last_vo = vo
         for est in pipeline.update(tick_input(readings, out.state)):
             if est.source != SOURCE_ND:
                 continue
@@ -108,19 +112,27 @@ def localization_check_task(config: ProjectConfig, profiles: dict[str, SensorPro
     assert pipeline.filter is not None
     final = pipeline.filter.state()
     truth = run.states[-1]
-    pose_nees = math.nan
+    pose_nees = vo_nees = math.nan
     if final is not None and final.anchored:
-        err = np.array([final.x - truth.base_position[0], final.y - truth.base_position[1],
-                        math.remainder(final.yaw - yaw_of(tuple(truth.base_orientation_xyzw)),
-                                       math.tau)])
-        cov = np.array(final.covariance).reshape(3, 3)
-        pose_nees = float(err @ np.linalg.solve(cov, err))
+        pose_nees = _nees((final.x, final.y, final.yaw), final.covariance, truth)
+    at_vo = states.get(round(last_vo.t_capture, 6)) if last_vo is not None else None
+    if last_vo is not None and at_vo is not None and any(last_vo.covariance):
+        vo_nees = _nees((last_vo.x, last_vo.y, last_vo.yaw), last_vo.covariance, at_vo)
     e, s = np.array(errors), np.array(stds)
     return LocalizationCheck(
         name, terrain, seed, len(errors), int(np.sum(np.abs(e) <= s)),
         float(np.sum((e / s) ** 2)) if len(e) else 0.0,
         float(np.sqrt(np.mean(e ** 2))) if len(e) else math.nan,
-        float(np.mean(s)) if len(s) else math.nan, pose_nees)
+        float(np.mean(s)) if len(s) else math.nan, pose_nees, vo_nees)
+
+
+def _nees(pose: tuple[float, float, float], covariance: tuple[float, ...],
+          truth: SimState) -> float:
+    """(x, y, yaw) error against the truth, normalised by the covariance (3 dof)."""
+    err = np.array([pose[0] - truth.base_position[0], pose[1] - truth.base_position[1],
+                    math.remainder(pose[2] - yaw_of(tuple(truth.base_orientation_xyzw)),
+                                   math.tau)])
+    return float(err @ np.linalg.solve(np.array(covariance).reshape(3, 3), err))
 
 
 def chi2_band(dof: int, p: float = 0.95) -> tuple[float, float]:
@@ -140,6 +152,7 @@ def summarise(checks: list[LocalizationCheck]) -> dict[str, Any]:
         cs = [c for c in checks if c.profile == name]
         n = sum(c.estimates for c in cs)
         poses = [c.pose_nees for c in cs if math.isfinite(c.pose_nees)]
+        vos = [c.vo_nees for c in cs if math.isfinite(c.vo_nees)]
         lo, hi = chi2_band(3 * len(poses)) if poses else (math.nan, math.nan)
         out[name] = {
             "runs": len(cs), "slip_estimates": n,
@@ -153,5 +166,6 @@ def summarise(checks: list[LocalizationCheck]) -> dict[str, Any]:
             "pose_nees_mean": round(float(np.mean(poses)), 3) if poses else None,
             "pose_nees_band_95": [round(lo / len(poses), 3), round(hi / len(poses), 3)]
             if poses else None,
+            "vo_nees_mean": round(float(np.mean(vos)), 3) if vos else None,
         }
     return out
