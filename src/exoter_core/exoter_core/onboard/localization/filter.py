@@ -38,6 +38,14 @@ the VO's latency is applied at its capture time and the ticks since are propagat
 (robot_localization's ``smooth_lagged_data``): the filter keeps ``history_s`` of inputs and
 states.
 
+At each capture it uses, the filter also gives the slip over the interval since the
+previous one: 1 - the posterior advance along the previous capture's heading / the no-slip
+advance of the ticks between (Eq. 1 over the interval), with its 1-sigma from the posterior
+covariance of the pose and its clone (:attr:`FilteredState.interval_slip`). That is what the
+slip estimator publishes in ``nd_source`` filter mode: the slip state ``k`` at the end of the
+interval is known less well than the interval's mean (its random walk inside the interval),
+and between captures nothing observes the slip, so its estimate there is the prediction.
+
 The first capture places the filter in the odom frame (its pose becomes VO's, with VO's
 covariance): before it, the pose is in the rover's start frame, as the onboard pose's.
 """
