@@ -380,13 +380,23 @@ def test_the_node_path_matches_the_in_process_slip_campaign(config, correction) 
 
 # -- parameters ------------------------------------------------------------------------------
 def test_load_inputs(tmp_path: Path, config) -> None:
-    rover, corr = load_inputs(EstimatorNodeSettings(2.0, 2.0, 3.0, 2.5, "", True))
-    assert rover == config.rover and corr is not None and 2.0 in corr.lines
-    assert load_inputs(EstimatorNodeSettings(2.0, 2.0, 3.0, 2.5, "", False))[1] is None
+    def settings(config_dir: str, correction: bool, nd_source: str = "window"):
+        return EstimatorNodeSettings(2.0, 2.0, 3.0, 2.5, nd_source, config_dir, correction)
+
+    rover, corr, loc = load_inputs(settings("", True))
+    assert rover == config.rover and corr is not None and 2.0 in corr.lines and loc is None
+    assert load_inputs(settings("", False))[1] is None
     with pytest.raises(ConfigError, match="config folder not found"):
-        load_inputs(EstimatorNodeSettings(2.0, 2.0, 3.0, 2.5, str(tmp_path / "nope"), True))
+        load_inputs(settings(str(tmp_path / "nope"), True))
     (tmp_path / "rover.yaml").write_text((config.config_dir / "rover.yaml").read_text())
     with pytest.raises(ConfigError, match="slip correction file not found"):
-        load_inputs(EstimatorNodeSettings(2.0, 2.0, 3.0, 2.5, str(tmp_path), True))
-    rover, corr = load_inputs(EstimatorNodeSettings(2.0, 2.0, 3.0, 2.5, str(tmp_path), False))
+        load_inputs(settings(str(tmp_path), True))
+    rover, corr, _ = load_inputs(settings(str(tmp_path), False))
     assert corr is None  # the terrains are never needed
+    # the filter mode reads locomotion.yaml too (the filter's figures), nothing else
+    with pytest.raises(ConfigError, match="locomotion"):
+        load_inputs(settings(str(tmp_path), False, "filter"))
+    (tmp_path / "locomotion.yaml").write_text(
+        (config.config_dir / "locomotion.yaml").read_text())
+    _, _, loc = load_inputs(settings(str(tmp_path), False, "filter"))
+    assert loc is not None and loc.lateral_slip_std == config.locomotion.steering.lateral_slip_std

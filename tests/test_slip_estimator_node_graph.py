@@ -464,9 +464,10 @@ def test_faulty_input_gives_invalid_estimates_with_reasons(start_node, observer:
         ({"settle_s": -1.0}, r"error: parameter 'settle_s' = -1.0 is outside \[0.0, 600.0\]"),
         ({"nd_window_s": "long"}, r"error: parameter 'nd_window_s' must be a number"),
         ({"use_correction": "maybe"}, r"error: parameter 'use_correction': .*expecting type"),
+        ({"nd_source": "kalman"}, r"error: nd_source = 'kalman' must be one of"),
         ({"config_dir": "/nonexistent"}, r"error: config folder not found: /nonexistent"),
     ],
-    ids=["settle", "window-type", "correction-type", "config"],
+    ids=["settle", "window-type", "correction-type", "nd-source", "config"],
 )
 def test_bad_parameter_exits_2_with_one_line(start_node, params, message) -> None:
     estimator = start_node("exoter_slip_estimator", params)

@@ -425,9 +425,18 @@ class EstimatorPipeline:
                             _NAN, reason_code=InvalidReason.VO_TIMEOUT)
 
     def _vo_timeout(self) -> float:
+        """``vo_timeout_s``; with ``nd_source`` filter at least 2.5 of the odometry's usual
+        intervals (it follows the VO's rate)."""
         if self.nd_source == ND_WINDOW:
             return self.vo_timeout_s
         return vo_timeout(self._vo.intervals(), self.vo_timeout_s)
+
+    def _max_vo_gap(self) -> float:
+        """The largest gap a step's poses are interpolated over: ``max_vo_gap_s``; with
+        ``nd_source`` filter at least 2.5 of the odometry's usual intervals."""
+        if self.nd_source == ND_WINDOW:
+            return self.max_vo_gap_s
+        return vo_timeout(self._vo.intervals(), self.max_vo_gap_s)
 
     def _filter_nd(self, filt: LocalizationFilter, t: float,
                    used: bool) -> SlipEstimate | None:
@@ -518,7 +527,7 @@ class EstimatorPipeline:
             p = self._pending[0]
             t_end = p.finished.end.t
             covered = latest is not None and latest.t_capture >= t_end - STEP_TIME_TOLERANCE_S
-            if not covered and t - t_end <= self.vo_timeout_s:
+            if not covered and t - t_end <= self._vo_timeout():
                 break
             self._pending.pop(0)
             out.append(self._step_estimate(p))
@@ -527,14 +536,16 @@ class EstimatorPipeline:
     def _step_estimate(self, p: _PendingStep) -> SlipEstimate:
         fin = p.finished
         t0, t1 = fin.start.t, fin.end.t
-        start, code0, why0 = self._vo.at(t0, self.max_vo_gap_s, self._gyro_yaw_at)
-        end, code1, why1 = self._vo.at(t1, self.max_vo_gap_s, self._gyro_yaw_at)
+        max_gap = self._max_vo_gap()
+        start, code0, why0 = self._vo.at(t0, max_gap, self._gyro_yaw_at)
+        end, code1, why1 = self._vo.at(t1, max_gap, self._gyro_yaw_at)
         if not why1 and end is None:
             code1 = InvalidReason.VO_TIMEOUT
-            why1 = f"no visual odometry within {self.vo_timeout_s:.2f} s after the step's end"
+            why1 = (f"no visual odometry within {self._vo_timeout():.2f} s after the step's "
+                    "end")
         gap = self._vo.max_gap(t0, t1)
         gap_reason = (f"visual-odometry gap of {gap:.2f} s inside the step"
-                      if gap > self.max_vo_gap_s else "")
+                      if gap > max_gap else "")
         est = estimate_step(self.rover, replace(fin.start, pose=start.pose if start else None),
                             replace(fin.end, pose=end.pose if end else None), fin.step, p.speed)
         # the first reason that applies, in this order
