@@ -40,8 +40,8 @@ def installed(package: str, monkeypatch: pytest.MonkeyPatch) -> dict[str, Path]:
 
 
 def test_registry_parameter_files_are_named_after_their_package() -> None:
-    assert NODE_PACKAGES == ["exoter_mode_selector", "exoter_planner", "exoter_sim_node",
-                             "exoter_slip_estimator", "exoter_viz"]
+    assert NODE_PACKAGES == ["exoter_localization", "exoter_mode_selector", "exoter_planner",
+                             "exoter_sim_node", "exoter_slip_estimator", "exoter_viz"]
     for spec in NODES.values():  # named after the node's executable (its package's own)
         assert spec.params_file == f"{spec.executable}.yaml"
         assert (CONFIG / spec.params_file).is_file()
