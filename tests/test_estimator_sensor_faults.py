@@ -8,19 +8,13 @@ from __future__ import annotations
 import math
 
 import pytest
+from estimator_drives import drive_nd
 
 from exoter_core.config import load_project_config
-from exoter_core.evaluation.runs import run_planned
-from exoter_core.onboard.estimation.estimator_inputs import tick_input
-from exoter_core.onboard.estimation.slip_estimate import SOURCE_ND, InvalidReason
-from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
+from exoter_core.onboard.estimation.slip_estimate import InvalidReason
 from exoter_core.onboard.planning.gait import NORMAL_DRIVING
-from exoter_core.onboard.selection.blm_table import blm_table_path, load_blm_table
 from exoter_core.onboard.selection.mode_selection import (
     DecisionCode,
-    ModeSelector,
-    SelectorSettings,
-    mode_estimate_of,
 )
 from exoter_core.sensors.faults import SensorFault
 from exoter_core.sensors.profile import IDEAL, load_sensor_profile
@@ -39,22 +33,7 @@ def realistic(config):
 
 def _drive(config, profile, terrain=3, duration=14.0, faults=(), seed=0, slope=0.0):
     """ND on ``terrain``: the pipeline's ND estimates and the selector's decisions."""
-    run = run_planned(config, terrain, slope, NORMAL_DRIVING, duration, SimSettings(seed=seed),
-                      sensors=profile, faults=faults)
-    pipeline = EstimatorPipeline(config.rover)
-    selector = ModeSelector(load_blm_table(blm_table_path()),
-                            SelectorSettings(confirm_s=0.0, min_dwell_s=0.0))
-    estimates, decisions = [], []
-    for readings, planned in zip(run.readings, run.outputs, strict=True):
-        for vo in readings.vo:
-            pipeline.add_visual_odometry(vo)
-        new = [e for e in pipeline.update(tick_input(readings, planned.state))
-               if e.source == SOURCE_ND]
-        estimates += new
-        selector.on_active_mode(readings.t, planned.state.active_mode)
-        decisions += [d for d in (selector.on_estimate(mode_estimate_of(e)) for e in new)
-                      if d is not None]
-    return estimates, decisions
+    return drive_nd(config, profile, terrain, duration, faults, seed, slope)
 
 
 def _valid_after(estimates, t0):

@@ -9,6 +9,7 @@ import dataclasses
 import math
 
 import pytest
+from estimator_drives import drive_nd
 from slip_estimator_synthetic import gait_state, nd_ticks
 
 from exoter_core.config import load_project_config
@@ -84,35 +85,10 @@ def test_filter_needs_its_settings_and_a_known_source(config) -> None:
 
 # -- faults: the estimator marks its estimates, the selector holds and says why ------------
 def _drive_faults(config, faults, duration=16.0):
-    from exoter_core.evaluation.runs import run_planned
-    from exoter_core.onboard.estimation.estimator_inputs import tick_input
-    from exoter_core.onboard.planning.gait import NORMAL_DRIVING
-    from exoter_core.onboard.selection.blm_table import blm_table_path, load_blm_table
-    from exoter_core.onboard.selection.mode_selection import (
-        ModeSelector,
-        SelectorSettings,
-        mode_estimate_of,
-    )
     from exoter_core.sensors.profile import load_sensor_profile
-    from exoter_core.world.sim import SimSettings
 
-    run = run_planned(config, 3, 0.0, NORMAL_DRIVING, duration, SimSettings(seed=0),
-                      sensors=load_sensor_profile(config.config_dir, "realistic"),
-                      faults=faults)
-    pipeline = _filter_pipeline(config)
-    selector = ModeSelector(load_blm_table(blm_table_path()),
-                            SelectorSettings(confirm_s=0.0, min_dwell_s=0.0))
-    estimates, decisions = [], []
-    for readings, planned in zip(run.readings, run.outputs, strict=True):
-        for vo in readings.vo:
-            pipeline.add_visual_odometry(vo)
-        new = [e for e in pipeline.update(tick_input(readings, planned.state))
-               if e.source == SOURCE_ND]
-        estimates += new
-        selector.on_active_mode(readings.t, planned.state.active_mode)
-        decisions += [d for d in (selector.on_estimate(mode_estimate_of(e)) for e in new)
-                      if d is not None]
-    return estimates, decisions
+    return drive_nd(config, load_sensor_profile(config.config_dir, "realistic"),
+                    duration=duration, faults=faults, pipeline_of=_filter_pipeline)
 
 
 @pytest.mark.parametrize(("fault", "window", "code"), [
