@@ -15,7 +15,11 @@ time (:class:`~exoter_core.onboard.estimation.vo_history.VoHistory`), and feeds 
   between the update at least ``nd_window_s`` older and this one (the wheel angles read at the
   same two capture stamps), the slope and Eq. 6 inverted over every tick between them. On
   every change of the planner's active mode (and at start) the window is emptied and nothing
-  enters it for ``settle_s``, so it holds only steady driving;
+  enters it for ``settle_s``, so it holds only steady driving. With ``nd_source = "filter"``
+  instead: one estimate per update from the localization filter the pipeline then runs
+  (:mod:`~exoter_core.onboard.estimation.nd_from_filter`), the slip over the interval since
+  the previous update, valid from the first update in the mode on, its timeout and a step's
+  largest gap following the odometry's period;
 * in wheel walking, one estimate per finished accelerated step (Eqs. 18-20), once odometry
   covers its end: the poses at the step's first and last tick are the updates captured then or
   interpolated between the two around them; corrected to the normal-driving slip by the line
