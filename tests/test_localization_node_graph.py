@@ -19,10 +19,13 @@ from sensor_msgs.msg import Imu, JointState
 
 from exoter_bringup.orchestration import load_scenario, run_scenario
 from exoter_core.config import load_project_config
+from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
 from exoter_core.onboard.localization.feed import FilterFeed
 from exoter_core.onboard.localization.filter import LocalizationFilter
 from exoter_core.onboard.localization.settings import localization_settings
 from exoter_msgs.msg import GaitState
+from exoter_msgs.msg import SlipEstimate as SlipEstimateMsg
+from exoter_ros_common.conversions.slip_estimate import slip_estimate_of
 from exoter_ros_common.conversions.tick_input import tick_input, vo_sample_of
 from exoter_ros_common.stamps import stamp_ns
 
@@ -30,32 +33,38 @@ pytestmark = [pytest.mark.graph, pytest.mark.timeout(300)]
 
 TOPICS = {"/joint_states": JointState, "/imu": Imu, "/exoter_planner/gait_state": GaitState,
           "/visual_odometry": Odometry, "/odometry/filtered": Odometry,
-          "/ground_truth/odom": Odometry}
+          "/ground_truth/odom": Odometry, "/exoter_slip_estimator/estimate": SlipEstimateMsg}
 
 
-def _messages(bag: Path) -> dict[str, dict[int, object]]:
+def _messages(bag: Path) -> dict[str, dict[int, list]]:
     """Each topic's messages by header stamp (ns), as rclpy messages."""
-    out: dict[str, dict[int, object]] = {t: {} for t in TOPICS}
+    out: dict[str, dict[int, list]] = {t: {} for t in TOPICS}
     with AnyReader([bag]) as reader:
         conns = [c for c in reader.connections if c.topic in TOPICS]
         for conn, _t, raw in reader.messages(connections=conns):
             msg = deserialize_message(raw, TOPICS[conn.topic])
-            out[conn.topic][stamp_ns(msg.header.stamp)] = msg
+            out[conn.topic].setdefault(stamp_ns(msg.header.stamp), []).append(msg)
     return out
 
 
-def test_the_published_estimate_is_the_cores_on_the_same_inputs(tmp_path: Path) -> None:
+def test_the_published_estimates_are_the_cores_on_the_same_inputs(tmp_path: Path) -> None:
+    """The localization node's odometry/filtered and the slip estimator's filter-mode
+    estimates, both over DDS, against the cores fed with the bag's inputs."""
     scenario = tmp_path / "loc.yaml"
     scenario.write_text(yaml.safe_dump({
         "name": "loc", "duration_s": 5.0, "record": True,
         "nodes": {"exoter_sim_node": {"terrain": 3, "sensor_profile": "ideal"},
                   "exoter_planner": {"initial_mode": "normal_driving"},
-                  "exoter_localization": {}},
+                  "exoter_localization": {},
+                  "exoter_slip_estimator": {"nd_source": "filter"}},
         "events": [{"at_s": 3.0, "mode": "wheel_walking"}]}, sort_keys=False))
     result = run_scenario(load_scenario(scenario), tmp_path / "run")
     summary = json.loads(result.summary_path.read_text())
     assert result.ok and summary["ok"] is True, summary["error"]
-    m = _messages(tmp_path / "run" / "bag")
+    m = {topic: {t: msgs[0] for t, msgs in by_t.items()}
+         for topic, by_t in _messages(tmp_path / "run" / "bag").items()}
+    estimates = [e for by_t in _messages(tmp_path / "run" / "bag")[
+        "/exoter_slip_estimator/estimate"].values() for e in by_t]
     filtered = m["/odometry/filtered"]
     assert len(filtered) > 200
     first = next(iter(filtered.values()))
@@ -66,6 +75,8 @@ def test_the_published_estimate_is_the_cores_on_the_same_inputs(tmp_path: Path) 
     config = load_project_config()
     filt = LocalizationFilter(localization_settings(config.rover, config.locomotion.steering))
     feed = FilterFeed()
+    pipeline = EstimatorPipeline(config.rover, nd_source="filter", localization=filt.settings)
+    expected = []
     compared = 0
     for t_ns in sorted(m["/joint_states"]):
         gait = m["/exoter_planner/gait_state"].get(t_ns)
@@ -77,6 +88,8 @@ def test_the_published_estimate_is_the_cores_on_the_same_inputs(tmp_path: Path) 
                      config.rover.wheel_radius)
         if vo is not None:
             filt.add_vo(vo_sample_of(vo, tick.t))
+            pipeline.add_visual_odometry(vo_sample_of(vo, tick.t))
+        expected += pipeline.update(tick)
         if t_ns not in filtered:
             continue
         st, msg = filt.state(), filtered[t_ns]
@@ -87,6 +100,16 @@ def test_the_published_estimate_is_the_cores_on_the_same_inputs(tmp_path: Path) 
         assert msg.twist.twist.linear.x == pytest.approx(st.speed, abs=1e-12)
         compared += 1
     assert compared >= len(filtered) - 2
+    # the estimator on the filter: the same estimates as the core's on the same inputs
+    nd = [e for e in expected if e.source == "normal_driving"]
+    got = [slip_estimate_of(e) for e in estimates if e.source == "normal_driving"]
+    assert len(nd) > 100 and any(e.valid for e in nd)
+    by_t = {round(e.t, 9): e for e in got}
+    matched = [(e, by_t[round(e.t, 9)]) for e in nd if round(e.t, 9) in by_t]
+    assert len(matched) >= len(nd) - 2
+    for want, have in matched:
+        assert (have.valid, have.reason_code) == (want.valid, want.reason_code), want.t
+        assert have.sigma == pytest.approx(want.sigma, abs=1e-12, nan_ok=True)
     # it tracks the truth (the ideal VO: exact), in both modes
     truth = m["/ground_truth/odom"]
     errors = [math.hypot(filtered[t].pose.pose.position.x - truth[t].pose.pose.position.x,
