@@ -431,3 +431,28 @@ def test_every_step_estimate_of_the_core_reads_back_exactly() -> None:
         back = slip_estimate_of(_through_cdr(slip_estimate_msg(ns_to_stamp(round(est.t * 1e9)),
                                                                 est)))
         assert _same(back, est), (back, est)
+
+
+# -- the localization filter's odometry/filtered -----------------------------------------------
+def test_filtered_odometry_message_holds_the_state_in_rep105_frames() -> None:
+    from exoter_core.onboard.localization.filter import LocalizationFilter
+    from exoter_core.onboard.localization.settings import localization_settings
+    from exoter_ros_common.conversions.filtered_odometry import filtered_odometry_msg
+    from exoter_ros_common.conversions.visual_odometry import UNTRUSTED_VARIANCE
+
+    config = load_project_config()
+    filt = LocalizationFilter(localization_settings(config.rover, config.locomotion.steering))
+    for k in range(5):
+        filt.predict(0.02 * k, 0.01, 1e-8, 0.0016, NORMAL_DRIVING)
+    st = filt.state()
+    msg = _through_cdr(filtered_odometry_msg(Time(sec=0, nanosec=80_000_000), st))
+    assert (msg.header.frame_id, msg.child_frame_id) == ("odom", "base_link")
+    assert (msg.pose.pose.position.x, msg.pose.pose.position.y) == (st.x, st.y)
+    assert 2.0 * math.atan2(msg.pose.pose.orientation.z, msg.pose.pose.orientation.w) == (
+        pytest.approx(st.yaw))
+    cov = msg.pose.covariance
+    assert [cov[0], cov[1], cov[5], cov[35]] == [st.covariance[i] for i in (0, 1, 2, 8)]
+    assert cov[14] == UNTRUSTED_VARIANCE  # z is not estimated
+    assert msg.twist.twist.linear.x == pytest.approx(st.speed)
+    assert msg.twist.twist.angular.z == pytest.approx(st.yaw_rate)
+    assert (msg.twist.covariance[0], msg.twist.covariance[35]) == (st.speed_var, st.yaw_rate_var)

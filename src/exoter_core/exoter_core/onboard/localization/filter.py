@@ -92,7 +92,7 @@ class LocalizationSettings:
     history_s: float = 30.0  # s of inputs kept for late VO captures
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class FilteredState:
     """The estimate at one tick."""
 
@@ -187,12 +187,16 @@ class LocalizationFilter:
         u = st.advance / dt if st.dt > 0.0 else 0.0
         cov = p[np.ix_((X, Y, PSI), (X, Y, PSI))]
         return FilteredState(
-            st.t, float(x[X]), float(x[Y]), float(x[PSI]),
-            tuple(float(v) for v in cov.ravel()),
-            float(x[SLIP]) * u, u * u * float(p[SLIP, SLIP]),
-            st.rate - float(x[BIAS]), st.rate_var + float(p[BIAS, BIAS]),
-            float(x[BIAS]), float(x[SLIP]), math.sqrt(max(float(p[SLIP, SLIP]), 0.0)), u,
-            self._anchored, st.mode, self._status, st.updates_in_mode, *st.interval_slip)
+            t=st.t, x=float(x[X]), y=float(x[Y]), yaw=float(x[PSI]),
+            covariance=tuple(float(v) for v in cov.ravel()),
+            speed=float(x[SLIP]) * u, speed_var=u * u * float(p[SLIP, SLIP]),
+            yaw_rate=st.rate - float(x[BIAS]),
+            yaw_rate_var=st.rate_var + float(p[BIAS, BIAS]), gyro_bias=float(x[BIAS]),
+            slip_state=float(x[SLIP]),
+            slip_state_std=math.sqrt(max(float(p[SLIP, SLIP]), 0.0)), no_slip_speed=u,
+            anchored=self._anchored, mode=st.mode, status=self._status,
+            vo_updates_in_mode=st.updates_in_mode, interval_slip=st.interval_slip[0],
+            interval_slip_std=st.interval_slip[1])
 
     # -- prediction ------------------------------------------------------------------------
     def predict(self, t: float, yaw_rate: float, rate_var: float, advance: float,
