@@ -13,6 +13,9 @@ from exoter_core.onboard.planning.gait import NORMAL_DRIVING
 from exoter_core.onboard.planning.onboard_pose import yaw_rate
 
 STAMP_TOLERANCE_S = 1e-6
+# a tick without a gyro reading: the last rate is kept, and its variance says it is not known
+# (0.5 rad/s 1-sigma, beyond anything the rover turns at)
+MISSING_GYRO_RATE_VAR = 0.25
 
 
 @dataclass
@@ -45,7 +48,8 @@ class FilterFeed:
             advance = self._advance
         else:
             advance = no_slip_advance(mode, [], wheel_radius, self._speed, dt)
-        variance = tick.angular_velocity_variance
+        variance = (tick.angular_velocity_variance if gyro is not None
+                    else MISSING_GYRO_RATE_VAR)
         filt.predict(tick.t, self._rate, variance if math.isfinite(variance) else 0.0,
                      advance, mode)
         self._t, self._speed = tick.t, tick.gait.body_speed
