@@ -18,8 +18,8 @@ time (:class:`~exoter_core.onboard.estimation.vo_history.VoHistory`), and feeds 
   enters it for ``settle_s``, so it holds only steady driving. With ``nd_source = "filter"``
   instead: one estimate per update from the localization filter the pipeline then runs
   (:mod:`~exoter_core.onboard.estimation.nd_from_filter`), the slip over the interval since
-  the previous update, valid from the first update in the mode on, its timeout and a step's
-  largest gap following the odometry's period;
+  the previous update, valid from the first update in the mode on, its timeout following
+  the odometry's period;
 * in wheel walking, one estimate per finished accelerated step (Eqs. 18-20), once odometry
   covers its end: the poses at the step's first and last tick are the updates captured then or
   interpolated between the two around them; corrected to the normal-driving slip by the line
@@ -436,11 +436,12 @@ class EstimatorPipeline:
         return vo_timeout(self._vo.intervals(), self.vo_timeout_s)
 
     def _max_vo_gap(self) -> float:
-        """The largest gap a step's poses are interpolated over: ``max_vo_gap_s``; with
-        ``nd_source`` filter at least 2.5 of the odometry's usual intervals."""
-        if self.nd_source == ND_WINDOW:
-            return self.max_vo_gap_s
-        return vo_timeout(self._vo.intervals(), self.max_vo_gap_s)
+        """The largest gap a step's poses are interpolated over: ``max_vo_gap_s`` in both
+        modes. (It does not follow a slow VO's period: a step's poses interpolated over a
+        gap of several steps are no measurement of that step; on the benchmark's courses
+        at 0.1 Hz such estimates sent the rover back to ND in the middle of terrain 6,
+        RESULTS 17.2.)"""
+        return self.max_vo_gap_s
 
     def _filter_nd(self, filt: LocalizationFilter, t: float,
                    used: bool) -> SlipEstimate | None:
