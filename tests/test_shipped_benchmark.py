@@ -11,21 +11,30 @@ import pytest
 from exoter_cli.benchmark_files import write_report
 from exoter_core.world.course import load_course
 
-SHIPPED = Path(__file__).resolve().parents[1] / "docs" / "benchmarks" / "selectors"
+BENCHMARKS = Path(__file__).resolve().parents[1] / "docs" / "benchmarks"
+SHIPPED = BENCHMARKS / "selectors"
+# every shipped benchmark folder: the realistic one, the ExoMars VME one (issue 25)
+FOLDERS = ("selectors", "selectors_exomars_vme")
+
+
+def _records(folder: Path) -> list[dict]:
+    if not (folder / "records.jsonl").is_file():
+        pytest.fail(f"{folder}/records.jsonl is missing: the shipped benchmark has no records")
+    return [json.loads(line) for line in (folder / "records.jsonl").read_text().splitlines()]
 
 
 @pytest.fixture(scope="module")
 def records() -> list[dict]:
-    if not (SHIPPED / "records.jsonl").is_file():
-        pytest.fail(f"{SHIPPED}/records.jsonl is missing: the shipped benchmark has no records")
-    return [json.loads(line) for line in (SHIPPED / "records.jsonl").read_text().splitlines()]
+    return _records(SHIPPED)
 
 
-def test_the_report_is_made_from_the_shipped_records(tmp_path, records):
-    summary = json.loads((SHIPPED / "summary.json").read_text())
-    write_report(tmp_path, records, list(summary["selectors"]))
-    for name in ("results.csv", "summary.json", "report.md"):
-        assert (tmp_path / name).read_bytes() == (SHIPPED / name).read_bytes(), name
+@pytest.mark.parametrize("name", FOLDERS)
+def test_the_report_is_made_from_the_shipped_records(tmp_path, name):
+    folder = BENCHMARKS / name
+    summary = json.loads((folder / "summary.json").read_text())
+    write_report(tmp_path, _records(folder), list(summary["selectors"]))
+    for file in ("results.csv", "summary.json", "report.md"):
+        assert (tmp_path / file).read_bytes() == (folder / file).read_bytes(), file
 
 
 def test_every_course_was_run_by_every_selector_and_is_the_shipped_file(records):
