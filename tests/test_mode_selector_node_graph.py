@@ -147,7 +147,10 @@ def test_stuck_normal_driving_switches_to_walking_and_requests_a_step(
     planner.spin_until(lambda: planner.modes[-1] == WHEEL_WALKING, 10.0,
                        "wheel_walking on /locomotion_mode")
     assert planner.modes == [NORMAL_DRIVING, WHEEL_WALKING]
-    assert planner.decisions[0][1].code is DecisionCode.INITIAL
+    # the initial decision is published once at start (not latched: a listener that
+    # matched later has missed it); when heard, it is the first
+    initial = [i for i, (_, d) in enumerate(planner.decisions) if d.code is DecisionCode.INITIAL]
+    assert initial in ([], [0])
     decisions = [(t, d) for t, d in planner.decisions if d.code is not DecisionCode.INITIAL]
     t_sw, sw = next((t, d) for t, d in decisions if d.switched)
     assert (sw.mode, sw.active_mode, sw.request_step) == (WHEEL_WALKING, NORMAL_DRIVING, False)
