@@ -162,3 +162,24 @@ def test_no_slip_advance_per_mode():
     assert no_slip_advance("stop", [0.1], 0.07, 0.05, 0.02) == 0.0
     with pytest.raises(ValueError, match="unknown mode"):
         no_slip_advance("crawl", [], 0.07, 0.0, 0.02)
+
+
+def test_the_interval_slip_is_eq1_as_the_metrics_define_it(settings):
+    """One definition of a slip: the filter's interval slip is metrics.slip_ratio (Eq. 1) of
+    the interval's no-slip advance and the body's advance, here with an exact VO."""
+    from exoter_core.metrics import slip_ratio
+
+    filt = LocalizationFilter(settings)
+    wheel, body = 0.0016, 0.0012  # m per tick: slip 0.25
+    x = 0.0
+    for i in range(60):
+        t = round(i * DT, 9)
+        if i:
+            x += body
+        filt.predict(t, 0.0, 0.0, wheel if i else 0.0, "normal_driving")
+        if i % 10 == 0:
+            assert filt.add_vo(VoSample(t, t, x, 0.0, 0.0, 0.0, (0.0,) * 9))
+            st = filt.state_at(t)
+            if i:
+                assert st.interval_slip == pytest.approx(
+                    slip_ratio(10 * wheel, 10 * body), abs=1e-6)
