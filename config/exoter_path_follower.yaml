@@ -9,4 +9,5 @@
     speed_mps: 0.08                # forward body speed it commands on /cmd_vel
     lookahead_m: 0.3               # pure-pursuit lookahead along the centreline
     max_yaw_rate_radps: 0.1        # cap of the yaw rate it commands
+    pose_source: onboard_pose      # onboard_pose | filter (odometry/filtered; steering.pose_source)
     config_dir: ""                 # "" = default config folder

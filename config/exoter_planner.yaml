@@ -9,4 +9,5 @@
     accelerated_step_factor: 2.0   # k: stepping wheels at k x their planned rate (Section 3)
     initial_mode: normal_driving   # normal_driving | wheel_walking | stop
     heading_hold: true             # hold the heading from the gyro and VO (steering.heading_hold)
+    pose_source: onboard_pose      # onboard_pose | filter: what the hold steers on (steering.pose_source)
     config_dir: ""                 # "" = default config folder

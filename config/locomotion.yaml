@@ -52,6 +52,10 @@ steering:
   # moves along its heading: a nonholonomic constraint), allowing this much side slip per
   # metre moved (an assumption, not measured: 1 %).
   lateral_slip_std_per_m: 0.01
+  # The pose the heading hold and the path follower steer on: onboard_pose (the fusion above,
+  # exoter_core.onboard.planning.onboard_pose) or filter (the localization filter,
+  # exoter_core.onboard.localization: the estimate odometry/filtered publishes; RESULTS 17).
+  pose_source: onboard_pose
 path_follower:
   # Pure pursuit on the course centreline from the onboard pose estimate
   # (exoter_core.onboard.planning.path_following): lookahead distance and yaw-rate cap. On a bend of radius R

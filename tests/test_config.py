@@ -54,6 +54,8 @@ def test_project_config_loads_and_matches_the_paper_tables():
             "planned_body_speed",
         ),
         ("rover.yaml", "rover:\n", "rover: [\n", "not valid YAML"),
+        ("locomotion.yaml", "pose_source: onboard_pose", "pose_source: gps",
+         r"'steering.pose_source' must be one of \['onboard_pose', 'filter'\], got 'gps'"),
     ],
 )
 def test_bad_config_gives_clear_error(config_copy, file, old, new, message):
@@ -99,3 +101,17 @@ def test_slope_outside_model_is_rejected(slope):
 def test_bad_sim_settings_are_rejected(settings, message):
     with pytest.raises(ConfigError, match=message):
         ExoterSim(load_project_config(), 1, 0.0, settings)
+
+
+def test_the_pose_source_is_optional_and_set_in_a_copy(config_copy):
+    """steering.pose_source: onboard_pose when absent (config folders from before it);
+    with_pose_source sets it in a copy and names a wrong one."""
+    from exoter_core.config import with_pose_source
+
+    _edit(config_copy / "locomotion.yaml", "  pose_source: onboard_pose\n", "")
+    cfg = load_project_config(config_copy)
+    assert cfg.locomotion.steering.pose_source == "onboard_pose"
+    assert with_pose_source(cfg, "filter").locomotion.steering.pose_source == "filter"
+    assert cfg.locomotion.steering.pose_source == "onboard_pose"
+    with pytest.raises(ConfigError, match="pose source 'gps' is not one of"):
+        with_pose_source(cfg, "gps")

@@ -118,6 +118,42 @@ def test_the_published_estimates_are_the_cores_on_the_same_inputs(tmp_path: Path
     assert errors and float(np.max(errors)) < 0.01
 
 
+def test_the_planner_and_the_follower_steer_on_the_filters_pose(tmp_path: Path) -> None:
+    """``pose_source: filter``: the planner's heading hold steers on the heading the
+    localization node publishes for the same tick (its own copy of the filter on the same
+    inputs: one implementation), VO updates late by the realistic latency included; the path
+    follower commands from odometry/filtered."""
+    scenario = tmp_path / "steer.yaml"
+    scenario.write_text(yaml.safe_dump({
+        "name": "steer", "duration_s": 4.0, "record": True,
+        "nodes": {"exoter_sim_node": {"terrain": 3, "course": "demo",
+                                      "sensor_profile": "realistic"},
+                  "exoter_planner": {"initial_mode": "normal_driving", "pose_source": "filter"},
+                  "exoter_localization": {},
+                  "exoter_path_follower": {"pose_source": "filter"}}}, sort_keys=False))
+    result = run_scenario(load_scenario(scenario), tmp_path / "run")
+    summary = json.loads(result.summary_path.read_text())
+    assert result.ok and summary["ok"] is True, summary["error"]
+    m = {topic: {t: msgs[0] for t, msgs in by_t.items()}
+         for topic, by_t in _messages(tmp_path / "run" / "bag").items()}
+    filtered, gait = m["/odometry/filtered"], m["/exoter_planner/gait_state"]
+    assert len(m["/visual_odometry"]) >= 3  # 1 Hz
+    steered = [t for t in gait if math.isfinite(gait[t].heading_estimate_rad)]
+    assert len(steered) > 100
+    assert set(steered) <= set(filtered)  # the planner is anchored when the node is
+    for t in steered:
+        q = filtered[t].pose.pose.orientation
+        yaw = 2.0 * math.atan2(q.z, q.w)
+        assert math.remainder(gait[t].heading_estimate_rad - yaw, 2 * math.pi) == \
+            pytest.approx(0.0, abs=1e-12), t
+    assert len(steered) >= len(filtered) - 2
+    log = (tmp_path / "run" / "logs" / "exoter_path_follower.log").read_text()
+    assert "on the pose of odometry/filtered" in log
+    with AnyReader([tmp_path / "run" / "bag"]) as reader:
+        conns = [c for c in reader.connections if c.topic == "/cmd_vel"]
+        assert conns and sum(1 for _ in reader.messages(connections=conns)) > 50
+
+
 @pytest.mark.parametrize(("params", "message"), [
     ({"two_d_mode": False}, "error: two_d_mode = false: only the planar filter"),
     ({"world_frame": "map"}, "error: world_frame = 'map': only the odom frame"),

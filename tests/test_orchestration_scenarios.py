@@ -721,6 +721,10 @@ def test_the_path_follower_is_checked_when_the_scenario_loads() -> None:
         (_with(events=None, nodes=_nodes(sim={"course": "demo"},
                                          exoter_path_follower={"course": "nowhere"})),
          r"^inline: nodes\.exoter_path_follower\.course: not a valid course"),
+        (_with(events=None, nodes=_nodes(sim={"course": "demo"},
+                                         exoter_path_follower={"pose_source": "filter"})),
+         r"^inline: nodes\.exoter_path_follower\.pose_source: filter steers on "
+         r"odometry/filtered, which exoter_localization publishes: add it"),
     ]
     for data, message in cases:
         with pytest.raises(ScenarioError, match=message) as err:
@@ -748,7 +752,7 @@ def test_the_checks_read_the_nodes_and_change_nothing(tmp_path: Path,
     nodes = sc_mod._with_absolute_paths(nodes, files)
     before = json.dumps(nodes, sort_keys=True)
     sc_mod._check_sensors(v, nodes, files, default_config_dir())
-    sc_mod._check_follower(v, nodes, (), default_config_dir())
+    sc_mod._check_follower(v, nodes, files, (), default_config_dir())
     sc_mod._check_course(v, nodes, default_config_dir())
     sc_mod._check_selector(v, nodes, files, default_config_dir())
     assert json.dumps(nodes, sort_keys=True) == before

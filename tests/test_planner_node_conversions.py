@@ -67,6 +67,8 @@ def test_parameters_override_a_copy_of_the_config(config) -> None:
     assert modified.locomotion.wheel_walking.accelerated_step_factor == 1.5
     assert modified.locomotion.steering.heading_hold is False
     assert config.locomotion.steering.heading_hold is True
+    assert planner_config(config, _settings(pose_source="filter")
+                          ).locomotion.steering.pose_source == "filter"
     assert config.locomotion.planned_body_speed == 0.08  # the loaded config is untouched
     assert modified.rover is config.rover
     assert GaitPlanner(modified).speed == 0.05
@@ -80,6 +82,7 @@ def test_parameters_override_a_copy_of_the_config(config) -> None:
         ({"accelerated_step_every": -2}, "'accelerated_step_every' = -2 must be >= 0"),
         ({"accelerated_step_factor": 11.0}, "'accelerated_step_factor' = 11.0 is outside"),
         ({"initial_mode": "hover"}, "'initial_mode' = 'hover' is not a locomotion mode"),
+        ({"pose_source": "gps"}, "'pose_source' = 'gps' is not a pose source"),
     ],
 )
 def test_bad_settings_are_config_errors(config, kw, message) -> None:

@@ -55,7 +55,9 @@ def test_the_rover_follows_a_bend(tmp_path: Path) -> None:
     ({}, "error: parameter 'course' is required"),
     ({"course": "nowhere"}, "error: "),
     ({"course": "demo", "speed_mps": 1.0}, "error: parameter 'speed_mps' = 1.0 is outside"),
-], ids=["no-course", "unknown-course", "speed"])
+    ({"course": "demo", "pose_source": "gps"},
+     "error: parameter 'pose_source' = 'gps' is not a pose source"),
+], ids=["no-course", "unknown-course", "speed", "pose-source"])
 def test_the_follower_refuses_bad_parameters_with_one_line(start_node, params,
                                                           message: str) -> None:
     follower = start_node("exoter_planner", params, executable="exoter_path_follower")

@@ -13,7 +13,10 @@ Subscribes (RELIABLE, depth 50; relative names, so a namespace moves a rover):
 Publishes:
   odometry/filtered           nav_msgs/Odometry       one per control tick, odom -> base_link
                                                       (REP-105), pose and twist with their
-                                                      covariances (RELIABLE, depth 50)
+                                                      covariances (RELIABLE, depth 50), from
+                                                      the first VO capture on (it places the
+                                                      filter in the odom frame; before it the
+                                                      pose is in the rover's start frame)
 
 The ticks are synchronized as the slip estimator's are (:class:`exoter_ros_common.tick_inputs.
 TickInputs`); the slip estimator with ``nd_source`` filter runs the same filter on the same
@@ -29,7 +32,6 @@ convention: :mod:`exoter_ros_common.conversions.filtered_odometry`.
 from __future__ import annotations
 
 import dataclasses
-import math
 import sys
 from typing import Any
 
@@ -38,8 +40,8 @@ from rclpy.node import Node
 
 from exoter_core.config import ConfigError, config_folder, load_locomotion, load_rover_config
 from exoter_core.onboard.estimation.estimator_inputs import TickInput
-from exoter_core.onboard.localization.feed import FilterFeed
 from exoter_core.onboard.localization.filter import FilterStatus, LocalizationFilter
+from exoter_core.onboard.localization.localizer import Localizer
 from exoter_core.onboard.localization.settings import localization_settings
 from exoter_core.sensors.readings import VoSample
 from exoter_ros_common import topics
@@ -99,38 +101,27 @@ class LocalizationNode(Node):
             f"{self.inputs.waiting_for()}")
 
     def _reset(self) -> None:
-        self.filter = LocalizationFilter(self.settings)
-        self.feed = FilterFeed()
-        self._pending: list[VoSample] = []
+        self.localizer = Localizer(self.settings, self.wheel_radius,
+                                   self.params["smooth_lagged_data"])
+
+    @property
+    def filter(self) -> LocalizationFilter:
+        return self.localizer.filter
 
     def _restart(self, why: str) -> None:
         self.get_logger().warning(f"{why}: restarting the filter")
         self._reset()
 
     def _on_vo(self, sample: VoSample) -> None:
-        if all(math.isfinite(v) for v in (sample.x, sample.y, sample.yaw, *sample.covariance)):
-            self._pending.append(sample)
-        else:
+        if not self.localizer.add_vo(sample):
             self.get_logger().warning(f"non-finite visual odometry captured at "
                                       f"{sample.t_capture:.3f} s: not used")
 
     def _on_tick(self, tick: TickInput) -> None:
-        force = tick.specific_force
-        gyro = tick.angular_velocity
-        if force is not None and not all(math.isfinite(v) for v in force):
-            force = None
-        if gyro is not None and not all(math.isfinite(v) for v in gyro):
-            gyro = None
-        self.feed.predict(self.filter, tick, force, gyro, self.wheel_radius)
-        ready = [s for s in self._pending if s.t_capture <= tick.t + 1e-6]
-        self._pending = [s for s in self._pending if s not in ready]
-        for sample in sorted(ready, key=lambda s: s.t_capture):
-            if not self.params["smooth_lagged_data"] and sample.t_capture < tick.t - 1e-6:
-                continue
-            self.filter.add_vo(sample)
+        self.localizer.tick(tick)
         state = self.filter.state()
-        if state is None:
-            return
+        if state is None or not state.anchored:
+            return  # before the first VO capture the pose is in the start frame, not odom
         if state.status != self._status:
             self._status = state.status
             self.get_logger().info(f"t = {tick.t:.3f} s: {state.status} (rejected "

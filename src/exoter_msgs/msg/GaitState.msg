@@ -12,6 +12,7 @@ float64 gait_rate             # lambda in [0, 1], 1 (dimensionless): engagement 
 float64 body_speed_mps        # commanded body speed (ramped; 0 on stop), m/s
 float64 yaw_rate_radps        # commanded yaw rate, rad/s, counter-clockwise (the heading hold included; 0 while waiting)
 bool waiting_for_steering     # the wheels are held while the steering joints move (normal driving)
+float64 heading_estimate_rad  # the onboard heading the planner steered on (odom frame, rad; NaN: none, open loop)
 bool in_step                  # a wheel-walking step is running: step and step_phase hold it
 WheelWalkingStep step         # the running step (meaningful only when in_step)
 float64 step_phase            # progress of the current step in [0, 1), 1 (meaningful only when in_step)

@@ -16,11 +16,14 @@ from rclpy.node import Node
 
 from exoter_core.config import (
     ACCELERATED_STEP_FACTOR_RANGE,
+    POSE_ONBOARD,
+    POSE_SOURCES,
     ConfigError,
     ProjectConfig,
     load_project_config,
     with_accelerated_steps,
     with_heading_hold,
+    with_pose_source,
 )
 from exoter_core.onboard.planning.gait import MODES, NORMAL_DRIVING
 from exoter_ros_common.parameters import BOOL, DOUBLE, INTEGER, STRING, declare
@@ -52,6 +55,12 @@ DESCRIPTIONS: dict[str, tuple[int, str]] = {
         "hold the commanded heading from the onboard heading estimate (gyro and visual "
         "odometry); default steering.heading_hold",
     ),
+    "pose_source": (
+        STRING,
+        f"the pose the heading hold steers on, one of {list(POSE_SOURCES)}: the onboard pose "
+        "(gyro and VO) or the localization filter (the estimate odometry/filtered publishes, "
+        "run in this node on the same inputs); default steering.pose_source",
+    ),
 }
 
 
@@ -63,6 +72,7 @@ class PlannerNodeSettings:
     accelerated_step_factor: float
     initial_mode: str
     heading_hold: bool
+    pose_source: str = POSE_ONBOARD
 
 
 def _declare(node: Node, name: str, default: Any) -> Any:
@@ -84,7 +94,8 @@ def declare_and_read(node: Node) -> tuple[PlannerNodeSettings, ProjectConfig]:
                       loc.wheel_walking.accelerated_step_factor)
     mode = _declare(node, "initial_mode", NORMAL_DRIVING)
     hold = _declare(node, "heading_hold", loc.steering.heading_hold)
-    settings = PlannerNodeSettings(config_dir, speed, every, factor, mode, hold)
+    source = _declare(node, "pose_source", loc.steering.pose_source)
+    settings = PlannerNodeSettings(config_dir, speed, every, factor, mode, hold, source)
     validate(settings, project)
     return settings, planner_config(project, settings)
 
@@ -108,6 +119,11 @@ def validate(settings: PlannerNodeSettings, project: ProjectConfig) -> None:
             f"parameter 'accelerated_step_factor' = {settings.accelerated_step_factor} "
             f"is outside [{lo}, {hi}]"
         )
+    if settings.pose_source not in POSE_SOURCES:
+        raise ConfigError(
+            f"parameter 'pose_source' = {settings.pose_source!r} is not a pose source; "
+            f"known: {list(POSE_SOURCES)}"
+        )
     if settings.initial_mode not in MODES:
         raise ConfigError(
             f"parameter 'initial_mode' = {settings.initial_mode!r} is not a locomotion mode; "
@@ -117,8 +133,9 @@ def validate(settings: PlannerNodeSettings, project: ProjectConfig) -> None:
 
 def planner_config(project: ProjectConfig, settings: PlannerNodeSettings) -> ProjectConfig:
     """``project`` with the parameters' locomotion values (a modified copy)."""
-    steps = with_heading_hold(
+    steps = with_pose_source(with_heading_hold(
         with_accelerated_steps(project, settings.accelerated_step_factor,
-                               settings.accelerated_step_every), settings.heading_hold)
+                               settings.accelerated_step_every), settings.heading_hold),
+        settings.pose_source)
     return replace(steps, locomotion=replace(steps.locomotion,
                                              planned_body_speed=settings.planned_speed_mps))

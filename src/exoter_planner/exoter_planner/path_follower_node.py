@@ -1,24 +1,32 @@
 """exoter_path_follower: pure pursuit on a course's centreline, publishing the planner's
 /cmd_vel (the rclpy shell around :class:`exoter_core.onboard.planning.path_following.PurePursuit`).
 
-Subscribes (names relative, :mod:`exoter_ros_common.topics`; the root namespace shown):
+Subscribes (names relative, :mod:`exoter_ros_common.topics`; the root namespace shown), with
+``pose_source`` onboard_pose:
   /imu                        sensor_msgs/Imu        the gyro (and the accelerometer's tilt)
   /visual_odometry            nav_msgs/Odometry      VO updates: the pose re-based on each
   /exoter_planner/gait_state  exoter_msgs/GaitState  the commanded body speed, for dead
                                                      reckoning between VO updates
+with ``pose_source`` filter:
+  /odometry/filtered          nav_msgs/Odometry      the localization node's estimate
+                                                     (exoter_localization)
 Publishes:
   /cmd_vel                    geometry_msgs/Twist    linear.x = ``speed_mps``, angular.z = the
                                                      pure-pursuit yaw rate; one per new /imu
-                                                     stamp (every control tick)
+                                                     stamp or /odometry/filtered stamp (every
+                                                     control tick)
 
-The pose is the onboard estimate (:class:`exoter_core.onboard.planning.onboard_pose.OnboardPose`:
-the gyro integrated, the commanded speed dead-reckoned, re-based on each VO update), never ground
-truth. The course is the one the simulation runs (parameter ``course``: a name in config/courses or
-a file); the follower knows it as a rover knows its planned path.
+The pose is the onboard estimate, never ground truth: with ``pose_source`` onboard_pose this
+node's own :class:`exoter_core.onboard.planning.onboard_pose.OnboardPose` (the gyro integrated,
+the commanded speed dead-reckoned, re-based on each VO update); with filter the localization
+filter's, as ``odometry/filtered`` publishes it (from the first VO capture on). The course is
+the one the simulation runs (parameter ``course``: a name in config/courses or a file); the
+follower knows it as a rover knows its planned path.
 
 Parameters (read once at start-up): ``course`` (required), ``speed_mps`` (default
 locomotion.planned_body_speed_mps), ``lookahead_m`` and ``max_yaw_rate_radps`` (default
-path_follower.* of config/locomotion.yaml), ``config_dir``.
+path_follower.* of config/locomotion.yaml), ``pose_source`` (default steering.pose_source),
+``config_dir``.
 """
 
 from __future__ import annotations
@@ -31,7 +39,8 @@ from nav_msgs.msg import Odometry
 from rclpy.node import Node
 from sensor_msgs.msg import Imu
 
-from exoter_core.config import ConfigError, load_project_config
+from exoter_core.config import POSE_FILTER, POSE_SOURCES, ConfigError, load_project_config
+from exoter_core.geometry import Pose2D
 from exoter_core.onboard.planning.path_following import PurePursuit
 from exoter_core.world.course import load_course
 from exoter_msgs.msg import GaitState
@@ -41,6 +50,7 @@ from exoter_ros_common.node_main import run_node
 from exoter_ros_common.onboard_pose_feed import OnboardPoseFeed
 from exoter_ros_common.parameters import DOUBLE, STRING, declare
 from exoter_ros_common.qos import reliable
+from exoter_ros_common.stamps import stamp_ns
 
 NODE_NAME = topics.PATH_FOLLOWER_NODE
 INPUT_QOS = reliable(100)  # as the simulation publishes its state
@@ -70,20 +80,52 @@ class PathFollowerNode(Node):
         max_rate = declare(self, "max_yaw_rate_radps", loc.path_follower.max_yaw_rate, DOUBLE,
                            "cap of the yaw rate commanded (rad/s)",
                            (0.001, loc.steering.max_yaw_rate))
+        self.pose_source = declare(self, "pose_source", loc.steering.pose_source, STRING,
+                                   f"the pose it steers on, one of {list(POSE_SOURCES)}")
+        if self.pose_source not in POSE_SOURCES:
+            raise ConfigError(f"parameter 'pose_source' = {self.pose_source!r} is not a pose "
+                              f"source; known: {list(POSE_SOURCES)}")
         self.follower = PurePursuit(course.centreline(), lookahead, max_rate)
         self.feed = OnboardPoseFeed(config)
         self._body_speed = 0.0
+        self._last_filtered_ns: int | None = None
         self._pub = self.create_publisher(Twist, topics.CMD_VEL, CMD_VEL_QOS)
         matches = MatchLog(self)
-        matches.watch(self.create_subscription(Imu, topics.IMU, self._on_imu, INPUT_QOS))
-        matches.watch(self.create_subscription(Odometry, topics.VISUAL_ODOMETRY, self._on_vo,
-                                               INPUT_QOS))
-        self.create_subscription(GaitState, topics.PLANNER_GAIT_STATE, self._on_gait,
-                                 INPUT_QOS)
+        if self.pose_source == POSE_FILTER:
+            matches.watch(self.create_subscription(Odometry, topics.FILTERED_ODOMETRY,
+                                                   self._on_filtered, INPUT_QOS))
+        else:
+            matches.watch(self.create_subscription(Imu, topics.IMU, self._on_imu, INPUT_QOS))
+            matches.watch(self.create_subscription(Odometry, topics.VISUAL_ODOMETRY,
+                                                   self._on_vo, INPUT_QOS))
+            self.create_subscription(GaitState, topics.PLANNER_GAIT_STATE, self._on_gait,
+                                     INPUT_QOS)
         self.get_logger().info(
             f"following course {course.name} ({len(course.segments)} segments, "
             f"{course.length:.2f} m) at {self.speed} m/s, lookahead {lookahead} m, "
-            f"yaw rate within +-{max_rate} rad/s")
+            f"yaw rate within +-{max_rate} rad/s, on the pose of "
+            f"{'odometry/filtered' if self.pose_source == POSE_FILTER else 'its onboard pose'}")
+
+    def _on_filtered(self, msg: Odometry) -> None:
+        t_ns = stamp_ns(msg.header.stamp)
+        if self._last_filtered_ns is not None and t_ns == self._last_filtered_ns:
+            return  # the same tick again
+        q = msg.pose.pose.orientation
+        pose = Pose2D.from_pose((msg.pose.pose.position.x, msg.pose.pose.position.y, 0.0),
+                                (q.x, q.y, q.z, q.w))
+        if not all(math.isfinite(v) for v in (pose.x, pose.y, pose.yaw)):
+            self.get_logger().warning(f"non-finite odometry/filtered stamped {t_ns} ns: not "
+                                      "used", throttle_duration_sec=1.0)
+            return
+        self._last_filtered_ns = t_ns
+        self._publish(pose)
+
+    def _publish(self, pose: Pose2D | None) -> None:
+        """A /cmd_vel from ``pose`` (None: no fix yet, straight on)."""
+        cmd = Twist()
+        cmd.linear.x = self.speed
+        cmd.angular.z = self.follower.yaw_rate(pose, self.speed) if pose is not None else 0.0
+        self._pub.publish(cmd)
 
     def _on_gait(self, msg: GaitState) -> None:
         if math.isfinite(msg.body_speed_mps):
@@ -101,12 +143,8 @@ class PathFollowerNode(Node):
         if not taken:
             return
         pose = self.feed.pose
-        cmd = Twist()
-        cmd.linear.x = self.speed
         # straight on until the first visual-odometry fix places the pose in the odom frame
-        cmd.angular.z = (self.follower.yaw_rate(pose.pose(), self.speed)
-                         if pose.anchored else 0.0)
-        self._pub.publish(cmd)
+        self._publish(pose.pose() if pose.anchored else None)
 
 
 def main(args: list[str] | None = None) -> int:

@@ -12,7 +12,7 @@ Subscribes (names relative, :mod:`exoter_ros_common.topics`; the root namespace 
   /joint_states     sensor_msgs/JointState the simulation's joint angles (RELIABLE, depth 100)
   /imu              sensor_msgs/Imu        the gyro and accelerometer, for the onboard heading
   /visual_odometry  nav_msgs/Odometry      VO updates: the heading re-based on each (the
-                                           heading hold, exoter_core.onboard.planning.onboard_pose)
+                                           heading hold; below)
 Publishes:
   /joint_commands   sensor_msgs/JointState velocity (rad/s) of every actuated joint, stamped
                                            with the /joint_states stamp it answers (RELIABLE,
@@ -35,11 +35,19 @@ steering rate limit; the wheels wait while a steering joint is more than
 steering.settle_threshold_rad from its angle. In wheel walking the stepping side steers. The
 heading hold (parameter ``heading_hold``, default steering.heading_hold of
 config/locomotion.yaml) adds gain x (commanded - estimated heading) to the yaw rate; the
-heading is the gyro integrated and re-based on visual odometry (never ground truth), used
-from the first VO fix on. An IMU message is taken when it arrives (one newer than the last).
-With the heading hold on, the answer to /joint_states stamped t waits for the /imu sample
-stamped t (:mod:`exoter_planner.imu_gate`), as the in-process loop feeds it, so two lockstep
-runs are the same run: a later /imu or /joint_states stamp, or the same state republished
+heading is onboard only (never ground truth), used from the first VO fix on, from the
+estimate parameter ``pose_source`` names (default steering.pose_source): ``onboard_pose``, the
+gyro integrated and re-based on visual odometry (exoter_core.onboard.planning.onboard_pose), or
+``filter``, the localization filter (exoter_core.onboard.localization.localizer) run here on
+this node's own inputs (/joint_states, /imu, /visual_odometry and its own gait state), as
+exoter_localization runs it for odometry/filtered: the answer to the state stamped t steers on
+the filter through t - 1 ahead to t with the /imu of t, which is the heading odometry/filtered
+publishes for t, to the last bit (``heading_estimate_rad`` of the gait state carries it); the
+filter takes tick t after the answer. An IMU message is taken when it arrives (one newer than
+the last).
+With the heading hold on (or the filter), the answer to /joint_states stamped t waits for the
+/imu sample stamped t (:mod:`exoter_planner.imu_gate`), as the in-process loop feeds it, so two
+lockstep runs are the same run: a later /imu or /joint_states stamp, or the same state republished
 after 1 s of wall time, releases it without (the IMU stream stopped; the answers then go out
 at once until /imu comes back).
 
@@ -74,6 +82,7 @@ carry its interval as [last_step.start_time_s, last_step.end_time_s), so the est
 
 from __future__ import annotations
 
+import math
 import sys
 import time
 
@@ -84,8 +93,11 @@ from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
-from exoter_core.config import ProjectConfig
+from exoter_core.config import POSE_FILTER, ProjectConfig
+from exoter_core.onboard.localization.localizer import Localizer
+from exoter_core.onboard.localization.settings import localization_settings
 from exoter_core.onboard.planning.gait import GaitPlanner, PlannerInputError
+from exoter_core.onboard.planning.onboard_pose import FeedRejection
 from exoter_core.rover_model import joint_sets
 from exoter_msgs.msg import GaitState
 from exoter_planner import conversions
@@ -93,6 +105,8 @@ from exoter_planner.imu_gate import ImuGate
 from exoter_planner.parameters import PlannerNodeSettings, declare_and_read
 from exoter_ros_common import topics
 from exoter_ros_common.conversions.gait_state import gait_state_msg
+from exoter_ros_common.conversions.imu import angular_velocity_of, specific_force_of
+from exoter_ros_common.conversions.tick_input import tick_input, vo_sample_of
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.onboard_pose_feed import OnboardPoseFeed
 from exoter_ros_common.qos import LATCHED_QOS, reliable
@@ -125,10 +139,16 @@ class PlannerNode(Node):
         self._published_mode: str | None = None
         self._warned_unsupported = False
         self.timing = PhaseTimer(NODE_NAME)  # wall time per callback, logged on close
-        self.feed = OnboardPoseFeed(config)  # the onboard heading estimate
+        self.feed = OnboardPoseFeed(config)  # the onboard heading estimate (onboard_pose)
+        # or the localization filter on this node's inputs (pose_source filter)
+        self.localizer: Localizer | None = None
+        self._reset_localizer()
+        self._imu: Imu | None = None  # the newest /imu taken
+        self._newest_state_s = -math.inf  # the newest /joint_states stamp seen: VO's delivery
         # the answer to a state waits for the IMU sample of its stamp when the heading uses it
+        # (and always with the filter: its tick takes the sample)
         self.gate: ImuGate[JointState] = ImuGate(
-            enabled=config.locomotion.steering.heading_hold)
+            enabled=config.locomotion.steering.heading_hold or self.localizer is not None)
 
         # the names as resolved in this node's namespace, for the log
         self.shown = {name: self.resolve_topic_name(name) for name in (
@@ -205,18 +225,67 @@ class PlannerNode(Node):
         t_ns = conversions.stamp_ns(msg.header.stamp)
         for state in self.gate.due_before_imu(t_ns):
             self._answer(state)
-        _taken, why = self.feed.on_imu(msg, self.planner.body_speed)
-        if why:
-            self.get_logger().warning(str(why), throttle_duration_sec=REJECT_LOG_THROTTLE_S)
+        if self.localizer is None:
+            _taken, why = self.feed.on_imu(msg, self.planner.body_speed)
+            if why:
+                self.get_logger().warning(str(why),
+                                          throttle_duration_sec=REJECT_LOG_THROTTLE_S)
+        else:
+            self._imu = msg
         for state in self.gate.due_after_imu(t_ns):
             self._answer(state)
 
     def _on_visual_odometry(self, msg: Odometry) -> None:
         t0 = time.perf_counter()
-        why = self.feed.on_visual_odometry(msg)
+        if self.localizer is None:
+            why = self.feed.on_visual_odometry(msg)
+        else:
+            why = self._queue_vo(self.localizer, msg)
         if why:
             self.get_logger().warning(str(why), throttle_duration_sec=REJECT_LOG_THROTTLE_S)
         self.timing.add("vo", time.perf_counter() - t0)
+
+    def _queue_vo(self, localizer: Localizer, msg: Odometry) -> str:
+        """Queue a VO update for the filter; why not, or ''."""
+        try:
+            sample = vo_sample_of(msg, self._newest_state_s)
+        except (TypeError, ValueError) as exc:
+            return f"[{FeedRejection.VO_UNREADABLE}] unreadable /visual_odometry: {exc}"
+        if not localizer.add_vo(sample):
+            return (f"[{FeedRejection.VO_NOT_FINITE}] non-finite /visual_odometry captured at "
+                    f"{sample.t_capture} s: not used")
+        return ""
+
+    def _reset_localizer(self) -> None:
+        if self.config.locomotion.steering.pose_source == POSE_FILTER:
+            rover, st = self.config.rover, self.config.locomotion.steering
+            self.localizer = Localizer(localization_settings(rover, st), rover.wheel_radius)
+
+    def _heading(self, t_ns: int, positions: dict[str, float]) -> float | None:
+        """The onboard heading for the answer to the state stamped ``t_ns``: the onboard
+        pose's, or the filter's ahead to the state from its last tick (None before the first
+        VO fix)."""
+        if self.localizer is None:
+            pose = self.feed.pose
+            return pose.pose().yaw if pose.anchored else None
+        imu = self._imu if self._imu is not None and conversions.stamp_ns(
+            self._imu.header.stamp) == t_ns else None
+        ahead = self.localizer.pose_ahead(
+            t_ns * 1e-9, positions, specific_force_of(imu) if imu is not None else None,
+            angular_velocity_of(imu) if imu is not None else None)
+        return ahead.yaw if ahead is not None and self.localizer.anchored else None
+
+    def _localize(self, t_ns: int, state: JointState, gait: GaitState) -> None:
+        """The filter's tick: this state, the /imu of its stamp and the planner's answer."""
+        if self.localizer is None:
+            return
+        imu = self._imu if self._imu is not None and conversions.stamp_ns(
+            self._imu.header.stamp) == t_ns else None
+        try:
+            self.localizer.tick(tick_input(t_ns, state, gait, imu))
+        except ValueError as exc:  # time went backwards: a restarted simulation
+            self.get_logger().warning(f"localization filter: {exc}: restarting it")
+            self._reset_localizer()
 
     def _on_accelerated_step_request(
         self, request: Trigger.Request, response: Trigger.Response
@@ -245,6 +314,7 @@ class PlannerNode(Node):
 
     def _take_joint_states(self, msg: JointState) -> None:
         t_ns = conversions.stamp_ns(msg.header.stamp)
+        self._newest_state_s = max(self._newest_state_s, t_ns * 1e-9)
         if self._last_ns is not None and self._last_command is not None and t_ns == self._last_ns:
             self._command_pub.publish(self._last_command)  # republished state: same answer
             return
@@ -262,12 +332,12 @@ class PlannerNode(Node):
                 "restarting the planner (mode and speed requests kept)"
             )
             self.planner.restart()
+            self._reset_localizer()
             self._last_ns = self._last_command = None
         t0 = time.perf_counter()
         try:
             positions = conversions.joint_positions(msg)
-            pose = self.feed.pose
-            heading = pose.pose().yaw if pose.anchored else None
+            heading = self._heading(t_ns, positions)
             out = self.planner.update(conversions.stamp_seconds(stamp), positions, heading)
         except PlannerInputError as exc:
             self.get_logger().warning(
@@ -291,6 +361,7 @@ class PlannerNode(Node):
         t4 = clock()
         self._gait_pub.publish(gait)
         t5 = clock()
+        self._localize(t_ns, msg, gait)
         if out.state.active_mode != self._published_mode:
             self._publish_active_mode(out.state.active_mode)
         timing.add("update", t1 - t0)

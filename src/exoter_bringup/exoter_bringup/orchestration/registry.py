@@ -23,7 +23,7 @@ from typing import Any
 import yaml
 
 from exoter_bringup.processes import ParamValue
-from exoter_core.config import ConfigError
+from exoter_core.config import POSE_FILTER, ConfigError
 from exoter_ros_common import topics
 
 SIM_NODE = "exoter_sim_node"
@@ -65,6 +65,16 @@ class NodeSpec:
     # Seeing a publisher on the graph does not mean every subscriber has matched it (a
     # listener matched the planner's gait state up to a second late under load).
     matches: tuple[str, ...] = ()
+    # a parameter that changes what the node subscribes to: (its name, value -> the topics
+    # it then matches instead of ``matches``)
+    matches_by_parameter: tuple[str, dict[str, tuple[str, ...]]] | None = None
+
+    def matches_with(self, params: dict[str, ParamValue]) -> tuple[str, ...]:
+        """The topics the node matches with these (effective) parameters."""
+        if self.matches_by_parameter is None:
+            return self.matches
+        name, by_value = self.matches_by_parameter
+        return by_value.get(str(params.get(name)), self.matches)
 
 
 def _root(*names: str) -> tuple[str, ...]:
@@ -111,6 +121,9 @@ NODES: dict[str, NodeSpec] = {
             up_topics=_root(topics.CMD_VEL),
             defaults={"use_sim_time": True},
             matches=_root(topics.IMU, topics.VISUAL_ODOMETRY),
+            # on the localization filter it takes odometry/filtered instead
+            matches_by_parameter=("pose_source",
+                                  {POSE_FILTER: _root(topics.FILTERED_ODOMETRY)}),
         ),
         # a viewer's listener (the true path by mode, for Foxglove, RViz and the videos): up
         # before the sim, so its path starts at t = 0

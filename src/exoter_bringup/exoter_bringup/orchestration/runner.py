@@ -33,6 +33,7 @@ from exoter_bringup.orchestration.registry import (
     RECORDER,
     SIM_NODE,
     NodeSpec,
+    known_parameters,
     parameter_file,
 )
 from exoter_bringup.orchestration.scenario import (
@@ -323,7 +324,10 @@ class _Run:
         the run's nodes publish (its ``matched TOPIC`` log lines); a node that does not
         within RECORDER_MATCH_TIMEOUT_S fails the run (it would miss the run's start)."""
         published = {topic for spec in specs for topic in spec.up_topics}
-        wanted = {spec.name: set(spec.matches) & published for spec in specs if spec.matches}
+        cdir = self.scenario.config_dir
+        wanted = {spec.name: set(spec.matches_with(
+            {**known_parameters(spec, cdir), **self.scenario.nodes.get(spec.name, {})}))
+            & published for spec in specs if spec.matches}
 
         def missing() -> dict[str, list[str]]:
             gaps = {name: sorted(topics - matched_topics(self.procs[name]))

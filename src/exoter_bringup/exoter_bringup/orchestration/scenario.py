@@ -53,6 +53,7 @@ from typing import Any, NoReturn
 import yaml
 
 from exoter_bringup.orchestration.registry import (
+    LOCALIZATION_NODE,
     MODE_SELECTOR_NODE,
     NODES,
     PATH_FOLLOWER_NODE,
@@ -62,7 +63,7 @@ from exoter_bringup.orchestration.registry import (
     known_parameters,
 )
 from exoter_bringup.processes import ParamValue
-from exoter_core.config import ConfigError, default_config_dir, load_project_config
+from exoter_core.config import POSE_FILTER, ConfigError, default_config_dir, load_project_config
 from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
 from exoter_core.onboard.planning.gait import MODES, STOP
 from exoter_core.onboard.selection.blm_table import blm_table_path, load_blm_table
@@ -203,7 +204,7 @@ def parse_scenario(data: Any, source: str = "<scenario>", default_name: str = "s
                            selector=MODE_SELECTOR_NODE in nodes)
     course = _check_course(v, nodes, cdir)
     course_end_x = course.end_x if course is not None else None
-    _check_follower(v, nodes, events, cdir)
+    _check_follower(v, nodes, files, events, cdir)
     _check_sensors(v, nodes, files, cdir)
     _check_drive_model(v, nodes, files)
     stop_when = _parse_stop_when(v, data.get("stop_when"), duration, course_end_x)
@@ -411,14 +412,20 @@ def _check_course(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
 
 
 def _check_follower(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
-                    events: tuple[Event, ...], cdir: Path) -> None:
-    """The path follower's course (the sim's unless it names one), its planner, and no
-    second commander of /cmd_vel."""
+                    files: dict[str, dict[str, ParamValue]], events: tuple[Event, ...],
+                    cdir: Path) -> None:
+    """The path follower's course (the sim's unless it names one), its planner (and the
+    localization node when it steers on odometry/filtered), and no second commander of
+    /cmd_vel."""
     follower = nodes.get(PATH_FOLLOWER_NODE)
     if follower is None:
         return
     if PLANNER_NODE not in nodes:
         v.fail("nodes", f"{PATH_FOLLOWER_NODE} commands {PLANNER_NODE} (/cmd_vel): add it")
+    source = {**files.get(PATH_FOLLOWER_NODE, {}), **follower}.get("pose_source")
+    if source == POSE_FILTER and LOCALIZATION_NODE not in nodes:
+        v.fail(f"nodes.{PATH_FOLLOWER_NODE}.pose_source", f"filter steers on "
+               f"odometry/filtered, which {LOCALIZATION_NODE} publishes: add it")
     speeds = [e for e in events if e.kind == "speed_mps"]
     if speeds:
         v.fail("events", f"{PATH_FOLLOWER_NODE} commands /cmd_vel in this scenario: a speed "

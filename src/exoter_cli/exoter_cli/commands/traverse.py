@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any
 
 from exoter_cli.args import UsageError, add_drive_model, finite, load_config, no_repeats
+from exoter_core.config.locomotion import POSE_SOURCES
 
 MODES = ("adaptive", "oracle", "normal_driving", "wheel_walking")
 
@@ -62,6 +63,10 @@ def add_commands(sub: Any) -> None:
                         "heading hold alone)")
     p.add_argument("--no-heading-hold", action="store_true",
                    help="without the planner's heading hold (steering.heading_hold)")
+    p.add_argument("--pose-source", choices=POSE_SOURCES, default=None,
+                   help="the pose the heading hold and the path follower steer on: the "
+                   "onboard pose or the localization filter (default: steering.pose_source "
+                   "of locomotion.yaml)")
     p.add_argument("--out", default=None, help="folder for the traverse figures")
     p.add_argument("--config-dir", default=None, help="config folder (default: the project's)")
     add_drive_model(p)
@@ -168,6 +173,7 @@ def cmd_traverse(args: argparse.Namespace) -> int:
           f" k = {args.factor:g}, every {args.every}; selector stale_after_s "
           f"{settings.stale_after_s:g}, request_interval_s {settings.request_interval_s:g}, "
           f"rule {settings.rule}; estimator nd_source {estimator.get('nd_source', 'window')}; "
+          f"pose source {args.pose_source or config.locomotion.steering.pose_source}; "
           f"sensors {sensors.name}" + (f", faults {args.sensor_faults}" if faults else ""))
     runs = {}
     print(f"{'mode':<16}{'ended by':>12}{'distance m':>12}{'time s':>9}{'charge A s':>12}"
@@ -179,6 +185,7 @@ def cmd_traverse(args: argparse.Namespace) -> int:
                            settings, args.no_progress, args.seed, args.factor, args.every,
                            sensors, faults, estimator,
                            heading_hold=False if args.no_heading_hold else None,
+                           pose_source=args.pose_source,
                            follow_path=not args.no_follow, switch_costs=switch_costs)
         runs[mode] = run
         print(f"{mode:<16}{run.ended_by:>12}{run.distance_m:>12.3f}{run.duration_s:>9.1f}"

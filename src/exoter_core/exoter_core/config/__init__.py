@@ -12,6 +12,9 @@ This face is how the rest of the code imports them.
 
 from exoter_core.config.locomotion import (
     ACCELERATED_STEP_FACTOR_RANGE,
+    POSE_FILTER,
+    POSE_ONBOARD,
+    POSE_SOURCES,
     CalibrationConfig,
     LocomotionConfig,
     PathFollowerConfig,
@@ -26,6 +29,7 @@ from exoter_core.config.project import (
     with_accelerated_steps,
     with_drive_model,
     with_heading_hold,
+    with_pose_source,
 )
 from exoter_core.config.reading import (
     ConfigError,
@@ -39,10 +43,11 @@ from exoter_core.config.rover import DRIVE_MODELS, LEGS, DriveConfig, RoverConfi
 from exoter_core.config.terrains import SoilModelConfig, TerrainConfig, load_terrains
 
 __all__ = [
-    "ACCELERATED_STEP_FACTOR_RANGE", "DRIVE_MODELS", "LEGS", "CalibrationConfig", "ConfigError",
+    "ACCELERATED_STEP_FACTOR_RANGE", "DRIVE_MODELS", "LEGS", "POSE_FILTER", "POSE_ONBOARD",
+    "POSE_SOURCES", "CalibrationConfig", "ConfigError",
     "DriveConfig", "LocomotionConfig", "PathFollowerConfig", "PlannerConfig", "ProjectConfig",
     "RoverConfig", "Section", "SoilModelConfig", "SteeringConfig", "TerrainConfig",
     "WheelWalkingConfig", "config_folder", "default_config_dir", "load_locomotion",
     "load_project_config", "load_rover_config", "load_section", "load_terrains", "read_yaml",
-    "with_accelerated_steps", "with_drive_model", "with_heading_hold",
+    "with_accelerated_steps", "with_drive_model", "with_heading_hold", "with_pose_source",
 ]

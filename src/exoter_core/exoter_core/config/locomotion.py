@@ -55,6 +55,15 @@ class SteeringConfig:
     max_heading_correction: float  # rad/s: cap of that correction
     gyro_bias_std: float  # rad/s: the onboard pose estimate's gyro bias (data sheet)
     lateral_slip_std: float  # m/m: its allowance for side slip (dead reckoning sideways)
+    # the pose the heading hold and the path follower steer on (POSE_SOURCES)
+    pose_source: str = "onboard_pose"
+
+
+# the onboard pose estimates the planner and the path follower can steer on: the gyro/VO fusion
+# (exoter_core.onboard.planning.onboard_pose) or the localization filter
+# (exoter_core.onboard.localization, odometry/filtered)
+POSE_ONBOARD, POSE_FILTER = "onboard_pose", "filter"
+POSE_SOURCES = (POSE_ONBOARD, POSE_FILTER)
 
 
 @dataclass(frozen=True)
@@ -152,11 +161,15 @@ def _steering(st: Section) -> SteeringConfig:
     st.check_no_unknown({"max_steering_rate_radps", "max_yaw_rate_radps",
                          "settle_threshold_rad", "heading_hold",
                          "heading_gain_per_s", "max_heading_correction_radps",
-                         "gyro_bias_std_radps", "lateral_slip_std_per_m"})
+                         "gyro_bias_std_radps", "lateral_slip_std_per_m", "pose_source"})
     hold = st._raw("heading_hold")
     if not isinstance(hold, bool):
         raise ConfigError(f"{st.file}: 'steering.heading_hold' must be true or false, "
                           f"got {hold!r}")
+    source = st._raw("pose_source") if "pose_source" in st.data else POSE_ONBOARD
+    if source not in POSE_SOURCES:
+        raise ConfigError(f"{st.file}: 'steering.pose_source' must be one of "
+                          f"{list(POSE_SOURCES)}, got {source!r}")
     return SteeringConfig(
         max_steering_rate=st.number("max_steering_rate_radps", lo=0.01, hi=5.0),
         max_yaw_rate=st.number("max_yaw_rate_radps", lo=0.001, hi=5.0),
@@ -166,6 +179,7 @@ def _steering(st: Section) -> SteeringConfig:
         max_heading_correction=st.number("max_heading_correction_radps", lo=0.0, hi=2.0),
         gyro_bias_std=st.number("gyro_bias_std_radps", lo=0.0, hi=1.0),
         lateral_slip_std=st.number("lateral_slip_std_per_m", lo=0.0, hi=1.0),
+        pose_source=source,
     )
 
 

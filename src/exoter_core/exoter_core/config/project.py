@@ -6,7 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-from exoter_core.config.locomotion import LocomotionConfig, load_locomotion
+from exoter_core.config.locomotion import POSE_SOURCES, LocomotionConfig, load_locomotion
 from exoter_core.config.reading import ConfigError, config_folder
 from exoter_core.config.rover import DRIVE_MODELS, RoverConfig, load_rover_config
 from exoter_core.config.terrains import SoilModelConfig, TerrainConfig, load_terrains
@@ -61,4 +61,14 @@ def with_accelerated_steps(config: ProjectConfig, factor: float, every: int) -> 
 def with_heading_hold(config: ProjectConfig, enabled: bool) -> ProjectConfig:
     """``config`` with the planner's heading hold on or off (a modified copy)."""
     st = replace(config.locomotion.steering, heading_hold=enabled)
+    return replace(config, locomotion=replace(config.locomotion, steering=st))
+
+
+def with_pose_source(config: ProjectConfig, source: str) -> ProjectConfig:
+    """``config`` with the pose the heading hold and the path follower steer on
+    (``steering.pose_source``: onboard_pose or filter; a modified copy); ConfigError for
+    another."""
+    if source not in POSE_SOURCES:
+        raise ConfigError(f"pose source {source!r} is not one of {list(POSE_SOURCES)}")
+    st = replace(config.locomotion.steering, pose_source=source)
     return replace(config, locomotion=replace(config.locomotion, steering=st))

@@ -6,13 +6,19 @@ publishes); the encoders' joint angles go to the planner core, its gait state an
 readings to the slip estimator's pipeline (exactly the node's
 :class:`~exoter_core.onboard.estimation.slip_pipeline.EstimatorPipeline`), the estimates, the active
 mode and the visual odometry to the mode selector core; a switch becomes the planner's requested
-mode, a request for an accelerated step goes to the planner. The onboard pose estimate
-(:class:`~exoter_core.onboard.planning.onboard_pose.OnboardPose`: the gyro, the commanded speed and
-the visual odometry) gives the planner its heading for the heading hold and the path follower
+mode, a request for an accelerated step goes to the planner. The onboard pose estimate gives the
+planner its heading for the heading hold and the path follower
 (:class:`~exoter_core.onboard.planning.path_following.PurePursuit`, as the ``exoter_path_follower``
-node) its pose; the follower's yaw rate is the planner's. ``mode`` fixed (normal driving or wheel
-walking) runs the same loop without the selector: the fixed-mode baselines; ``oracle`` replaces the
-selector by :class:`~exoter_core.evaluation.oracle.OracleSelector`, which is told the true cell
+node) its pose; the follower's yaw rate is the planner's. The estimate is
+``steering.pose_source``'s: the onboard pose
+(:class:`~exoter_core.onboard.planning.onboard_pose.OnboardPose`: the gyro, the commanded speed
+and the visual odometry) or the localization filter
+(:class:`~exoter_core.onboard.localization.localizer.Localizer`, what ``odometry/filtered``
+publishes: the pose ahead to the tick from the filter through the last one; the filter takes the
+tick after the planner's update, as the planner node does). ``mode`` fixed (normal driving or
+wheel walking) runs the same loop without the selector: the fixed-mode baselines; ``oracle``
+replaces the selector by :class:`~exoter_core.evaluation.oracle.OracleSelector`, which is told
+the true cell
 under the rover (evaluation only). Distance, time and charge, the course end, the no-progress stop,
 the path coordinate and the cross-track error come from the ground truth.
 
@@ -28,15 +34,23 @@ from typing import Any
 
 import numpy as np
 
-from exoter_core.config import ProjectConfig, with_accelerated_steps, with_heading_hold
+from exoter_core.config import (
+    POSE_FILTER,
+    ProjectConfig,
+    with_accelerated_steps,
+    with_heading_hold,
+    with_pose_source,
+)
 from exoter_core.cost import charge_per_metre
 from exoter_core.evaluation.oracle import OracleSelector
 from exoter_core.evaluation.selector_protocols import CourseBaseline, OnboardSelector, is_onboard
-from exoter_core.geometry import yaw_of
+from exoter_core.geometry import Pose2D, yaw_of
 from exoter_core.onboard.estimation.estimator_inputs import tick_input
 from exoter_core.onboard.estimation.slip_correction import SlipCorrection
 from exoter_core.onboard.estimation.slip_estimate import SlipEstimate
 from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
+from exoter_core.onboard.localization.localizer import Localizer
+from exoter_core.onboard.localization.settings import localization_settings
 from exoter_core.onboard.planning.gait import NORMAL_DRIVING, STOP, WHEEL_WALKING, GaitPlanner
 from exoter_core.onboard.planning.onboard_pose import onboard_pose_of, vo_variances
 from exoter_core.onboard.planning.path_following import PurePursuit
@@ -121,6 +135,7 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
                  faults: Sequence[SensorFault] = (),
                  estimator: Mapping[str, Any] | None = None,
                  heading_hold: bool | None = None,
+                 pose_source: str | None = None,
                  follow_path: bool = True,
                  selector: OnboardSelector | CourseBaseline | None = None,
                  switch_costs: SwitchCostTable | None = None) -> TraverseResult:
@@ -130,6 +145,8 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
     ``sensors`` None: the ``ideal`` profile; ``estimator``: settings of the
     :class:`~exoter_core.onboard.estimation.slip_pipeline.EstimatorPipeline` by name (e.g.
     ``vo_timeout_s``); ``heading_hold`` None: the config's (``steering.heading_hold``);
+    ``pose_source`` None: the config's (``steering.pose_source``: the pose the heading hold and
+    the follower steer on, the onboard pose or the localization filter);
     ``follow_path``: the pure-pursuit follower steers (False: the yaw rate stays 0, open loop).
     ``selector``: any
     :class:`~exoter_core.evaluation.selector_protocols.OnboardSelector` (it sees what the onboard
@@ -143,6 +160,8 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
     cfg = with_accelerated_steps(config, accelerated_step_factor, accelerated_step_every)
     if heading_hold is not None:
         cfg = with_heading_hold(cfg, heading_hold)
+    if pose_source is not None:
+        cfg = with_pose_source(cfg, pose_source)
     profile = sensors if sensors is not None else load_sensor_profile(cfg.config_dir, IDEAL)
     planner = GaitPlanner(cfg)
     pipeline = EstimatorPipeline(cfg.rover, correction=correction, **dict(estimator or {}))
@@ -153,6 +172,9 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
     period = 1.0 / cfg.locomotion.planner.control_rate
     log = _TraverseLog()
     pose = onboard_pose_of(cfg)
+    localizer = (Localizer(localization_settings(cfg.rover, cfg.locomotion.steering),
+                           cfg.rover.wheel_radius)
+                 if cfg.locomotion.steering.pose_source == POSE_FILTER else None)
     pf = cfg.locomotion.path_follower
     follower = (PurePursuit(course.centreline(), pf.lookahead, pf.max_yaw_rate)
                 if follow_path else None)
@@ -167,23 +189,34 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
         for _ in range(int(round(max_duration_s / period)) + 1):
             s = sim.state()
             readings = suite.read(s)
-            pose.add_imu(s.t, tuple(readings.imu_angular_velocity),
-                         tuple(readings.imu_linear_acceleration), body_speed,
-                         readings.imu_angular_velocity_variance)
-            for vo in readings.vo:
-                pose.add_vo(vo.t_capture, vo.x, vo.y, vo.yaw, *vo_variances(vo.covariance))
-            estimate = pose.pose()
-            if follower is not None and pose.anchored:
+            estimate: Pose2D | None
+            if localizer is None:
+                pose.add_imu(s.t, tuple(readings.imu_angular_velocity),
+                             tuple(readings.imu_linear_acceleration), body_speed,
+                             readings.imu_angular_velocity_variance)
+                for vo in readings.vo:
+                    pose.add_vo(vo.t_capture, vo.x, vo.y, vo.yaw, *vo_variances(vo.covariance))
+                estimate = pose.pose() if pose.anchored else None
+            else:  # the filter through the last tick, ahead to this one
+                for vo in readings.vo:
+                    localizer.add_vo(vo)
+                ahead = localizer.pose_ahead(s.t, readings.joint_positions,
+                                             readings.specific_force, readings.angular_velocity)
+                estimate = ahead if localizer.anchored else None
+            if follower is not None and estimate is not None:
                 planner.set_yaw_rate(follower.yaw_rate(estimate, planner.speed))
             out = planner.update(s.t, readings.joint_positions,
-                                 heading=estimate.yaw if pose.anchored else None)
+                                 heading=estimate.yaw if estimate is not None else None)
             body_speed = out.state.body_speed
+            tick = tick_input(readings, out.state)
+            if localizer is not None:
+                localizer.tick(tick)
             x, y = float(s.base_position[0]), float(s.base_position[1])  # ground truth
             progress_s, off, _h, _i = centreline.project(x, y)
             log.add(s, x, y, progress_s, off, out.state.active_mode)
             for vo in readings.vo:
                 pipeline.add_visual_odometry(vo)
-            new = pipeline.update(tick_input(readings, out.state))
+            new = pipeline.update(tick)
             estimates.extend(new)
             if onboard is not None:
                 onboard.on_active_mode(s.t, out.state.active_mode)

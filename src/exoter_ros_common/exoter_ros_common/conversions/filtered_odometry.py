@@ -10,7 +10,8 @@ visual odometry's do) with the filter's (x, y, yaw) covariance at rows and colum
 ``twist`` in base_link: ``linear.x`` the body speed along the heading (the slip state times the
 no-slip speed), ``angular.z`` the yaw rate with the gyro bias removed, their variances on the
 diagonal, the other components untrusted. Before the first VO capture the pose is in the
-rover's start frame (the filter is not anchored yet).
+rover's start frame (the filter is not anchored yet): the localization node publishes from that
+capture on.
 """
 
 from __future__ import annotations

@@ -40,6 +40,7 @@ def gait_state_msg(stamp: Time, state: GaitState) -> GaitStateMsg:
                        gait_rate=float(state.gait_rate), body_speed_mps=float(state.body_speed),
                        yaw_rate_radps=float(state.yaw_rate),
                        waiting_for_steering=bool(state.waiting_for_steering),
+                       heading_estimate_rad=float(state.heading_estimate),
                        in_step=state.step is not None, has_last_step=state.last_step is not None,
                        step_phase=float(state.phase))
     msg.header.stamp = stamp
@@ -58,7 +59,8 @@ def gait_state_of(msg: GaitStateMsg) -> GaitState:
         step=_step_of(msg.step) if msg.in_step else None,
         last_step=_step_of(msg.last_step) if msg.has_last_step else None,
         body_speed=float(msg.body_speed_mps), yaw_rate=float(msg.yaw_rate_radps),
-        waiting_for_steering=bool(msg.waiting_for_steering))
+        waiting_for_steering=bool(msg.waiting_for_steering),
+        heading_estimate=float(msg.heading_estimate_rad))
 
 
 def gait_sample_of(msg: GaitStateMsg) -> GaitSample:

@@ -59,6 +59,7 @@ from enum import StrEnum
 
 import numpy as np
 
+from exoter_core.geometry import Pose2D
 from exoter_core.onboard.planning.gait import NORMAL_DRIVING, STOP, WHEEL_WALKING
 from exoter_core.sensors.readings import VoSample
 
@@ -224,6 +225,25 @@ class LocalizationFilter:
                      updates_in_mode=0 if mode != last.mode else last.updates_in_mode)
         step.x, step.p = self._propagate(last.x, last.p, step)
         self._append(step)
+
+    def pose_ahead(self, t: float, yaw_rate: float, advance: float) -> Pose2D | None:
+        """The mean pose :meth:`predict` would give at ``t`` with the gyro's ``yaw_rate``
+        and the no-slip ``advance`` in the last tick's mode (the filter is not changed); None
+        before the first tick. The heading is the prediction's to the last bit (it does not
+        depend on the mode); the position is, unless the mode changes at ``t`` (the slip state
+        is then reset). What the planner steers on before its own update of the tick."""
+        if not self._steps:
+            return None
+        last = self._steps[-1]
+        x = last.x
+        if t <= last.t + STAMP_TOLERANCE_S:
+            return Pose2D(float(x[X]), float(x[Y]), float(x[PSI]))
+        prev_rate = self._last_rate if self._last_rate is not None else yaw_rate
+        rate, dt = 0.5 * (prev_rate + yaw_rate), t - last.t
+        psi, k = x[PSI], x[SLIP]
+        return Pose2D(float(x[X] + k * advance * math.cos(psi)),
+                      float(x[Y] + k * advance * math.sin(psi)),
+                      float(_wrap(psi + (rate - x[BIAS]) * dt)))
 
     def _propagate(self, x0: np.ndarray, p0: np.ndarray, st: _Step
                    ) -> tuple[np.ndarray, np.ndarray]:

@@ -138,6 +138,8 @@ class GaitState:
     body_speed: float  # commanded
     yaw_rate: float = 0.0  # commanded to the wheels (rad/s), the heading hold's included
     waiting_for_steering: bool = False  # wheels held while the steering joints move
+    # the onboard heading the update was given (rad, odom frame; NaN: none, open loop)
+    heading_estimate: float = math.nan
 
 
 @dataclass
@@ -336,7 +338,8 @@ class GaitPlanner:
         self._last = limited
         step_phase = (g.phi % 0.5) * 2.0 if engaged else 0.0
         state = GaitState(self.requested_mode, self.active_mode, g.rate, step_phase, g.step,
-                          g.last_step, v, omega, waiting)
+                          g.last_step, v, omega, waiting,
+                          math.nan if heading is None else float(heading))
         self._last_output = PlannerOutput(limited, state)
         return self._last_output
 
