@@ -11,6 +11,7 @@ STAMP_REQ := $(VENV)/.stamp-requirements
 STAMP_EDIT := $(VENV)/.stamp-editable
 STAMP_CMAKE := $(VENV)/.stamp-cmake-paths
 STAMP_COLCON := ros_ws/install/.stamp-colcon
+STAMP_ACTIVATE := $(VENV)/.stamp-activate
 ROS_ENV := scripts/ros_env.sh
 PIP := $(VENV)/bin/pip
 
@@ -46,7 +47,7 @@ help:
 	@echo "make bench   exoter bench sim; exoter bench graph (sim + planner over DDS); exoter bench record; campaign modes"
 	@echo "make clean   remove .venv, ros_ws build/install/log"
 
-setup: $(STAMP_COLCON)
+setup: $(STAMP_COLCON) $(STAMP_ACTIVATE)
 
 $(STAMP_REQ): requirements.txt
 	@test -x $(VENV)/bin/python || $(PYTHON) -m venv $(VENV)
@@ -82,6 +83,13 @@ $(STAMP_COLCON): $(STAMP_EDIT) $(STAMP_CMAKE) $(PKG_FILES) $(C_SOURCES) $(MSG_FI
 		AMENT_PREFIX_PATH="$(CURDIR)/$(VENV)" CMAKE_PREFIX_PATH="$(CURDIR)/$(VENV)" \
 		VIRTUAL_ENV="$(CURDIR)/$(VENV)" PATH="$(CURDIR)/$(VENV)/bin:$$PATH" \
 		colcon --log-base log build --symlink-install --event-handlers console_cohesion- summary-
+	@touch $@
+
+# `. .venv/bin/activate` gives the project's ROS environment too (scripts/ros_env.bash: the
+# workspace, loopback DDS, the RMW), as `scripts/ros_env.sh COMMAND` does: one block at the end
+# of the activate script, added once (venv rebuilt: added again).
+$(STAMP_ACTIVATE): $(STAMP_REQ) scripts/ros_env.bash
+	$(VENV)/bin/python scripts/hook_activate.py $(VENV)/bin/activate scripts/ros_env.bash
 	@touch $@
 
 lint: $(STAMP_REQ)

@@ -93,3 +93,31 @@ def refuse_partial_write(target: str, deviations: Sequence[str]) -> None:
 def shown(values: Sequence[Any]) -> str:
     """A list of option values as the user would type them."""
     return " ".join(f"{v:g}" if isinstance(v, float) else str(v) for v in values)
+
+
+# the modules a command that runs nodes over DDS imports: the ROS wheels' client library and
+# the workspace's interface package (on the path only in the project's ROS environment)
+ROS_MODULES = ("rclpy", "exoter_msgs")
+ROS_ENVIRONMENT_HINT = ("after `make setup`, `. .venv/bin/activate` (or run it as "
+                        "`scripts/ros_env.sh exoter ...`)")
+
+
+def missing_ros_module(exc: ModuleNotFoundError) -> str | None:
+    """The ROS module ``exc`` says is missing (None: another one)."""
+    top = (exc.name or "").split(".")[0]
+    return top if top in ROS_MODULES or top.startswith("rosidl") else None
+
+
+def require_ros_environment() -> None:
+    """UsageError (one line) unless the ROS environment's modules can be imported: before a
+    command starts any process."""
+    import importlib.util
+
+    for name in ROS_MODULES:
+        try:
+            found = importlib.util.find_spec(name) is not None
+        except (ImportError, ValueError):
+            found = False
+        if not found:
+            raise UsageError(f"the ROS environment is not set up (no module {name!r}): "
+                             f"{ROS_ENVIRONMENT_HINT}")

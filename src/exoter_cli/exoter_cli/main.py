@@ -12,7 +12,7 @@ import argparse
 import sys
 
 from exoter_bag.storage.errors import BagError
-from exoter_cli.args import UsageError
+from exoter_cli.args import ROS_ENVIRONMENT_HINT, UsageError, missing_ros_module
 from exoter_cli.commands import (
     audit,
     bag,
@@ -59,6 +59,13 @@ def main(argv: list[str] | None = None) -> int:
         return int(args.func(args))
     except (ConfigError, UsageError, BagError) as exc:
         print(f"error: {exc}", file=sys.stderr)
+        return 2
+    except ModuleNotFoundError as exc:
+        name = missing_ros_module(exc)
+        if name is None:
+            raise
+        print(f"error: the ROS environment is not set up (no module {name!r}): "
+              f"{ROS_ENVIRONMENT_HINT}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)

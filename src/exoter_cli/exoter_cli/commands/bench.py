@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from exoter_cli.args import UsageError, add_common, finite, load_config
+from exoter_cli.args import UsageError, add_common, finite, load_config, require_ros_environment
 
 BENCH_DURATION_S = 20.0
 BENCH_RECORD_DURATION_S = 30.0
@@ -22,6 +22,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
                          f"{args.what} read drive_model from the rover.yaml of --config-dir")
     if args.what == "sim":
         return bench_sim(config, args.duration, args.physics_rate, args.terrain)
+    if args.what in ("graph", "record"):
+        require_ros_environment()
     if args.what == "graph":
         return bench_graph(config, args.duration, args.physics_rate, args.terrain,
                            args.domain_id)

@@ -11,7 +11,7 @@ from pathlib import Path
 from types import FrameType
 from typing import TYPE_CHECKING, Any
 
-from exoter_cli.args import finite
+from exoter_cli.args import finite, require_ros_environment
 
 if TYPE_CHECKING:
     from exoter_bringup.orchestration import Scenario
@@ -66,6 +66,7 @@ def with_foxglove_bridge(scenario: Scenario) -> tuple[Scenario, str]:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
+    require_ros_environment()
     from exoter_bringup.orchestration import load_scenario, run_scenario
 
     scenario = load_scenario(args.scenario)

@@ -7,7 +7,7 @@ import time
 
 import numpy as np
 
-from exoter_cli.args import UsageError, add_common, finite, load_config
+from exoter_cli.args import UsageError, add_common, finite, load_config, require_ros_environment
 
 
 def cmd_sim(args: argparse.Namespace) -> int:
@@ -26,6 +26,7 @@ def cmd_sim(args: argparse.Namespace) -> int:
 
     speed = args.speed if args.speed is not None else config.locomotion.planned_body_speed
     if args.ros:
+        require_ros_environment()
         from exoter_cli.sim_over_dds import run_sim_over_dds
 
         return run_sim_over_dds(config, terrain=args.terrain, slope=args.slope, speed=speed,
