@@ -6,7 +6,10 @@ registry node (or the recorder) with its package, executable and node name, read
 package's parameter file (share/<package>/config/<package>.yaml), and gets the runner's
 defaults (NodeSpec.defaults) as overrides; the sim gets no use_sim_time (it is the clock),
 every other registry node use_sim_time from the argument; every node takes the namespace
-argument and remaps /clock into it; every LaunchConfiguration used is declared.
+argument and remaps /clock into it; every LaunchConfiguration used is declared. A file that
+includes another (``IncludeLaunchDescription``, traverse.launch.py includes sim.launch.py)
+starts the included file's nodes too, and passes it every argument it declares, as its own
+argument of the same name.
 """
 
 from __future__ import annotations
@@ -76,6 +79,8 @@ class LaunchFile:
     names: dict[str, ast.expr] = field(default_factory=dict)  # simple `x = ...` assignments
     arguments: dict[str, Any] = field(default_factory=dict)  # declared name -> default
     nodes: list[LaunchNode] = field(default_factory=list)
+    # included launch files: (package, file name) -> launch_arguments (name -> expression)
+    includes: dict[tuple[str, str], dict[str, ast.expr]] = field(default_factory=dict)
 
     @classmethod
     def read(cls, path: Path) -> LaunchFile:
@@ -99,7 +104,18 @@ class LaunchFile:
                 assert isinstance(node, ast.Call)
                 lf.nodes.append(LaunchNode(
                     node.lineno, {k.arg: lf.resolve(k.value) for k in node.keywords if k.arg}))
+            elif name == "IncludeLaunchDescription":
+                assert isinstance(node, ast.Call)
+                lf.includes[_included_file(path, node)] = _launch_arguments(path, node)
         return lf
+
+    def started(self) -> list[LaunchNode]:
+        """Its nodes and those of the files it includes (one level: the project's)."""
+        out = list(self.nodes)
+        for package, name in self.includes:
+            assert package == "exoter_bringup", f"{self.path.name}: includes {package}"
+            out += LaunchFile.read(LAUNCH_DIR / name).nodes
+        return out
 
     def resolve(self, expr: ast.expr) -> ast.expr:
         """``expr`` with a name bound by a simple assignment in the file replaced by its value
@@ -121,6 +137,37 @@ class LaunchFile:
                 assert isinstance(arg, ast.Constant), f"{self.path}:{node.lineno}"
                 out.append((node.lineno, arg.value))
         return out
+
+
+def _included_file(path: Path, call: ast.Call) -> tuple[str, str]:
+    """``IncludeLaunchDescription(PythonLaunchDescriptionSource(os.path.join(
+    get_package_share_directory(P), "launch", F)), ...)`` -> (P, F)."""
+    source = call.args[0] if call.args else None
+    assert call_name(source) == "PythonLaunchDescriptionSource", f"{path.name}:{call.lineno}"
+    assert isinstance(source, ast.Call)
+    join = source.args[0]
+    assert call_name(join) == "join" and isinstance(join, ast.Call), f"{path.name}:{call.lineno}"
+    share, *parts = join.args
+    assert call_name(share) == "get_package_share_directory" and isinstance(share, ast.Call)
+    values = [share.args[0], *parts]
+    assert all(isinstance(v, ast.Constant) for v in values), f"{path.name}:{call.lineno}"
+    package, folder, name = (v.value for v in values)  # type: ignore[attr-defined]
+    assert folder == "launch", f"{path.name}:{call.lineno}"
+    return package, name
+
+
+def _launch_arguments(path: Path, call: ast.Call) -> dict[str, ast.expr]:
+    """``launch_arguments={...}.items()`` -> the dict."""
+    given = _kw(call, "launch_arguments")
+    assert (isinstance(given, ast.Call) and isinstance(given.func, ast.Attribute)
+            and given.func.attr == "items" and isinstance(given.func.value, ast.Dict)), \
+        f"{path.name}:{call.lineno}: launch_arguments={{...}}.items()"
+    d = given.func.value
+    out = {}
+    for key, value in zip(d.keys, d.values, strict=True):
+        assert isinstance(key, ast.Constant), f"{path.name}:{call.lineno}"
+        out[key.value] = value
+    return out
 
 
 def _kw(call: ast.Call, name: str) -> ast.expr | None:
@@ -199,7 +246,7 @@ def test_the_launch_files_are_those_expected() -> None:
 
 def test_nodes_are_registry_nodes_with_their_names(launch_file: LaunchFile) -> None:
     started = []
-    for node in launch_file.nodes:
+    for node in launch_file.started():
         spec = spec_of(node, launch_file)
         assert node.text("name") == spec.name, f"{launch_file.path.name}:{node.line}"
         started.append(spec.name)
@@ -259,6 +306,21 @@ def test_every_node_takes_the_namespace_and_remaps_the_clock(launch_file: Launch
         pairs = [tuple(e.value for e in r.elts) for r in remaps.elts
                  if isinstance(r, ast.Tuple) and all(isinstance(e, ast.Constant) for e in r.elts)]
         assert ("/clock", "clock") in pairs, f"{where}: /clock not remapped into the namespace"
+
+
+def test_traverse_includes_the_sim_launch_with_its_arguments() -> None:
+    """traverse.launch.py starts the sim and the planner by including sim.launch.py (one
+    definition of the two), passing every argument sim.launch.py declares as its own."""
+    lf = LaunchFile.read(LAUNCH_DIR / "traverse.launch.py")
+    assert list(lf.includes) == [("exoter_bringup", "sim.launch.py")]
+    sim = LaunchFile.read(LAUNCH_DIR / "sim.launch.py")
+    given = lf.includes[("exoter_bringup", "sim.launch.py")]
+    assert set(given) == set(sim.arguments)
+    for name, expr in given.items():
+        assert configuration_of(expr) == name, name
+        assert name in lf.arguments, name
+    own = {spec_of(n, lf).name for n in lf.nodes}
+    assert own.isdisjoint({SIM_NODE, PLANNER_NODE})  # not repeated
 
 
 def test_the_recorder_is_started_only_when_recording() -> None:

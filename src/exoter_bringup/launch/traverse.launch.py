@@ -1,5 +1,5 @@
 """The whole graph, as `exoter run` starts it (registry.NODES and registry.RECORDER): the
-simulation, the planner, the slip estimator, the localization filter, the mode selector, the
+simulation and the planner (sim.launch.py, included), the slip estimator, the localization filter, the mode selector, the
 path follower (on the sim's course) when ``follow_path`` is true, the path marker (the true path
 by mode, for viewers) when ``markers`` is true, the Foxglove bridge (ws://127.0.0.1:8765) when
 ``foxglove`` is true, and the recorder when ``record`` is true.
@@ -24,8 +24,9 @@ import os
 
 from ament_index_python.packages import get_package_share_directory
 from launch import LaunchDescription
-from launch.actions import DeclareLaunchArgument
+from launch.actions import DeclareLaunchArgument, IncludeLaunchDescription
 from launch.conditions import IfCondition
+from launch.launch_description_sources import PythonLaunchDescriptionSource
 from launch.substitutions import LaunchConfiguration
 from launch_ros.actions import Node
 from launch_ros.parameter_descriptions import ParameterValue
@@ -41,10 +42,6 @@ def generate_launch_description() -> LaunchDescription:
                                        "config", "exoter_localization.yaml")
     selector_params = os.path.join(get_package_share_directory("exoter_mode_selector"), "config",
                                    "exoter_mode_selector.yaml")
-    sim_params = os.path.join(get_package_share_directory("exoter_sim_node"), "config",
-                              "exoter_sim_node.yaml")
-    planner_params = os.path.join(get_package_share_directory("exoter_planner"), "config",
-                                  "exoter_planner.yaml")
     follower_params = os.path.join(get_package_share_directory("exoter_planner"), "config",
                                    "exoter_path_follower.yaml")
     marker_params = os.path.join(get_package_share_directory("exoter_viz"), "config",
@@ -136,24 +133,17 @@ def generate_launch_description() -> LaunchDescription:
             parameters=[bridge_params, {"use_sim_time": use_sim_time}],
             remappings=clock_in_namespace,
         ),
-        Node(
-            package="exoter_sim_node", executable="exoter_sim_node", name="exoter_sim_node",
-            namespace=namespace, output="screen",
-            parameters=[sim_params, {
-                "lockstep": True,
-                "real_time_factor": 0.0,
-                "course": ParameterValue(LaunchConfiguration("course"), value_type=str),
-                "sensor_profile": ParameterValue(LaunchConfiguration("sensor_profile"),
-                                                 value_type=str),
-                "drive_model": ParameterValue(LaunchConfiguration("drive_model"),
-                                              value_type=str),
-            }],
-            remappings=clock_in_namespace,
-        ),
-        Node(
-            package="exoter_planner", executable="exoter_planner", name="exoter_planner",
-            namespace=namespace, output="screen",
-            parameters=[planner_params, {"use_sim_time": use_sim_time}],
-            remappings=clock_in_namespace,
+        # the simulation and the planner, last (the runner's order): sim.launch.py, which
+        # starts them alone, with this file's arguments
+        IncludeLaunchDescription(
+            PythonLaunchDescriptionSource(os.path.join(
+                get_package_share_directory("exoter_bringup"), "launch", "sim.launch.py")),
+            launch_arguments={
+                "course": LaunchConfiguration("course"),
+                "sensor_profile": LaunchConfiguration("sensor_profile"),
+                "drive_model": LaunchConfiguration("drive_model"),
+                "namespace": LaunchConfiguration("namespace"),
+                "use_sim_time": LaunchConfiguration("use_sim_time"),
+            }.items(),
         ),
     ])
