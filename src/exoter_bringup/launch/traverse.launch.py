@@ -1,8 +1,9 @@
 """The whole graph, as `exoter run` starts it (registry.NODES and registry.RECORDER): the
-simulation and the planner (sim.launch.py, included), the slip estimator, the localization filter, the mode selector, the
-path follower (on the sim's course) when ``follow_path`` is true, the path marker (the true path
-by mode, for viewers) when ``markers`` is true, the Foxglove bridge (ws://127.0.0.1:8765) when
-``foxglove`` is true, and the recorder when ``record`` is true.
+simulation and the planner (sim.launch.py, included), the slip estimator, the localization
+filter, the mode selector, the path follower (on the sim's course) when ``follow_path`` is
+true, the path marker (the true path by mode, for viewers) when ``markers`` is true, the
+Foxglove bridge (ws://127.0.0.1:8765) when ``foxglove`` is true, and the recorder when
+``record`` is true.
 
     ros2 launch exoter_bringup traverse.launch.py [course:=demo] [sensor_profile:=ideal]
         [drive_model:=paper_eq8] [follow_path:=false] [markers:=false] [foxglove:=true]
