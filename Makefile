@@ -34,6 +34,9 @@ MSG_FILES := $(wildcard $(addsuffix /CMakeLists.txt,$(MSG_DIRS)) $(addsuffix /pa
 CONFIG_FILES := $(shell find config -name '*.yaml' -o -name '*.yml' 2>/dev/null | sort) \
 	$(sort $(wildcard src/*/launch/*.launch.py))
 CONFIG_LIST := ros_ws/build/.config-files
+# src/tf2_msgs stands in for ros2/geometry2's tf2_msgs (/tf), which the PyPI wheels do not
+# have; where a real one is installed in the venv prefix it is used and this one not built.
+COLCON_SKIP := $(if $(wildcard $(VENV)/share/tf2_msgs/package.xml),--packages-skip tf2_msgs,)
 
 PYTEST_ARGS ?=
 
@@ -82,7 +85,8 @@ $(STAMP_COLCON): $(STAMP_EDIT) $(STAMP_CMAKE) $(PKG_FILES) $(C_SOURCES) $(MSG_FI
 	cd ros_ws && env -u COLCON_PREFIX_PATH -u PYTHONPATH -u LD_LIBRARY_PATH \
 		AMENT_PREFIX_PATH="$(CURDIR)/$(VENV)" CMAKE_PREFIX_PATH="$(CURDIR)/$(VENV)" \
 		VIRTUAL_ENV="$(CURDIR)/$(VENV)" PATH="$(CURDIR)/$(VENV)/bin:$$PATH" \
-		colcon --log-base log build --symlink-install --event-handlers console_cohesion- summary-
+		colcon --log-base log build --symlink-install --event-handlers console_cohesion- summary- \
+		$(COLCON_SKIP)
 	@touch $@
 
 # `. .venv/bin/activate` gives the project's ROS environment too (scripts/ros_env.bash: the
