@@ -10,4 +10,5 @@
     two_d_mode: true          # planar: x, y, yaw (the only mode implemented)
     smooth_lagged_data: true  # a late VO capture applied at its capture time, the ticks since again
     history_length: 30.0      # s of inputs kept for late captures
+    publish_tf: true          # odom -> base_link on tf too (REP-105: odometry owns it)
     config_dir: ""            # "" = default config folder (reads rover.yaml, locomotion.yaml)

@@ -5,8 +5,11 @@ its own process over DDS, recorded) gives a bag. Each message path the layout's 
 State Transitions panels use is resolved as Foxglove resolves it (``/topic.field.field``, on
 the messages decoded from the bag's own ros2msg schemas with the independent `rosbags`
 reader): a Plot path must give numbers, finite ones among them, a State Transitions path
-strings, and every topic of the 3D panel must hold markers or poses. The Foxglove app itself
-is not run here (no display, no network): this checks what it would read.
+strings, and every topic of the 3D panel must hold markers or poses; its robot model (the URDF
+layer, from /robot_description) is placed by /tf: odom -> base_link from the localization
+filter, every link of the description from the state publisher, and the ground truth as a
+frame of its own. The Foxglove app itself is not run here (no display, no network): this checks
+what it would read.
 """
 
 from __future__ import annotations
@@ -38,6 +41,8 @@ SCENARIO = {
         "exoter_slip_estimator": {},
         "exoter_mode_selector": {"initial_mode": "normal_driving"},
         "exoter_path_marker": {},
+        "exoter_localization": {},
+        "exoter_state_publisher": {},
     },
 }
 
@@ -159,3 +164,46 @@ def test_no_path_names_a_topic_the_graph_lacks() -> None:
     used = set(re.findall(r'"(/[a-z_/]+?)(?:\.[a-z_.]+)?"', text))
     used = {u for u in used if not u.startswith(("/move_base", "/clicked", "/initialpose"))}
     assert used <= names, sorted(used - names)
+
+
+def test_the_robot_model_is_placed_by_the_transforms(recorded) -> None:
+    """The URDF layer's description, and on /tf a transform for every one of its links at
+    each joint state (stamped with it), odom -> base_link (the estimate: equal to
+    /odometry/filtered) and odom -> ground_truth/base_link (equal to /ground_truth/odom)."""
+    from exoter_core.urdf_kinematics import parse_joints
+
+    layer = _layout()["configById"]["3D!exoter"]["layers"]["robot"]
+    assert (layer["layerId"], layer["sourceType"]) == ("foxglove.Urdf", "topic")
+    (description,) = recorded[layer["topic"]]
+    joints = parse_joints(description.data)
+    children = {j.child for j in joints}
+    by_parent: dict[tuple[str, str], dict[int, Any]] = {}
+    for msg in recorded["/tf"]:
+        for t in msg.transforms:
+            stamp = t.header.stamp.sec * 1_000_000_000 + t.header.stamp.nanosec
+            by_parent.setdefault((t.header.frame_id, t.child_frame_id), {})[stamp] = t
+    links = {child for (_parent, child) in by_parent}
+    assert children <= links, sorted(children - links)
+    states = {m.header.stamp.sec * 1_000_000_000 + m.header.stamp.nanosec
+              for m in recorded["/joint_states"]}
+    wheel = next(iter(k for k in by_parent if k[1] == "fl_wheel"))
+    assert set(by_parent[wheel]) == states  # one per joint state, stamped with it
+
+    def same(transforms: dict[int, Any], poses: list[Any]) -> int:
+        n = 0
+        for odom in poses:
+            stamp = odom.header.stamp.sec * 1_000_000_000 + odom.header.stamp.nanosec
+            t = transforms.get(stamp)
+            if t is None:
+                continue
+            p, q = odom.pose.pose.position, odom.pose.pose.orientation
+            tr, rot = t.transform.translation, t.transform.rotation
+            assert (tr.x, tr.y, tr.z, rot.z, rot.w) == pytest.approx(
+                (p.x, p.y, p.z, q.z, q.w), abs=1e-12)
+            n += 1
+        return n
+
+    estimate = by_parent[("odom", "base_link")]
+    assert same(estimate, recorded["/odometry/filtered"]) >= len(estimate) - 2 > 100
+    truth = by_parent[("odom", "ground_truth/base_link")]
+    assert same(truth, recorded["/ground_truth/odom"]) >= len(truth) - 2 > 100

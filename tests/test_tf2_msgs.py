@@ -34,6 +34,7 @@ def test_the_type_hashes_are_jazzys(name: str) -> None:
 def test_the_messages_import_and_serialize() -> None:
     from geometry_msgs.msg import TransformStamped
     from rclpy.serialization import deserialize_message, serialize_message
+
     from tf2_msgs.msg import TF2Error, TFMessage
 
     t = TransformStamped()

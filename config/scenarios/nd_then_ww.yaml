@@ -12,7 +12,11 @@
 #                          exoter_path_follower (needs the planner; it commands /cmd_vel, so
 #                          no speed events; it follows the sim's course unless given one),
 #                          exoter_path_marker (for viewers: the true path by the planner's
-#                          mode as markers, ground_truth/path_markers);
+#                          mode as markers, ground_truth/path_markers), exoter_localization
+#                          (the localization filter: odometry/filtered and odom -> base_link
+#                          on tf; its ticks need the planner's gait state),
+#                          exoter_state_publisher (for viewers: the links on tf from
+#                          joint_states, as robot_state_publisher);
 #                          a node takes the parameters of its file config/<node>.yaml (plus
 #                          use_sim_time), each of the type given there. The run adds
 #                          lockstep: true and real_time_factor: 0.0 to the sim and

@@ -1,5 +1,6 @@
 """ament_python package of the ExoTeR emulator's visualisation: the path marker node, the
-Foxglove WebSocket bridge and the headless renderer of recorded runs."""
+state publisher (the links on /tf), the Foxglove WebSocket bridge and the headless renderer of
+recorded runs."""
 
 from setuptools import find_packages, setup
 
@@ -14,7 +15,8 @@ setup(
         (f"share/{PACKAGE}", ["package.xml"]),
         # the nodes' parameter files, config/<executable>.yaml of the checkout
         (f"share/{PACKAGE}/config", ["../../config/exoter_path_marker.yaml",
-                                     "../../config/exoter_foxglove_bridge.yaml"]),
+                                     "../../config/exoter_foxglove_bridge.yaml",
+                                     "../../config/exoter_state_publisher.yaml"]),
     ],
     install_requires=["setuptools"],
     zip_safe=True,
@@ -27,6 +29,7 @@ setup(
         "console_scripts": [
             "exoter_path_marker = exoter_viz.path_marker_node:main",
             "exoter_foxglove_bridge = exoter_viz.foxglove_bridge.node:main",
+            "exoter_state_publisher = exoter_viz.state_publisher_node:main",
         ],
     },
 )

@@ -1,9 +1,9 @@
 """The whole graph, as `exoter run` starts it (registry.NODES and registry.RECORDER): the
 simulation and the planner (sim.launch.py, included), the slip estimator, the localization
 filter, the mode selector, the path follower (on the sim's course) when ``follow_path`` is
-true, the path marker (the true path by mode, for viewers) when ``markers`` is true, the
-Foxglove bridge (ws://127.0.0.1:8765) when ``foxglove`` is true, and the recorder when
-``record`` is true.
+true, the state publisher (the links on /tf), the path marker (the true path by mode, for
+viewers) when ``markers`` is true, the Foxglove bridge (ws://127.0.0.1:8765) when
+``foxglove`` is true, and the recorder when ``record`` is true.
 
     ros2 launch exoter_bringup traverse.launch.py [course:=demo] [sensor_profile:=ideal]
         [drive_model:=paper_eq8] [follow_path:=false] [markers:=false] [foxglove:=true]
@@ -47,6 +47,8 @@ def generate_launch_description() -> LaunchDescription:
                                    "exoter_path_follower.yaml")
     marker_params = os.path.join(get_package_share_directory("exoter_viz"), "config",
                                  "exoter_path_marker.yaml")
+    state_params = os.path.join(get_package_share_directory("exoter_viz"), "config",
+                                "exoter_state_publisher.yaml")
     bridge_params = os.path.join(get_package_share_directory("exoter_viz"), "config",
                                  "exoter_foxglove_bridge.yaml")
     # in the runner's start order: the recorder, the listeners, the sim, the planner
@@ -124,6 +126,13 @@ def generate_launch_description() -> LaunchDescription:
             namespace=namespace, output="screen",
             condition=IfCondition(LaunchConfiguration("markers")),
             parameters=[marker_params, {"use_sim_time": use_sim_time}],
+            remappings=clock_in_namespace,
+        ),
+        Node(
+            package="exoter_viz", executable="exoter_state_publisher",
+            name="exoter_state_publisher",
+            namespace=namespace, output="screen",
+            parameters=[state_params, {"use_sim_time": use_sim_time}],
             remappings=clock_in_namespace,
         ),
         Node(

@@ -17,6 +17,8 @@ Publishes:
                                                       the first VO capture on (it places the
                                                       filter in the odom frame; before it the
                                                       pose is in the rover's start frame)
+  tf                          tf2_msgs/TFMessage      the same pose as odom -> base_link, per
+                                                      tick (``publish_tf``; RELIABLE, depth 100)
 
 The ticks are synchronized as the slip estimator's are (:class:`exoter_ros_common.tick_inputs.
 TickInputs`); the slip estimator with ``nd_source`` filter runs the same filter on the same
@@ -25,6 +27,7 @@ robot_localization names them where they mean the same): ``world_frame`` and ``o
 (``odom``), ``base_link_frame`` (``base_link``), ``two_d_mode`` (true: the filter is planar),
 ``smooth_lagged_data`` (true: a late capture is applied at its capture time; false: a capture
 older than the last tick is not used), ``history_length`` (s of inputs kept for late captures),
+``publish_tf`` (true: odom -> base_link on tf too),
 ``config_dir`` (reads rover.yaml and locomotion.yaml: the filter's figures). Message
 convention: :mod:`exoter_ros_common.conversions.filtered_odometry`.
 """
@@ -46,15 +49,18 @@ from exoter_core.onboard.localization.settings import localization_settings
 from exoter_core.sensors.readings import VoSample
 from exoter_ros_common import topics
 from exoter_ros_common.conversions.filtered_odometry import filtered_odometry_msg
+from exoter_ros_common.conversions.transforms import transform_msg
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.parameters import BOOL, DOUBLE, STRING, declare
 from exoter_ros_common.qos import reliable
 from exoter_ros_common.stamps import to_stamp
 from exoter_ros_common.tick_inputs import TickInputs
+from tf2_msgs.msg import TFMessage
 
 NODE_NAME = topics.LOCALIZATION_NODE
 INPUT_QOS = reliable(50)
 OUTPUT_QOS = reliable(50)
+TF_QOS = reliable(100)  # as tf2_ros' TransformBroadcaster
 
 # name: (default, type, description, (lo, hi) for doubles or None)
 PARAMETERS: dict[str, tuple[Any, int, str, tuple[float, float] | None]] = {
@@ -66,6 +72,8 @@ PARAMETERS: dict[str, tuple[Any, int, str, tuple[float, float] | None]] = {
     "smooth_lagged_data": (True, BOOL, "apply a late visual-odometry capture at its capture "
                            "time and propagate the ticks since again", None),
     "history_length": (30.0, DOUBLE, "s of inputs kept for late captures", (0.0, 600.0)),
+    "publish_tf": (True, BOOL, "also publish odom -> base_link on tf (REP-105: odometry owns "
+                   "that transform)", None),
     "config_dir": ("", STRING, "project config folder (rover.yaml, locomotion.yaml); '' = the "
                    "default (EXOTER_CONFIG_DIR, source tree or share)", None),
 }
@@ -91,6 +99,8 @@ class LocalizationNode(Node):
         self.wheel_radius = rover.wheel_radius
         self._reset()
         self._pub = self.create_publisher(Odometry, topics.FILTERED_ODOMETRY, OUTPUT_QOS)
+        self._tf_pub = (self.create_publisher(TFMessage, topics.TF, TF_QOS)
+                        if p["publish_tf"] else None)
         self.inputs = TickInputs(self, INPUT_QOS, self._on_tick, self._on_vo, self._restart)
         self._status: FilterStatus | None = None
         self.get_logger().info(
@@ -131,6 +141,12 @@ class LocalizationNode(Node):
         msg.header.frame_id = self.params["odom_frame"]
         msg.child_frame_id = self.params["base_link_frame"]
         self._pub.publish(msg)
+        if self._tf_pub is not None:
+            pose = msg.pose.pose
+            q = pose.orientation
+            self._tf_pub.publish(TFMessage(transforms=[transform_msg(
+                msg.header.stamp, msg.header.frame_id, msg.child_frame_id,
+                (pose.position.x, pose.position.y, pose.position.z), (q.x, q.y, q.z, q.w))]))
 
 
 def main(args: list[str] | None = None) -> int:

@@ -26,6 +26,7 @@ SLIP_ESTIMATOR_NODE = "exoter_slip_estimator"
 MODE_SELECTOR_NODE = "exoter_mode_selector"
 PATH_FOLLOWER_NODE = "exoter_path_follower"
 LOCALIZATION_NODE = "exoter_localization"
+STATE_PUBLISHER_NODE = "exoter_state_publisher"
 
 CLOCK = "/clock"
 
@@ -40,6 +41,13 @@ FILTERED_ODOMETRY = "odometry/filtered"  # the localization filter (as robot_loc
 # the URDF the simulation builds (std_msgs/String, transient local), as robot_state_publisher
 # publishes it
 ROBOT_DESCRIPTION = "robot_description"
+# the transforms (tf2_msgs/TFMessage), relative like every topic here so a namespace moves a
+# rover (tf2's listeners take /tf: in the root namespace these are /tf and /tf_static):
+# odom -> base_link from the localization filter (REP-105: odometry owns it), the links from
+# the description and /joint_states (the state publisher, as robot_state_publisher), the
+# ground truth as a frame of its own (the simulation)
+TF = "tf"
+TF_STATIC = "tf_static"
 
 # the simulation's ground truth, for evaluation only (the orchestration, the recorder, the
 # reports): no onboard node subscribes to anything under GROUND_TRUTH

@@ -29,11 +29,15 @@ from exoter_core.geometry import rotation_matrix
 from exoter_core.sensors.readings import SensorReadings
 from exoter_core.world.sim import CommandError, SimState
 from exoter_msgs.msg import SlipTruth as SlipTruthMsg
+from exoter_ros_common.conversions.transforms import transform_msg
 from exoter_ros_common.stamps import seconds_to_ns, to_stamp  # noqa: F401 (re-exported)
 from exoter_ros_common.stamps import stamp_ns as stamp_to_ns  # noqa: F401 (re-exported)
+from tf2_msgs.msg import TFMessage
 
 ODOM_FRAME = "odom"
 BASE_FRAME = "base_link"
+# the exact pose's own frame on tf (the estimate owns base_link: REP-105)
+GROUND_TRUTH_FRAME = "ground_truth/base_link"
 
 # Variances (diagonals) of the ground truth: exact up to numerics.
 ODOM_POSE_VARIANCE = 1e-9  # m^2 and rad^2
@@ -102,6 +106,15 @@ def odometry_msg(state: SimState) -> Odometry:
         r_t @ np.asarray(state.base_angular_velocity_world, float))
     msg.twist.covariance = _ODOM_TWIST_COVARIANCE
     return msg
+
+
+def ground_truth_tf_msg(state: SimState) -> TFMessage:
+    """The exact pose as its own frame, odom -> GROUND_TRUTH_FRAME (beside the estimate's
+    odom -> base_link, so a viewer shows both)."""
+    p, q = state.base_position, state.base_orientation_xyzw
+    return TFMessage(transforms=[transform_msg(
+        to_stamp(state.t), ODOM_FRAME, GROUND_TRUTH_FRAME,
+        (float(p[0]), float(p[1]), float(p[2])), tuple(float(v) for v in q))])
 
 
 def imu_msg(readings: SensorReadings) -> Imu:

@@ -23,6 +23,9 @@ Ground truth, for evaluation only (no onboard node reads it):
   ground_truth/slip            exoter_msgs/SlipTruth  the true slip (Eq. 1 with the true
                                                   speed; the BLM table's steady slip) and
                                                   the terrain and slope under base_link
+  tf                           tf2_msgs/TFMessage  the exact pose as its own frame, odom ->
+                                                  ground_truth/base_link (the estimate owns
+                                                  odom -> base_link), every tick
 For viewers (RViz, Foxglove, `exoter render`):
   robot_description            std_msgs/String    the URDF (exoter_core.rover_model, the
                                                   description variant), transient local
@@ -108,6 +111,7 @@ from exoter_ros_common.tick_timing import PhaseTimer
 from exoter_sim_node import conversions
 from exoter_sim_node.matches import MatchCounts
 from exoter_sim_node.parameters import SimNodeSettings, declare_and_read
+from tf2_msgs.msg import TFMessage
 
 NODE_NAME = "exoter_sim_node"
 REPUBLISH_PERIOD_S = 0.5  # wall seconds between republications while waiting in lockstep
@@ -167,6 +171,7 @@ class SimNode(Node):
             MotorCurrents, topics.GROUND_TRUTH_MOTOR_CURRENTS, STATE_QOS)
         self._truth_slip_pub = self.create_publisher(SlipTruth, topics.GROUND_TRUTH_SLIP,
                                                      STATE_QOS)
+        self._truth_tf_pub = self.create_publisher(TFMessage, topics.TF, STATE_QOS)
         self._clock_pub = self.create_publisher(Clock, topics.CLOCK, CLOCK_QOS)
         # for viewers: the description and the ground once (latched), the links' poses
         self._description_pub = self.create_publisher(String, topics.ROBOT_DESCRIPTION,
@@ -241,6 +246,7 @@ class SimNode(Node):
         send(self._truth_odom_pub, conversions.odometry_msg, st)
         send(self._truth_current_pub, motor_currents_msg, st)
         send(self._truth_slip_pub, self._slip_truth_msg, st)
+        send(self._truth_tf_pub, conversions.ground_truth_tf_msg, st)
         if self._rover_markers_pub is not None and self._ticks % self.settings.marker_every == 0:
             send(self._rover_markers_pub, self._rover_markers_msg, st.t)
 

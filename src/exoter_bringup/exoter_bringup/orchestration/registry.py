@@ -33,6 +33,7 @@ MODE_SELECTOR_NODE = topics.MODE_SELECTOR_NODE
 PATH_FOLLOWER_NODE = topics.PATH_FOLLOWER_NODE
 LOCALIZATION_NODE = topics.LOCALIZATION_NODE
 PATH_MARKER_NODE = "exoter_path_marker"
+STATE_PUBLISHER_NODE = topics.STATE_PUBLISHER_NODE
 FOXGLOVE_BRIDGE_NODE = "exoter_foxglove_bridge"
 BUILTIN_PARAMETERS: dict[str, ParamValue] = {"use_sim_time": False}
 
@@ -132,6 +133,15 @@ NODES: dict[str, NodeSpec] = {
             up_topics=_root(topics.GROUND_TRUTH_PATH_MARKERS),
             defaults={"use_sim_time": True},
             matches=_root(topics.GROUND_TRUTH_ODOM, topics.PLANNER_ACTIVE_MODE),
+        ),
+        # a viewer's listener (the links on /tf from /joint_states, as robot_state_publisher):
+        # up before the sim, so /tf starts at t = 0
+        NodeSpec(
+            STATE_PUBLISHER_NODE, "exoter_viz", "exoter_state_publisher",
+            "exoter_state_publisher.yaml",
+            up_topics=_root(topics.TF),
+            defaults={"use_sim_time": True},
+            matches=_root(topics.JOINT_STATES),
         ),
         # the graph's topics on a Foxglove WebSocket server (`exoter run --foxglove`): up once
         # on the graph (a port in use: it exits 2 and the run fails, naming it); it subscribes
