@@ -19,6 +19,7 @@ def test_a_state_waits_for_its_imu_sample_and_goes_after_it_is_fed() -> None:
     assert gate.due_before_imu(20 * MS) == [] and gate.due_after_imu(20 * MS) == []
     assert gate.on_joint_states(20 * MS, "s1", wall=0.1) == ["s1"]
     assert gate.holding is None
+    assert gate.released_without_sample == 0  # each went with its sample
 
 
 def test_a_later_imu_stamp_releases_the_held_state_before_it_is_fed() -> None:
@@ -26,6 +27,9 @@ def test_a_later_imu_stamp_releases_the_held_state_before_it_is_fed() -> None:
     gate.on_joint_states(0, "s0", wall=0.0)
     assert gate.due_before_imu(20 * MS) == ["s0"]  # the sample of t = 0 will not come
     assert gate.due_after_imu(20 * MS) == []
+    assert gate.released_without_sample == 1
+    assert gate.last_release.startswith("state stamped 0 ns answered without its /imu: a "
+                                        "later /imu")
 
 
 def test_a_later_state_releases_the_held_one_and_then_nothing_waits() -> None:
@@ -36,6 +40,8 @@ def test_a_later_state_releases_the_held_one_and_then_nothing_waits() -> None:
     # no /imu stamped 20 ms came before the state of 40 ms: both answered in order
     assert gate.on_joint_states(40 * MS, "s2", wall=0.0) == ["s1", "s2"]
     assert gate.on_joint_states(60 * MS, "s3", wall=0.0) == ["s3"]  # the stream is lost
+    assert gate.released_without_sample == 3  # s1, s2 and s3 (s0 had its sample)
+    assert gate.last_release.endswith("the /imu stream stopped")
     # an IMU sample again: the gate waits again
     gate.due_before_imu(60 * MS)
     gate.due_after_imu(60 * MS)
@@ -48,7 +54,9 @@ def test_a_republished_state_releases_only_after_the_wall_wait() -> None:
     gate.on_joint_states(0, "s0", wall=10.0)
     assert gate.on_joint_states(0, "s0 again", wall=10.5) == []
     assert gate.on_joint_states(0, "s0 again", wall=11.0) == ["s0"]
+    assert "no /imu within 1 s of wall time" in gate.last_release
     assert gate.on_joint_states(20 * MS, "s1", wall=11.0) == ["s1"]  # the stream stopped
+    assert gate.released_without_sample == 2
 
 
 def test_an_older_state_restarts_the_gate() -> None:
@@ -75,4 +83,5 @@ def test_a_restart_whose_first_imu_sample_came_first_is_answered_at_once() -> No
 def test_disabled_answers_every_state_at_once() -> None:
     gate: ImuGate[str] = ImuGate(enabled=False)
     assert gate.on_joint_states(0, "s0", wall=0.0) == ["s0"]
+    assert gate.released_without_sample == 0  # not waiting is not a release
     assert gate.due_before_imu(0) == [] and gate.due_after_imu(0) == []

@@ -59,7 +59,7 @@ def _floats(text: str | None, default: Vector, what: str) -> Vector:
         raise UrdfError(f"{what}: {text!r} is not three numbers") from None
     if len(values) != 3 or not all(math.isfinite(v) for v in values):
         raise UrdfError(f"{what}: {text!r} is not three finite numbers")
-    return values  # type: ignore[return-value]
+    return values[0], values[1], values[2]
 
 
 def parse_joints(urdf: str) -> list[UrdfJoint]:

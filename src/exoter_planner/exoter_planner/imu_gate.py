@@ -24,6 +24,11 @@ state waits for its own sample too.
 
 Disabled (the heading hold off, the IMU not used for the answer), every state is answered
 when it arrives.
+
+Every state answered without its IMU sample while the gate is enabled is counted
+(:attr:`ImuGate.released_without_sample`, with the last reason in :attr:`ImuGate.last_release`):
+it is where a lockstep run could stop repeating, so the planner logs it and reports the count
+on /diagnostics; it is never silent.
 """
 
 from __future__ import annotations
@@ -53,6 +58,8 @@ class ImuGate(Generic[T]):
         self._imu_ns: int | None = None  # the last IMU stamp fed
         self._imu_lost = False  # a state was released without its sample: do not wait
         self._newest_ns: int | None = None  # the newest /joint_states stamp seen
+        self.released_without_sample = 0  # states answered without their IMU sample
+        self.last_release = ""  # why the last one was
 
     @property
     def holding(self) -> int | None:
@@ -77,12 +84,17 @@ class ImuGate(Generic[T]):
                     return []
                 self._imu_lost = True
                 self._held = None
+                self._released(held.stamp_ns, f"no /imu within {self.max_wait_wall_s:g} s of "
+                               "wall time (the state republished)")
                 return [held.item]
             self._held = None  # a later state (an older one restarted the gate above):
             self._imu_lost = True  # the held one's IMU sample did not come before it
+            self._released(held.stamp_ns, "a later /joint_states came before its /imu")
             due.append(held.item)
         if not self.enabled or self._imu_lost or (
                 self._imu_ns is not None and self._imu_ns >= stamp_ns):
+            if self.enabled and self._imu_lost:
+                self._released(stamp_ns, "the /imu stream stopped")
             due.append(item)
         else:
             self._held = _Held(stamp_ns, item, wall)
@@ -94,8 +106,14 @@ class ImuGate(Generic[T]):
         held = self._held
         if held is not None and held.stamp_ns < stamp_ns:
             self._held = None
+            self._released(held.stamp_ns, f"a later /imu (stamped {stamp_ns} ns) came instead "
+                           "of its own")
             return [held.item]
         return []
+
+    def _released(self, stamp_ns: int, why: str) -> None:
+        self.released_without_sample += 1
+        self.last_release = f"state stamped {stamp_ns} ns answered without its /imu: {why}"
 
     def due_after_imu(self, stamp_ns: int) -> list[T]:
         """The states to answer once the IMU sample stamped ``stamp_ns`` was fed (or found

@@ -149,6 +149,7 @@ class PlannerNode(Node):
         # (and always with the filter: its tick takes the sample)
         self.gate: ImuGate[JointState] = ImuGate(
             enabled=config.locomotion.steering.heading_hold or self.localizer is not None)
+        self._released_logged = 0  # the gate's count when last logged
 
         # the names as resolved in this node's namespace, for the log
         self.shown = {name: self.resolve_topic_name(name) for name in (
@@ -223,8 +224,7 @@ class PlannerNode(Node):
 
     def _take_imu(self, msg: Imu) -> None:
         t_ns = conversions.stamp_ns(msg.header.stamp)
-        for state in self.gate.due_before_imu(t_ns):
-            self._answer(state)
+        self._answer_all(self.gate.due_before_imu(t_ns))
         if self.localizer is None:
             _taken, why = self.feed.on_imu(msg, self.planner.body_speed)
             if why:
@@ -232,8 +232,19 @@ class PlannerNode(Node):
                                           throttle_duration_sec=REJECT_LOG_THROTTLE_S)
         else:
             self._imu = msg
-        for state in self.gate.due_after_imu(t_ns):
+        self._answer_all(self.gate.due_after_imu(t_ns))
+
+    def _answer_all(self, states: list[JointState]) -> None:
+        """Answer the states the gate released, and say so when one went without its IMU
+        sample (counted: the planner's /diagnostics)."""
+        before = self._released_logged
+        for state in states:
             self._answer(state)
+        if self.gate.released_without_sample != before:
+            self._released_logged = self.gate.released_without_sample
+            self.get_logger().warning(
+                f"{self.gate.last_release} ({self.gate.released_without_sample} in all; a "
+                "lockstep run may not repeat)", throttle_duration_sec=REJECT_LOG_THROTTLE_S)
 
     def _on_visual_odometry(self, msg: Odometry) -> None:
         t0 = time.perf_counter()
@@ -318,8 +329,7 @@ class PlannerNode(Node):
         if self._last_ns is not None and self._last_command is not None and t_ns == self._last_ns:
             self._command_pub.publish(self._last_command)  # republished state: same answer
             return
-        for state in self.gate.on_joint_states(t_ns, msg, time.monotonic()):
-            self._answer(state)
+        self._answer_all(self.gate.on_joint_states(t_ns, msg, time.monotonic()))
 
     def _answer(self, msg: JointState) -> None:
         """One planner update on the state ``msg`` and its /joint_commands."""
