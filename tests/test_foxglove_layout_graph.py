@@ -62,7 +62,7 @@ def test_the_layout_is_a_complete_mosaic() -> None:
     leaves = _leaves(layout["layout"])
     assert len(leaves) == len(set(leaves)) and set(leaves) == set(layout["configById"])
     kinds = {panel.split("!")[0] for panel in leaves}
-    assert kinds == {"3D", "Plot", "StateTransitions"}
+    assert kinds == {"3D", "Plot", "StateTransitions", "DiagnosticSummary"}
     for key in ("globalVariables", "userNodes", "playbackConfig"):
         assert key in layout
 
@@ -207,3 +207,11 @@ def test_the_robot_model_is_placed_by_the_transforms(recorded) -> None:
     assert same(estimate, recorded["/odometry/filtered"]) >= len(estimate) - 2 > 100
     truth = by_parent[("odom", "ground_truth/base_link")]
     assert same(truth, recorded["/ground_truth/odom"]) >= len(truth) - 2 > 100
+
+
+def test_the_diagnostics_panel_shows_every_node(recorded) -> None:
+    """The summary panel's topic holds a DiagnosticArray from every node of the run."""
+    cfg = _layout()["configById"]["DiagnosticSummary!health"]
+    names = {st.name.split(":")[0] for msg in recorded[cfg["topicToRender"]]
+             for st in msg.status}
+    assert names == set(SCENARIO["nodes"])

@@ -35,6 +35,7 @@ convention: :mod:`exoter_ros_common.conversions.filtered_odometry`.
 from __future__ import annotations
 
 import dataclasses
+import math
 import sys
 from typing import Any
 
@@ -50,6 +51,7 @@ from exoter_core.sensors.readings import VoSample
 from exoter_ros_common import topics
 from exoter_ros_common.conversions.filtered_odometry import filtered_odometry_msg
 from exoter_ros_common.conversions.transforms import transform_msg
+from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.parameters import BOOL, DOUBLE, STRING, declare
 from exoter_ros_common.qos import reliable
@@ -103,6 +105,7 @@ class LocalizationNode(Node):
                         if p["publish_tf"] else None)
         self.inputs = TickInputs(self, INPUT_QOS, self._on_tick, self._on_vo, self._restart)
         self._status: FilterStatus | None = None
+        self.diagnostics = DiagnosticsPublisher(self, "localization filter", self._health)
         self.get_logger().info(
             f"localization filter: slip state walk {self.settings.slip_walk_per_m:.4f} /m, "
             f"side slip {self.settings.lateral_slip_std} m/sqrt(m), gyro bias "
@@ -126,6 +129,23 @@ class LocalizationNode(Node):
         if not self.localizer.add_vo(sample):
             self.get_logger().warning(f"non-finite visual odometry captured at "
                                       f"{sample.t_capture:.3f} s: not used")
+
+    def _health(self) -> Health:
+        """The filter's health: tracking on VO (OK), not anchored yet or gating VO out (WARN),
+        and its figures."""
+        state, filt = self.filter.state(), self.filter
+        values = {"status": str(filt.status), "vo_rejected": filt.rejected,
+                  "reanchored": filt.reanchors,
+                  "t_s": state.t if state else math.nan,
+                  "yaw_std_rad": math.sqrt(max(state.covariance[8], 0.0)) if state else math.nan,
+                  "gyro_bias_radps": state.gyro_bias if state else math.nan,
+                  "slip_state": state.slip_state if state else math.nan}
+        if filt.status == FilterStatus.TRACKING:
+            return Health(OK, "tracking visual odometry", values)
+        words = {FilterStatus.NOT_ANCHORED: "no visual odometry capture yet (not in odom)",
+                 FilterStatus.VO_REJECTED: "the last visual-odometry capture failed the gate",
+                 FilterStatus.REANCHORED: "re-anchored on visual odometry after outliers"}
+        return Health(WARN, words[filt.status], values)
 
     def _on_tick(self, tick: TickInput) -> None:
         self.localizer.tick(tick)

@@ -95,6 +95,7 @@ from exoter_ros_common import topics
 from exoter_ros_common.clock_tick import ClockTick
 from exoter_ros_common.conversions.mode_decision import mode_decision_msg
 from exoter_ros_common.conversions.slip_estimate import EstimateMessageError
+from exoter_ros_common.diagnostics import ERROR, OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.matching import MatchLog
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
@@ -145,6 +146,8 @@ class ModeSelectorNode(Node):
         # The node clock: simulation time when use_sim_time is set (the ticks then come from
         # /clock: exoter_ros_common.clock_tick), wall time otherwise.
         ClockTick(self, 1.0 / s.tick_rate_hz, self._on_tick)
+        self._last_decision: Decision | None = None
+        self.diagnostics = DiagnosticsPublisher(self, "mode selector", self._health)
         sel = s.selector
         self.get_logger().info(
             f"BLM table {path}: terrains {list(table.terrain_ids)}, slopes "
@@ -162,7 +165,25 @@ class ModeSelectorNode(Node):
                             reason=f"initial mode {mode} (parameter initial_mode)",
                             active_mode=self.selector.active_mode)
         self._decision_pub.publish(mode_decision_msg(decision))
+        self._last_decision = decision
         self.get_logger().info(f"initial mode {mode} on {self.shown[MODE_TOPIC]}")
+
+    def _health(self) -> Health:
+        """The selector's health: its mode and its last decision; WARN while it holds its
+        mode for an invalid or too uncertain estimate, ERROR when it stopped the rover."""
+        d = self._last_decision
+        values = {"mode": self.selector.mode, "active_mode": self.selector.active_mode or "",
+                  "last_decision_t_s": d.t if d else float("nan"),
+                  "last_code": str(d.code) if d else "none",
+                  "last_estimate_code": str(d.estimate_code) if d else "none"}
+        if d is None:
+            return Health(OK, f"mode {self.selector.mode}", values)
+        line = f"mode {self.selector.mode}: [{d.code}] {d.reason}"
+        if d.code in (DecisionCode.STOP, DecisionCode.NO_PROGRESS_STOP):
+            return Health(ERROR, line, values)
+        if d.code in (DecisionCode.HOLD_INVALID, DecisionCode.HOLD_UNCERTAIN):
+            return Health(WARN, line, values)
+        return Health(OK, line, values)
 
     def _now(self) -> float:
         """The node clock's time in seconds, read like a stamp (sec + nanosec / 1e9)."""
@@ -219,6 +240,8 @@ class ModeSelectorNode(Node):
         if decision is None:
             return
         self._decision_pub.publish(mode_decision_msg(decision))
+        if decision.code != DecisionCode.REQUEST_STEP:
+            self._last_decision = decision
         if decision.switched:
             self._mode_pub.publish(String(data=decision.mode))
             self.get_logger().info(f"t = {decision.t:.3f} s: {decision.mode}: "

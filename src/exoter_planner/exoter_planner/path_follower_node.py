@@ -45,6 +45,7 @@ from exoter_core.onboard.planning.path_following import PurePursuit
 from exoter_core.world.course import load_course
 from exoter_msgs.msg import GaitState
 from exoter_ros_common import topics
+from exoter_ros_common.diagnostics import OK, DiagnosticsPublisher, Health
 from exoter_ros_common.matching import MatchLog
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.onboard_pose_feed import OnboardPoseFeed
@@ -89,6 +90,11 @@ class PathFollowerNode(Node):
         self.feed = OnboardPoseFeed(config)
         self._body_speed = 0.0
         self._last_filtered_ns: int | None = None
+        self._course = course.name
+        self._commands = 0
+        self._last_yaw_rate = 0.0
+        self._steering = False  # the last command came from a pose (not straight on)
+        self.diagnostics = DiagnosticsPublisher(self, "path follower", self._health)
         self._pub = self.create_publisher(Twist, topics.CMD_VEL, CMD_VEL_QOS)
         matches = MatchLog(self)
         if self.pose_source == POSE_FILTER:
@@ -126,6 +132,17 @@ class PathFollowerNode(Node):
         cmd.linear.x = self.speed
         cmd.angular.z = self.follower.yaw_rate(pose, self.speed) if pose is not None else 0.0
         self._pub.publish(cmd)
+        self._commands += 1
+        self._last_yaw_rate, self._steering = cmd.angular.z, pose is not None
+
+    def _health(self) -> Health:
+        values = {"course": self._course, "pose_source": self.pose_source,
+                  "commands": self._commands, "yaw_rate_radps": self._last_yaw_rate,
+                  "steering": self._steering}
+        if not self._steering:
+            return Health(OK, f"course {self._course}: straight on until the first pose fix",
+                          values)
+        return Health(OK, f"following course {self._course}", values)
 
     def _on_gait(self, msg: GaitState) -> None:
         if math.isfinite(msg.body_speed_mps):

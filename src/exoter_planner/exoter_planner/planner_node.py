@@ -107,6 +107,7 @@ from exoter_ros_common import topics
 from exoter_ros_common.conversions.gait_state import gait_state_msg
 from exoter_ros_common.conversions.imu import angular_velocity_of, specific_force_of
 from exoter_ros_common.conversions.tick_input import tick_input, vo_sample_of
+from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.onboard_pose_feed import OnboardPoseFeed
 from exoter_ros_common.qos import LATCHED_QOS, reliable
@@ -150,6 +151,7 @@ class PlannerNode(Node):
         self.gate: ImuGate[JointState] = ImuGate(
             enabled=config.locomotion.steering.heading_hold or self.localizer is not None)
         self._released_logged = 0  # the gate's count when last logged
+        self.diagnostics = DiagnosticsPublisher(self, "planner", self._health)
 
         # the names as resolved in this node's namespace, for the log
         self.shown = {name: self.resolve_topic_name(name) for name in (
@@ -233,6 +235,22 @@ class PlannerNode(Node):
         else:
             self._imu = msg
         self._answer_all(self.gate.due_after_imu(t_ns))
+
+    def _health(self) -> Health:
+        """The planner's health: its modes, the heading it steers on, the IMU gate's releases
+        without a sample."""
+        p, st = self.planner, self.config.locomotion.steering
+        released = self.gate.released_without_sample
+        values = {"active_mode": p.active_mode, "requested_mode": p.requested_mode,
+                  "body_speed_mps": p.body_speed, "heading_hold": st.heading_hold,
+                  "pose_source": st.pose_source,
+                  "imu_released_without_sample": released,
+                  "last_release": self.gate.last_release or "none"}
+        mode = f"{p.active_mode} (requested {p.requested_mode})"
+        if released:
+            return Health(WARN, f"{mode}; {released} state(s) answered without their /imu",
+                          values)
+        return Health(OK, mode, values)
 
     def _answer_all(self, states: list[JointState]) -> None:
         """Answer the states the gate released, and say so when one went without its IMU

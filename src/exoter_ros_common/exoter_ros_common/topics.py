@@ -48,6 +48,8 @@ ROBOT_DESCRIPTION = "robot_description"
 # ground truth as a frame of its own (the simulation)
 TF = "tf"
 TF_STATIC = "tf_static"
+# every node's health (diagnostic_msgs/DiagnosticArray: exoter_ros_common.diagnostics)
+DIAGNOSTICS = "diagnostics"
 
 # the simulation's ground truth, for evaluation only (the orchestration, the recorder, the
 # reports): no onboard node subscribes to anything under GROUND_TRUTH

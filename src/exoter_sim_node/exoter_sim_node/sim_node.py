@@ -105,6 +105,7 @@ from exoter_ros_common.conversions.motor_currents import (
     sensed_motor_currents_msg,
 )
 from exoter_ros_common.conversions.visual_odometry import visual_odometry_msg
+from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_ros_common.tick_timing import PhaseTimer
@@ -187,6 +188,9 @@ class SimNode(Node):
         self._rover_markers = ShapesMessage("rover")  # refilled at each publication
         # the matches the last state went out to: a held state is republished when they grow
         self._matches = MatchCounts()
+        self._profile_name = profile.name
+        self._waiting_since: float | None = None  # lockstep: wall time the state went out
+        self.diagnostics = DiagnosticsPublisher(self, "simulation", self._health, timer=False)
         self._command_sub = self.create_subscription(JointState, topics.JOINT_COMMANDS,
                                                      self._on_command,
                                  COMMAND_QOS)
@@ -228,10 +232,32 @@ class SimNode(Node):
             return
         if self.settings.lockstep:
             self._tick_ns = stamp_ns
+        self._waiting_since = None
 
     # -- publishing -----------------------------------------------------------------------
+    def _health(self) -> Health:
+        """The simulation's health: the lockstep wait and the sensor faults active now."""
+        t = self._state.t
+        faults = [f"{f.kind}{':' + f.target if f.target else ''}" for f in self.sensors.faults
+                  if f.active(t)]
+        values = {"t_s": t, "ticks": self._ticks, "lockstep": self.settings.lockstep,
+                  "sensor_profile": self._profile_name,
+                  "faults_active": ", ".join(faults) or "none"}
+        waited = (time.monotonic() - self._waiting_since
+                  if self.settings.lockstep and self._waiting_since is not None else 0.0)
+        values["lockstep_wait_s"] = waited
+        if waited >= REPUBLISH_PERIOD_S:
+            return Health(WARN, f"lockstep: waiting {waited:.1f} s for {self._commands_name} "
+                          f"stamped {t:.3f} s", values)
+        if faults:
+            return Health(WARN, f"sensor faults active: {', '.join(faults)}", values)
+        return Health(OK, f"running at t = {t:.3f} s", values)
+
     def _publish_state(self) -> None:
         st, rd, send = self._state, self._readings, self._send
+        if self._waiting_since is None:
+            self._waiting_since = time.monotonic()
+        self.diagnostics.at(st.t)
         commanders = self._command_sub.get_publisher_count
         self._matches.clear()
         self._matches.sent("commanders", commanders(), commanders)

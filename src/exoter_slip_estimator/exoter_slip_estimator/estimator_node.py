@@ -93,6 +93,7 @@ from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
 from exoter_msgs.msg import SlipEstimate as SlipEstimateMsg
 from exoter_ros_common import topics
 from exoter_ros_common.conversions.slip_estimate import slip_estimate_msg
+from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_ros_common.stamps import to_stamp
@@ -118,6 +119,8 @@ class SlipEstimatorNode(Node):
                                           max_vo_gap_s=s.max_vo_gap_s,
                                           nd_source=s.nd_source, localization=localization)
         self._valid: dict[str, bool] = {}  # per source: was the last estimate valid
+        self._last: SlipEstimate | None = None  # the last estimate, and the last valid one
+        self._last_valid: SlipEstimate | None = None
         self._logged: dict[tuple[str, str], float] = {}  # wall time a kind was last logged
         self._estimate_pub = self.create_publisher(
             SlipEstimateMsg, topics.private(topics.ESTIMATE), ESTIMATE_QOS)
@@ -125,6 +128,7 @@ class SlipEstimatorNode(Node):
             SlipEstimateMsg, topics.private(topics.LAST_VALID), LATCHED_QOS)
         self.inputs = TickInputs(self, INPUT_QOS, self._process,
                                  self.pipeline.add_visual_odometry, self._restart)
+        self.diagnostics = DiagnosticsPublisher(self, "slip estimator", self._health)
         lines = ("none (use_correction false)" if correction is None else
                  "k = " + ", ".join(f"{k:g}" for k in sorted(correction.lines)))
         self.get_logger().info(
@@ -138,6 +142,7 @@ class SlipEstimatorNode(Node):
         self.get_logger().warning(f"{why}: restarting the estimator")
         self.pipeline.reset()
         self._valid.clear()
+        self._last = self._last_valid = None
 
     def _process(self, inputs: TickInput) -> None:
         for est in self.pipeline.update(inputs):
@@ -148,7 +153,29 @@ class SlipEstimatorNode(Node):
             self._estimate_pub.publish(msg)
             if est.valid:
                 self._last_valid_pub.publish(msg)
+                self._last_valid = est
+            self._last = est
             self._log(est)
+
+    def _health(self) -> Health:
+        """The estimator's health: the last estimate (its reason when invalid) and the last
+        valid one; WARN when the last one is invalid for a fault (not a routine wait)."""
+        last, valid = self._last, self._last_valid
+        values = {"nd_source": self.settings.nd_source,
+                  "last_t_s": last.t if last else math.nan,
+                  "last_source": last.source if last else "none",
+                  "last_valid": bool(last and last.valid),
+                  "last_reason_code": str(last.reason_code) if last else "none",
+                  "last_valid_t_s": valid.t if valid else math.nan,
+                  "last_valid_sigma": valid.sigma if valid else math.nan,
+                  "last_valid_source": valid.source if valid else "none"}
+        if last is None:
+            return Health(OK, "no estimate yet", values)
+        if last.valid:
+            return Health(OK, f"{last.source} sigma {last.sigma:.3f}", values)
+        if last.routine:
+            return Health(OK, f"{last.source}: {last.reason_code} (routine)", values)
+        return Health(WARN, f"{last.source} invalid [{last.reason_code}]: {last.reason}", values)
 
     # -- logging ----------------------------------------------------------------------------
     def _log(self, est: SlipEstimate) -> None:

@@ -29,6 +29,7 @@ from visualization_msgs.msg import MarkerArray
 from exoter_core.world.scene import PathTrace
 from exoter_ros_common import topics
 from exoter_ros_common.conversions.markers import path_msg
+from exoter_ros_common.diagnostics import OK, DiagnosticsPublisher, Health
 from exoter_ros_common.matching import MatchLog
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.parameters import DOUBLE, declare
@@ -70,6 +71,11 @@ class PathMarkerNode(Node):
             String, topics.PLANNER_ACTIVE_MODE, self._on_mode, LATCHED_QOS))
         matches.watch(self.create_subscription(
             Odometry, topics.GROUND_TRUTH_ODOM, self._on_odom, reliable(10)))
+        self.diagnostics = DiagnosticsPublisher(self, "path marker", self._health)
+
+    def _health(self) -> Health:
+        return Health(OK, f"{len(self._trace.points)} path point(s), mode {self._mode}",
+                      {"points": len(self._trace.points), "mode": self._mode})
 
     def _on_mode(self, msg: String) -> None:
         self._mode = msg.data

@@ -37,6 +37,7 @@ from exoter_core.urdf_kinematics import (
 )
 from exoter_ros_common import topics
 from exoter_ros_common.conversions.transforms import joint_transforms_msg
+from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.matching import MatchLog
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.parameters import STRING, declare
@@ -66,6 +67,9 @@ class StatePublisherNode(Node):
             raise ConfigError(f"parameter 'robot_description': {exc}") from None
         self._names = {j.name for j in self.joints}
         self._warned = False
+        self._states = 0  # joint states turned into transforms
+        self._skipped = 0
+        self.diagnostics = DiagnosticsPublisher(self, "state publisher", self._health)
         self._pub = self.create_publisher(TFMessage, topics.TF, TF_QOS)
         fixed = fixed_transforms(self.joints)
         if fixed:
@@ -85,6 +89,7 @@ class StatePublisherNode(Node):
             self.get_logger().warning(
                 f"joint state with {len(msg.name)} names and {len(msg.position)} positions: "
                 "skipped", throttle_duration_sec=5.0)
+            self._skipped += 1
             return
         positions = dict(zip(msg.name, msg.position, strict=True))
         if not self._names & positions.keys():
@@ -92,11 +97,20 @@ class StatePublisherNode(Node):
                 self._warned = True
                 self.get_logger().warning("a joint state names none of the description's "
                                           "joints: skipped (logged once)")
+            self._skipped += 1
             return
         transforms = moving_transforms(self.joints, positions)
         if transforms:
             self._pub.publish(joint_transforms_msg(msg.header.stamp, transforms,
                                                    self.frame_prefix))
+            self._states += 1
+
+    def _health(self) -> Health:
+        values = {"joints": len(self.joints), "joint_states": self._states,
+                  "skipped": self._skipped}
+        if self._skipped:
+            return Health(WARN, f"{self._skipped} joint state(s) skipped", values)
+        return Health(OK, f"{self._states} joint state(s) on tf", values)
 
 
 def main(args: list[str] | None = None) -> int:
