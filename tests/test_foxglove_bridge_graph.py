@@ -13,7 +13,7 @@ import socket
 import struct
 import time
 from collections.abc import Callable, Iterator
-from contextlib import closing
+from contextlib import ExitStack, closing
 from typing import Any
 
 import pytest
@@ -137,6 +137,14 @@ def bridge(start_node) -> Iterator[tuple[NodeProcess, int]]:
 
 
 @pytest.fixture
+def client_of() -> Iterator[Callable[[int], FoxgloveClient]]:
+    """Connect a client to a bridge on ``port`` (closed at the end)."""
+    with ExitStack() as stack:
+        yield lambda port: FoxgloveClient(stack.enter_context(connect(
+            f"ws://127.0.0.1:{port}", subprotocols=[SUBPROTOCOL], open_timeout=10)))
+
+
+@pytest.fixture
 def client(bridge: tuple[NodeProcess, int]) -> Iterator[FoxgloveClient]:
     _, port = bridge
     with connect(f"ws://127.0.0.1:{port}", subprotocols=[SUBPROTOCOL],
@@ -181,6 +189,31 @@ def test_sim_topics_reach_a_foxglove_client(start_node, bridge, client: Foxglove
     proc.wait_for_output(rf"subscribed {ODOM} \(reliable, volatile\)", 5.0)
     assert proc.stop() == 0, proc.output()  # SIGINT: a clean stop
     assert "Traceback" not in proc.output()
+
+
+def test_with_sim_time_the_log_times_are_the_recorders(start_node, client_of,
+                                                      ros_domain_id: int) -> None:
+    """use_sim_time (as a scenario and the launch files start the bridge): a message's log
+    time is simulation time, the latest /clock before it (the recorder's rule), so the live
+    view and the bag agree: each joint state is logged at its own stamp."""
+    port = free_port()
+    proc = start_node(PACKAGE, {"port": port, "scan_period_s": 0.1, "use_sim_time": True},
+                      executable=EXECUTABLE)
+    proc.wait_for_output(rf"serving on ws://127\.0\.0\.1:{port}", 15.0)
+    client = client_of(port)
+    start_node("exoter_sim_node", {"lockstep": False, "real_time_factor": 1.0})
+    joints = client.channel("/joint_states")
+    sub = client.subscribe(joints)
+    frames = client.messages(sub, 20)
+    decode = decoder(joints)
+    same = 0
+    for log_time, data in frames:
+        stamp = decode(data).header.stamp
+        stamp_ns = stamp.sec * 10**9 + stamp.nanosec
+        assert 0 <= stamp_ns - log_time <= 20_000_000  # at most one period behind
+        same += log_time == stamp_ns
+    assert same >= len(frames) - 2  # the /clock of the tick comes first
+    proc.wait_for_output("simulation time from /clock", 5.0)
 
 
 def test_latched_hidden_and_vanishing_topics(bridge, client: FoxgloveClient,

@@ -15,7 +15,11 @@ As ROS's foxglove_bridge does:
   subscribed to its channel, with the recorder's QoS adaptation to the publishers' offers
   (exoter_bag: reliable if all of them offer reliable, transient local if all offer it, so a
   latched message reaches the client), KEEP_LAST ``queue_depth``.
-* Time: a message's log time is its DDS reception time (wall clock, ns).
+* Time: with ``use_sim_time`` (as the scenario runner and the launch files start it) a
+  message's log time is simulation time, the latest /clock received before it, by the
+  recorder's rule (exoter_bag.storage.logclock, in ``sim`` mode), so a live view and the bag of
+  the same run agree; messages that come before the first /clock wait for it (the latest
+  ``max_held``). Without it, the DDS reception time (wall clock, ns), as foxglove_bridge's.
 * Stop: SIGINT or SIGTERM: the server stops, exit 0. A bad parameter or a port in use: a
   one-line error and exit 2.
 
@@ -26,14 +30,17 @@ TOPIC``, ``subscribed TOPIC (reliable, volatile)``, ``unsubscribed TOPIC``.
 from __future__ import annotations
 
 import sys
+from collections import deque
 from collections.abc import Callable
 from typing import Any
 
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.subscription import Subscription
+from rosgraph_msgs.msg import Clock as ClockMsg
 
 from exoter_bag.storage import qos as qos_mod
+from exoter_bag.storage.logclock import SIM, WALL, LogClock, clock_ns_from_cdr
 from exoter_bag.transport.ros_io import (
     is_hidden,
     message_class,
@@ -44,11 +51,15 @@ from exoter_bag.transport.ros_io import (
 )
 from exoter_ros_common.executors import SINGLE
 from exoter_ros_common.node_main import run_node
+from exoter_ros_common.qos import reliable
 from exoter_viz.foxglove_bridge.parameters import BridgeSettings, declare_and_read
 from exoter_viz.foxglove_bridge.server import BridgeServer, plan
 
 NODE_NAME = "exoter_foxglove_bridge"
 DRAIN_BATCH = 100  # messages taken from a subscription after its callback, at most
+CLOCK_TOPIC = "/clock"  # as rclpy's time source takes it (remapped into a namespace)
+CLOCK_QOS = reliable(100)  # as the simulation offers it
+MAX_HELD = 10_000  # messages kept while waiting for the first /clock (the latest)
 
 
 class FoxgloveBridgeNode(Node):
@@ -62,6 +73,13 @@ class FoxgloveBridgeNode(Node):
         self._warned: set[str] = set()  # warnings given (each once)
         self._wake = self.create_guard_condition(self._on_client_changes)
         s = self.settings
+        sim_time = bool(self.get_parameter("use_sim_time").value)
+        self.clock = LogClock(SIM if sim_time else WALL)
+        self._held: deque[tuple[str, bytes, int]] = deque(maxlen=MAX_HELD)
+        self._clock_sub: Subscription | None = None
+        if sim_time:  # its own /clock subscription, whatever the clients watch
+            self._clock_sub = self.create_subscription(
+                ClockMsg, CLOCK_TOPIC, self._on_clock, CLOCK_QOS, raw=True)
         self.server = BridgeServer(s.host, s.port, wake=self._wake.trigger)  # may raise
         # wall time (steady), also with use_sim_time: the scan does not wait for /clock
         self.create_timer(s.scan_period_s, self.scan,
@@ -147,15 +165,43 @@ class FoxgloveBridgeNode(Node):
 
     def _callback(self, topic: str) -> Callable[[bytes, dict[str, Any]], None]:
         def on_message(data: bytes, info: dict[str, Any]) -> None:
-            self.server.log(topic, data, received_ns(info))
+            self._take_clock()
+            self._log(topic, data, received_ns(info))
             # what else DDS holds, without a spin per message
             sub = self._subs.get(topic)
             for _ in range(DRAIN_BATCH):
                 item = take_raw(sub) if sub is not None else None
                 if item is None:
                     break
-                self.server.log(topic, item[0], received_ns(item[1]))
+                self._log(topic, item[0], received_ns(item[1]))
         return on_message
+
+    def _log(self, topic: str, data: bytes, recv_ns: int) -> None:
+        stamp = self.clock.stamp(recv_ns)
+        if stamp is None:  # before the first /clock
+            self._held.append((topic, data, recv_ns))
+        else:
+            self.server.log(topic, data, stamp)
+
+    def _on_clock(self, data: bytes, info: dict[str, Any]) -> None:
+        try:
+            decided = self.clock.on_clock(clock_ns_from_cdr(data), received_ns(info))
+        except ValueError:
+            return
+        if decided:
+            self.get_logger().info("simulation time from /clock: log times are sim time")
+            while self._held:
+                topic, raw, recv_ns = self._held.popleft()
+                self.server.log(topic, raw, self.clock.held_stamp(recv_ns))
+
+    def _take_clock(self) -> None:
+        """The /clock messages DDS already holds, so a message is stamped with the latest
+        simulation time received before it (as the recorder does)."""
+        for _ in range(DRAIN_BATCH):
+            item = take_raw(self._clock_sub) if self._clock_sub is not None else None
+            if item is None:
+                return
+            self._on_clock(*item)
 
     def close(self) -> None:
         """Stop the server (run_node calls this before destroying the node)."""
