@@ -11,4 +11,5 @@
     smooth_lagged_data: true  # a late VO capture applied at its capture time, the ticks since again
     history_length: 30.0      # s of inputs kept for late captures
     publish_tf: true          # odom -> base_link on tf too (REP-105: odometry owns it)
+    sensor_qos: reliable  # reliable | best_effort: /joint_states, /imu, /visual_odometry as a driver's SensorDataQoS
     config_dir: ""            # "" = default config folder (reads rover.yaml, locomotion.yaml)

@@ -22,3 +22,4 @@
     single_estimate_sigmas: 0.0 # > 0: one estimate holding at +- this many sigmas confirms alone
     hold_report_interval_s: 1.0 # s between two "holding: no usable estimate" decisions
     tick_rate_hz: 2.0           # timer on the node clock (sim time with use_sim_time), Hz
+    sensor_qos: reliable        # reliable | best_effort: /visual_odometry as a driver's SensorDataQoS

@@ -10,4 +10,5 @@
     lookahead_m: 0.3               # pure-pursuit lookahead along the centreline
     max_yaw_rate_radps: 0.1        # cap of the yaw rate it commands
     pose_source: onboard_pose      # onboard_pose | filter (odometry/filtered; steering.pose_source)
+    sensor_qos: reliable  # reliable | best_effort: /joint_states, /imu, /visual_odometry as a driver's SensorDataQoS
     config_dir: ""                 # "" = default config folder

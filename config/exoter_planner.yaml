@@ -10,4 +10,5 @@
     initial_mode: normal_driving   # normal_driving | wheel_walking | stop
     heading_hold: true             # hold the heading from the gyro and VO (steering.heading_hold)
     pose_source: onboard_pose      # onboard_pose | filter: what the hold steers on (steering.pose_source)
+    sensor_qos: reliable  # reliable | best_effort: /joint_states, /imu, /visual_odometry as a driver's SensorDataQoS
     config_dir: ""                 # "" = default config folder

@@ -9,4 +9,5 @@
     max_vo_gap_s: 2.5       # a longer gap between two VO updates breaks a window or a step (s)
     nd_source: window       # ND slip: window (Eq. 1 over nd_window_s) | filter (the localization filter, per VO update)
     use_correction: true    # step estimates corrected per speed factor (slip_correction.yaml)
+    sensor_qos: reliable  # reliable | best_effort: /joint_states, /imu, /visual_odometry as a driver's SensorDataQoS
     config_dir: ""          # "" = default config folder (reads rover.yaml, slip_correction.yaml)

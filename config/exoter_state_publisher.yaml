@@ -7,4 +7,5 @@
     robot_description: ""
     # before every frame name ("" = none)
     frame_prefix: ""
+    sensor_qos: reliable  # reliable | best_effort: /joint_states, /imu, /visual_odometry as a driver's SensorDataQoS
     config_dir: ""                 # "" = default config folder

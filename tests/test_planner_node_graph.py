@@ -302,6 +302,40 @@ def test_bad_joint_states_get_a_zero_command_with_their_stamp(
     assert planner.stop() == 0, planner.output()
 
 
+def test_with_sensor_qos_best_effort_a_drivers_publisher_is_answered(
+    start_node, operator: Operator
+) -> None:
+    """sensor_qos best_effort: the planner takes /joint_states from a best-effort publisher
+    (a driver's SensorDataQoS), which a reliable subscription would never match, and answers
+    it."""
+    from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+    planner = start_node("exoter_planner", {"sensor_qos": "best_effort"})
+    pub = operator.node.node.create_publisher(JointState, "/joint_states", QoSProfile(
+        history=HistoryPolicy.KEEP_LAST, depth=5, reliability=ReliabilityPolicy.BEST_EFFORT))
+    operator.wait_matched(pub)
+    (info,) = [i for i in operator.node.node.get_subscriptions_info_by_topic("/joint_states")
+               if i.node_name == "exoter_planner"]
+    assert info.qos_profile.reliability == ReliabilityPolicy.BEST_EFFORT
+    msg = _joint_state(1_000_000_000, ALL_JOINTS, [0.0] * len(ALL_JOINTS))
+
+    def answered() -> bool:
+        pub.publish(msg)  # best effort: again until the answer comes
+        operator.node.spin_once(0.05)
+        return any(ns(c.header.stamp) == 1_000_000_000 for c in operator.commands)
+
+    operator.node.spin_until(answered, 10.0, "the answer to a best-effort joint state")
+    assert planner.stop() == 0, planner.output()
+
+
+def test_a_bad_sensor_qos_exits_2_with_one_line(start_node) -> None:
+    planner = start_node("exoter_planner", {"sensor_qos": "fast"})
+    assert planner.wait(20.0) == 2, planner.output()
+    planner.wait_for_output(r"error: parameter 'sensor_qos' = 'fast' is not one of "
+                            r"\['reliable', 'best_effort'\]", 1.0)
+    assert "Traceback" not in planner.output()
+
+
 @pytest.mark.parametrize(
     ("params", "message"),
     [

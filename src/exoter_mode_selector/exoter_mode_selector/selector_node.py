@@ -98,7 +98,7 @@ from exoter_ros_common.conversions.slip_estimate import EstimateMessageError
 from exoter_ros_common.diagnostics import ERROR, OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.matching import MatchLog
 from exoter_ros_common.node_main import run_node
-from exoter_ros_common.qos import LATCHED_QOS, reliable
+from exoter_ros_common.qos import LATCHED_QOS, reliable, sensor_qos
 from exoter_ros_common.stamps import stamp_seconds
 
 NODE_NAME = "exoter_mode_selector"
@@ -142,7 +142,7 @@ class ModeSelectorNode(Node):
         matches.watch(self.create_subscription(String, ACTIVE_MODE_TOPIC, self._on_active_mode,
                                                LATCHED_QOS))
         matches.watch(self.create_subscription(Odometry, VO_TOPIC, self._on_visual_odometry,
-                                               VO_QOS))
+                                               sensor_qos(self, VO_QOS.depth)))
         # The node clock: simulation time when use_sim_time is set (the ticks then come from
         # /clock: exoter_ros_common.clock_tick), wall time otherwise.
         ClockTick(self, 1.0 / s.tick_rate_hz, self._on_tick)

@@ -50,7 +50,7 @@ from exoter_ros_common.matching import MatchLog
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.onboard_pose_feed import OnboardPoseFeed
 from exoter_ros_common.parameters import DOUBLE, STRING, declare
-from exoter_ros_common.qos import reliable
+from exoter_ros_common.qos import reliable, sensor_qos
 from exoter_ros_common.stamps import stamp_ns
 
 NODE_NAME = topics.PATH_FOLLOWER_NODE
@@ -101,9 +101,10 @@ class PathFollowerNode(Node):
             matches.watch(self.create_subscription(Odometry, topics.FILTERED_ODOMETRY,
                                                    self._on_filtered, INPUT_QOS))
         else:
-            matches.watch(self.create_subscription(Imu, topics.IMU, self._on_imu, INPUT_QOS))
+            sensors = sensor_qos(self, INPUT_QOS.depth)  # parameter sensor_qos
+            matches.watch(self.create_subscription(Imu, topics.IMU, self._on_imu, sensors))
             matches.watch(self.create_subscription(Odometry, topics.VISUAL_ODOMETRY,
-                                                   self._on_vo, INPUT_QOS))
+                                                   self._on_vo, sensors))
             self.create_subscription(GaitState, topics.PLANNER_GAIT_STATE, self._on_gait,
                                      INPUT_QOS)
         self.get_logger().info(

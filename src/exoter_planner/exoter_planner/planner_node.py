@@ -110,7 +110,7 @@ from exoter_ros_common.conversions.tick_input import tick_input, vo_sample_of
 from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.onboard_pose_feed import OnboardPoseFeed
-from exoter_ros_common.qos import LATCHED_QOS, reliable
+from exoter_ros_common.qos import LATCHED_QOS, reliable, sensor_qos
 from exoter_ros_common.tick_timing import PhaseTimer
 
 NODE_NAME = "exoter_planner"
@@ -163,11 +163,12 @@ class PlannerNode(Node):
             GaitState, topics.private(topics.GAIT_STATE), STATE_QOS)
         self.create_subscription(String, topics.LOCOMOTION_MODE, self._on_mode, LATCHED_QOS)
         self.create_subscription(Twist, topics.CMD_VEL, self._on_cmd_vel, CMD_VEL_QOS)
+        sensors = sensor_qos(self, STATE_QOS.depth)  # parameter sensor_qos
         self.create_subscription(JointState, topics.JOINT_STATES, self._on_joint_states,
-                                 STATE_QOS)
-        self.create_subscription(Imu, topics.IMU, self._on_imu, STATE_QOS)
+                                 sensors)
+        self.create_subscription(Imu, topics.IMU, self._on_imu, sensors)
         self.create_subscription(Odometry, topics.VISUAL_ODOMETRY, self._on_visual_odometry,
-                                 STATE_QOS)
+                                 sensors)
         self.create_service(
             Trigger, topics.private(topics.REQUEST_ACCELERATED_STEP),
             self._on_accelerated_step_request

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+from exoter_core.config import ConfigError
 
 
 def reliable(depth: int) -> QoSProfile:
@@ -17,3 +20,33 @@ def reliable(depth: int) -> QoSProfile:
 LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
                          reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
+# How an onboard node takes the sensors' topics (/joint_states, /imu, /visual_odometry):
+# "reliable" (the simulation's offer; lockstep must not lose a tick) or "best_effort" (a real
+# driver's SensorDataQoS: a best-effort subscription matches a reliable publisher as well as a
+# best-effort one, so the node runs on either)
+SENSOR_QOS_PARAMETER = "sensor_qos"
+RELIABLE, BEST_EFFORT = "reliable", "best_effort"
+SENSOR_QOS_CHOICES = (RELIABLE, BEST_EFFORT)
+
+
+def sensor_qos(node: Node, depth: int) -> QoSProfile:
+    """The QoS of ``node``'s subscriptions to the sensors' topics, KEEP_LAST ``depth``, by its
+    parameter ``sensor_qos`` (declared here once per node, default reliable); ConfigError
+    naming the parameter for another value."""
+    from exoter_ros_common.parameters import STRING, declare
+
+    if node.has_parameter(SENSOR_QOS_PARAMETER):
+        choice = node.get_parameter(SENSOR_QOS_PARAMETER).value
+    else:
+        choice = declare(node, SENSOR_QOS_PARAMETER, RELIABLE, STRING,
+                         "the sensors' topics taken reliable (the simulation, lockstep) or "
+                         "best_effort (a driver's SensorDataQoS; matches either publisher)")
+    if choice not in SENSOR_QOS_CHOICES:
+        raise ConfigError(f"parameter '{SENSOR_QOS_PARAMETER}' = {choice!r} is not one of "
+                          f"{list(SENSOR_QOS_CHOICES)}")
+    if choice == RELIABLE:
+        return reliable(depth)
+    return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=depth,
+                      reliability=ReliabilityPolicy.BEST_EFFORT)

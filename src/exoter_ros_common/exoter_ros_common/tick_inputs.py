@@ -25,6 +25,7 @@ from exoter_msgs.msg import GaitState
 from exoter_ros_common import tick_sync, topics
 from exoter_ros_common.conversions import tick_input as conversions
 from exoter_ros_common.matching import MatchLog
+from exoter_ros_common.qos import sensor_qos
 
 LOG_THROTTLE_S = 2.0  # wall seconds between repeated warnings of one kind
 FLUSH_PERIOD_S = 0.2  # wall seconds between checks for ticks that waited long enough
@@ -62,11 +63,13 @@ class TickInputs:
         # which the tick waits for. The SingleThreadedExecutor (EXOTER_EXECUTOR=single) takes
         # the ready messages in the order the subscriptions were made: the update first too.
         matches = MatchLog(node)
+        sensors = sensor_qos(node, qos.depth)  # the planner's gait state stays ``qos``
         matches.watch(node.create_subscription(Odometry, VO_TOPIC, self._on_visual_odometry,
-                                               qos))
+                                               sensors))
         for key, topic in TOPIC_NAMES.items():
             matches.watch(node.create_subscription(
-                TOPIC_TYPES[key], topic, lambda msg, key=key: self._on_input(key, msg), qos))
+                TOPIC_TYPES[key], topic, lambda msg, key=key: self._on_input(key, msg),
+                qos if key == tick_sync.GAIT_STATE else sensors))
         # Ticks whose /imu never came are flushed on wall time, whatever the ROS clock.
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         node.create_timer(FLUSH_PERIOD_S, self._drain, clock=steady)

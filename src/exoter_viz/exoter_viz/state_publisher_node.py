@@ -41,7 +41,7 @@ from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.matching import MatchLog
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.parameters import STRING, declare
-from exoter_ros_common.qos import LATCHED_QOS, reliable
+from exoter_ros_common.qos import LATCHED_QOS, reliable, sensor_qos
 from tf2_msgs.msg import TFMessage
 
 NODE_NAME = topics.STATE_PUBLISHER_NODE
@@ -77,7 +77,8 @@ class StatePublisherNode(Node):
             static.publish(joint_transforms_msg(self.get_clock().now().to_msg(), fixed,
                                                 self.frame_prefix))
         MatchLog(self).watch(self.create_subscription(
-            JointState, topics.JOINT_STATES, self._on_joint_states, STATE_QOS))
+            JointState, topics.JOINT_STATES, self._on_joint_states,
+            sensor_qos(self, STATE_QOS.depth)))
         moving = sum(1 for j in self.joints if j.kind != "fixed")
         self.get_logger().info(
             f"{len(self.joints)} joints ({moving} moving, {len(fixed)} fixed); publishing "
