@@ -10,5 +10,7 @@
     initial_mode: normal_driving   # normal_driving | wheel_walking | stop
     heading_hold: true             # hold the heading from the gyro and VO (steering.heading_hold)
     pose_source: onboard_pose      # onboard_pose | filter: what the hold steers on (steering.pose_source)
+    enable_stamped_cmd_vel: true   # /cmd_vel as TwistStamped, applied at its stamp's tick; false: Twist
+    wait_for_cmd_vel: false        # answer tick t once /cmd_vel stamped t came (a per-tick commander)
     sensor_qos: reliable  # reliable | best_effort: /joint_states, /imu, /visual_odometry as a driver's SensorDataQoS
     config_dir: ""                 # "" = default config folder

@@ -316,9 +316,12 @@ def test_traverse_includes_the_sim_launch_with_its_arguments() -> None:
     sim = LaunchFile.read(LAUNCH_DIR / "sim.launch.py")
     given = lf.includes[("exoter_bringup", "sim.launch.py")]
     assert set(given) == set(sim.arguments)
+    # each as traverse's own argument of the same name, but the planner's wait for /cmd_vel:
+    # the follower's switch (it commands every tick)
+    same_name = {name: name for name in given} | {"wait_for_cmd_vel": "follow_path"}
     for name, expr in given.items():
-        assert configuration_of(expr) == name, name
-        assert name in lf.arguments, name
+        assert configuration_of(expr) == same_name[name], name
+        assert same_name[name] in lf.arguments, name
     own = {spec_of(n, lf).name for n in lf.nodes}
     assert own.isdisjoint({SIM_NODE, PLANNER_NODE})  # not repeated
 

@@ -14,7 +14,7 @@ from collections.abc import Callable, Iterator
 from typing import Any
 
 import pytest
-from geometry_msgs.msg import Twist
+from geometry_msgs.msg import Twist, TwistStamped
 from nav_msgs.msg import Odometry
 from ros_helpers import NodeProcess, ParamValue, TestNode
 from sensor_msgs.msg import JointState
@@ -63,7 +63,7 @@ class Operator:
         )
         n.create_subscription(JointState, "/joint_commands", self.commands.append, READER_QOS)
         self.mode_pub = n.create_publisher(String, "/locomotion_mode", LATCHED)
-        self.cmd_vel_pub = n.create_publisher(Twist, "/cmd_vel", RELIABLE_10)
+        self.cmd_vel_pub = n.create_publisher(TwistStamped, "/cmd_vel", RELIABLE_10)
         self.joint_states_pub = n.create_publisher(JointState, "/joint_states", RELIABLE_10)
         self.trigger = n.create_client(Trigger, "/exoter_planner/request_accelerated_step")
 
@@ -90,10 +90,14 @@ class Operator:
         self.wait_matched(self.mode_pub)
         self.mode_pub.publish(String(data=mode))
 
-    def send_cmd_vel(self, x: float, angular_z: float = 0.0, linear_y: float = 0.0) -> None:
+    def send_cmd_vel(self, x: float, angular_z: float = 0.0, linear_y: float = 0.0,
+                     stamp_ns: int = 0) -> None:
+        """A stamped command (stamp 0: the planner's next answer)."""
         self.wait_matched(self.cmd_vel_pub)
-        msg = Twist()
-        msg.linear.x, msg.angular.z, msg.linear.y = x, angular_z, linear_y
+        msg = TwistStamped()
+        msg.header.stamp = stamp(stamp_ns)
+        t = msg.twist
+        t.linear.x, t.angular.z, t.linear.y = x, angular_z, linear_y
         self.cmd_vel_pub.publish(msg)
 
     def request_accelerated_step(self) -> Trigger.Response:
@@ -302,6 +306,36 @@ def test_bad_joint_states_get_a_zero_command_with_their_stamp(
     assert planner.stop() == 0, planner.output()
 
 
+def test_a_stamped_command_applies_at_its_tick_and_plain_twist_on_request(
+    start_node, operator: Operator, ros_domain_id: int
+) -> None:
+    """A TwistStamped stamped t is applied at the answer to the state stamped t (queued till
+    then), not when it arrives; with enable_stamped_cmd_vel false the planner takes a plain
+    Twist (a user typing commands) and applies it when it arrives."""
+    sim, planner = start_graph(start_node, operator, LOCKSTEP)
+    operator.wait_sim_time(0.5)
+    at_ns = operator.sim_time_ns() + 1_000_000_000  # a second ahead
+    operator.send_cmd_vel(0.05, stamp_ns=at_ns)
+    operator.node.spin_until(lambda: operator.gait and operator.gait[-1][0] > at_ns + 40_000_000,
+                             20.0, "the states after the stamped command")
+    speeds = {t: g.body_speed_mps for t, g in operator.gait}
+    before = [v for t, v in speeds.items() if t < at_ns]
+    after = [v for t, v in speeds.items() if t >= at_ns]
+    assert before, (at_ns, sorted(speeds)[:3], len(speeds))
+    assert all(v == pytest.approx(0.08) for v in before[-10:]), before[-10:]  # steady till then
+    assert after[0] < 0.08  # the ramp down starts at the stamp's tick
+    assert planner.stop() == 0 and sim.stop() == 0
+
+    plain = start_node("exoter_planner", {"enable_stamped_cmd_vel": False})
+    # a context of its own: one participant may not publish two types on one topic
+    with TestNode("typist", ros_domain_id) as typist:
+        pub = typist.node.create_publisher(Twist, "/cmd_vel", RELIABLE_10)
+        typist.spin_until(lambda: pub.get_subscription_count() > 0, 10.0, "the planner")
+        pub.publish(Twist())
+        plain.wait_for_output(r"planned body speed 0.0 m/s \(was 0.08\)", 10.0)
+    assert plain.stop() == 0, plain.output()
+
+
 def test_with_sensor_qos_best_effort_a_drivers_publisher_is_answered(
     start_node, operator: Operator
 ) -> None:
@@ -314,8 +348,12 @@ def test_with_sensor_qos_best_effort_a_drivers_publisher_is_answered(
     pub = operator.node.node.create_publisher(JointState, "/joint_states", QoSProfile(
         history=HistoryPolicy.KEEP_LAST, depth=5, reliability=ReliabilityPolicy.BEST_EFFORT))
     operator.wait_matched(pub)
-    (info,) = [i for i in operator.node.node.get_subscriptions_info_by_topic("/joint_states")
-               if i.node_name == "exoter_planner"]
+
+    def planners() -> list[Any]:  # its endpoint, once the node that owns it is known too
+        return [i for i in operator.node.node.get_subscriptions_info_by_topic("/joint_states")
+                if i.node_name == "exoter_planner"]
+
+    (info,) = operator.node.spin_until(planners, 10.0, "the planner's subscription")
     assert info.qos_profile.reliability == ReliabilityPolicy.BEST_EFFORT
     msg = _joint_state(1_000_000_000, ALL_JOINTS, [0.0] * len(ALL_JOINTS))
 

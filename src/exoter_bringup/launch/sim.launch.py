@@ -3,7 +3,7 @@
     ros2 launch exoter_bringup sim.launch.py [course:=demo] [sensor_profile:=ideal]
         [drive_model:=paper_eq8]
         [namespace:=rover1]
-        [use_sim_time:=true]
+        [use_sim_time:=true] [wait_for_cmd_vel:=true]
 
 Each node reads its installed parameter file (share/<package>/config/<package>.yaml, keyed
 ``/**/<node>`` so it applies in any namespace) and, on top, the scenario runner's defaults
@@ -47,6 +47,10 @@ def generate_launch_description() -> LaunchDescription:
                               description="namespace of every node ('' = none)"),
         DeclareLaunchArgument("use_sim_time", default_value="true",
                               description="the nodes but the sim run on its /clock"),
+        DeclareLaunchArgument("wait_for_cmd_vel", default_value="false",
+                              description="the planner answers each tick once the /cmd_vel "
+                                          "stamped with it came (a per-tick commander: the "
+                                          "path follower)"),
         Node(
             package="exoter_sim_node", executable="exoter_sim_node", name="exoter_sim_node",
             namespace=namespace, output="screen",
@@ -64,7 +68,11 @@ def generate_launch_description() -> LaunchDescription:
         Node(
             package="exoter_planner", executable="exoter_planner", name="exoter_planner",
             namespace=namespace, output="screen",
-            parameters=[planner_params, {"use_sim_time": use_sim_time}],
+            parameters=[planner_params, {
+                "use_sim_time": use_sim_time,
+                "wait_for_cmd_vel": ParameterValue(LaunchConfiguration("wait_for_cmd_vel"),
+                                                   value_type=bool),
+            }],
             remappings=clock_in_namespace,
         ),
     ])

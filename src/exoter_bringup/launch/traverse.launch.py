@@ -154,6 +154,8 @@ def generate_launch_description() -> LaunchDescription:
                 "drive_model": LaunchConfiguration("drive_model"),
                 "namespace": LaunchConfiguration("namespace"),
                 "use_sim_time": LaunchConfiguration("use_sim_time"),
+                # the follower commands every tick: the planner waits for it (lockstep)
+                "wait_for_cmd_vel": LaunchConfiguration("follow_path"),
             }.items(),
         ),
     ])

@@ -51,8 +51,10 @@ class _Held(Generic[T]):
 class ImuGate(Generic[T]):
     """At most one held state; ``item`` is whatever the caller answers (its message)."""
 
-    def __init__(self, enabled: bool = True, max_wait_wall_s: float = MAX_WAIT_WALL_S) -> None:
+    def __init__(self, enabled: bool = True, max_wait_wall_s: float = MAX_WAIT_WALL_S,
+                 sample: str = "/imu") -> None:
         self.enabled = enabled
+        self.sample = sample  # what it waits for, in its log lines (the same rule for any)
         self.max_wait_wall_s = max_wait_wall_s
         self._held: _Held[T] | None = None
         self._imu_ns: int | None = None  # the last IMU stamp fed
@@ -84,17 +86,19 @@ class ImuGate(Generic[T]):
                     return []
                 self._imu_lost = True
                 self._held = None
-                self._released(held.stamp_ns, f"no /imu within {self.max_wait_wall_s:g} s of "
-                               "wall time (the state republished)")
+                self._released(held.stamp_ns, f"no {self.sample} within "
+                               f"{self.max_wait_wall_s:g} s of wall time (the state "
+                               "republished)")
                 return [held.item]
             self._held = None  # a later state (an older one restarted the gate above):
             self._imu_lost = True  # the held one's IMU sample did not come before it
-            self._released(held.stamp_ns, "a later /joint_states came before its /imu")
+            self._released(held.stamp_ns, f"a later /joint_states came before its "
+                           f"{self.sample}")
             due.append(held.item)
         if not self.enabled or self._imu_lost or (
                 self._imu_ns is not None and self._imu_ns >= stamp_ns):
             if self.enabled and self._imu_lost:
-                self._released(stamp_ns, "the /imu stream stopped")
+                self._released(stamp_ns, f"the {self.sample} stream stopped")
             due.append(item)
         else:
             self._held = _Held(stamp_ns, item, wall)
@@ -106,14 +110,15 @@ class ImuGate(Generic[T]):
         held = self._held
         if held is not None and held.stamp_ns < stamp_ns:
             self._held = None
-            self._released(held.stamp_ns, f"a later /imu (stamped {stamp_ns} ns) came instead "
-                           "of its own")
+            self._released(held.stamp_ns, f"a later {self.sample} (stamped {stamp_ns} ns) came "
+                           "instead of its own")
             return [held.item]
         return []
 
     def _released(self, stamp_ns: int, why: str) -> None:
         self.released_without_sample += 1
-        self.last_release = f"state stamped {stamp_ns} ns answered without its /imu: {why}"
+        self.last_release = (f"state stamped {stamp_ns} ns answered without its {self.sample}: "
+                             f"{why}")
 
     def due_after_imu(self, stamp_ns: int) -> list[T]:
         """The states to answer once the IMU sample stamped ``stamp_ns`` was fed (or found

@@ -55,6 +55,17 @@ DESCRIPTIONS: dict[str, tuple[int, str]] = {
         "hold the commanded heading from the onboard heading estimate (gyro and visual "
         "odometry); default steering.heading_hold",
     ),
+    "enable_stamped_cmd_vel": (
+        BOOL,
+        "take /cmd_vel as geometry_msgs/TwistStamped, each applied at the tick it is stamped "
+        "with (nav2's enable_stamped_cmd_vel); false: plain Twist, applied when it arrives "
+        "(a user typing commands by hand)",
+    ),
+    "wait_for_cmd_vel": (
+        BOOL,
+        "the answer to /joint_states stamped t waits for the /cmd_vel stamped t (a per-tick "
+        "commander in lockstep: the path follower); needs enable_stamped_cmd_vel",
+    ),
     "pose_source": (
         STRING,
         f"the pose the heading hold steers on, one of {list(POSE_SOURCES)}: the onboard pose "
@@ -73,6 +84,8 @@ class PlannerNodeSettings:
     initial_mode: str
     heading_hold: bool
     pose_source: str = POSE_ONBOARD
+    enable_stamped_cmd_vel: bool = True
+    wait_for_cmd_vel: bool = False
 
 
 def _declare(node: Node, name: str, default: Any) -> Any:
@@ -95,7 +108,10 @@ def declare_and_read(node: Node) -> tuple[PlannerNodeSettings, ProjectConfig]:
     mode = _declare(node, "initial_mode", NORMAL_DRIVING)
     hold = _declare(node, "heading_hold", loc.steering.heading_hold)
     source = _declare(node, "pose_source", loc.steering.pose_source)
-    settings = PlannerNodeSettings(config_dir, speed, every, factor, mode, hold, source)
+    stamped = _declare(node, "enable_stamped_cmd_vel", True)
+    wait = _declare(node, "wait_for_cmd_vel", False)
+    settings = PlannerNodeSettings(config_dir, speed, every, factor, mode, hold, source,
+                                   stamped, wait)
     validate(settings, project)
     return settings, planner_config(project, settings)
 
@@ -119,6 +135,9 @@ def validate(settings: PlannerNodeSettings, project: ProjectConfig) -> None:
             f"parameter 'accelerated_step_factor' = {settings.accelerated_step_factor} "
             f"is outside [{lo}, {hi}]"
         )
+    if settings.wait_for_cmd_vel and not settings.enable_stamped_cmd_vel:
+        raise ConfigError("parameter 'wait_for_cmd_vel' = true needs enable_stamped_cmd_vel "
+                          "(a plain Twist has no tick to wait for)")
     if settings.pose_source not in POSE_SOURCES:
         raise ConfigError(
             f"parameter 'pose_source' = {settings.pose_source!r} is not a pose source; "

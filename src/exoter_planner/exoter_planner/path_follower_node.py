@@ -33,9 +33,11 @@ from __future__ import annotations
 
 import math
 import sys
+import time
 
-from geometry_msgs.msg import Twist
+from geometry_msgs.msg import Twist, TwistStamped
 from nav_msgs.msg import Odometry
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from sensor_msgs.msg import Imu
 
@@ -45,17 +47,19 @@ from exoter_core.onboard.planning.path_following import PurePursuit
 from exoter_core.world.course import load_course
 from exoter_msgs.msg import GaitState
 from exoter_ros_common import topics
+from exoter_ros_common.conversions.visual_odometry import BASE_FRAME
 from exoter_ros_common.diagnostics import OK, DiagnosticsPublisher, Health
 from exoter_ros_common.matching import MatchLog
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.onboard_pose_feed import OnboardPoseFeed
-from exoter_ros_common.parameters import DOUBLE, STRING, declare
+from exoter_ros_common.parameters import BOOL, DOUBLE, STRING, declare
 from exoter_ros_common.qos import reliable, sensor_qos
-from exoter_ros_common.stamps import stamp_ns
+from exoter_ros_common.stamps import ns_to_stamp, stamp_ns
 
 NODE_NAME = topics.PATH_FOLLOWER_NODE
 INPUT_QOS = reliable(100)  # as the simulation publishes its state
-CMD_VEL_QOS = reliable(10)  # as the planner takes /cmd_vel
+CMD_VEL_QOS = reliable(100)  # as the planner takes /cmd_vel
+MAX_WAIT_WALL_S = 1.0  # for the previous tick's gait state, as the planner's IMU gate waits
 
 
 class PathFollowerNode(Node):
@@ -95,7 +99,22 @@ class PathFollowerNode(Node):
         self._last_yaw_rate = 0.0
         self._steering = False  # the last command came from a pose (not straight on)
         self.diagnostics = DiagnosticsPublisher(self, "path follower", self._health)
-        self._pub = self.create_publisher(Twist, topics.CMD_VEL, CMD_VEL_QOS)
+        self.stamped = declare(self, "enable_stamped_cmd_vel", True, BOOL,
+                               "publish geometry_msgs/TwistStamped stamped with the tick it "
+                               "answers (the planner's enable_stamped_cmd_vel); false: Twist")
+        self._period_ns = int(round(1e9 / loc.planner.control_rate))
+        self._pub = self.create_publisher(TwistStamped if self.stamped else Twist,
+                                          topics.CMD_VEL, CMD_VEL_QOS)
+        # onboard_pose: the tick stamped t is answered with the IMU sample of t, the visual
+        # odometry delivered by then and the body speed the planner commanded at t - 1 (its
+        # gait state of the previous stamp), as the in-process loop feeds them
+        self._pending_imu: list[Imu] = []
+        self._pending_vo: list[Odometry] = []
+        self._speeds: dict[int, float] = {}  # the gait states' body speed by stamp
+        self._last_imu_ns: int | None = None
+        self._wait_since: float | None = None
+        self.released_without_gait = 0
+        self.create_timer(0.1, self._drain, clock=Clock(clock_type=ClockType.STEADY_TIME))
         matches = MatchLog(self)
         if self.pose_source == POSE_FILTER:
             matches.watch(self.create_subscription(Odometry, topics.FILTERED_ODOMETRY,
@@ -114,6 +133,8 @@ class PathFollowerNode(Node):
             f"{'odometry/filtered' if self.pose_source == POSE_FILTER else 'its onboard pose'}")
 
     def _on_filtered(self, msg: Odometry) -> None:
+        """odometry/filtered stamped t answers the next tick (the planner's answer to t + 1
+        waits for it: the filter's tick t needs the planner's gait state of t)."""
         t_ns = stamp_ns(msg.header.stamp)
         if self._last_filtered_ns is not None and t_ns == self._last_filtered_ns:
             return  # the same tick again
@@ -125,14 +146,21 @@ class PathFollowerNode(Node):
                                       "used", throttle_duration_sec=1.0)
             return
         self._last_filtered_ns = t_ns
-        self._publish(pose)
+        self._publish(t_ns + self._period_ns, pose)
 
-    def _publish(self, pose: Pose2D | None) -> None:
-        """A /cmd_vel from ``pose`` (None: no fix yet, straight on)."""
+    def _publish(self, t_ns: int, pose: Pose2D | None) -> None:
+        """The /cmd_vel for the tick stamped ``t_ns`` from ``pose`` (None: no fix yet,
+        straight on)."""
         cmd = Twist()
         cmd.linear.x = self.speed
         cmd.angular.z = self.follower.yaw_rate(pose, self.speed) if pose is not None else 0.0
-        self._pub.publish(cmd)
+        if self.stamped:
+            out = TwistStamped(twist=cmd)
+            out.header.stamp = ns_to_stamp(t_ns)
+            out.header.frame_id = BASE_FRAME
+            self._pub.publish(out)
+        else:
+            self._pub.publish(cmd)
         self._commands += 1
         self._last_yaw_rate, self._steering = cmd.angular.z, pose is not None
 
@@ -148,21 +176,57 @@ class PathFollowerNode(Node):
     def _on_gait(self, msg: GaitState) -> None:
         if math.isfinite(msg.body_speed_mps):
             self._body_speed = float(msg.body_speed_mps)
+            self._speeds[stamp_ns(msg.header.stamp)] = self._body_speed
+            if len(self._speeds) > 500:
+                for old in sorted(self._speeds)[:250]:
+                    del self._speeds[old]
+        self._drain()
 
     def _on_vo(self, msg: Odometry) -> None:
-        why = self.feed.on_visual_odometry(msg)
-        if why:
-            self.get_logger().warning(str(why), throttle_duration_sec=1.0)
+        self._pending_vo.append(msg)  # taken after the IMU sample of its tick
 
     def _on_imu(self, msg: Imu) -> None:
-        taken, why = self.feed.on_imu(msg, self._body_speed)
+        self._pending_imu.append(msg)
+        self._drain()
+
+    def _drain(self) -> None:
+        """Answer the IMU ticks whose previous tick's gait state is in (or that waited
+        MAX_WAIT_WALL_S for it: counted and logged)."""
+        while self._pending_imu:
+            msg = self._pending_imu[0]
+            t_ns, prev = stamp_ns(msg.header.stamp), self._last_imu_ns
+            speed = self._speeds.get(prev, self._body_speed) if prev is not None else 0.0
+            if prev is not None and prev < t_ns and prev not in self._speeds:
+                now = time.monotonic()
+                if self._wait_since is None:
+                    self._wait_since = now
+                if now - self._wait_since < MAX_WAIT_WALL_S:
+                    return
+                self.released_without_gait += 1
+                self.get_logger().warning(
+                    f"/imu stamped {t_ns} ns answered without the gait state of {prev} ns "
+                    f"({self.released_without_gait} in all; a lockstep run may not repeat)",
+                    throttle_duration_sec=1.0)
+            self._wait_since = None
+            self._pending_imu.pop(0)
+            self._take(msg, speed)
+
+    def _take(self, msg: Imu, speed: float) -> None:
+        taken, why = self.feed.on_imu(msg, speed)
         if why:
             self.get_logger().warning(str(why), throttle_duration_sec=1.0)
         if not taken:
             return
+        t_ns = stamp_ns(msg.header.stamp)
+        self._last_imu_ns = t_ns
+        for vo in [m for m in self._pending_vo if stamp_ns(m.header.stamp) <= t_ns]:
+            self._pending_vo.remove(vo)
+            rejected = self.feed.on_visual_odometry(vo)
+            if rejected:
+                self.get_logger().warning(str(rejected), throttle_duration_sec=1.0)
         pose = self.feed.pose
         # straight on until the first visual-odometry fix places the pose in the odom frame
-        self._publish(pose.pose() if pose.anchored else None)
+        self._publish(t_ns, pose.pose() if pose.anchored else None)
 
 
 def main(args: list[str] | None = None) -> int:

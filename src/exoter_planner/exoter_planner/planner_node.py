@@ -86,7 +86,7 @@ import math
 import sys
 import time
 
-from geometry_msgs.msg import Twist
+from geometry_msgs.msg import Twist, TwistStamped
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
 from sensor_msgs.msg import Imu, JointState
@@ -122,7 +122,7 @@ REJECT_LOG_THROTTLE_S = 1.0  # wall seconds between rejection log lines of /join
 # its answers likewise until every reader has them.
 STATE_QOS = reliable(100)
 COMMAND_QOS = STATE_QOS
-CMD_VEL_QOS = reliable(10)
+CMD_VEL_QOS = reliable(100)  # per tick from the follower, as the state topics
 
 
 class PlannerNode(Node):
@@ -151,6 +151,12 @@ class PlannerNode(Node):
         self.gate: ImuGate[JointState] = ImuGate(
             enabled=config.locomotion.steering.heading_hold or self.localizer is not None)
         self._released_logged = 0  # the gate's count when last logged
+        # stamped /cmd_vel: applied at the first answer at or after its stamp; with
+        # wait_for_cmd_vel the answer to a state waits for the command of its stamp too
+        self._commands: list[tuple[int, Twist]] = []
+        self.cmd_gate: ImuGate[JointState] = ImuGate(enabled=settings.wait_for_cmd_vel,
+                                                     sample="/cmd_vel")
+        self._cmd_released_logged = 0
         self.diagnostics = DiagnosticsPublisher(self, "planner", self._health)
 
         # the names as resolved in this node's namespace, for the log
@@ -162,7 +168,11 @@ class PlannerNode(Node):
         self._gait_pub = self.create_publisher(
             GaitState, topics.private(topics.GAIT_STATE), STATE_QOS)
         self.create_subscription(String, topics.LOCOMOTION_MODE, self._on_mode, LATCHED_QOS)
-        self.create_subscription(Twist, topics.CMD_VEL, self._on_cmd_vel, CMD_VEL_QOS)
+        if settings.enable_stamped_cmd_vel:
+            self.create_subscription(TwistStamped, topics.CMD_VEL, self._on_cmd_vel_stamped,
+                                     CMD_VEL_QOS)
+        else:
+            self.create_subscription(Twist, topics.CMD_VEL, self._on_cmd_vel, CMD_VEL_QOS)
         sensors = sensor_qos(self, STATE_QOS.depth)  # parameter sensor_qos
         self.create_subscription(JointState, topics.JOINT_STATES, self._on_joint_states,
                                  sensors)
@@ -241,29 +251,57 @@ class PlannerNode(Node):
         """The planner's health: its modes, the heading it steers on, the IMU gate's releases
         without a sample."""
         p, st = self.planner, self.config.locomotion.steering
-        released = self.gate.released_without_sample
+        released = self.gate.released_without_sample + self.cmd_gate.released_without_sample
         values = {"active_mode": p.active_mode, "requested_mode": p.requested_mode,
                   "body_speed_mps": p.body_speed, "heading_hold": st.heading_hold,
                   "pose_source": st.pose_source,
-                  "imu_released_without_sample": released,
-                  "last_release": self.gate.last_release or "none"}
+                  "imu_released_without_sample": self.gate.released_without_sample,
+                  "cmd_vel_released_without_sample": self.cmd_gate.released_without_sample,
+                  "last_release": self.gate.last_release or self.cmd_gate.last_release
+                  or "none"}
         mode = f"{p.active_mode} (requested {p.requested_mode})"
         if released:
-            return Health(WARN, f"{mode}; {released} state(s) answered without their /imu",
-                          values)
+            return Health(WARN, f"{mode}; {released} state(s) answered without their /imu or "
+                          "/cmd_vel", values)
         return Health(OK, mode, values)
 
     def _answer_all(self, states: list[JointState]) -> None:
-        """Answer the states the gate released, and say so when one went without its IMU
-        sample (counted: the planner's /diagnostics)."""
-        before = self._released_logged
+        """The states the IMU gate released, on to the /cmd_vel gate; say so when one went
+        without its IMU sample (counted: the planner's /diagnostics)."""
+        wall = time.monotonic()
         for state in states:
-            self._answer(state)
-        if self.gate.released_without_sample != before:
+            self._answer_ready(self.cmd_gate.on_joint_states(
+                conversions.stamp_ns(state.header.stamp), state, wall))
+        if self.gate.released_without_sample != self._released_logged:
             self._released_logged = self.gate.released_without_sample
             self.get_logger().warning(
                 f"{self.gate.last_release} ({self.gate.released_without_sample} in all; a "
                 "lockstep run may not repeat)", throttle_duration_sec=REJECT_LOG_THROTTLE_S)
+
+    def _answer_ready(self, states: list[JointState]) -> None:
+        """Answer the states both gates released; say so when one went without its /cmd_vel."""
+        for state in states:
+            self._answer(state)
+        gate = self.cmd_gate
+        if gate.released_without_sample != self._cmd_released_logged:
+            self._cmd_released_logged = gate.released_without_sample
+            self.get_logger().warning(
+                f"{gate.last_release} ({gate.released_without_sample} in all; a lockstep run "
+                "may not repeat)", throttle_duration_sec=REJECT_LOG_THROTTLE_S)
+
+    def _on_cmd_vel_stamped(self, msg: TwistStamped) -> None:
+        """A stamped command: queued for the tick of its stamp (a held state of that stamp
+        is answered once it is in)."""
+        t_ns = conversions.stamp_ns(msg.header.stamp)
+        self._answer_ready(self.cmd_gate.due_before_imu(t_ns))
+        self._commands.append((t_ns, msg.twist))
+        self._commands.sort(key=lambda c: c[0])
+        self._answer_ready(self.cmd_gate.due_after_imu(t_ns))
+
+    def _apply_commands(self, t_ns: int) -> None:
+        """The queued stamped commands due at the tick ``t_ns``, in stamp order."""
+        while self._commands and self._commands[0][0] <= t_ns:
+            self._on_cmd_vel(self._commands.pop(0)[1])
 
     def _on_visual_odometry(self, msg: Odometry) -> None:
         t0 = time.perf_counter()
@@ -361,9 +399,11 @@ class PlannerNode(Node):
                 "restarting the planner (mode and speed requests kept)"
             )
             self.planner.restart()
+            self._commands = [c for c in self._commands if c[0] <= t_ns]  # the new run's
             self._reset_localizer()
             self._last_ns = self._last_command = None
         t0 = time.perf_counter()
+        self._apply_commands(t_ns)
         try:
             positions = conversions.joint_positions(msg)
             heading = self._heading(t_ns, positions)

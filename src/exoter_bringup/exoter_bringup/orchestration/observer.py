@@ -95,7 +95,7 @@ class Observer:
         return self.poses[-1].t_ns if self.poses else -1
 
     def __enter__(self) -> Observer:
-        from geometry_msgs.msg import Twist
+        from geometry_msgs.msg import TwistStamped
         from nav_msgs.msg import Odometry
         from std_msgs.msg import String
 
@@ -107,7 +107,7 @@ class Observer:
         from exoter_ros_common.qos import LATCHED_QOS, reliable
         from exoter_ros_common.stamps import stamp_ns
 
-        self._string, self._twist = String, Twist
+        self._string, self._twist = String, TwistStamped
         self._stamp_ns = stamp_ns
         self._estimate_of, self._decision_of = slip_estimate_of, decision_of
         # the events executor (its subscriptions live as long as it): its CPU per control
@@ -117,7 +117,7 @@ class Observer:
         n.create_subscription(Odometry, topics.GROUND_TRUTH_ODOM, self._timed(self._on_odom),
                               reliable(ODOM_DEPTH))
         self._mode_pub = n.create_publisher(String, topics.LOCOMOTION_MODE, LATCHED_QOS)
-        self._cmd_vel_pub = n.create_publisher(Twist, topics.CMD_VEL, reliable(10))
+        self._cmd_vel_pub = n.create_publisher(TwistStamped, topics.CMD_VEL, reliable(10))
         n.create_subscription(String, topics.PLANNER_ACTIVE_MODE,
                               self._timed(self._on_active_mode), LATCHED_QOS)
         n.create_subscription(GaitState, topics.PLANNER_GAIT_STATE, self._timed(self._on_gait),
@@ -185,8 +185,11 @@ class Observer:
         if event.kind == "mode":
             self._mode_pub.publish(self._string(data=str(event.value)))
         else:
-            msg = self._twist()
-            msg.linear.x = float(event.value)
+            from exoter_ros_common.stamps import ns_to_stamp
+
+            msg = self._twist()  # stamped: the planner applies it at the tick of at_s
+            msg.header.stamp = ns_to_stamp(int(round(event.at_s * 1e9)))
+            msg.twist.linear.x = float(event.value)
             self._cmd_vel_pub.publish(msg)
 
     # -- callbacks -----------------------------------------------------------------------

@@ -393,6 +393,9 @@ def _with_absolute_paths(nodes: Mapping[str, Mapping[str, ParamValue]],
     if selector.get("rule") == EXPECTED_SAVING:  # the measured switch costs it weighs
         absolute(MODE_SELECTOR_NODE, "switch_costs_file")
     absolute(SIM_NODE, "sensor_faults_file")
+    if follower is not None and PLANNER_NODE in out:
+        # the follower commands every tick: the planner's answer waits for it (lockstep)
+        out[PLANNER_NODE].setdefault("wait_for_cmd_vel", True)
     return out
 
 

@@ -14,12 +14,13 @@ node) its pose; the follower's yaw rate is the planner's. The estimate is
 (:class:`~exoter_core.onboard.planning.onboard_pose.OnboardPose`: the gyro, the commanded speed
 and the visual odometry) or the localization filter
 (:class:`~exoter_core.onboard.localization.localizer.Localizer`, what ``odometry/filtered``
-publishes: the pose ahead to the tick from the filter through the last one; the filter takes the
-tick after the planner's update, as the planner node does). ``mode`` fixed (normal driving or
-wheel walking) runs the same loop without the selector: the fixed-mode baselines; ``oracle``
-replaces the selector by :class:`~exoter_core.evaluation.oracle.OracleSelector`, which is told
-the true cell
-under the rover (evaluation only). Distance, time and charge, the course end, the no-progress stop,
+publishes: the heading hold steers on the pose ahead to the tick from the filter through the
+last one, the follower on the last tick's state, odometry/filtered's as the follower node takes
+it; the filter takes the tick after the planner's update, as the planner node does). ``mode``
+fixed (normal driving or wheel walking) runs the same loop without the selector: the fixed-mode
+baselines; ``oracle`` replaces the selector by
+:class:`~exoter_core.evaluation.oracle.OracleSelector`, which is told the true cell under the
+rover (evaluation only). Distance, time and charge, the course end, the no-progress stop,
 the path coordinate and the cross-track error come from the ground truth.
 
 This is what the tests and a quick look at a course use; ``make demo`` runs the node graph
@@ -190,21 +191,25 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
             s = sim.state()
             readings = suite.read(s)
             estimate: Pose2D | None
+            followed: Pose2D | None  # the follower's pose for this tick
             if localizer is None:
                 pose.add_imu(s.t, tuple(readings.imu_angular_velocity),
                              tuple(readings.imu_linear_acceleration), body_speed,
                              readings.imu_angular_velocity_variance)
                 for vo in readings.vo:
                     pose.add_vo(vo.t_capture, vo.x, vo.y, vo.yaw, *vo_variances(vo.covariance))
-                estimate = pose.pose() if pose.anchored else None
+                estimate = followed = pose.pose() if pose.anchored else None
             else:  # the filter through the last tick, ahead to this one
+                last = localizer.state()  # odometry/filtered of the last tick: the follower's
+                followed = (Pose2D(last.x, last.y, last.yaw)
+                            if last is not None and last.anchored else None)
                 for vo in readings.vo:
                     localizer.add_vo(vo)
                 ahead = localizer.pose_ahead(s.t, readings.joint_positions,
                                              readings.specific_force, readings.angular_velocity)
                 estimate = ahead if localizer.anchored else None
-            if follower is not None and estimate is not None:
-                planner.set_yaw_rate(follower.yaw_rate(estimate, planner.speed))
+            if follower is not None and followed is not None:
+                planner.set_yaw_rate(follower.yaw_rate(followed, planner.speed))
             out = planner.update(s.t, readings.joint_positions,
                                  heading=estimate.yaw if estimate is not None else None)
             body_speed = out.state.body_speed
