@@ -4,11 +4,17 @@ Subscribes (names relative, :mod:`exoter_ros_common.topics`; the root namespace 
   /locomotion_mode  std_msgs/String        normal_driving | wheel_walking | stop
                                            (RELIABLE, TRANSIENT_LOCAL, depth 1: a late joiner
                                            gets the last request)
-  /cmd_vel          geometry_msgs/Twist    linear.x = planned body speed (m/s), angular.z =
-                                           yaw rate (rad/s, REP-103: counter-clockwise); the
-                                           other components are ignored (logged once if
-                                           non-zero). A path follower (exoter_path_follower) or
-                                           an operator publishes it
+  /cmd_vel          geometry_msgs/TwistStamped  linear.x = planned body speed (m/s),
+                                           angular.z = yaw rate (rad/s, REP-103: counter-
+                                           clockwise); the other components are ignored (logged
+                                           once if non-zero); applied at the answer to the
+                                           first state stamped at or after its stamp (stamp 0:
+                                           the next one); with ``wait_for_cmd_vel`` the answer
+                                           to the state stamped t waits for the command
+                                           stamped t (the path follower's, every tick), as the
+                                           IMU gate waits, released and counted likewise.
+                                           ``enable_stamped_cmd_vel`` false: geometry_msgs/Twist,
+                                           applied when it arrives (an operator typing)
   /joint_states     sensor_msgs/JointState the simulation's joint angles (RELIABLE, depth 100)
   /imu              sensor_msgs/Imu        the gyro and accelerometer, for the onboard heading
   /visual_odometry  nav_msgs/Odometry      VO updates: the heading re-based on each (the
