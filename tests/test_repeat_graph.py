@@ -68,6 +68,6 @@ def test_a_scenario_run_twice_records_the_same_messages(tmp_path: Path) -> None:
         a, b = first[topic], second[topic]
         if topic in SHARED_TOPICS:
             a, b = sorted(set(a)), sorted(set(b))
-        differ = next((i for i, (x, y) in enumerate(zip(a, b)) if x != y), None)
+        differ = next((i for i, (x, y) in enumerate(zip(a, b, strict=False)) if x != y), None)
         assert differ is None and len(a) == len(b), (
             f"{topic}: {len(a)} and {len(b)} messages, the first difference at {differ}")
