@@ -313,15 +313,18 @@ def test_a_stamped_command_applies_at_its_tick_and_plain_twist_on_request(
     then), not when it arrives; with enable_stamped_cmd_vel false the planner takes a plain
     Twist (a user typing commands) and applies it when it arrives."""
     sim, planner = start_graph(start_node, operator, LOCKSTEP)
-    operator.wait_sim_time(0.5)
-    at_ns = operator.sim_time_ns() + 1_000_000_000  # a second ahead
+    # the gait states are volatile: wait until the operator hears them (its match may come
+    # after the planner's first ticks), then a second ahead of what it heard
+    operator.node.spin_until(lambda: operator.gait, 20.0, "a gait state (the match)")
+    operator.wait_sim_time(1.0)
+    at_ns = max(operator.sim_time_ns(), operator.gait[-1][0]) + 1_000_000_000
     operator.send_cmd_vel(0.05, stamp_ns=at_ns)
     operator.node.spin_until(lambda: operator.gait and operator.gait[-1][0] > at_ns + 40_000_000,
                              20.0, "the states after the stamped command")
     speeds = {t: g.body_speed_mps for t, g in operator.gait}
     before = [v for t, v in speeds.items() if t < at_ns]
     after = [v for t, v in speeds.items() if t >= at_ns]
-    assert before, (at_ns, sorted(speeds)[:3], len(speeds))
+    assert len(before) >= 10, (at_ns, sorted(speeds)[:3], len(speeds))
     assert all(v == pytest.approx(0.08) for v in before[-10:]), before[-10:]  # steady till then
     assert after[0] < 0.08  # the ramp down starts at the stamp's tick
     assert planner.stop() == 0 and sim.stop() == 0

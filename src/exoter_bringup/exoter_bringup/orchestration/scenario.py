@@ -393,8 +393,11 @@ def _with_absolute_paths(nodes: Mapping[str, Mapping[str, ParamValue]],
     if selector.get("rule") == EXPECTED_SAVING:  # the measured switch costs it weighs
         absolute(MODE_SELECTOR_NODE, "switch_costs_file")
     absolute(SIM_NODE, "sensor_faults_file")
-    if follower is not None and PLANNER_NODE in out:
-        # the follower commands every tick: the planner's answer waits for it (lockstep)
+    source = {**files.get(PATH_FOLLOWER_NODE, {}), **(follower or {})}.get("pose_source")
+    if follower is not None and PLANNER_NODE in out and source != POSE_FILTER:
+        # the follower commands every tick: the planner's answer waits for it (lockstep). On
+        # the filter it answers from odometry/filtered, which comes from the first VO capture
+        # on only: not in lockstep
         out[PLANNER_NODE].setdefault("wait_for_cmd_vel", True)
     return out
 
