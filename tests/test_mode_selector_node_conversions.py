@@ -25,6 +25,7 @@ from exoter_mode_selector.parameters import (
     load_table,
     settings_of,
 )
+from exoter_ros_common.qos import RELIABLE, SENSOR_QOS_PARAMETER
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 
@@ -50,8 +51,9 @@ def test_parameter_defaults_are_the_cores_and_the_yaml_files() -> None:
     assert (settings.table_file, settings.config_dir, settings.tick_rate_hz) == ("", "", 2.0)
     text = (REPO_ROOT / "config" / "exoter_mode_selector.yaml").read_text()
     listed = yaml.safe_load(text)["/**/exoter_mode_selector"]["ros__parameters"]
-    assert listed == _defaults()
-    for name in PARAMETERS:  # every line has a comment
+    # sensor_qos: declared by exoter_ros_common.qos.sensor_qos, as on every onboard node
+    assert listed == {**_defaults(), SENSOR_QOS_PARAMETER: RELIABLE}
+    for name in [*PARAMETERS, SENSOR_QOS_PARAMETER]:  # every line has a comment
         line = next(ln for ln in text.splitlines() if ln.strip().startswith(f"{name}:"))
         assert "#" in line, line
 
