@@ -114,6 +114,7 @@ class PathFollowerNode(Node):
         self._last_imu_ns: int | None = None
         self._wait_since: float | None = None
         self.released_without_gait = 0
+        self._last_sent: Twist | TwistStamped | None = None  # the last command, to repeat
         self.create_timer(0.1, self._drain, clock=Clock(clock_type=ClockType.STEADY_TIME))
         matches = MatchLog(self)
         if self.pose_source == POSE_FILTER:
@@ -158,9 +159,10 @@ class PathFollowerNode(Node):
             out = TwistStamped(twist=cmd)
             out.header.stamp = ns_to_stamp(t_ns)
             out.header.frame_id = BASE_FRAME
-            self._pub.publish(out)
+            self._last_sent = out
         else:
-            self._pub.publish(cmd)
+            self._last_sent = cmd
+        self._pub.publish(self._last_sent)
         self._commands += 1
         self._last_yaw_rate, self._steering = cmd.angular.z, pose is not None
 
@@ -216,6 +218,10 @@ class PathFollowerNode(Node):
         if why:
             self.get_logger().warning(str(why), throttle_duration_sec=1.0)
         if not taken:
+            if self._last_sent is not None and stamp_ns(msg.header.stamp) == self._last_imu_ns:
+                # the lockstep sim republishes its state while it waits: so does the follower
+                # (the planner may have matched /cmd_vel after the first one went out)
+                self._pub.publish(self._last_sent)
             return
         t_ns = stamp_ns(msg.header.stamp)
         self._last_imu_ns = t_ns

@@ -160,6 +160,7 @@ class PlannerNode(Node):
         # stamped /cmd_vel: applied at the first answer at or after its stamp; with
         # wait_for_cmd_vel the answer to a state waits for the command of its stamp too
         self._commands: list[tuple[int, Twist]] = []
+        self._applied_ns = -1  # the tick the queued commands were last applied at
         self.cmd_gate: ImuGate[JointState] = ImuGate(enabled=settings.wait_for_cmd_vel,
                                                      sample="/cmd_vel")
         self._cmd_released_logged = 0
@@ -299,6 +300,8 @@ class PlannerNode(Node):
         """A stamped command: queued for the tick of its stamp (a held state of that stamp
         is answered once it is in)."""
         t_ns = conversions.stamp_ns(msg.header.stamp)
+        if 0 < t_ns <= self._applied_ns:
+            return  # the command of a tick already answered (a commander repeating itself)
         self._answer_ready(self.cmd_gate.due_before_imu(t_ns))
         self._commands.append((t_ns, msg.twist))
         self._commands.sort(key=lambda c: c[0])
@@ -308,6 +311,7 @@ class PlannerNode(Node):
         """The queued stamped commands due at the tick ``t_ns``, in stamp order."""
         while self._commands and self._commands[0][0] <= t_ns:
             self._on_cmd_vel(self._commands.pop(0)[1])
+        self._applied_ns = max(self._applied_ns, t_ns)
 
     def _on_visual_odometry(self, msg: Odometry) -> None:
         t0 = time.perf_counter()
@@ -406,6 +410,7 @@ class PlannerNode(Node):
             )
             self.planner.restart()
             self._commands = [c for c in self._commands if c[0] <= t_ns]  # the new run's
+            self._applied_ns = -1
             self._reset_localizer()
             self._last_ns = self._last_command = None
         t0 = time.perf_counter()
