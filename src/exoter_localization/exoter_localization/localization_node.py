@@ -54,7 +54,7 @@ from exoter_ros_common.conversions.transforms import transform_msg
 from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.parameters import BOOL, DOUBLE, STRING, declare
-from exoter_ros_common.qos import reliable
+from exoter_ros_common.qos import TF_QOS, reliable
 from exoter_ros_common.stamps import to_stamp
 from exoter_ros_common.tick_inputs import TickInputs
 from tf2_msgs.msg import TFMessage
@@ -62,7 +62,6 @@ from tf2_msgs.msg import TFMessage
 NODE_NAME = topics.LOCALIZATION_NODE
 INPUT_QOS = reliable(50)
 OUTPUT_QOS = reliable(50)
-TF_QOS = reliable(100)  # as tf2_ros' TransformBroadcaster
 
 # name: (default, type, description, (lo, hi) for doubles or None)
 PARAMETERS: dict[str, tuple[Any, int, str, tuple[float, float] | None]] = {

@@ -48,7 +48,7 @@ from exoter_core.world.course import load_course
 from exoter_msgs.msg import GaitState
 from exoter_ros_common import topics
 from exoter_ros_common.conversions.visual_odometry import BASE_FRAME
-from exoter_ros_common.diagnostics import OK, DiagnosticsPublisher, Health
+from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.matching import MatchLog
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.onboard_pose_feed import OnboardPoseFeed
@@ -169,7 +169,11 @@ class PathFollowerNode(Node):
     def _health(self) -> Health:
         values = {"course": self._course, "pose_source": self.pose_source,
                   "commands": self._commands, "yaw_rate_radps": self._last_yaw_rate,
-                  "steering": self._steering}
+                  "steering": self._steering,
+                  "released_without_gait_state": self.released_without_gait}
+        if self.released_without_gait:
+            return Health(WARN, f"{self.released_without_gait} tick(s) answered without the "
+                          "previous tick's gait state", values)
         if not self._steering:
             return Health(OK, f"course {self._course}: straight on until the first pose fix",
                           values)

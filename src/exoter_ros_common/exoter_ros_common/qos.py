@@ -15,6 +15,10 @@ def reliable(depth: int) -> QoSProfile:
                       reliability=ReliabilityPolicy.RELIABLE)
 
 
+# /tf: RELIABLE, KEEP_LAST 100, VOLATILE, as tf2_ros' TransformBroadcaster (every publisher of
+# the graph's transforms: the localization filter, the state publisher)
+TF_QOS = reliable(100)
+
 # RELIABLE, TRANSIENT_LOCAL, depth 1: latched state (a mode, the last valid estimate) that a
 # late joiner must get
 LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,

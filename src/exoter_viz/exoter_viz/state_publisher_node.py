@@ -41,12 +41,11 @@ from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.matching import MatchLog
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.parameters import STRING, declare
-from exoter_ros_common.qos import LATCHED_QOS, reliable, sensor_qos
+from exoter_ros_common.qos import LATCHED_QOS, TF_QOS, reliable, sensor_qos
 from tf2_msgs.msg import TFMessage
 
 NODE_NAME = topics.STATE_PUBLISHER_NODE
 STATE_QOS = reliable(100)  # as the simulation publishes /joint_states
-TF_QOS = reliable(100)  # as tf2_ros' TransformBroadcaster
 
 
 class StatePublisherNode(Node):
