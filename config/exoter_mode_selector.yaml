@@ -22,4 +22,5 @@
     single_estimate_sigmas: 0.0 # > 0: one estimate holding at +- this many sigmas confirms alone
     hold_report_interval_s: 1.0 # s between two "holding: no usable estimate" decisions
     tick_rate_hz: 2.0           # timer on the node clock (sim time with use_sim_time), Hz
+    lockstep: false             # true: each tick from exoter_slip_estimator/tick, answered on ~/command (exoter run sets it)
     sensor_qos: reliable        # reliable | best_effort: /visual_odometry as a driver's SensorDataQoS

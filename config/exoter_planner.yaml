@@ -12,5 +12,6 @@
     pose_source: onboard_pose      # onboard_pose | filter: what the hold steers on (steering.pose_source)
     enable_stamped_cmd_vel: true   # /cmd_vel as TwistStamped, applied at its stamp's tick; false: Twist
     wait_for_cmd_vel: false        # answer tick t once /cmd_vel stamped t came (a per-tick commander)
+    wait_for_mode_command: false   # take the mode from exoter_mode_selector/command, waiting for it (selector lockstep)
     sensor_qos: reliable  # reliable | best_effort: /joint_states, /imu, /visual_odometry as a driver's SensorDataQoS
     config_dir: ""                 # "" = default config folder

@@ -5,6 +5,7 @@ find_package(ament_cmake REQUIRED)
 find_package(rosidl_default_generators REQUIRED)
 find_package(builtin_interfaces REQUIRED)
 find_package(std_msgs REQUIRED)
+find_package(nav_msgs REQUIRED)
 
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/WheelWalkingStep.msg"
@@ -13,7 +14,9 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/ModeDecision.msg"
   "msg/MotorCurrents.msg"
   "msg/SlipTruth.msg"
-  DEPENDENCIES builtin_interfaces std_msgs
+  "msg/EstimatorTick.msg"
+  "msg/ModeCommand.msg"
+  DEPENDENCIES builtin_interfaces std_msgs nav_msgs
 )
 
 ament_export_dependencies(rosidl_default_runtime)

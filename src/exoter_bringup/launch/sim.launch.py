@@ -3,7 +3,7 @@
     ros2 launch exoter_bringup sim.launch.py [course:=demo] [sensor_profile:=ideal]
         [drive_model:=paper_eq8]
         [namespace:=rover1]
-        [use_sim_time:=true] [wait_for_cmd_vel:=true]
+        [use_sim_time:=true] [wait_for_cmd_vel:=true] [wait_for_mode_command:=true]
 
 Each node reads its installed parameter file (share/<package>/config/<package>.yaml, keyed
 ``/**/<node>`` so it applies in any namespace) and, on top, the scenario runner's defaults
@@ -51,6 +51,10 @@ def generate_launch_description() -> LaunchDescription:
                               description="the planner answers each tick once the /cmd_vel "
                                           "stamped with it came (a per-tick commander: the "
                                           "path follower)"),
+        DeclareLaunchArgument("wait_for_mode_command", default_value="false",
+                              description="the planner takes the mode from the mode "
+                                          "selector's answer to each tick and waits for it "
+                                          "(the selector with lockstep)"),
         Node(
             package="exoter_sim_node", executable="exoter_sim_node", name="exoter_sim_node",
             namespace=namespace, output="screen",
@@ -72,6 +76,8 @@ def generate_launch_description() -> LaunchDescription:
                 "use_sim_time": use_sim_time,
                 "wait_for_cmd_vel": ParameterValue(LaunchConfiguration("wait_for_cmd_vel"),
                                                    value_type=bool),
+                "wait_for_mode_command": ParameterValue(
+                    LaunchConfiguration("wait_for_mode_command"), value_type=bool),
             }],
             remappings=clock_in_namespace,
         ),

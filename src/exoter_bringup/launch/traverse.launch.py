@@ -107,7 +107,8 @@ def generate_launch_description() -> LaunchDescription:
             package="exoter_mode_selector", executable="exoter_mode_selector",
             name="exoter_mode_selector",
             namespace=namespace, output="screen",
-            parameters=[selector_params, {"use_sim_time": use_sim_time}],
+            # it answers every tick the estimator took (lockstep, as `exoter run` sets it)
+            parameters=[selector_params, {"use_sim_time": use_sim_time, "lockstep": True}],
             remappings=clock_in_namespace,
         ),
         Node(
@@ -156,6 +157,8 @@ def generate_launch_description() -> LaunchDescription:
                 "use_sim_time": LaunchConfiguration("use_sim_time"),
                 # the follower commands every tick: the planner waits for it (lockstep)
                 "wait_for_cmd_vel": LaunchConfiguration("follow_path"),
+                # and for the mode selector's answer to the tick before
+                "wait_for_mode_command": "true",
             }.items(),
         ),
     ])

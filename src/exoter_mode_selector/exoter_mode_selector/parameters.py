@@ -30,7 +30,7 @@ from exoter_core.onboard.selection.switch_costs import (
     load_switch_costs,
     switch_costs_path,
 )
-from exoter_ros_common.parameters import DOUBLE, STRING, declare
+from exoter_ros_common.parameters import BOOL, DOUBLE, STRING, declare
 
 _DEFAULTS = SelectorSettings()
 
@@ -158,6 +158,15 @@ PARAMETERS: dict[str, tuple[Any, int, str, tuple[float, float] | None]] = {
         "stale wheel-walking estimate (Hz)",
         (0.1, 100.0),
     ),
+    "lockstep": (
+        False,
+        BOOL,
+        "take each tick from exoter_slip_estimator/tick (its active mode, updates and "
+        "estimates, in the in-process order) and answer it on ~/command, which the planner "
+        "with wait_for_mode_command waits for: a DDS run repeats exactly (false: each input "
+        "when it arrives, ticks on the node clock)",
+        None,
+    ),
 }
 
 
@@ -168,6 +177,7 @@ class SelectorNodeSettings:
     tick_rate_hz: float
     selector: SelectorSettings
     switch_costs_file: str = ""
+    lockstep: bool = False
 
 
 def declare_and_read(node: Node) -> SelectorNodeSettings:
@@ -189,7 +199,8 @@ def settings_of(values: dict[str, Any]) -> SelectorNodeSettings:
     selector = SelectorSettings.from_parameters(values)
     return SelectorNodeSettings(values["table_file"], values["config_dir"],
                                 values["tick_rate_hz"], selector,
-                                values.get("switch_costs_file", ""))
+                                values.get("switch_costs_file", ""),
+                                bool(values.get("lockstep", False)))
 
 
 def load_table(settings: SelectorNodeSettings) -> tuple[BlmTable, Path]:

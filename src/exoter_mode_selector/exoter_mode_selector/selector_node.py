@@ -14,7 +14,22 @@ Publishes:
                             wheel_walking | stop (RELIABLE, TRANSIENT_LOCAL, depth 1): the
                             initial mode at start, then on every switch
   ~/decision                exoter_msgs/ModeDecision  every decision with its reason
-                            (RELIABLE, KEEP_LAST 100, VOLATILE); one at start ("initial mode")
+                            (RELIABLE, KEEP_LAST 100, TRANSIENT_LOCAL: a late joiner gets the
+                            last 100); one at start ("initial mode")
+With ``lockstep`` (the scenario runner sets it when the estimator and the planner are in the
+graph) the node takes its inputs per tick instead, as an in-process run feeds its core
+(:func:`exoter_core.onboard.selection.selector_tick.feed_tick`):
+  exoter_slip_estimator/tick      exoter_msgs/EstimatorTick  each tick as the estimator took it:
+                            the active mode, the estimates made, the VO updates filed under it
+                            (RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 100); the three topics above
+                            and the timer are not used
+  ~/command                 exoter_msgs/ModeCommand  the answer to each tick, stamped with it:
+                            the mode, whether it switched, whether it asks for an accelerated
+                            step (the request rides here instead of the service); the planner
+                            with ``wait_for_mode_command`` applies it at its next tick and
+                            waits for it, so a DDS run with the selector repeats exactly
+                            (RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 100)
+  /locomotion_mode and ~/decision as above.
 Calls:
   exoter_planner/request_accelerated_step  std_srvs/Trigger  asynchronously, when the
                             selector wants a wheel-walking step estimate (none valid since
@@ -41,6 +56,7 @@ Parameters (read-only, config/exoter_mode_selector.yaml; :mod:`.parameters`):
   hold_report_interval_s  1.0 s between two "holding: no usable estimate" decisions
   tick_rate_hz        2.0 Hz ticks on the node clock (simulation time with use_sim_time: taken
                       from /clock, exoter_ros_common.clock_tick)
+  lockstep            false: the per-tick inputs and answers above
 
 Selection (:mod:`exoter_core.onboard.selection.mode_selection` over
 :mod:`exoter_core.onboard.selection.blm_table`): each valid estimate of the mode the rover is in
@@ -80,9 +96,11 @@ from exoter_core.config import ConfigError
 from exoter_core.onboard.selection.mode_selection import (
     Decision,
     DecisionCode,
+    ModeEstimate,
     ModeSelector,
     SelectorSettingsError,
 )
+from exoter_core.onboard.selection.selector_tick import feed_tick
 from exoter_mode_selector import conversions
 from exoter_mode_selector.parameters import (
     SelectorNodeSettings,
@@ -90,7 +108,7 @@ from exoter_mode_selector.parameters import (
     load_switch_cost_table,
     load_table,
 )
-from exoter_msgs.msg import ModeDecision, SlipEstimate
+from exoter_msgs.msg import EstimatorTick, ModeCommand, ModeDecision, SlipEstimate
 from exoter_ros_common import topics
 from exoter_ros_common.clock_tick import ClockTick
 from exoter_ros_common.conversions.mode_decision import mode_decision_msg
@@ -98,8 +116,8 @@ from exoter_ros_common.conversions.slip_estimate import EstimateMessageError
 from exoter_ros_common.diagnostics import ERROR, OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.matching import MatchLog
 from exoter_ros_common.node_main import run_node
-from exoter_ros_common.qos import LATCHED_QOS, reliable, sensor_qos
-from exoter_ros_common.stamps import stamp_seconds
+from exoter_ros_common.qos import LATCHED_QOS, LOCKSTEP_QOS, latched, reliable, sensor_qos
+from exoter_ros_common.stamps import stamp_ns, stamp_seconds
 
 NODE_NAME = "exoter_mode_selector"
 LOG_THROTTLE_S = 2.0  # wall seconds between repeated warnings of one kind
@@ -111,10 +129,14 @@ ACTIVE_MODE_TOPIC = topics.PLANNER_ACTIVE_MODE
 VO_TOPIC = topics.VISUAL_ODOMETRY
 MODE_TOPIC = topics.LOCOMOTION_MODE
 DECISION_TOPIC = topics.private(topics.DECISION)
+TICK_TOPIC = topics.SLIP_ESTIMATOR_TICK
+COMMAND_TOPIC = topics.private(topics.COMMAND)
 STEP_SERVICE = topics.PLANNER_REQUEST_ACCELERATED_STEP
 ESTIMATE_QOS = reliable(100)
 VO_QOS = reliable(50)
-DECISION_QOS = reliable(100)
+# the decision log: a late joiner (the recorder, a viewer) gets the last 100, the initial one
+# among them (published as the node starts, before anyone matched)
+DECISION_QOS = latched(100)
 
 
 class ModeSelectorNode(Node):
@@ -126,26 +148,33 @@ class ModeSelectorNode(Node):
         s = self.settings
         table, path = load_table(s)
         switch_costs, costs_path = load_switch_cost_table(s)
-        self.selector = ModeSelector(table, s.selector, switch_costs)
+        self._core_inputs = (table, s.selector, switch_costs)
+        self.selector = ModeSelector(*self._core_inputs)
         self._clock_checked = False
+        self._last_tick_ns: int | None = None  # lockstep: the last tick answered
         # the names as resolved in this node's namespace, for the log
         self.shown = {name: self.resolve_topic_name(name) for name in (
-            ESTIMATE_TOPIC, ACTIVE_MODE_TOPIC, VO_TOPIC, MODE_TOPIC)}
+            ESTIMATE_TOPIC, ACTIVE_MODE_TOPIC, VO_TOPIC, MODE_TOPIC, TICK_TOPIC, COMMAND_TOPIC)}
         self.shown[STEP_SERVICE] = self.resolve_service_name(STEP_SERVICE)
         self._mode_pub = self.create_publisher(String, MODE_TOPIC, LATCHED_QOS)
         self._decision_pub = self.create_publisher(ModeDecision, DECISION_TOPIC,
                                                    DECISION_QOS)
         self._step_client = self.create_client(Trigger, STEP_SERVICE)
         matches = MatchLog(self)
-        matches.watch(self.create_subscription(SlipEstimate, ESTIMATE_TOPIC, self._on_estimate,
-                                               ESTIMATE_QOS))
-        matches.watch(self.create_subscription(String, ACTIVE_MODE_TOPIC, self._on_active_mode,
-                                               LATCHED_QOS))
-        matches.watch(self.create_subscription(Odometry, VO_TOPIC, self._on_visual_odometry,
-                                               sensor_qos(self, VO_QOS.depth)))
-        # The node clock: simulation time when use_sim_time is set (the ticks then come from
-        # /clock: exoter_ros_common.clock_tick), wall time otherwise.
-        ClockTick(self, 1.0 / s.tick_rate_hz, self._on_tick)
+        if s.lockstep:
+            self._command_pub = self.create_publisher(ModeCommand, COMMAND_TOPIC, LOCKSTEP_QOS)
+            matches.watch(self.create_subscription(EstimatorTick, TICK_TOPIC,
+                                                   self._on_estimator_tick, LOCKSTEP_QOS))
+        else:
+            matches.watch(self.create_subscription(SlipEstimate, ESTIMATE_TOPIC,
+                                                   self._on_estimate, ESTIMATE_QOS))
+            matches.watch(self.create_subscription(String, ACTIVE_MODE_TOPIC,
+                                                   self._on_active_mode, LATCHED_QOS))
+            matches.watch(self.create_subscription(Odometry, VO_TOPIC, self._on_visual_odometry,
+                                                   sensor_qos(self, VO_QOS.depth)))
+            # The node clock: simulation time when use_sim_time is set (the ticks then come
+            # from /clock: exoter_ros_common.clock_tick), wall time otherwise.
+            ClockTick(self, 1.0 / s.tick_rate_hz, self._on_tick)
         self._last_decision: Decision | None = None
         self.diagnostics = DiagnosticsPublisher(self, "mode selector", self._health)
         sel = s.selector
@@ -154,7 +183,9 @@ class ModeSelectorNode(Node):
             f"{list(table.slopes_deg)} deg; rule {sel.rule}"
             + (f" (switch costs {costs_path}, horizon {sel.horizon_m} m)" if costs_path else "")
             + f", hysteresis {sel.hysteresis}, confirm {sel.confirm_s} s, dwell "
-            f"{sel.min_dwell_s} s, stale after {sel.stale_after_s} s")
+            f"{sel.min_dwell_s} s, stale after {sel.stale_after_s} s"
+            + (f"; lockstep: the ticks of {self.shown[TICK_TOPIC]}, answered on "
+               f"{self.shown[COMMAND_TOPIC]}" if s.lockstep else ""))
         self._start()
 
     # -- start -----------------------------------------------------------------------------
@@ -175,7 +206,10 @@ class ModeSelectorNode(Node):
         values = {"mode": self.selector.mode, "active_mode": self.selector.active_mode or "",
                   "last_decision_t_s": d.t if d else float("nan"),
                   "last_code": str(d.code) if d else "none",
-                  "last_estimate_code": str(d.estimate_code) if d else "none"}
+                  "last_estimate_code": str(d.estimate_code) if d else "none",
+                  "lockstep": self.settings.lockstep,
+                  "last_tick_answered_s": (self._last_tick_ns / 1e9
+                                           if self._last_tick_ns is not None else float("nan"))}
         if d is None:
             return Health(OK, f"mode {self.selector.mode}", values)
         line = f"mode {self.selector.mode}: [{d.code}] {d.reason}"
@@ -235,6 +269,44 @@ class ModeSelectorNode(Node):
     def _on_tick(self, t: float) -> None:
         self._handle(self.selector.tick(t))
 
+    def _on_estimator_tick(self, msg: EstimatorTick) -> None:
+        """Lockstep: the tick as the estimator took it, fed in the in-process order, and the
+        answer to it on ~/command (every tick, whatever the selector made of it)."""
+        t_ns = stamp_ns(msg.header.stamp)
+        if self._last_tick_ns is not None and t_ns <= self._last_tick_ns:
+            if t_ns == self._last_tick_ns:
+                return  # delivered again (a late match's transient-local history)
+            self.get_logger().warning(
+                f"{self.shown[TICK_TOPIC]} went back in time ({self._last_tick_ns} ns -> "
+                f"{t_ns} ns): restarting the selector")
+            self.selector = ModeSelector(*self._core_inputs)
+            self._start()
+        self._last_tick_ns = t_ns
+        t = stamp_seconds(msg.header.stamp)
+        estimates: list[ModeEstimate] = []
+        for m in msg.estimates:
+            try:
+                estimates.append(conversions.mode_estimate_of_msg(m))
+            except EstimateMessageError as exc:
+                self.get_logger().warning(
+                    f"ignored a malformed estimate in {self.shown[TICK_TOPIC]}: {exc}",
+                    throttle_duration_sec=LOG_THROTTLE_S)
+        poses = [p for p in map(conversions.pose_of, msg.visual_odometry)
+                 if math.isfinite(p[1]) and math.isfinite(p[2])]
+        try:
+            made = feed_tick(self.selector, t, msg.active_mode, estimates, poses)
+        except ValueError as exc:
+            self.get_logger().warning(f"tick {t_ns} ns of {self.shown[TICK_TOPIC]} not used: "
+                                      f"{exc}", throttle_duration_sec=LOG_THROTTLE_S)
+            made = []
+        for decision in made:
+            self._handle(decision)
+        command = ModeCommand(mode=self.selector.mode,
+                              switched=any(d.switched for d in made),
+                              request_accelerated_step=any(d.request_step for d in made))
+        command.header.stamp = msg.header.stamp
+        self._command_pub.publish(command)
+
     # -- outputs ---------------------------------------------------------------------------
     def _handle(self, decision: Decision | None) -> None:
         if decision is None:
@@ -246,7 +318,7 @@ class ModeSelectorNode(Node):
             self._mode_pub.publish(String(data=decision.mode))
             self.get_logger().info(f"t = {decision.t:.3f} s: {decision.mode}: "
                                    f"{decision.reason}")
-        if decision.request_step:
+        if decision.request_step and not self.settings.lockstep:  # lockstep: on ~/command
             self._request_step(decision)
 
     def _request_step(self, decision: Decision) -> None:

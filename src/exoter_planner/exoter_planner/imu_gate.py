@@ -115,6 +115,17 @@ class ImuGate(Generic[T]):
             return [held.item]
         return []
 
+    def release(self, why: str) -> list[T]:
+        """The held state, released now without its sample (counted, with ``why``); [] when
+        none is held. For a caller whose key is not the state's own stamp, which the gate
+        cannot tell a later state by."""
+        held = self._held
+        if held is None:
+            return []
+        self._held = None
+        self._released(held.stamp_ns, why)
+        return [held.item]
+
     def _released(self, stamp_ns: int, why: str) -> None:
         self.released_without_sample += 1
         self.last_release = (f"state stamped {stamp_ns} ns answered without its {self.sample}: "

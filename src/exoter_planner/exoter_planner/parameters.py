@@ -66,6 +66,12 @@ DESCRIPTIONS: dict[str, tuple[int, str]] = {
         "the answer to /joint_states stamped t waits for the /cmd_vel stamped t (a per-tick "
         "commander in lockstep: the path follower); needs enable_stamped_cmd_vel",
     ),
+    "wait_for_mode_command": (
+        BOOL,
+        "take the mode and the accelerated-step requests from exoter_mode_selector/command "
+        "(the selector in lockstep) at the tick after the one it answers, and wait for it: "
+        "the answer to a state waits for the selector's answer to the state before",
+    ),
     "pose_source": (
         STRING,
         f"the pose the heading hold steers on, one of {list(POSE_SOURCES)}: the onboard pose "
@@ -86,6 +92,7 @@ class PlannerNodeSettings:
     pose_source: str = POSE_ONBOARD
     enable_stamped_cmd_vel: bool = True
     wait_for_cmd_vel: bool = False
+    wait_for_mode_command: bool = False
 
 
 def _declare(node: Node, name: str, default: Any) -> Any:
@@ -110,8 +117,9 @@ def declare_and_read(node: Node) -> tuple[PlannerNodeSettings, ProjectConfig]:
     source = _declare(node, "pose_source", loc.steering.pose_source)
     stamped = _declare(node, "enable_stamped_cmd_vel", True)
     wait = _declare(node, "wait_for_cmd_vel", False)
+    wait_mode = _declare(node, "wait_for_mode_command", False)
     settings = PlannerNodeSettings(config_dir, speed, every, factor, mode, hold, source,
-                                   stamped, wait)
+                                   stamped, wait, wait_mode)
     validate(settings, project)
     return settings, planner_config(project, settings)
 

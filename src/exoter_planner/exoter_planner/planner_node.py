@@ -15,6 +15,14 @@ Subscribes (names relative, :mod:`exoter_ros_common.topics`; the root namespace 
                                            IMU gate waits, released and counted likewise.
                                            ``enable_stamped_cmd_vel`` false: geometry_msgs/Twist,
                                            applied when it arrives (an operator typing)
+  exoter_mode_selector/command  exoter_msgs/ModeCommand  with ``wait_for_mode_command`` (the
+                                           selector in lockstep): the selector's answer to the
+                                           state stamped t, applied at the next state (its mode,
+                                           its request for an accelerated step), as the
+                                           in-process loop passes decisions on; the answer to
+                                           that next state waits for it, as the IMU gate waits,
+                                           released and counted likewise (RELIABLE,
+                                           TRANSIENT_LOCAL, KEEP_LAST 100)
   /joint_states     sensor_msgs/JointState the simulation's joint angles (RELIABLE, depth 100)
   /imu              sensor_msgs/Imu        the gyro and accelerometer, for the onboard heading
   /visual_odometry  nav_msgs/Odometry      VO updates: the heading re-based on each (the
@@ -105,7 +113,7 @@ from exoter_core.onboard.localization.settings import localization_settings
 from exoter_core.onboard.planning.gait import GaitPlanner, PlannerInputError
 from exoter_core.onboard.planning.onboard_pose import FeedRejection
 from exoter_core.rover_model import joint_sets
-from exoter_msgs.msg import GaitState
+from exoter_msgs.msg import GaitState, ModeCommand
 from exoter_planner import conversions
 from exoter_planner.imu_gate import ImuGate
 from exoter_planner.parameters import PlannerNodeSettings, declare_and_read
@@ -116,7 +124,7 @@ from exoter_ros_common.conversions.tick_input import tick_input, vo_sample_of
 from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.onboard_pose_feed import OnboardPoseFeed
-from exoter_ros_common.qos import LATCHED_QOS, reliable, sensor_qos
+from exoter_ros_common.qos import LATCHED_QOS, LOCKSTEP_QOS, reliable, sensor_qos
 from exoter_ros_common.tick_timing import PhaseTimer
 
 NODE_NAME = "exoter_planner"
@@ -164,17 +172,29 @@ class PlannerNode(Node):
         self.cmd_gate: ImuGate[JointState] = ImuGate(enabled=settings.wait_for_cmd_vel,
                                                      sample="/cmd_vel")
         self._cmd_released_logged = 0
+        # the selector's answers (wait_for_mode_command): the one to the state stamped t is
+        # applied at the next state, whose answer waits for it (the gate is keyed by the stamp
+        # of the state answered before)
+        self._mode_commands: list[tuple[int, ModeCommand]] = []
+        self._mode_applied_ns = -1  # the newest answer applied
+        self._mode_held_ns: int | None = None  # the stamp of the state the gate may hold
+        self.mode_gate: ImuGate[JointState] = ImuGate(
+            enabled=settings.wait_for_mode_command, sample=topics.MODE_COMMAND)
+        self._mode_released_logged = 0
         self.diagnostics = DiagnosticsPublisher(self, "planner", self._health)
 
         # the names as resolved in this node's namespace, for the log
         self.shown = {name: self.resolve_topic_name(name) for name in (
-            topics.LOCOMOTION_MODE, topics.CMD_VEL, topics.JOINT_STATES)}
+            topics.LOCOMOTION_MODE, topics.CMD_VEL, topics.JOINT_STATES, topics.MODE_COMMAND)}
         self._command_pub = self.create_publisher(JointState, topics.JOINT_COMMANDS, COMMAND_QOS)
         self._mode_pub = self.create_publisher(
             String, topics.private(topics.ACTIVE_MODE), LATCHED_QOS)
         self._gait_pub = self.create_publisher(
             GaitState, topics.private(topics.GAIT_STATE), STATE_QOS)
         self.create_subscription(String, topics.LOCOMOTION_MODE, self._on_mode, LATCHED_QOS)
+        if settings.wait_for_mode_command:
+            self.create_subscription(ModeCommand, topics.MODE_COMMAND, self._on_mode_command,
+                                     LOCKSTEP_QOS)
         if settings.enable_stamped_cmd_vel:
             self.create_subscription(TwistStamped, topics.CMD_VEL, self._on_cmd_vel_stamped,
                                      CMD_VEL_QOS)
@@ -258,18 +278,21 @@ class PlannerNode(Node):
         """The planner's health: its modes, the heading it steers on, the IMU gate's releases
         without a sample."""
         p, st = self.planner, self.config.locomotion.steering
-        released = self.gate.released_without_sample + self.cmd_gate.released_without_sample
+        gates = (self.gate, self.cmd_gate, self.mode_gate)
+        released = sum(g.released_without_sample for g in gates)
         values = {"active_mode": p.active_mode, "requested_mode": p.requested_mode,
                   "body_speed_mps": p.body_speed, "heading_hold": st.heading_hold,
                   "pose_source": st.pose_source,
                   "imu_released_without_sample": self.gate.released_without_sample,
                   "cmd_vel_released_without_sample": self.cmd_gate.released_without_sample,
-                  "last_release": self.gate.last_release or self.cmd_gate.last_release
-                  or "none"}
+                  "mode_command_released_without_sample":
+                      self.mode_gate.released_without_sample,
+                  "last_release": next((g.last_release for g in gates if g.last_release),
+                                       "none")}
         mode = f"{p.active_mode} (requested {p.requested_mode})"
         if released:
-            return Health(WARN, f"{mode}; {released} state(s) answered without their /imu or "
-                          "/cmd_vel", values)
+            return Health(WARN, f"{mode}; {released} state(s) answered without their /imu, "
+                          "/cmd_vel or mode command", values)
         return Health(OK, mode, values)
 
     def _answer_all(self, states: list[JointState]) -> None:
@@ -286,15 +309,64 @@ class PlannerNode(Node):
                 "lockstep run may not repeat)", throttle_duration_sec=REJECT_LOG_THROTTLE_S)
 
     def _answer_ready(self, states: list[JointState]) -> None:
-        """Answer the states both gates released; say so when one went without its /cmd_vel."""
+        """The states both gates released, on to the mode-command gate; say so when one went
+        without its /cmd_vel."""
+        wall = time.monotonic()
         for state in states:
-            self._answer(state)
+            t_ns = conversions.stamp_ns(state.header.stamp)
+            held = self.mode_gate.holding
+            if held is not None and self._mode_held_ns != t_ns:  # not the held one again
+                self._answer_commanded(self.mode_gate.release(
+                    f"a later /joint_states (stamped {t_ns} ns) came before it"))
+            if self._last_ns is None:  # the first state: no answer of the selector to wait for
+                self._answer_commanded([state])
+                continue
+            self._mode_held_ns = t_ns
+            self._answer_commanded(self.mode_gate.on_joint_states(self._last_ns, state, wall))
         gate = self.cmd_gate
         if gate.released_without_sample != self._cmd_released_logged:
             self._cmd_released_logged = gate.released_without_sample
             self.get_logger().warning(
                 f"{gate.last_release} ({gate.released_without_sample} in all; a lockstep run "
                 "may not repeat)", throttle_duration_sec=REJECT_LOG_THROTTLE_S)
+
+    def _answer_commanded(self, states: list[JointState]) -> None:
+        """Answer the states all gates released; say so when one went without the selector's
+        answer to the state before (the mode-command gate is keyed by that state's stamp)."""
+        for state in states:
+            self._answer(state)
+        gate = self.mode_gate
+        if gate.released_without_sample != self._mode_released_logged:
+            self._mode_released_logged = gate.released_without_sample
+            self.get_logger().warning(
+                f"{gate.last_release} (keyed by the state answered before; "
+                f"{gate.released_without_sample} in all; a lockstep run may not repeat)",
+                throttle_duration_sec=REJECT_LOG_THROTTLE_S)
+
+    def _on_mode_command(self, msg: ModeCommand) -> None:
+        """The selector's answer to the state of its stamp: queued for the next state (a
+        state held for it is answered once it is in)."""
+        t_ns = conversions.stamp_ns(msg.header.stamp)
+        if t_ns <= self._mode_applied_ns:
+            return  # applied already (delivered again on a late match)
+        self._answer_commanded(self.mode_gate.due_before_imu(t_ns))
+        self._mode_commands.append((t_ns, msg))
+        self._mode_commands.sort(key=lambda c: c[0])
+        self._answer_commanded(self.mode_gate.due_after_imu(t_ns))
+
+    def _apply_mode_commands(self, t_ns: int) -> None:
+        """The selector's answers to the states before the one stamped ``t_ns``, in order: its
+        mode when it differs from the one requested, its requests for an accelerated step."""
+        while self._mode_commands and self._mode_commands[0][0] < t_ns:
+            at_ns, cmd = self._mode_commands.pop(0)
+            self._mode_applied_ns = max(self._mode_applied_ns, at_ns)
+            if cmd.mode != self.planner.requested_mode:
+                self._on_mode(String(data=cmd.mode))
+            if cmd.request_accelerated_step:
+                refusal = self.planner.request_accelerated_step()
+                self.get_logger().info(
+                    f"accelerated step requested by {self.shown[topics.MODE_COMMAND]} at t = "
+                    f"{at_ns / 1e9:.3f} s" + (f": refused ({refusal})" if refusal else ""))
 
     def _on_cmd_vel_stamped(self, msg: TwistStamped) -> None:
         """A stamped command: queued for the tick of its stamp (a held state of that stamp
@@ -411,10 +483,13 @@ class PlannerNode(Node):
             self.planner.restart()
             self._commands = [c for c in self._commands if c[0] <= t_ns]  # the new run's
             self._applied_ns = -1
+            self._mode_commands = [c for c in self._mode_commands if c[0] < t_ns]
+            self._mode_applied_ns = -1
             self._reset_localizer()
             self._last_ns = self._last_command = None
         t0 = time.perf_counter()
         self._apply_commands(t_ns)
+        self._apply_mode_commands(t_ns)
         try:
             positions = conversions.joint_positions(msg)
             heading = self._heading(t_ns, positions)

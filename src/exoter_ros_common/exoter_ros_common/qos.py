@@ -19,11 +19,23 @@ def reliable(depth: int) -> QoSProfile:
 # the graph's transforms: the localization filter, the state publisher)
 TF_QOS = reliable(100)
 
-# RELIABLE, TRANSIENT_LOCAL, depth 1: latched state (a mode, the last valid estimate) that a
-# late joiner must get
-LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
-                         reliability=ReliabilityPolicy.RELIABLE,
-                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
+def latched(depth: int) -> QoSProfile:
+    """RELIABLE, TRANSIENT_LOCAL, KEEP_LAST ``depth``: a late joiner gets the last ``depth``
+    messages (a reader asking for volatile matches it too, without them)."""
+    return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=depth,
+                      reliability=ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
+# depth 1: latched state (a mode, the last valid estimate) that a late joiner must get
+LATCHED_QOS = latched(1)
+
+# RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 100: the per-tick links of the onboard lockstep (the
+# estimator's ticks to the mode selector, its commands to the planner). Each side writes its
+# next message only once the reader answered the last, so a reader in the loop loses none;
+# transient local gives a reader that matched late the ticks it missed (the first ones are
+# written while the graph is still matching).
+LOCKSTEP_QOS = latched(100)
 
 
 # How an onboard node takes the sensors' topics (/joint_states, /imu, /visual_odometry):

@@ -76,8 +76,10 @@ REQUEST_ACCELERATED_STEP = "request_accelerated_step"  # a service
 # the slip estimator's own
 ESTIMATE = "estimate"
 LAST_VALID = "last_valid"
+TICK = "tick"  # each tick as the estimator took it (exoter_msgs/EstimatorTick): lockstep
 # the mode selector's own
 DECISION = "decision"
+COMMAND = "command"  # its answer to each tick (exoter_msgs/ModeCommand): lockstep
 
 
 def private(name: str) -> str:
@@ -95,7 +97,9 @@ PLANNER_GAIT_STATE = of_node(PLANNER_NODE, GAIT_STATE)
 PLANNER_REQUEST_ACCELERATED_STEP = of_node(PLANNER_NODE, REQUEST_ACCELERATED_STEP)
 SLIP_ESTIMATE = of_node(SLIP_ESTIMATOR_NODE, ESTIMATE)
 SLIP_LAST_VALID = of_node(SLIP_ESTIMATOR_NODE, LAST_VALID)
+SLIP_ESTIMATOR_TICK = of_node(SLIP_ESTIMATOR_NODE, TICK)
 MODE_DECISION = of_node(MODE_SELECTOR_NODE, DECISION)
+MODE_COMMAND = of_node(MODE_SELECTOR_NODE, COMMAND)
 
 
 def absolute(name: str, namespace: str = "") -> str:

@@ -16,6 +16,10 @@ Publishes:
                 walking (once the odometry covers its end); nothing in `stop`
   ~/last_valid  the same type: a copy of the last valid estimate (RELIABLE, TRANSIENT_LOCAL,
                 depth 1: a late joiner such as the mode selector gets it)
+  ~/tick        exoter_msgs/EstimatorTick  each processed tick as this node took it: its stamp,
+                the planner's active mode, the visual-odometry updates filed under it and the
+                estimates made (RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 100: the mode selector's
+                input in lockstep)
 
 Synchronization (:mod:`exoter_ros_common.tick_sync`, through
 :class:`exoter_ros_common.tick_inputs.TickInputs`): the tick messages are grouped by header
@@ -90,12 +94,15 @@ from rclpy.node import Node
 from exoter_core.onboard.estimation.estimator_inputs import TickInput
 from exoter_core.onboard.estimation.slip_estimate import SlipEstimate
 from exoter_core.onboard.estimation.slip_pipeline import EstimatorPipeline
+from exoter_core.sensors.readings import VoSample
+from exoter_msgs.msg import EstimatorTick
 from exoter_msgs.msg import SlipEstimate as SlipEstimateMsg
 from exoter_ros_common import topics
 from exoter_ros_common.conversions.slip_estimate import slip_estimate_msg
+from exoter_ros_common.conversions.visual_odometry import visual_odometry_msg
 from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.node_main import run_node
-from exoter_ros_common.qos import LATCHED_QOS, reliable
+from exoter_ros_common.qos import LATCHED_QOS, LOCKSTEP_QOS, reliable
 from exoter_ros_common.stamps import to_stamp
 from exoter_ros_common.tick_inputs import TickInputs
 from exoter_slip_estimator.parameters import EstimatorNodeSettings, declare_and_read, load_inputs
@@ -126,8 +133,10 @@ class SlipEstimatorNode(Node):
             SlipEstimateMsg, topics.private(topics.ESTIMATE), ESTIMATE_QOS)
         self._last_valid_pub = self.create_publisher(
             SlipEstimateMsg, topics.private(topics.LAST_VALID), LATCHED_QOS)
-        self.inputs = TickInputs(self, INPUT_QOS, self._process,
-                                 self.pipeline.add_visual_odometry, self._restart)
+        self._tick_pub = self.create_publisher(EstimatorTick, topics.private(topics.TICK),
+                                               LOCKSTEP_QOS)
+        self._tick_vo: list[VoSample] = []  # the updates taken since the last tick processed
+        self.inputs = TickInputs(self, INPUT_QOS, self._process, self._take_vo, self._restart)
         self.diagnostics = DiagnosticsPublisher(self, "slip estimator", self._health)
         lines = ("none (use_correction false)" if correction is None else
                  "k = " + ", ".join(f"{k:g}" for k in sorted(correction.lines)))
@@ -141,21 +150,39 @@ class SlipEstimatorNode(Node):
         """A restarted simulation: the pipeline forgets everything."""
         self.get_logger().warning(f"{why}: restarting the estimator")
         self.pipeline.reset()
+        self._tick_vo.clear()
         self._valid.clear()
         self._last = self._last_valid = None
 
+    def _take_vo(self, sample: VoSample) -> None:
+        self.pipeline.add_visual_odometry(sample)
+        self._tick_vo.append(sample)
+
     def _process(self, inputs: TickInput) -> None:
+        made: list[SlipEstimateMsg] = []
         for est in self.pipeline.update(inputs):
             # stamped with its own time (an ND estimate: its odometry update's capture; a
             # step's: the step's end), which comes a tick or more before this one when the
             # odometry is late
             msg = slip_estimate_msg(to_stamp(est.t), est)
             self._estimate_pub.publish(msg)
+            made.append(msg)
             if est.valid:
                 self._last_valid_pub.publish(msg)
                 self._last_valid = est
             self._last = est
             self._log(est)
+        self._publish_tick(inputs, made)
+
+    def _publish_tick(self, inputs: TickInput, made: list[SlipEstimateMsg]) -> None:
+        """The tick as taken: its updates (those of a dropped tick go with the next one) and
+        the estimates made. Published whether or not anyone is matched yet: transient local
+        keeps it for a reader in lockstep that matches late."""
+        taken, self._tick_vo = self._tick_vo, []
+        msg = EstimatorTick(active_mode=inputs.gait.active_mode, estimates=made,
+                            visual_odometry=[visual_odometry_msg(s) for s in taken])
+        msg.header.stamp = to_stamp(inputs.t)
+        self._tick_pub.publish(msg)
 
     def _health(self) -> Health:
         """The estimator's health: the last estimate (its reason when invalid) and the last

@@ -90,7 +90,8 @@ NODES: dict[str, NodeSpec] = {
         NodeSpec(
             SLIP_ESTIMATOR_NODE, "exoter_slip_estimator", "exoter_slip_estimator",
             "exoter_slip_estimator.yaml",
-            up_topics=_root(topics.SLIP_ESTIMATE, topics.SLIP_LAST_VALID),
+            up_topics=_root(topics.SLIP_ESTIMATE, topics.SLIP_LAST_VALID,
+                            topics.SLIP_ESTIMATOR_TICK),
             defaults={"use_sim_time": True},
             matches=_root(topics.JOINT_STATES, topics.VISUAL_ODOMETRY, topics.IMU,
                           topics.PLANNER_GAIT_STATE),
@@ -114,6 +115,8 @@ NODES: dict[str, NodeSpec] = {
             defaults={"use_sim_time": True},
             matches=_root(topics.SLIP_ESTIMATE, topics.PLANNER_ACTIVE_MODE,
                           topics.VISUAL_ODOMETRY),
+            # in lockstep it takes the estimator's ticks instead
+            matches_by_parameter=("lockstep", {"True": _root(topics.SLIP_ESTIMATOR_TICK)}),
         ),
         # a listener (it commands /cmd_vel): up before the sim, so it hears the IMU from t = 0
         NodeSpec(

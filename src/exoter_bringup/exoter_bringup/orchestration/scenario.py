@@ -399,6 +399,12 @@ def _with_absolute_paths(nodes: Mapping[str, Mapping[str, ParamValue]],
         # the filter it answers from odometry/filtered, which comes from the first VO capture
         # on only: not in lockstep
         out[PLANNER_NODE].setdefault("wait_for_cmd_vel", True)
+    if all(name in out for name in (MODE_SELECTOR_NODE, SLIP_ESTIMATOR_NODE, PLANNER_NODE)):
+        # the selector answers every tick the estimator took, and the planner's next answer
+        # waits for it (lockstep: a run with the selector repeats exactly)
+        out[MODE_SELECTOR_NODE].setdefault("lockstep", True)
+        out[PLANNER_NODE].setdefault("wait_for_mode_command",
+                                     bool(out[MODE_SELECTOR_NODE]["lockstep"]))
     return out
 
 

@@ -6,7 +6,9 @@ benchmark) can run.
   with its uncertainty), the planner's active mode and the visual odometry's pose; its decisions
   command the mode and may ask for an accelerated step. It never sees the course or the ground
   truth. :class:`~exoter_core.onboard.selection.mode_selection.ModeSelector` is one; a selector of
-  your own is any class with these members (docs: README, *Score your own selector*).
+  your own is any class with these members (docs: README, *Score your own selector*). It is
+  defined onboard (:mod:`exoter_core.onboard.selection.selector_tick`, with the order a tick
+  feeds it in) and named here too.
 * A :class:`CourseBaseline` is told base_link's true path coordinate and knows the course:
   the oracle and the plan (evaluation only, never onboard).
 """
@@ -15,20 +17,10 @@ from __future__ import annotations
 
 from typing import Protocol, TypeGuard, runtime_checkable
 
-from exoter_core.onboard.selection.mode_selection import Decision, ModeEstimate
+from exoter_core.onboard.selection.mode_selection import Decision
+from exoter_core.onboard.selection.selector_tick import OnboardSelector
 
-
-@runtime_checkable
-class OnboardSelector(Protocol):
-    mode: str  # the commanded mode (normal_driving, wheel_walking or stop)
-
-    def on_active_mode(self, t: float, active_mode: str) -> None: ...
-
-    def on_estimate(self, est: ModeEstimate) -> Decision | None: ...
-
-    def on_pose(self, t: float, x: float, y: float) -> Decision | None: ...
-
-    def tick(self, t: float) -> Decision | None: ...
+__all__ = ["CourseBaseline", "OnboardSelector", "is_onboard"]
 
 
 @runtime_checkable

@@ -63,6 +63,7 @@ from exoter_core.onboard.selection.mode_selection import (
     mode_estimate_of,
 )
 from exoter_core.onboard.selection.progress import ProgressWindow
+from exoter_core.onboard.selection.selector_tick import feed_tick
 from exoter_core.onboard.selection.switch_costs import SwitchCostTable
 from exoter_core.protocols import STUCK_SPEED_MPS
 from exoter_core.sensors.faults import SensorFault
@@ -224,11 +225,10 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
             new = pipeline.update(tick)
             estimates.extend(new)
             if onboard is not None:
-                onboard.on_active_mode(s.t, out.state.active_mode)
-                made = [onboard.on_estimate(mode_estimate_of(e)) for e in new]
-                made += [onboard.on_pose(vo.t_capture, vo.x, vo.y) for vo in readings.vo]
-                made.append(onboard.tick(s.t))
-                _obey([d for d in made if d is not None], planner, decisions)
+                made = feed_tick(onboard, s.t, out.state.active_mode,
+                                 [mode_estimate_of(e) for e in new],
+                                 [(vo.t_capture, vo.x, vo.y) for vo in readings.vo])
+                _obey(made, planner, decisions)
                 if onboard.mode == STOP and out.state.active_mode == STOP:
                     ended_by = "stopped"
                     break
