@@ -22,7 +22,9 @@ from exoter_bag.storage.writer import BagWriter
 from exoter_core.onboard.estimation.slip_estimate import InvalidReason
 from exoter_core.onboard.selection.mode_selection import DecisionCode
 from exoter_msgs.msg import (
+    EstimatorTick,
     GaitState,
+    ModeCommand,
     ModeDecision,
     MotorCurrents,
     SlipEstimate,
@@ -32,7 +34,7 @@ from exoter_msgs.msg import (
 
 MSG_DIR = REPO_ROOT / "src" / "exoter_msgs" / "msg"
 CLASSES = {c.__name__: c for c in (WheelWalkingStep, GaitState, SlipEstimate, ModeDecision,
-                                   MotorCurrents, SlipTruth)}
+                                   MotorCurrents, SlipTruth, EstimatorTick, ModeCommand)}
 
 # The interface as specified: field names in order, and the constants.
 EXPECTED_FIELDS = {
@@ -57,6 +59,8 @@ EXPECTED_FIELDS = {
                       "total_charge_as"],
     "SlipTruth": ["header", "terrain_id", "slope_deg", "body_speed_mps", "wheel_speed_mps",
                   "legs_walking", "sigma", "sigma_steady"],
+    "EstimatorTick": ["header", "active_mode", "estimates", "visual_odometry"],
+    "ModeCommand": ["header", "mode", "switched", "request_accelerated_step"],
 }
 EXPECTED_CONSTANTS = {
     "GaitState": {"NORMAL_DRIVING": "normal_driving", "WHEEL_WALKING": "wheel_walking",
@@ -65,6 +69,8 @@ EXPECTED_CONSTANTS = {
                      "SOURCE_WHEEL_WALKING_STEP": "wheel_walking_step"}
                     | {f"REASON_{c.name}": c.value for c in InvalidReason if c.value},
     "ModeDecision": {f"CODE_{c.name}": c.value for c in DecisionCode},
+    "ModeCommand": {"NORMAL_DRIVING": "normal_driving", "WHEEL_WALKING": "wheel_walking",
+                    "STOP": "stop"},
 }
 
 # .msg type -> the type string of get_fields_and_field_types()
@@ -145,9 +151,29 @@ def _slip_truth() -> SlipTruth:
     return msg
 
 
+def _estimator_tick() -> EstimatorTick:
+    from nav_msgs.msg import Odometry
+
+    vo = Odometry(child_frame_id="base_link")
+    vo.header.stamp.sec, vo.header.frame_id = 29, "odom"
+    vo.pose.pose.position.x = 1.25
+    msg = EstimatorTick(active_mode="normal_driving", estimates=[_slip_estimate()],
+                        visual_odometry=[vo])
+    msg.header.stamp.sec = 30
+    return msg
+
+
+def _mode_command() -> ModeCommand:
+    msg = ModeCommand(mode=ModeCommand.WHEEL_WALKING, switched=True,
+                      request_accelerated_step=False)
+    msg.header.stamp.sec, msg.header.stamp.nanosec = 30, 20_000_000
+    return msg
+
+
 SAMPLES = {"WheelWalkingStep": _step, "GaitState": _gait_state, "SlipEstimate": _slip_estimate,
            "ModeDecision": _mode_decision, "MotorCurrents": _motor_currents,
-           "SlipTruth": _slip_truth}
+           "SlipTruth": _slip_truth, "EstimatorTick": _estimator_tick,
+           "ModeCommand": _mode_command}
 
 
 def _same(a: object, b: object) -> bool:
@@ -157,14 +183,15 @@ def _same(a: object, b: object) -> bool:
             _same(getattr(a, f), getattr(b, f)) for f in a.get_fields_and_field_types())
     if isinstance(a, float) and isinstance(b, float) and math.isnan(a):
         return math.isnan(b)
-    if isinstance(a, (list, tuple)) or hasattr(a, "tolist"):
-        a_list, b_list = list(a), list(b)
+    if isinstance(a, (list, tuple)) or (hasattr(a, "tolist") and getattr(a, "ndim", 0)):
+        a_list, b_list = list(a), list(b)  # (an array; a numpy scalar, e.g. a covariance's
+        # element, is compared as a number)
         return len(a_list) == len(b_list) and all(map(_same, a_list, b_list))
     return a == b
 
 
 # -- the .msg files vs the generated classes ----------------------------------------------------
-def test_the_package_has_exactly_the_six_messages() -> None:
+def test_the_package_has_exactly_the_eight_messages() -> None:
     assert sorted(p.stem for p in MSG_DIR.glob("*.msg")) == sorted(CLASSES)
 
 

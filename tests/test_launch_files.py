@@ -23,6 +23,7 @@ import pytest
 import yaml
 
 from exoter_bringup.orchestration.registry import (
+    MODE_SELECTOR_NODE,
     NODES,
     PLANNER_NODE,
     RECORDER,
@@ -319,6 +320,11 @@ def test_traverse_includes_the_sim_launch_with_its_arguments() -> None:
     # each as traverse's own argument of the same name, but the planner's wait for /cmd_vel:
     # the follower's switch (it commands every tick)
     same_name = {name: name for name in given} | {"wait_for_cmd_vel": "follow_path"}
+    # and the planner's wait for the mode selector's answers: always, the selector being
+    # always there and in lockstep, as `exoter run` sets both
+    assert isinstance(given.pop("wait_for_mode_command"), ast.Constant)
+    (selector,) = [n for n in lf.nodes if spec_of(n, lf).name == MODE_SELECTOR_NODE]
+    assert overrides(selector)["lockstep"].value is True
     for name, expr in given.items():
         assert configuration_of(expr) == same_name[name], name
         assert same_name[name] in lf.arguments, name

@@ -30,12 +30,12 @@ from exoter_core.onboard.selection.mode_selection import (
     SelectorSettings,
 )
 from exoter_core.sensors.readings import VoSample
-from exoter_msgs.msg import ModeDecision
+from exoter_msgs.msg import EstimatorTick, ModeCommand, ModeDecision
 from exoter_msgs.msg import SlipEstimate as SlipEstimateMsg
 from exoter_ros_common.conversions.mode_decision import decision_of
 from exoter_ros_common.conversions.slip_estimate import slip_estimate_msg
 from exoter_ros_common.conversions.visual_odometry import visual_odometry_msg
-from exoter_ros_common.qos import LATCHED_QOS, reliable
+from exoter_ros_common.qos import LATCHED_QOS, LOCKSTEP_QOS, reliable
 from exoter_ros_common.stamps import ns_to_stamp, stamp_ns, stamp_seconds
 
 pytestmark = [pytest.mark.graph, pytest.mark.timeout(90)]
@@ -147,8 +147,9 @@ def test_stuck_normal_driving_switches_to_walking_and_requests_a_step(
     planner.spin_until(lambda: planner.modes[-1] == WHEEL_WALKING, 10.0,
                        "wheel_walking on /locomotion_mode")
     assert planner.modes == [NORMAL_DRIVING, WHEEL_WALKING]
-    # the initial decision is published once at start (not latched: a listener that
-    # matched later has missed it); when heard, it is the first
+    # the initial decision is published once at start (transient local: a reader asking for
+    # it, as the recorder does, gets it on a late match; this volatile one may have missed
+    # it); when heard, it is the first
     initial = [i for i, (_, d) in enumerate(planner.decisions) if d.code is DecisionCode.INITIAL]
     assert initial in ([], [0])
     decisions = [(t, d) for t, d in planner.decisions if d.code is not DecisionCode.INITIAL]
@@ -285,3 +286,96 @@ def test_a_misspelt_parameter_is_named_not_silently_ignored(start_selector) -> N
     assert "start_type_description_service" not in out
     assert "hysteresis 0.2" in out  # the default stays in force
     assert selector.stop() == 0, out
+
+
+def test_in_lockstep_every_estimator_tick_is_answered_as_in_process(
+    start_selector, planner: Planner
+) -> None:
+    """lockstep: the selector takes each exoter_slip_estimator/tick (active mode, estimates,
+    VO) and answers it on ~/command, stamped with it, whatever it made of it; the decisions
+    are the core's fed by feed_tick (an in-process run's order); the step request rides on the
+    command (the service is not called); a tick with an unknown active mode is answered and
+    logged; a tick back in time restarts the selector."""
+    from exoter_core.onboard.selection.selector_tick import feed_tick
+    from exoter_core.onboard.selection.switch_costs import load_switch_costs
+
+    table = load_blm_table(TABLE_FILE)
+    sigma, slope, _look = nd_stuck_point(table)
+    selector = start_selector({"use_sim_time": True, "lockstep": True})
+    n = planner.node.node
+    tick_pub = n.create_publisher(EstimatorTick, "/exoter_slip_estimator/tick", LOCKSTEP_QOS)
+    commands: list[ModeCommand] = []
+    n.create_subscription(ModeCommand, "/exoter_mode_selector/command", commands.append,
+                          LOCKSTEP_QOS)
+    planner.spin_until(lambda: tick_pub.get_subscription_count() > 0, DISCOVERY_S,
+                       "the selector on the estimator's ticks")
+    assert planner.estimate_pub.get_subscription_count() == 0  # not read in lockstep
+
+    import yaml
+
+    params = yaml.safe_load((REPO_ROOT / "config" / "exoter_mode_selector.yaml").read_text())
+    settings = SelectorSettings.from_parameters(params["/**/exoter_mode_selector"]
+                                                ["ros__parameters"])
+    assert settings.rule == "expected_saving"
+    core = ModeSelector(table, settings,
+                        load_switch_costs(REPO_ROOT / "config" / "switch_costs.yaml"))
+    expected: list[list[Decision]] = []
+    ticks: list[EstimatorTick] = []
+    for i in range(60):  # ND, stuck: estimates every 5th tick, then VO at the 30th
+        t_ns = T0_NS + i * 20_000_000
+        t = stamp_seconds(ns_to_stamp(t_ns))
+        msg = EstimatorTick(active_mode=NORMAL_DRIVING)
+        msg.header.stamp = ns_to_stamp(t_ns)
+        ests = []
+        if i % 5 == 4:
+            est = SlipEstimate(t, SOURCE_ND, True, "", sigma, rho=0.25, slope_deg=slope)
+            msg.estimates = [slip_estimate_msg(ns_to_stamp(t_ns), est)]
+            ests = [ModeEstimate(t, NORMAL_DRIVING, True, sigma, slope)]
+        if i == 30:
+            msg.visual_odometry = [visual_odometry_msg(VoSample(t - 0.5, t, 1.0, 0.0, 0.0, 0.0))]
+        ticks.append(msg)
+        poses = [(t - 0.5, 1.0, 0.0)] if i == 30 else []
+        expected.append(feed_tick(core, t, NORMAL_DRIVING, ests, poses))
+    for msg in ticks:
+        tick_pub.publish(msg)
+    planner.spin_until(lambda: len(commands) >= len(ticks), DISCOVERY_S, "60 answers")
+    assert [stamp_ns(c.header.stamp) for c in commands] == [stamp_ns(m.header.stamp)
+                                                            for m in ticks]
+    assert [c.mode for c in commands] == [NORMAL_DRIVING if not any(
+        d.switched for done in expected[:i + 1] for d in done) else WHEEL_WALKING
+        for i in range(len(ticks))]
+    assert [c.switched for c in commands] == [any(d.switched for d in e) for e in expected]
+    assert any(c.switched for c in commands)  # the stuck estimates made it switch
+    planner.spin_until(lambda: planner.modes and planner.modes[-1] == WHEEL_WALKING, 10.0,
+                       "the switch on /locomotion_mode")
+    made = [d for _, d in planner.decisions if d.code is not DecisionCode.INITIAL]
+    want = [d for e in expected for d in e]
+    planner.spin_until(lambda: len([d for _, d in planner.decisions
+                                    if d.code is not DecisionCode.INITIAL]) >= len(want),
+                       10.0, "the decisions")
+    made = [d for _, d in planner.decisions if d.code is not DecisionCode.INITIAL]
+    assert made == want  # field for field, the lookups included
+
+    # walking: the first tick asks for an accelerated step, on the command, not the service
+    walk = EstimatorTick(active_mode=WHEEL_WALKING)
+    walk.header.stamp = ns_to_stamp(T0_NS + 60 * 20_000_000)
+    tick_pub.publish(walk)
+    planner.spin_until(lambda: len(commands) > len(ticks), 10.0, "the walking tick's answer")
+    assert commands[-1].request_accelerated_step and commands[-1].mode == WHEEL_WALKING
+    assert planner.step_requests == []
+    # an unknown active mode: answered all the same, and said
+    odd = EstimatorTick(active_mode="flying")
+    odd.header.stamp = ns_to_stamp(T0_NS + 61 * 20_000_000)
+    tick_pub.publish(odd)
+    planner.spin_until(lambda: len(commands) > len(ticks) + 1, 10.0, "the odd tick's answer")
+    selector.wait_for_output(r"tick \d+ ns of /exoter_slip_estimator/tick not used: unknown "
+                             r"active mode 'flying'", 10.0)
+    # back in time (a restarted simulation): the selector restarts, from its initial mode
+    back = EstimatorTick(active_mode=NORMAL_DRIVING)
+    back.header.stamp = ns_to_stamp(T0_NS)
+    tick_pub.publish(back)
+    planner.spin_until(lambda: len(commands) > len(ticks) + 2, 10.0, "the restart's answer")
+    assert commands[-1].mode == NORMAL_DRIVING and not commands[-1].switched
+    selector.wait_for_output(r"went back in time .* restarting the selector", 10.0)
+    assert "Traceback" not in selector.output() and selector.poll() is None
+    assert selector.stop() == 0, selector.output()

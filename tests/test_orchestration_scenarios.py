@@ -404,7 +404,10 @@ def test_selector_scenario_and_its_baselines() -> None:
                                             "initial_mode": "wheel_walking"}
     assert base.baselines == () and not base.has_selector
     assert base.stop_when == sc.stop_when and base.events == sc.events
-    assert sc.nodes["exoter_planner"] == {"planned_speed_mps": 0.06}  # unchanged
+    # unchanged but the selector's lockstep, which the runner sets with the estimator there
+    assert sc.nodes["exoter_planner"] == {"planned_speed_mps": 0.06,
+                                          "wait_for_mode_command": True}
+    assert sc.nodes["exoter_mode_selector"] == {"hysteresis": 0.3, "lockstep": True}
     with pytest.raises(ScenarioError, match="baselines: 'stop' is not one of"):
         baseline_scenario(sc, "stop")
 

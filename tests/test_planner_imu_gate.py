@@ -85,3 +85,16 @@ def test_disabled_answers_every_state_at_once() -> None:
     assert gate.on_joint_states(0, "s0", wall=0.0) == ["s0"]
     assert gate.released_without_sample == 0  # not waiting is not a release
     assert gate.due_before_imu(0) == [] and gate.due_after_imu(0) == []
+
+
+def test_release_lets_the_held_state_go_counted_with_its_reason() -> None:
+    """For a caller whose key is not the state's stamp (the mode-command gate keys a state by
+    the one answered before): it releases the held state itself, counted."""
+    gate: ImuGate[str] = ImuGate(sample="exoter_mode_selector/command")
+    assert gate.release("nothing held") == []
+    assert gate.on_joint_states(100, "s2", wall=0.0) == []
+    assert gate.release("a later /joint_states came before it") == ["s2"]
+    assert gate.holding is None and gate.released_without_sample == 1
+    assert gate.last_release == ("state stamped 100 ns answered without its "
+                                 "exoter_mode_selector/command: a later /joint_states came "
+                                 "before it")

@@ -26,8 +26,8 @@ from exoter_core.evaluation.runs import run_planned
 from exoter_core.onboard.planning.gait import Refusal
 from exoter_core.rover_model import joint_sets
 from exoter_core.world.sim import SimSettings
-from exoter_msgs.msg import GaitState
-from exoter_ros_common.qos import LATCHED_QOS, reliable
+from exoter_msgs.msg import GaitState, ModeCommand
+from exoter_ros_common.qos import LATCHED_QOS, LOCKSTEP_QOS, reliable
 from exoter_ros_common.stamps import ns_to_stamp, stamp_ns
 
 pytestmark = [pytest.mark.graph, pytest.mark.timeout(60)]
@@ -337,6 +337,54 @@ def test_a_stamped_command_applies_at_its_tick_and_plain_twist_on_request(
         pub.publish(Twist())
         plain.wait_for_output(r"planned body speed 0.0 m/s \(was 0.08\)", 10.0)
     assert plain.stop() == 0, plain.output()
+
+
+def test_with_wait_for_mode_command_the_next_state_waits_for_the_selectors_answer(
+    start_node, operator: Operator
+) -> None:
+    """wait_for_mode_command: the planner alone, the test plays the simulation and the
+    selector in lockstep. The first state is answered at once; the next one only once the
+    selector's answer to the first is in, and that answer (a switch to wheel walking) is applied
+    at it, as the in-process loop passes a tick's decisions on; a request for an accelerated
+    step rides on the command too."""
+    planner = start_node("exoter_planner", {"wait_for_mode_command": True,
+                                            "heading_hold": False})
+    n = operator.node.node
+    command_pub = n.create_publisher(ModeCommand, "/exoter_mode_selector/command",
+                                     LOCKSTEP_QOS)
+    operator.wait_matched(command_pub)
+    operator.wait_matched(operator.joint_states_pub)
+    zeros = [0.0] * len(ALL_JOINTS)
+
+    def answered(t_ns: int) -> bool:
+        return any(ns(c.header.stamp) == t_ns for c in operator.commands)
+
+    def command(t_ns: int, mode: str, switched: bool = False, step: bool = False) -> None:
+        msg = ModeCommand(mode=mode, switched=switched, request_accelerated_step=step)
+        msg.header.stamp = stamp(t_ns)
+        command_pub.publish(msg)
+
+    first, second, third = 1_000_000_000, 1_020_000_000, 1_040_000_000
+    operator.joint_states_pub.publish(_joint_state(first, ALL_JOINTS, zeros))
+    operator.node.spin_until(lambda: answered(first), 10.0, "the answer to the first state")
+    operator.joint_states_pub.publish(_joint_state(second, ALL_JOINTS, zeros))
+    for _ in range(20):  # held: the selector has not answered the first state yet
+        operator.node.spin_once(0.02)
+    assert not answered(second)
+    command(first, "wheel_walking", switched=True)
+    operator.node.spin_until(lambda: answered(second), 10.0, "the answer to the second state")
+    gait = dict(operator.gait)
+    operator.node.spin_until(lambda: second in dict(operator.gait), 10.0, "its gait state")
+    gait = dict(operator.gait)
+    assert gait[first].requested_mode == "normal_driving"
+    assert gait[second].requested_mode == "wheel_walking"  # applied at the next state
+    command(second, "wheel_walking", step=True)
+    operator.joint_states_pub.publish(_joint_state(third, ALL_JOINTS, zeros))
+    operator.node.spin_until(lambda: answered(third), 10.0, "the answer to the third state")
+    planner.wait_for_output(r"accelerated step requested by /exoter_mode_selector/command at "
+                            r"t = 1\.020 s", 10.0)
+    assert "answered without" not in planner.output()  # no state went without its answer
+    assert planner.stop() == 0, planner.output()
 
 
 def test_with_sensor_qos_best_effort_a_drivers_publisher_is_answered(

@@ -36,12 +36,13 @@ from exoter_core.onboard.planning.gait import NORMAL_DRIVING, WHEEL_WALKING, Gai
 from exoter_core.sensors.profile import load_sensor_profile
 from exoter_core.sensors.suite import SensorSuite
 from exoter_core.world.sim import ExoterSim, SimSettings
+from exoter_msgs.msg import EstimatorTick
 from exoter_msgs.msg import GaitState as GaitStateMsg
 from exoter_msgs.msg import SlipEstimate as SlipEstimateMsg
 from exoter_ros_common.conversions.gait_state import gait_state_msg
 from exoter_ros_common.conversions.slip_estimate import slip_estimate_of
 from exoter_ros_common.conversions.visual_odometry import visual_odometry_msg, vo_sample_of
-from exoter_ros_common.qos import LATCHED_QOS, reliable
+from exoter_ros_common.qos import LATCHED_QOS, LOCKSTEP_QOS, reliable
 from exoter_ros_common.stamps import ns_to_seconds, ns_to_stamp, stamp_ns
 
 pytestmark = [pytest.mark.graph, pytest.mark.timeout(90)]
@@ -85,6 +86,9 @@ class Observer:
         # the test's clock: the simulation's ground truth (the estimator never reads it)
         n.create_subscription(Odometry, "/ground_truth/odom", self._on_odom, READER_QOS)
         self.mode_pub = n.create_publisher(String, "/locomotion_mode", LATCHED)
+        self.ticks: list[EstimatorTick] = []
+        n.create_subscription(EstimatorTick, "/exoter_slip_estimator/tick", self.ticks.append,
+                              LOCKSTEP_QOS)
 
     def _on_estimate(self, msg: SlipEstimateMsg) -> None:
         self.messages.append(msg)
@@ -212,8 +216,24 @@ def test_estimates_in_the_graph_equal_the_in_process_run(start_node, observer: O
                            strict=True):
         assert t == round(v.step_end * 1e9) and msg.valid and msg.note == ""
 
+    # Each tick it processed as it took it (exoter_slip_estimator/tick, the selector's input in
+    # lockstep): the planner's active mode of that stamp, the ideal VO update of the tick (no
+    # latency: captured at it), and the estimates made of it, which together are the estimate
+    # topic's, in order.
+    ticks = {ns(m.header.stamp): m for m in observer.ticks}
+    assert len(ticks) == len(observer.ticks)  # one each
+    gait = dict(observer.gait)
+    assert set(range(first_ns, last_ns := observer.estimates[-1][0], 20_000_000)) <= set(ticks)
+    heard = [t_ns for t_ns in ticks if t_ns in gait]  # the observer may have missed the first
+    assert len(heard) > len(ticks) - 50
+    for t_ns in heard:
+        assert ticks[t_ns].active_mode == gait[t_ns].active_mode
+    for t_ns, m in ticks.items():
+        assert [ns(vo.header.stamp) for vo in m.visual_odometry] == [t_ns]
+    in_ticks = [key(slip_estimate_of(e)) for _, m in sorted(ticks.items()) for e in m.estimates]
+    assert in_ticks == [key(v) for t, v in observer.estimates if t <= max(ticks)]
+
     # The DDS numbers are the in-process numbers, every key of every estimate.
-    last_ns = observer.estimates[-1][0]
     assert [(t, key(v)) for t, v in observer.estimates] == [
         (t, key(v)) for t, v in in_process_estimates(first_ns, last_ns, switch_ns)]
 

@@ -145,14 +145,16 @@ class Scenario:
 
 
 def baseline_scenario(scenario: Scenario, mode: str) -> Scenario:
-    """``scenario`` in one fixed mode: without the selector, exoter_planner's initial_mode
-    ``mode``, no baselines of its own (the stop conditions and the other events stay)."""
+    """``scenario`` in one fixed mode: without the selector (nor the planner's wait for its
+    answers), exoter_planner's initial_mode ``mode``, no baselines of its own (the stop
+    conditions and the other events stay)."""
     if mode not in BASELINE_MODES:
         raise ScenarioError(f"{scenario.source}: baselines: {mode!r} is not one of "
                             f"{list(BASELINE_MODES)}")
     nodes = {name: dict(params) for name, params in scenario.nodes.items()
              if name != MODE_SELECTOR_NODE}
     nodes.setdefault(PLANNER_NODE, {})["initial_mode"] = mode
+    nodes[PLANNER_NODE].pop("wait_for_mode_command", None)  # no selector to answer
     nodes = {name: nodes[name] for name in NODES if name in nodes}  # registry order
     events = tuple(e for e in scenario.events if e.kind != "mode")
     return replace(scenario, name=f"{scenario.name}-baseline_{mode}", nodes=nodes,
