@@ -214,6 +214,22 @@ def test_with_sim_time_the_log_times_are_the_recorders(start_node, client_of,
         same += log_time == stamp_ns
     assert same >= len(frames) - 2  # the /clock of the tick comes first
     proc.wait_for_output("simulation time from /clock", 5.0)
+    # its own health on /diagnostics, every second of simulation time (issue 26)
+    diagnostics = client.channel("/diagnostics")
+    diag_sub = client.subscribe(diagnostics)
+    read = decoder(diagnostics)
+
+    def own() -> list[Any]:
+        return [(m.header.stamp, st) for _, data in client.frames.get(diag_sub, [])
+                for m in [read(data)] for st in m.status
+                if st.name == "exoter_foxglove_bridge: foxglove bridge"]
+
+    reports = client.until(lambda: len(own()) >= 2 and own(), 20.0, "the bridge's status")
+    for stamp, status in reports:
+        assert stamp.nanosec == 0  # on whole seconds of simulation time
+        values = {kv.key: kv.value for kv in status.values}
+        assert values["url"] == f"ws://127.0.0.1:{port}"
+        assert int(values["clients"]) == 1 and int(values["bridged"]) >= 1
 
 
 def test_latched_hidden_and_vanishing_topics(bridge, client: FoxgloveClient,

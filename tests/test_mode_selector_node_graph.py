@@ -377,5 +377,6 @@ def test_in_lockstep_every_estimator_tick_is_answered_as_in_process(
     planner.spin_until(lambda: len(commands) > len(ticks) + 2, 10.0, "the restart's answer")
     assert commands[-1].mode == NORMAL_DRIVING and not commands[-1].switched
     selector.wait_for_output(r"went back in time .* restarting the selector", 10.0)
+    assert "unknown parameter" not in selector.output()  # its file's sensor_qos among them
     assert "Traceback" not in selector.output() and selector.poll() is None
     assert selector.stop() == 0, selector.output()

@@ -161,6 +161,7 @@ class ModeSelectorNode(Node):
                                                    DECISION_QOS)
         self._step_client = self.create_client(Trigger, STEP_SERVICE)
         matches = MatchLog(self)
+        vo_qos = sensor_qos(self, VO_QOS.depth)  # declared in lockstep too (its file has it)
         if s.lockstep:
             self._command_pub = self.create_publisher(ModeCommand, COMMAND_TOPIC, LOCKSTEP_QOS)
             matches.watch(self.create_subscription(EstimatorTick, TICK_TOPIC,
@@ -171,7 +172,7 @@ class ModeSelectorNode(Node):
             matches.watch(self.create_subscription(String, ACTIVE_MODE_TOPIC,
                                                    self._on_active_mode, LATCHED_QOS))
             matches.watch(self.create_subscription(Odometry, VO_TOPIC, self._on_visual_odometry,
-                                                   sensor_qos(self, VO_QOS.depth)))
+                                                   vo_qos))
             # The node clock: simulation time when use_sim_time is set (the ticks then come
             # from /clock: exoter_ros_common.clock_tick), wall time otherwise.
             ClockTick(self, 1.0 / s.tick_rate_hz, self._on_tick)

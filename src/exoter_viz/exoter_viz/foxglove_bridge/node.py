@@ -20,6 +20,9 @@ As ROS's foxglove_bridge does:
   recorder's rule (exoter_bag.storage.logclock, in ``sim`` mode), so a live view and the bag of
   the same run agree; messages that come before the first /clock wait for it (the latest
   ``max_held``). Without it, the DDS reception time (wall clock, ns), as foxglove_bridge's.
+* Health: ``/diagnostics`` (exoter_ros_common.diagnostics) every second of simulation time
+  (each /clock with use_sim_time; wall time without): the URL, the topics advertised and
+  bridged, the clients, the messages sent; WARN for topics it cannot bridge.
 * Stop: SIGINT or SIGTERM: the server stops, exit 0. A bad parameter or a port in use: a
   one-line error and exit 2.
 
@@ -49,6 +52,7 @@ from exoter_bag.transport.ros_io import (
     request_qos,
     take_raw,
 )
+from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.executors import SINGLE
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import reliable
@@ -81,6 +85,11 @@ class FoxgloveBridgeNode(Node):
             self._clock_sub = self.create_subscription(
                 ClockMsg, CLOCK_TOPIC, self._on_clock, CLOCK_QOS, raw=True)
         self.server = BridgeServer(s.host, s.port, wake=self._wake.trigger)  # may raise
+        self.sent = 0  # messages passed to the server
+        # its health every second of the node's clock: on each /clock with use_sim_time (the
+        # simulation's instants, as the other nodes), on a timer of wall time without
+        self.diagnostics = DiagnosticsPublisher(self, "foxglove bridge", self._health,
+                                                timer=not sim_time)
         # wall time (steady), also with use_sim_time: the scan does not wait for /clock
         self.create_timer(s.scan_period_s, self.scan,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
@@ -182,12 +191,29 @@ class FoxgloveBridgeNode(Node):
             self._held.append((topic, data, recv_ns))
         else:
             self.server.log(topic, data, stamp)
+            self.sent += 1
+
+    def _health(self) -> Health:
+        """The bridge's health: where it serves, what it advertises and bridges, to how many
+        clients; WARN for topics it cannot bridge."""
+        values = {"url": self.server.url, "advertised": len(self.server.advertised()),
+                  "bridged": len(self._subs), "clients": self.server.clients(),
+                  "messages_sent": self.sent, "held_for_clock": len(self._held),
+                  "not_bridged": len(self._skipped)}
+        line = (f"{len(self._subs)} of {values['advertised']} topics to "
+                f"{values['clients']} client(s)")
+        if self._skipped:
+            return Health(WARN, f"{line}; not bridged: {', '.join(sorted(self._skipped))}",
+                          values)
+        return Health(OK, line, values)
 
     def _on_clock(self, data: bytes, info: dict[str, Any]) -> None:
         try:
-            decided = self.clock.on_clock(clock_ns_from_cdr(data), received_ns(info))
+            clock_ns = clock_ns_from_cdr(data)
+            decided = self.clock.on_clock(clock_ns, received_ns(info))
         except ValueError:
             return
+        self.diagnostics.at(clock_ns * 1e-9)
         if decided:
             self.get_logger().info("simulation time from /clock: log times are sim time")
             while self._held:

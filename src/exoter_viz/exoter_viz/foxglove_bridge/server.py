@@ -193,6 +193,10 @@ class BridgeServer:
                     entry.held = None  # a new ROS subscription gets the history again
                     out.append((entry.topic, False))
 
+    def clients(self) -> int:
+        """The clients subscribed to at least one channel."""
+        return len({c for entry in self._by_topic.values() for c in entry.clients})
+
     def subscribed(self, topic: str) -> bool:
         """Whether a client is subscribed to ``topic``'s channel."""
         entry = self._by_topic.get(topic)
