@@ -17,6 +17,7 @@ from __future__ import annotations
 import json
 import math
 import re
+from pathlib import Path
 from typing import Any
 
 import pytest
@@ -68,22 +69,48 @@ def test_the_layout_is_a_complete_mosaic() -> None:
 
 
 @pytest.fixture(scope="module")
-def recorded(tmp_path_factory: pytest.TempPathFactory) -> dict[str, list[Any]]:
-    """topic -> its decoded messages, from the bag of a short run."""
-    from rosbags.rosbag2 import Reader
-
+def run_bag(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The bag of a short run."""
     folder = tmp_path_factory.mktemp("layout")
     path = folder / "scenario.yaml"
     path.write_text(yaml.safe_dump(SCENARIO))
     result = run_scenario(load_scenario(path), folder / "run")
     assert result.ok, result
+    return folder / "run" / "bag"
+
+
+@pytest.fixture(scope="module")
+def recorded(run_bag: Path) -> dict[str, list[Any]]:
+    """topic -> its decoded messages, from the bag of a short run."""
+    from rosbags.rosbag2 import Reader
+
     messages: dict[str, list[Any]] = {}
-    with Reader(folder / "run" / "bag") as reader:
+    with Reader(run_bag) as reader:
         typestore = bag_typestore(reader)
         for conn, _t, raw in reader.messages():
             messages.setdefault(conn.topic, []).append(
                 typestore.deserialize_cdr(raw, conn.msgtype))
     return messages
+
+
+def test_foxgloves_decoder_reads_every_topic_of_the_bag(run_bag: Path, recorded) -> None:
+    """mcap_ros2's decoder (the one Foxglove's ros2msg support is built on) decodes a message
+    of every topic from the bag's own schemas, the lockstep links (the estimator's ticks,
+    the selector's commands) and the diagnostics among them."""
+    from mcap.reader import make_reader
+    from mcap_ros2.decoder import DecoderFactory
+
+    decoded: dict[str, Any] = {}
+    with open(next(run_bag.glob("*.mcap")), "rb") as f:
+        reader = make_reader(f, decoder_factories=[DecoderFactory()])
+        for _schema, channel, _message, msg in reader.iter_decoded_messages():
+            decoded.setdefault(channel.topic, msg)
+    assert set(decoded) == set(recorded)
+    tick = decoded["/exoter_slip_estimator/tick"]
+    assert tick.active_mode == "normal_driving"
+    assert decoded["/exoter_mode_selector/command"].mode == "normal_driving"
+    with_estimates = [m for m in recorded["/exoter_slip_estimator/tick"] if m.estimates]
+    assert with_estimates and with_estimates[0].visual_odometry  # an ND estimate per update
 
 
 def _values(messages: dict[str, list[Any]], path: str) -> list[Any]:
@@ -214,4 +241,4 @@ def test_the_diagnostics_panel_shows_every_node(recorded) -> None:
     cfg = _layout()["configById"]["DiagnosticSummary!health"]
     names = {st.name.split(":")[0] for msg in recorded[cfg["topicToRender"]]
              for st in msg.status}
-    assert names == set(SCENARIO["nodes"])
+    assert names == set(SCENARIO["nodes"]) | {"exoter_recorder"}  # the recorder's own too
