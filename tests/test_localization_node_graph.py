@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from geometry_msgs.msg import TwistStamped
 from nav_msgs.msg import Odometry
 from rclpy.serialization import deserialize_message
 from rosbags.highlevel import AnyReader
@@ -33,7 +34,8 @@ pytestmark = [pytest.mark.graph, pytest.mark.timeout(300)]
 
 TOPICS = {"/joint_states": JointState, "/imu": Imu, "/exoter_planner/gait_state": GaitState,
           "/visual_odometry": Odometry, "/odometry/filtered": Odometry,
-          "/ground_truth/odom": Odometry, "/exoter_slip_estimator/estimate": SlipEstimateMsg}
+          "/ground_truth/odom": Odometry, "/exoter_slip_estimator/estimate": SlipEstimateMsg,
+          "/cmd_vel": TwistStamped}
 
 
 def _messages(bag: Path) -> dict[str, dict[int, list]]:
@@ -122,7 +124,8 @@ def test_the_planner_and_the_follower_steer_on_the_filters_pose(tmp_path: Path) 
     """``pose_source: filter``: the planner's heading hold steers on the heading the
     localization node publishes for the same tick (its own copy of the filter on the same
     inputs: one implementation), VO updates late by the realistic latency included; the path
-    follower commands from odometry/filtered."""
+    follower, with a copy of its own, commands every tick t from the state odometry/filtered
+    publishes for t - 1 (straight on before the first), in lockstep."""
     scenario = tmp_path / "steer.yaml"
     scenario.write_text(yaml.safe_dump({
         "name": "steer", "duration_s": 4.0, "record": True,
@@ -148,10 +151,34 @@ def test_the_planner_and_the_follower_steer_on_the_filters_pose(tmp_path: Path) 
             pytest.approx(0.0, abs=1e-12), t
     assert len(steered) >= len(filtered) - 2
     log = (tmp_path / "run" / "logs" / "exoter_path_follower.log").read_text()
-    assert "on the pose of odometry/filtered" in log
-    with AnyReader([tmp_path / "run" / "bag"]) as reader:
-        conns = [c for c in reader.connections if c.topic == "/cmd_vel"]
-        assert conns and sum(1 for _ in reader.messages(connections=conns)) > 50
+    assert "on the pose of its copy of the localization filter" in log
+    assert summary["scenario"]["nodes"]["exoter_planner"]["wait_for_cmd_vel"] is True
+    planner_log = (tmp_path / "run" / "logs" / "exoter_planner.log").read_text()
+    assert "without its /cmd_vel" not in planner_log  # every tick answered in time
+    from exoter_core.geometry import Pose2D
+    from exoter_core.onboard.planning.path_following import PurePursuit
+    from exoter_core.world.course import load_course
+
+    cfg = load_project_config()
+    pf = cfg.locomotion.path_follower
+    pursuit = PurePursuit(load_course("demo", cfg).centreline(), pf.lookahead, pf.max_yaw_rate)
+    commands = m["/cmd_vel"]
+    period = 20_000_000
+    assert set(gait) <= set(commands)  # one command per tick answered
+    checked = 0
+    for t, cmd in sorted(commands.items()):
+        before = filtered.get(t - period)
+        if before is None:
+            assert cmd.twist.angular.z == 0.0, t  # not anchored yet: straight on
+            continue
+        p, q = before.pose.pose.position, before.pose.pose.orientation
+        pose = Pose2D.from_pose((p.x, p.y, 0.0), (q.x, q.y, q.z, q.w))
+        # to the last bits: the message carries the yaw as a quaternion, the follower takes
+        # the filter's yaw itself (as the in-process loop does)
+        assert cmd.twist.angular.z == pytest.approx(pursuit.yaw_rate(pose, cmd.twist.linear.x),
+                                                    rel=1e-9, abs=1e-12), t
+        checked += 1
+    assert checked > 100
 
 
 @pytest.mark.parametrize(("params", "message"), [

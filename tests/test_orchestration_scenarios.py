@@ -724,10 +724,6 @@ def test_the_path_follower_is_checked_when_the_scenario_loads() -> None:
         (_with(events=None, nodes=_nodes(sim={"course": "demo"},
                                          exoter_path_follower={"course": "nowhere"})),
          r"^inline: nodes\.exoter_path_follower\.course: not a valid course"),
-        (_with(events=None, nodes=_nodes(sim={"course": "demo"},
-                                         exoter_path_follower={"pose_source": "filter"})),
-         r"^inline: nodes\.exoter_path_follower\.pose_source: filter steers on "
-         r"odometry/filtered, which exoter_localization publishes: add it"),
     ]
     for data, message in cases:
         with pytest.raises(ScenarioError, match=message) as err:

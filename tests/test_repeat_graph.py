@@ -18,6 +18,7 @@ tick's).
 """
 from __future__ import annotations
 
+import copy
 from pathlib import Path
 from typing import Any
 
@@ -94,9 +95,16 @@ def _decoded(bag: Path, topic: str) -> list[Any]:
                 for conn, _, raw in reader.messages() if conn.topic == topic]
 
 
-def test_a_scenario_run_twice_records_the_same_messages(tmp_path: Path) -> None:
+@pytest.mark.parametrize("pose_source", ["onboard_pose", "filter"])
+def test_a_scenario_run_twice_records_the_same_messages(tmp_path: Path, pose_source: str
+                                                        ) -> None:
+    """Both pose sources of the heading hold and the follower: their onboard pose, or their
+    copies of the localization filter."""
+    scenario = copy.deepcopy(SCENARIO)
+    for node in ("exoter_planner", "exoter_path_follower"):
+        scenario["nodes"][node]["pose_source"] = pose_source  # type: ignore[index]
     path = tmp_path / "repeat.yaml"
-    path.write_text(yaml.safe_dump(SCENARIO, sort_keys=False))
+    path.write_text(yaml.safe_dump(scenario, sort_keys=False))
     runs = []
     for name in ("first", "second"):
         result = run_scenario(load_scenario(path), tmp_path / name)

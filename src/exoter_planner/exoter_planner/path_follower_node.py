@@ -7,21 +7,26 @@ Subscribes (names relative, :mod:`exoter_ros_common.topics`; the root namespace 
   /visual_odometry            nav_msgs/Odometry      VO updates: the pose re-based on each
   /exoter_planner/gait_state  exoter_msgs/GaitState  the commanded body speed, for dead
                                                      reckoning between VO updates
-with ``pose_source`` filter:
-  /odometry/filtered          nav_msgs/Odometry      the localization node's estimate
-                                                     (exoter_localization)
+with ``pose_source`` filter, the localization filter's inputs (synchronized by tick, as
+exoter_localization takes them: :class:`exoter_ros_common.tick_inputs.TickInputs`):
+  /joint_states, /imu, /visual_odometry, /exoter_planner/gait_state
 Publishes:
-  /cmd_vel                    geometry_msgs/Twist    linear.x = ``speed_mps``, angular.z = the
-                                                     pure-pursuit yaw rate; one per new /imu
-                                                     stamp or /odometry/filtered stamp (every
-                                                     control tick)
+  /cmd_vel                    geometry_msgs/TwistStamped  linear.x = ``speed_mps``, angular.z =
+                                                     the pure-pursuit yaw rate, stamped with the
+                                                     tick it is for: one per control tick
 
 The pose is the onboard estimate, never ground truth: with ``pose_source`` onboard_pose this
 node's own :class:`exoter_core.onboard.planning.onboard_pose.OnboardPose` (the gyro integrated,
-the commanded speed dead-reckoned, re-based on each VO update); with filter the localization
-filter's, as ``odometry/filtered`` publishes it (from the first VO capture on). The course is
-the one the simulation runs (parameter ``course``: a name in config/courses or a file); the
-follower knows it as a rover knows its planned path.
+the commanded speed dead-reckoned, re-based on each VO update), the tick stamped t answered
+with the IMU sample of t; with filter its own copy of the localization filter
+(:class:`exoter_core.onboard.localization.localizer.Localizer`, the planner keeps one too), run
+on the ticks as exoter_localization runs it, so its state at t is what ``odometry/filtered``
+publishes for t: the filter's tick t needs the planner's gait state of t, so the state through
+t answers the tick after it (t + one control period), and the first tick heard, which has no
+tick before it, goes straight on, as every tick does until the first VO capture anchors the
+filter in odom. Either way every tick is answered, so the planner's ``wait_for_cmd_vel`` keeps
+the follower in lockstep. The course is the one the simulation runs (parameter ``course``: a
+name in config/courses or a file); the follower knows it as a rover knows its planned path.
 
 Parameters (read once at start-up): ``course`` (required), ``speed_mps`` (default
 locomotion.planned_body_speed_mps), ``lookahead_m`` and ``max_yaw_rate_radps`` (default
@@ -43,7 +48,11 @@ from sensor_msgs.msg import Imu
 
 from exoter_core.config import POSE_FILTER, POSE_SOURCES, ConfigError, load_project_config
 from exoter_core.geometry import Pose2D
+from exoter_core.onboard.estimation.estimator_inputs import TickInput
+from exoter_core.onboard.localization.localizer import Localizer
+from exoter_core.onboard.localization.settings import localization_settings
 from exoter_core.onboard.planning.path_following import PurePursuit
+from exoter_core.sensors.readings import VoSample
 from exoter_core.world.course import load_course
 from exoter_msgs.msg import GaitState
 from exoter_ros_common import topics
@@ -54,7 +63,8 @@ from exoter_ros_common.node_main import run_node
 from exoter_ros_common.onboard_pose_feed import OnboardPoseFeed
 from exoter_ros_common.parameters import BOOL, DOUBLE, STRING, declare
 from exoter_ros_common.qos import reliable, sensor_qos
-from exoter_ros_common.stamps import ns_to_stamp, stamp_ns
+from exoter_ros_common.stamps import ns_to_stamp, seconds_to_ns, stamp_ns
+from exoter_ros_common.tick_inputs import TickInputs
 
 NODE_NAME = topics.PATH_FOLLOWER_NODE
 INPUT_QOS = reliable(100)  # as the simulation publishes its state
@@ -93,7 +103,6 @@ class PathFollowerNode(Node):
         self.follower = PurePursuit(course.centreline(), lookahead, max_rate)
         self.feed = OnboardPoseFeed(config)
         self._body_speed = 0.0
-        self._last_filtered_ns: int | None = None
         self._course = course.name
         self._commands = 0
         self._last_yaw_rate = 0.0
@@ -117,12 +126,15 @@ class PathFollowerNode(Node):
         self._last_sent: Twist | TwistStamped | None = None  # the last command, to repeat
         self.create_timer(0.1, self._drain, clock=Clock(clock_type=ClockType.STEADY_TIME))
         matches = MatchLog(self)
+        sensors = sensor_qos(self, INPUT_QOS.depth)  # parameter sensor_qos
+        matches.watch(self.create_subscription(Imu, topics.IMU, self._on_imu, sensors))
+        self.localizer: Localizer | None = None
+        self._config = config
         if self.pose_source == POSE_FILTER:
-            matches.watch(self.create_subscription(Odometry, topics.FILTERED_ODOMETRY,
-                                                   self._on_filtered, INPUT_QOS))
+            self._reset_localizer()
+            self.inputs = TickInputs(self, INPUT_QOS, self._on_filter_tick, self._on_filter_vo,
+                                     self._restart_filter)
         else:
-            sensors = sensor_qos(self, INPUT_QOS.depth)  # parameter sensor_qos
-            matches.watch(self.create_subscription(Imu, topics.IMU, self._on_imu, sensors))
             matches.watch(self.create_subscription(Odometry, topics.VISUAL_ODOMETRY,
                                                    self._on_vo, sensors))
             self.create_subscription(GaitState, topics.PLANNER_GAIT_STATE, self._on_gait,
@@ -131,23 +143,40 @@ class PathFollowerNode(Node):
             f"following course {course.name} ({len(course.segments)} segments, "
             f"{course.length:.2f} m) at {self.speed} m/s, lookahead {lookahead} m, "
             f"yaw rate within +-{max_rate} rad/s, on the pose of "
-            f"{'odometry/filtered' if self.pose_source == POSE_FILTER else 'its onboard pose'}")
+            + ("its copy of the localization filter" if self.pose_source == POSE_FILTER
+               else "its onboard pose"))
 
-    def _on_filtered(self, msg: Odometry) -> None:
-        """odometry/filtered stamped t answers the next tick (the planner's answer to t + 1
-        waits for it: the filter's tick t needs the planner's gait state of t)."""
-        t_ns = stamp_ns(msg.header.stamp)
-        if self._last_filtered_ns is not None and t_ns == self._last_filtered_ns:
-            return  # the same tick again
-        q = msg.pose.pose.orientation
-        pose = Pose2D.from_pose((msg.pose.pose.position.x, msg.pose.pose.position.y, 0.0),
-                                (q.x, q.y, q.z, q.w))
-        if not all(math.isfinite(v) for v in (pose.x, pose.y, pose.yaw)):
-            self.get_logger().warning(f"non-finite odometry/filtered stamped {t_ns} ns: not "
-                                      "used", throttle_duration_sec=1.0)
-            return
-        self._last_filtered_ns = t_ns
-        self._publish(t_ns + self._period_ns, pose)
+    # -- pose_source filter ----------------------------------------------------------------
+    def _reset_localizer(self) -> None:
+        rover, steering = self._config.rover, self._config.locomotion.steering
+        self.localizer = Localizer(localization_settings(rover, steering), rover.wheel_radius)
+
+    def _restart_filter(self, why: str) -> None:
+        self.get_logger().warning(f"{why}: restarting the filter")
+        self._reset_localizer()
+        self._last_imu_ns = None
+
+    def _on_filter_vo(self, sample: VoSample) -> None:
+        assert self.localizer is not None
+        if not self.localizer.add_vo(sample):
+            self.get_logger().warning(f"non-finite visual odometry captured at "
+                                      f"{sample.t_capture:.3f} s: not used",
+                                      throttle_duration_sec=1.0)
+
+    def _on_filter_tick(self, tick: TickInput) -> None:
+        """The filter's tick t (its inputs all in): its state answers the tick after it."""
+        assert self.localizer is not None
+        self.localizer.tick(tick)
+        state = self.localizer.state()
+        pose = (Pose2D(state.x, state.y, state.yaw)
+                if state is not None and state.anchored else None)
+        if pose is not None and not all(math.isfinite(v) for v in (pose.x, pose.y, pose.yaw)):
+            self.get_logger().warning(f"non-finite filter state at t = {tick.t:.3f} s: "
+                                      "straight on", throttle_duration_sec=1.0)
+            pose = None
+        t_ns = seconds_to_ns(tick.t) + self._period_ns
+        self._last_imu_ns = t_ns
+        self._publish(t_ns, pose)
 
     def _publish(self, t_ns: int, pose: Pose2D | None) -> None:
         """The /cmd_vel for the tick stamped ``t_ns`` from ``pose`` (None: no fix yet,
@@ -167,7 +196,7 @@ class PathFollowerNode(Node):
         self._last_yaw_rate, self._steering = cmd.angular.z, pose is not None
 
     def _health(self) -> Health:
-        values = {"course": self._course, "pose_source": self.pose_source,
+        values: dict[str, object] = {"course": self._course, "pose_source": self.pose_source,
                   "commands": self._commands, "yaw_rate_radps": self._last_yaw_rate,
                   "steering": self._steering,
                   "released_without_gait_state": self.released_without_gait}
@@ -192,6 +221,14 @@ class PathFollowerNode(Node):
         self._pending_vo.append(msg)  # taken after the IMU sample of its tick
 
     def _on_imu(self, msg: Imu) -> None:
+        if self.localizer is not None:  # the filter's ticks answer; /imu starts and repeats
+            t_ns = stamp_ns(msg.header.stamp)
+            if self._last_sent is None:  # the first tick heard: no tick before it
+                self._last_imu_ns = t_ns
+                self._publish(t_ns, None)
+            elif t_ns == self._last_imu_ns:  # the lockstep sim republishes: so does it
+                self._pub.publish(self._last_sent)
+            return
         self._pending_imu.append(msg)
         self._drain()
 

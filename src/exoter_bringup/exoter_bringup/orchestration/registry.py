@@ -125,9 +125,11 @@ NODES: dict[str, NodeSpec] = {
             up_topics=_root(topics.CMD_VEL),
             defaults={"use_sim_time": True},
             matches=_root(topics.IMU, topics.VISUAL_ODOMETRY),
-            # on the localization filter it takes odometry/filtered instead
+            # on the localization filter (its own copy) it takes the filter's inputs
             matches_by_parameter=("pose_source",
-                                  {POSE_FILTER: _root(topics.FILTERED_ODOMETRY)}),
+                                  {POSE_FILTER: _root(topics.IMU, topics.JOINT_STATES,
+                                                      topics.VISUAL_ODOMETRY,
+                                                      topics.PLANNER_GAIT_STATE)}),
         ),
         # a viewer's listener (the true path by mode, for Foxglove, RViz and the videos): up
         # before the sim, so its path starts at t = 0

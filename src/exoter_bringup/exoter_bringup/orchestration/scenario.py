@@ -53,7 +53,6 @@ from typing import Any, NoReturn
 import yaml
 
 from exoter_bringup.orchestration.registry import (
-    LOCALIZATION_NODE,
     MODE_SELECTOR_NODE,
     NODES,
     PATH_FOLLOWER_NODE,
@@ -63,7 +62,7 @@ from exoter_bringup.orchestration.registry import (
     known_parameters,
 )
 from exoter_bringup.processes import ParamValue
-from exoter_core.config import POSE_FILTER, ConfigError, default_config_dir, load_project_config
+from exoter_core.config import ConfigError, default_config_dir, load_project_config
 from exoter_core.onboard.estimation.slip_correction import CORRECTION_FILE, SlipCorrection
 from exoter_core.onboard.planning.gait import MODES, STOP
 from exoter_core.onboard.selection.blm_table import blm_table_path, load_blm_table
@@ -395,11 +394,9 @@ def _with_absolute_paths(nodes: Mapping[str, Mapping[str, ParamValue]],
     if selector.get("rule") == EXPECTED_SAVING:  # the measured switch costs it weighs
         absolute(MODE_SELECTOR_NODE, "switch_costs_file")
     absolute(SIM_NODE, "sensor_faults_file")
-    source = {**files.get(PATH_FOLLOWER_NODE, {}), **(follower or {})}.get("pose_source")
-    if follower is not None and PLANNER_NODE in out and source != POSE_FILTER:
-        # the follower commands every tick: the planner's answer waits for it (lockstep). On
-        # the filter it answers from odometry/filtered, which comes from the first VO capture
-        # on only: not in lockstep
+    if follower is not None and PLANNER_NODE in out:
+        # the follower commands every tick (on its onboard pose or its copy of the filter):
+        # the planner's answer waits for it (lockstep)
         out[PLANNER_NODE].setdefault("wait_for_cmd_vel", True)
     if all(name in out for name in (MODE_SELECTOR_NODE, SLIP_ESTIMATOR_NODE, PLANNER_NODE)):
         # the selector answers every tick the estimator took, and the planner's next answer
@@ -428,18 +425,13 @@ def _check_course(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
 def _check_follower(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
                     files: dict[str, dict[str, ParamValue]], events: tuple[Event, ...],
                     cdir: Path) -> None:
-    """The path follower's course (the sim's unless it names one), its planner (and the
-    localization node when it steers on odometry/filtered), and no second commander of
-    /cmd_vel."""
+    """The path follower's course (the sim's unless it names one), its planner, and no second
+    commander of /cmd_vel."""
     follower = nodes.get(PATH_FOLLOWER_NODE)
     if follower is None:
         return
     if PLANNER_NODE not in nodes:
         v.fail("nodes", f"{PATH_FOLLOWER_NODE} commands {PLANNER_NODE} (/cmd_vel): add it")
-    source = {**files.get(PATH_FOLLOWER_NODE, {}), **follower}.get("pose_source")
-    if source == POSE_FILTER and LOCALIZATION_NODE not in nodes:
-        v.fail(f"nodes.{PATH_FOLLOWER_NODE}.pose_source", f"filter steers on "
-               f"odometry/filtered, which {LOCALIZATION_NODE} publishes: add it")
     speeds = [e for e in events if e.kind == "speed_mps"]
     if speeds:
         v.fail("events", f"{PATH_FOLLOWER_NODE} commands /cmd_vel in this scenario: a speed "

@@ -29,6 +29,7 @@ This is what the tests and a quick look at a course use; ``make demo`` runs the 
 
 from __future__ import annotations
 
+from array import array
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -285,17 +286,19 @@ def _obey(made: list[Decision], planner: GaitPlanner, decisions: list[Decision],
 
 @dataclass
 class _TraverseLog:
-    """What a traverse keeps of each control tick (ground truth, for its figures)."""
+    """What a traverse keeps of each control tick (ground truth, for its figures): one
+    machine double per value (``array('d')``, 8 bytes, where a list of floats takes about 32),
+    so an hour of simulated time at 50 Hz keeps about 13 MB."""
 
-    ts: list[float] = field(default_factory=list)
-    xs: list[float] = field(default_factory=list)
-    ys: list[float] = field(default_factory=list)
-    path_s: list[float] = field(default_factory=list)
-    lateral: list[float] = field(default_factory=list)
-    yaws: list[float] = field(default_factory=list)
-    cur: list[float] = field(default_factory=list)
-    charge: list[float] = field(default_factory=list)
-    active: list[str] = field(default_factory=list)
+    ts: array[float] = field(default_factory=lambda: array("d"))
+    xs: array[float] = field(default_factory=lambda: array("d"))
+    ys: array[float] = field(default_factory=lambda: array("d"))
+    path_s: array[float] = field(default_factory=lambda: array("d"))
+    lateral: array[float] = field(default_factory=lambda: array("d"))
+    yaws: array[float] = field(default_factory=lambda: array("d"))
+    cur: array[float] = field(default_factory=lambda: array("d"))
+    charge: array[float] = field(default_factory=lambda: array("d"))
+    active: list[str] = field(default_factory=list)  # the planner's (interned) mode names
 
     def add(self, s: SimState, x: float, y: float, path_s: float, lateral: float,
             active_mode: str) -> None:
@@ -311,7 +314,10 @@ class _TraverseLog:
 
     def result(self, mode: str, ended_by: str, estimates: list[SlipEstimate],
                decisions: list[Decision]) -> TraverseResult:
-        return TraverseResult(mode, ended_by, np.array(self.ts), np.array(self.xs),
-                              np.array(self.ys), np.array(self.path_s), np.array(self.lateral),
-                              np.unwrap(np.array(self.yaws)), np.array(self.cur),
-                              np.array(self.charge), self.active, estimates, decisions)
+        def values(a: array[float]) -> np.ndarray:
+            return np.frombuffer(a, dtype=np.float64).copy()
+
+        return TraverseResult(mode, ended_by, values(self.ts), values(self.xs),
+                              values(self.ys), values(self.path_s), values(self.lateral),
+                              np.unwrap(values(self.yaws)), values(self.cur),
+                              values(self.charge), self.active, estimates, decisions)
