@@ -345,7 +345,7 @@ def test_checker_finds_ros_in_ros_free_parts(tmp_path: Path) -> None:
 CORE = SRC / "exoter_core" / "exoter_core"
 # the shared leaves: modules at the top of exoter_core, known to both sides
 SHARED_LEAVES = frozenset({"config", "rover_model", "centreline", "geometry", "cost", "metrics",
-                           "protocols", "palette", "urdf_kinematics"})
+                           "protocols", "palette", "urdf_kinematics", "tick_timing"})
 READING_TYPES = "sensors.readings"  # what the onboard software reads of the sensors
 # the part of exoter_core a module is in -> the parts it may import (evaluation: any)
 CORE_MAY_IMPORT: dict[str, frozenset[str]] = {

@@ -7,7 +7,7 @@ import math
 import pytest
 
 from exoter_cli.bench.breakdown import breakdown_lines
-from exoter_ros_common.tick_timing import PhaseTimer, TimingSummary, parse_summary
+from exoter_core.tick_timing import PhaseTimer, TimingSummary, parse_summary
 
 
 def _timer() -> PhaseTimer:

@@ -86,7 +86,7 @@ one (``has_last_step``, ``last_step`` with its end time). Conversion:
 
 Timing: the node adds the wall time of its callbacks (and of the answers' update, message
 conversion and publish calls) to cumulative timers and logs them in one line
-(exoter_ros_common.tick_timing) when it stops; ``exoter bench graph`` reports them.
+(exoter_core.tick_timing) when it stops; ``exoter bench graph`` reports them.
 
 A sample (any topic) stamped t belongs to an accelerated step when the gait state stamped t
 has ``in_step`` and ``step.accelerated``; once the step has ended, the gait states after it
@@ -125,7 +125,7 @@ from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.onboard_pose_feed import OnboardPoseFeed
 from exoter_ros_common.qos import LATCHED_QOS, LOCKSTEP_QOS, reliable, sensor_qos
-from exoter_ros_common.tick_timing import PhaseTimer
+from exoter_core.tick_timing import PhaseTimer
 
 NODE_NAME = "exoter_planner"
 REJECT_LOG_THROTTLE_S = 1.0  # wall seconds between rejection log lines of /joint_states

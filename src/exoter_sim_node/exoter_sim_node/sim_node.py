@@ -44,7 +44,7 @@ reach every subscriber); the sensors are read every tick all the same.
 
 Timing: the node adds the wall time of its phases (physics, sensors, message conversion,
 publish calls, waiting for the command) to cumulative timers and logs them in one line
-(exoter_ros_common.tick_timing) when it stops; ``exoter bench graph`` reports them.
+(exoter_core.tick_timing) when it stops; ``exoter bench graph`` reports them.
 
 QoS: the state topics and /joint_commands are RELIABLE, KEEP_LAST 100, VOLATILE: lockstep
 must not lose a tick, and a reliable KEEP_LAST writer drops its oldest unacknowledged message
@@ -108,7 +108,7 @@ from exoter_ros_common.conversions.visual_odometry import visual_odometry_msg
 from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
-from exoter_ros_common.tick_timing import PhaseTimer
+from exoter_core.tick_timing import PhaseTimer
 from exoter_sim_node import conversions
 from exoter_sim_node.matches import MatchCounts
 from exoter_sim_node.parameters import SimNodeSettings, declare_and_read

@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Any
 
 from exoter_bringup.orchestration.registry import NodeSpec
 from exoter_bringup.orchestration.scenario import Event
-from exoter_ros_common.tick_timing import PhaseTimer
+from exoter_core.tick_timing import PhaseTimer
 
 if TYPE_CHECKING:
     from exoter_core.onboard.estimation.slip_estimate import SlipEstimate

@@ -1,12 +1,12 @@
 """Where a control period's wall time goes, per node (``exoter bench graph``).
 
 ROS-free: formats the timing summaries the sim node and the planner log on stop
-(:mod:`exoter_ros_common.tick_timing`) and the runner's observer keeps over the run.
+(:mod:`exoter_core.tick_timing`) and the runner's observer keeps over the run.
 """
 
 from __future__ import annotations
 
-from exoter_ros_common.tick_timing import TimingSummary
+from exoter_core.tick_timing import TimingSummary
 
 # phase -> what it is, in the order printed (phases a node did not report are left out)
 SIM_PHASES = (

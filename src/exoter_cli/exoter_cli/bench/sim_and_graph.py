@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING
 from exoter_cli.bench.breakdown import breakdown_lines
 from exoter_cli.bench.step_breakdown import step_breakdown_lines
 from exoter_core.config import ProjectConfig
-from exoter_ros_common.tick_timing import TimingSummary, parse_summary
+from exoter_core.tick_timing import TimingSummary, parse_summary
 
 if TYPE_CHECKING:
     from exoter_bringup.orchestration.summary import RunResult

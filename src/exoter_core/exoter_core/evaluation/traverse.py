@@ -29,6 +29,7 @@ This is what the tests and a quick look at a course use; ``make demo`` runs the 
 
 from __future__ import annotations
 
+import time
 from array import array
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -70,6 +71,7 @@ from exoter_core.protocols import STUCK_SPEED_MPS
 from exoter_core.sensors.faults import SensorFault
 from exoter_core.sensors.profile import IDEAL, SensorProfile, load_sensor_profile
 from exoter_core.sensors.suite import SensorSuite
+from exoter_core.tick_timing import PhaseTimer
 from exoter_core.world.course import Course
 from exoter_core.world.sim import ExoterSim, SimSettings, SimState
 
@@ -141,7 +143,8 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
                  pose_source: str | None = None,
                  follow_path: bool = True,
                  selector: OnboardSelector | CourseBaseline | None = None,
-                 switch_costs: SwitchCostTable | None = None) -> TraverseResult:
+                 switch_costs: SwitchCostTable | None = None,
+                 timing: PhaseTimer | None = None) -> TraverseResult:
     """Drive ``course`` until the base passes its end, makes no progress for
     ``no_progress_s``, the selector stops it, or ``max_duration_s`` passes.
 
@@ -157,7 +160,8 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
     base_link's true path coordinate, for evaluation), ``mode`` then only names the run;
     None: ``mode`` says what drives (the selector of ``selector_settings``, the oracle, or a
     fixed mode; ``switch_costs``: the measured switch costs the selector's expected_saving
-    rule weighs)."""
+    rule weighs). ``timing``: the wall time of each part of a control tick is added to it
+    (:data:`TRAVERSE_PARTS`; ``exoter bench traverse``), which changes nothing else."""
     if selector is None and mode not in TRAVERSE_MODES:
         raise ValueError(f"mode must be one of {list(TRAVERSE_MODES)}, got {mode!r}")
     cfg = with_accelerated_steps(config, accelerated_step_factor, accelerated_step_every)
@@ -189,9 +193,12 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
     progress = ProgressWindow(no_progress_s, STUCK_SPEED_MPS)
     with ExoterSim(cfg, settings=SimSettings(seed=seed), ground=course.ground()) as sim:
         suite = SensorSuite.for_sim(sim, profile, period, seed, faults)
+        lap = _Laps(timing)
         for _ in range(int(round(max_duration_s / period)) + 1):
+            lap.start()
             s = sim.state()
             readings = suite.read(s)
+            lap("sensors")
             estimate: Pose2D | None
             followed: Pose2D | None  # the follower's pose for this tick
             if localizer is None:
@@ -210,21 +217,27 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
                 ahead = localizer.pose_ahead(s.t, readings.joint_positions,
                                              readings.specific_force, readings.angular_velocity)
                 estimate = ahead if localizer.anchored else None
+            lap("pose")
             if follower is not None and followed is not None:
                 planner.set_yaw_rate(follower.yaw_rate(followed, planner.speed))
+            lap("follower")
             out = planner.update(s.t, readings.joint_positions,
                                  heading=estimate.yaw if estimate is not None else None)
             body_speed = out.state.body_speed
+            lap("planner")
             tick = tick_input(readings, out.state)
             if localizer is not None:
                 localizer.tick(tick)
+            lap("pose")
             x, y = float(s.base_position[0]), float(s.base_position[1])  # ground truth
             progress_s, off, _h, _i = centreline.project(x, y)
             log.add(s, x, y, progress_s, off, out.state.active_mode)
+            lap("bookkeeping")
             for vo in readings.vo:
                 pipeline.add_visual_odometry(vo)
             new = pipeline.update(tick)
             estimates.extend(new)
+            lap("estimator")
             if onboard is not None:
                 made = feed_tick(onboard, s.t, out.state.active_mode,
                                  [mode_estimate_of(e) for e in new],
@@ -236,15 +249,47 @@ def run_traverse(config: ProjectConfig, course: Course, mode: str, table: BlmTab
             if oracle is not None:
                 told = oracle.update(s.t, progress_s, out.state.active_mode)
                 _obey([told] if told is not None else [], planner, decisions, steps=False)
+            lap("selector")
             if progress_s >= course.end_x:
                 ended_by = "course_end"
                 break
             if progress.stalled(progress.add(s.t, x, y)):
                 ended_by = "no_progress"
                 break
+            lap("bookkeeping")
             sim.set_velocity_targets(out.targets)
             sim.advance(period)
+            lap("physics")
+            lap.tick()
     return log.result(mode, ended_by, estimates, decisions)
+
+
+# the parts of a control tick ``timing`` names, in the order of the loop
+TRAVERSE_PARTS = ("sensors", "pose", "follower", "planner", "bookkeeping", "estimator",
+                  "selector", "physics")
+
+
+class _Laps:
+    """Adds the wall time since the last mark to ``timing`` under a part's name (nothing
+    without a timer)."""
+
+    def __init__(self, timing: PhaseTimer | None) -> None:
+        self._timing = timing
+        self._t = 0.0
+
+    def start(self) -> None:
+        if self._timing is not None:
+            self._t = time.perf_counter()
+
+    def __call__(self, part: str) -> None:
+        if self._timing is not None:
+            now = time.perf_counter()
+            self._timing.add(part, now - self._t)
+            self._t = now
+
+    def tick(self) -> None:
+        if self._timing is not None:
+            self._timing.tick()
 
 
 def _what_drives(mode: str, course: Course, table: BlmTable | None,

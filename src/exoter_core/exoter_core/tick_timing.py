@@ -1,6 +1,8 @@
-"""Cheap cumulative timers of a node's phases, and the one-line summary a node logs on stop.
+"""Cheap cumulative timers of a loop's phases, and the one-line summary a node logs on stop.
 
-ROS-free. A node keeps one :class:`PhaseTimer`, adds the wall time of its phases to it
+ROS-free: one implementation for the nodes (their phases per control period) and the
+in-process traverse (its parts per control tick, ``exoter bench traverse``). A node keeps one
+:class:`PhaseTimer`, adds the wall time of its phases to it
 (``time.perf_counter`` pairs around each: a fraction of a microsecond a phase) and logs
 :meth:`PhaseTimer.summary_line` when it stops; ``exoter bench graph`` reads that line back
 from the node's log with :func:`parse_summary` and reports the time per control period by
