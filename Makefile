@@ -47,7 +47,7 @@ help:
 	@echo "make test    ruff check + mypy (exoter_core, strict) + pytest tests/ (PYTEST_ARGS='-m \"not graph\"' to skip DDS tests)"
 	@echo "make lint    ruff check"
 	@echo "make demo    the closed-loop traverse: mode selector + all nodes over DDS on the demo course, vs fixed ND and WW; demo.mp4"
-	@echo "make bench   exoter bench sim; exoter bench graph (sim + planner over DDS); exoter bench record; campaign modes"
+	@echo "make bench   exoter bench sim; exoter bench graph (sim + planner over DDS); exoter bench record; exoter bench traverse; campaign modes"
 	@echo "make clean   remove .venv, ros_ws build/install/log"
 
 setup: $(STAMP_COLCON) $(STAMP_ACTIVATE)
@@ -120,6 +120,7 @@ bench: setup
 	$(ROS_ENV) exoter bench sim
 	$(ROS_ENV) exoter bench graph
 	$(ROS_ENV) exoter bench record
+	$(ROS_ENV) exoter bench traverse
 	@echo "== the full mode-comparison campaign (paper protocol, 300 runs): wall time and real-time factor"
 	$(ROS_ENV) exoter campaign modes --out out/bench-campaign-modes
 

@@ -121,9 +121,26 @@ def test_bench_sim_reports_both_figures():
     assert "real-time factor" in res.stdout and "full / bare" in res.stdout
 
 
+def test_bench_traverse_reports_every_part_of_a_tick():
+    """exoter bench traverse: the real-time factor and each part of the traverse's tick (the
+    parts of exoter_core.evaluation.traverse.TRAVERSE_PARTS, which the command also checks),
+    the resident memory over the run."""
+    res = exoter("bench", "traverse", "--duration", "21", "--mode", "normal_driving")
+    assert res.returncode == 0, res.stderr
+    out = res.stdout
+    assert "in-process traverse: course demo, normal_driving, realistic sensors" in out
+    for part in ("physics (", "state and sensor models", "planner (", "slip estimator",
+                 "selector (", "onboard pose", "path follower", "bookkeeping", "the rest"):
+        assert part in out, part
+    assert "x real time on one core" in out and "the physics alone would allow" in out
+    assert "memory: resident" in out
+
+
 @pytest.mark.parametrize(
     ("args", "message"),
     [
+        (["bench", "traverse", "--course", "nowhere"], "courses/nowhere.yaml"),
+        (["bench", "traverse", "--sensor-profile", "bogus"], "unknown sensor profile 'bogus'"),
         (["sim", "--terrain", "9"], "unknown terrain id 9"),
         (["sim", "--slope", "45"], "outside"),
         (["sim", "--duration", "nan"], "must be finite"),

@@ -325,14 +325,61 @@ def test_a_disconnected_simulation_is_a_clear_error() -> None:
     sim._client = -1
 
 
-def test_a_bent_course_keeps_the_pybullet_path() -> None:
+def test_the_kernels_bent_ground_is_ground_at_bit_for_bit() -> None:
+    """A bent ground looked up in C (the centreline's projection, then the segment, height and
+    normal) gives Ground.at's numbers to the last bit, on and off the course, on the S-bend
+    and on generated bent courses."""
+    import random
+
+    from exoter_core.evaluation.course_generation import CourseDistribution, generate_course
+    from exoter_core.world.course import load_course
+
+    courses = [load_course(CFG.config_dir / "courses" / "s_bend.yaml", CFG)]
+    bent = CourseDistribution(bend_fraction=0.8)
+    courses += [c for c in (generate_course(31, i, bent) for i in range(12))
+                if c.centreline().bends][:4]
+    assert len(courses) == 5
+    rnd = random.Random(7)
+    for course in courses:
+        ground = course.ground()
+        with ExoterSim(CFG, 1, 0.0, ground=ground) as sim:
+            kernel = sim._physics._kernel
+            end = course.end_x
+            points = [(rnd.uniform(course.start_x - 2.0, end + 2.0), rnd.uniform(-3.0, 3.0))
+                      for _ in range(20_000)]
+            for x, y in points:
+                h, normal, seg = ground.at(x, y)
+                assert kernel.ground(x, y) == (h, tuple(normal), seg), (course.name, x, y)
+
+
+def test_a_bent_course_runs_in_c_as_through_pybullet_with_the_ground_in_python(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """A bent course takes the whole step in C (the ground looked up in the kernel) and gives
+    the simulation of the pybullet path with the ground looked up in Python, to the last bit."""
     from exoter_core.world.course import load_course
 
     course = load_course(CFG.config_dir / "courses" / "s_bend.yaml", CFG)
-    with ExoterSim(CFG, 1, 0.0, ground=course.ground()) as sim:
-        assert not sim._physics.in_c
-        sim.advance(0.02)
-        assert sim.time == pytest.approx(0.02)
+    with ExoterSim(CFG, 1, 0.0, ground=course.ground()) as fast:
+        assert fast._physics.in_c and fast._physics.straight
+        init = CompiledStep.__init__
+
+        def python_ground(self: CompiledStep, *args: object, **kw: object) -> None:
+            init(self, *args, **{**kw, "ground_in_kernel": False})  # type: ignore[arg-type]
+
+        monkeypatch.setattr(CompiledStep, "__init__", python_ground)
+        with ExoterSim(CFG, 1, 0.0, ground=course.ground()) as slow:
+            assert not slow._physics.in_c and not slow._physics.straight
+            for k in range(4):  # driving and turning, over the first bend's start
+                for sim in (fast, slow):
+                    sim.set_velocity_targets({**{n: 1.5 for n in sim.joints.wheels},
+                                              **{n: 0.2 * (-1) ** k
+                                                 for n in sim.joints.steering}})
+                    sim.advance(0.5)
+                assert fast.state().position.tolist() == slow.state().position.tolist(), k
+                assert fast.state().base_position.tolist() == \
+                    slow.state().base_position.tolist()
+                assert fast.state().effort.tolist() == slow.state().effort.tolist()
+            assert fast.state().base_position[0] > 0.05  # it drove
 
 
 def test_the_c_reads_are_checked_against_pybullets() -> None:

@@ -113,6 +113,7 @@ from exoter_core.onboard.localization.settings import localization_settings
 from exoter_core.onboard.planning.gait import GaitPlanner, PlannerInputError
 from exoter_core.onboard.planning.onboard_pose import FeedRejection
 from exoter_core.rover_model import joint_sets
+from exoter_core.tick_timing import PhaseTimer
 from exoter_msgs.msg import GaitState, ModeCommand
 from exoter_planner import conversions
 from exoter_planner.imu_gate import ImuGate
@@ -125,7 +126,6 @@ from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.onboard_pose_feed import OnboardPoseFeed
 from exoter_ros_common.qos import LATCHED_QOS, LOCKSTEP_QOS, reliable, sensor_qos
-from exoter_core.tick_timing import PhaseTimer
 
 NODE_NAME = "exoter_planner"
 REJECT_LOG_THROTTLE_S = 1.0  # wall seconds between rejection log lines of /joint_states

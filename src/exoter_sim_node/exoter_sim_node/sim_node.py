@@ -94,6 +94,7 @@ from exoter_core.sensors.faults import load_sensor_faults
 from exoter_core.sensors.profile import load_sensor_profile
 from exoter_core.sensors.readings import SensorReadings
 from exoter_core.sensors.suite import SensorSuite
+from exoter_core.tick_timing import PhaseTimer
 from exoter_core.world.course import Course, load_course
 from exoter_core.world.scene import course_shapes, rover_shapes
 from exoter_core.world.sim import CommandError, ExoterSim, SimSettings, SimState, SimulationDiverged
@@ -108,7 +109,6 @@ from exoter_ros_common.conversions.visual_odometry import visual_odometry_msg
 from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.node_main import run_node
 from exoter_ros_common.qos import LATCHED_QOS, reliable
-from exoter_core.tick_timing import PhaseTimer
 from exoter_sim_node import conversions
 from exoter_sim_node.matches import MatchCounts
 from exoter_sim_node.parameters import SimNodeSettings, declare_and_read

@@ -64,9 +64,9 @@ from exoter_bringup.processes import NodeProcess, ParamValue, executable_path, s
 from exoter_bringup.recorder_process import matched_topics
 from exoter_core.onboard.selection.progress import ProgressWindow
 from exoter_core.protocols import STUCK_SPEED_MPS
+from exoter_core.tick_timing import PhaseTimer
 from exoter_core.world.course import Course
 from exoter_ros_common import topics
-from exoter_core.tick_timing import PhaseTimer
 
 UP_TIMEOUT_S = 60.0  # wall seconds for a node to appear on the graph
 STALL_TIMEOUT_S = 30.0  # wall seconds without new simulation time: the graph is stuck

@@ -29,8 +29,8 @@ from exoter_bringup.orchestration.observer import (
 )
 from exoter_bringup.orchestration.scenario import Event, Scenario
 from exoter_core.onboard.estimation.slip_estimation import yaw_of
-from exoter_core.world.course import Course
 from exoter_core.tick_timing import TimingSummary
+from exoter_core.world.course import Course
 
 SUMMARY_FILE = "summary.json"
 ENDED_BY = ("duration", "course_end", "no_progress")  # why a run ended (None: it failed)

@@ -52,7 +52,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
              "record: the recorder at 10x the graph's rates; traverse: the in-process traverse "
              "(exoter traverse's loop) part by part",
     )
-    p.add_argument("--duration", type=finite(float, 1.0, 600.0), default=None,
+    p.add_argument("--duration", type=finite(float, 1.0, 3600.0), default=None,
                    help=f"simulated seconds (default {BENCH_DURATION_S:g}; record: wall "
                         f"seconds, default {BENCH_RECORD_DURATION_S:g}; traverse: at most, "
                         f"default {BENCH_TRAVERSE_DURATION_S:g})")

@@ -2,14 +2,15 @@
  * wheel and of the joint drives (drives.py) for every drive, in one call.
  *
  * This is the compiled form of soil.WheelSoilModel.step_wheel, ground.Ground.at (straight
- * grounds) and drives.DriveBank.update: the same equations in the same order of floating-
+ * grounds, and bent ones with centreline.Centreline.project) and drives.DriveBank.update: the same equations in the same order of floating-
  * point operations, so a run gives the same numbers to the last bit as the Python code
  * (tests/test_step_kernel.py compares them). The rules that keep it so:
  *   - compiled with -ffp-contract=off (no fused multiply-add), no -ffast-math;
  *   - the operations are written as Python evaluates them (left to right);
- *   - exp, expm1, acos, sqrt, pow are the C library's, which CPython's math module and
- *     float ** call; hypot is CPython's own correctly rounded algorithm (mathmodule.c
- *     vector_norm: compensated sum of the scaled squares and one differential correction of
+ *   - exp, expm1, acos, sqrt, pow, sin, cos, atan2 are the C library's, which CPython's math
+ *     module and float ** call; Python's float %, min and max are written as CPython
+ *     evaluates them (py_mod, py_min, py_max); hypot is CPython's own correctly rounded
+ *     algorithm (mathmodule.c vector_norm: compensated sum of the scaled squares and one differential correction of
  *     the square root), re-written below, because the C library's hypot differs from it in
  *     the last bit for about 0.1 % of arguments.
  *
@@ -137,6 +138,10 @@ typedef struct {
      * the next step's input; load and act_vel keep the last step's until then */
     int have_next;
     double next_vel[BIO_MAX_DRIVES], next_load[BIO_MAX_DRIVES];
+    /* a bent ground (set_centreline): the centreline's pieces (s0, length, x0, y0, heading0,
+     * turn) and each segment's sin and cos of its slope, as ground.Ground keeps them */
+    int n_pieces;
+    double *pieces, *seg_sin, *seg_cos;
 } Kernel;
 
 static void Kernel_dealloc(Kernel *self)
@@ -148,6 +153,9 @@ static void Kernel_dealloc(Kernel *self)
                     &self->c_back, &self->i_per_u};
     for (size_t i = 0; i < sizeof(all) / sizeof(all[0]); i++) release_buf(all[i]);
     PyMem_Free(self->rcm_walk);
+    PyMem_Free(self->pieces);
+    PyMem_Free(self->seg_sin);
+    PyMem_Free(self->seg_cos);
     if (self->bio) bio_unregister(self->bio);
     PyMem_Free(self->bio);
     Py_TYPE(self)->tp_free((PyObject *)self);
@@ -242,20 +250,98 @@ static int Kernel_init(Kernel *self, PyObject *args, PyObject *kw)
     return 0;
 }
 
-/* ground under (x): straight ground, ground.Ground.at without a centreline */
-static void ground_at(const Kernel *self, double x, double *h, double n[3], int *seg)
+/* -- Python's float %, as CPython evaluates it --------------------------------------------- */
+static inline double py_mod(double vx, double wx)
 {
-    int i = 0, hi = self->n_segments - 1; /* bisect_right over starts[0..nseg-2] */
+    /* float_rem (floatobject.c): the result has the sign of the divisor */
+    double mod = fmod(vx, wx);
+    if (mod) {
+        if ((wx < 0) != (mod < 0)) mod += wx;
+    } else {
+        mod = copysign(0.0, wx);
+    }
+    return mod;
+}
+
+#define NPIECE 6 /* per centreline piece: s0, length, x0, y0, heading0, turn */
+
+/* centreline.Piece.point: (x, y, heading) at distance u along the piece */
+static void piece_point(const double *p, double u, double *x, double *y, double *h)
+{
+    double h0 = p[4], k = p[5] / p[1];
+    if (k == 0.0) {
+        *x = p[2] + u * cos(h0);
+        *y = p[3] + u * sin(h0);
+        *h = h0;
+        return;
+    }
+    double hh = h0 + k * u;
+    *x = p[2] + (sin(hh) - sin(h0)) / k;
+    *y = p[3] - (cos(hh) - cos(h0)) / k;
+    *h = hh;
+}
+
+/* centreline.Piece.nearest without the lateral offset: (u, heading, distance) */
+static void piece_nearest(const double *p, double x, double y, int open_start, int open_end,
+                          double *u_out, double *h_out, double *dist)
+{
+    double h0 = p[4], k = p[5] / p[1], length = p[1];
+    if (k == 0.0) {
+        double c = cos(h0), s = sin(h0);
+        double dx = x - p[2], dy = y - p[3];
+        double u = dx * c + dy * s;
+        if (!open_start) u = py_max(u, 0.0);
+        if (!open_end) u = py_min(u, length);
+        double px = p[2] + u * c, py = p[3] + u * s;
+        *u_out = u; *h_out = h0; *dist = py_hypot(x - px, y - py);
+        return;
+    }
+    double radius = 1.0 / k;
+    double cx = p[2] - radius * sin(h0), cy = p[3] + radius * cos(h0);
+    double a0 = atan2(p[3] - cy, p[2] - cx);
+    double a = atan2(y - cy, x - cx);
+    double swept = k > 0 ? (a - a0) : (a0 - a);
+    swept = py_mod(swept + M_PI, 2.0 * M_PI) - M_PI;
+    double u = py_min(py_max(swept * fabs(radius), 0.0), length);
+    double px, py, h;
+    piece_point(p, u, &px, &py, &h);
+    *u_out = u; *h_out = h; *dist = py_hypot(x - px, y - py);
+}
+
+/* ground under (x, y): ground.Ground.at; on a bent ground the path coordinate and the
+ * tangent heading of centreline.Centreline.project */
+static void ground_at(const Kernel *self, double x, double y, double *h, double n[3], int *seg)
+{
+    double path_s = x, heading = 0.0;
+    if (self->n_pieces > 0) {
+        double best_s = 0.0, best_h = 0.0, best_d = 0.0;
+        int last = self->n_pieces - 1;
+        for (int i = 0; i < self->n_pieces; i++) {
+            const double *p = self->pieces + NPIECE * i;
+            double u, hh, d;
+            piece_nearest(p, x, y, i == 0, i == last, &u, &hh, &d);
+            if (i == 0 || d < best_d - 1e-12) {
+                best_s = p[0] + u; best_h = hh; best_d = d;
+            }
+        }
+        path_s = best_s; heading = best_h;
+    }
+    int hi = self->n_segments - 1; /* bisect_right over starts[0..nseg-2] */
     const double *st = self->starts.p;
     int lo = 0;
     while (lo < hi) {
         int mid = (lo + hi) / 2;
-        if (x < st[mid]) hi = mid; else lo = mid + 1;
+        if (path_s < st[mid]) hi = mid; else lo = mid + 1;
     }
-    i = lo;
+    int i = lo;
     const double *g = self->ground.p + NSEG * i;
-    *h = g[1] + (x - g[0]) * g[2];
-    n[0] = g[3]; n[1] = g[4]; n[2] = g[5];
+    *h = g[1] + (path_s - g[0]) * g[2];
+    if (self->n_pieces > 0) {
+        double sa = self->seg_sin[i];
+        n[0] = -sa * cos(heading); n[1] = -sa * sin(heading); n[2] = self->seg_cos[i];
+    } else {
+        n[0] = g[3]; n[1] = g[4]; n[2] = g[5];
+    }
     *seg = i;
 }
 
@@ -511,7 +597,7 @@ static PyObject *soil_forces(Kernel *self, PyObject *links, double dt, PyObject 
             goto fail;
         if (read_n(qt, q, 4) < 0) goto fail;
         if (grounds == Py_None) {
-            ground_at(self, centre[0], &gh, nrm, &seg);
+            ground_at(self, centre[0], centre[1], &gh, nrm, &seg);
         } else {
             PyObject *g = PySequence_GetItem(grounds, k);
             if (!g) goto fail;
@@ -737,7 +823,7 @@ static int run_step(Kernel *self, double dt, int take_joints, double *timers, ch
         double gh, nrm[3];
         int seg;
         const bio_link_t *l = links + k;
-        ground_at(self, l->position[0], &gh, nrm, &seg);
+        ground_at(self, l->position[0], l->position[1], &gh, nrm, &seg);
         if (soil_wheel(self, k, dt, l->position, l->orientation, l->velocity,
                        l->angular_velocity, gh, nrm, seg)) {
             const double *c = self->contacts.p + NC * k;
@@ -897,7 +983,60 @@ static PyObject *Kernel_transmitted(Kernel *self, PyObject *Py_UNUSED(ignored))
     return out;
 }
 
+/* set_centreline(pieces, seg_sin, seg_cos): a bent ground, looked up here from now on */
+static PyObject *Kernel_set_centreline(Kernel *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    if (nargs != 3) {
+        PyErr_SetString(PyExc_TypeError, "set_centreline(pieces, seg_sin, seg_cos)");
+        return NULL;
+    }
+    Py_buffer b[3];
+    int got = 0;
+    double *copy[3] = {NULL, NULL, NULL};
+    for (; got < 3; got++)
+        if (PyObject_GetBuffer(args[got], &b[got], PyBUF_SIMPLE) < 0) goto fail;
+    if (b[0].len == 0 || b[0].len % (8 * NPIECE) != 0 || b[1].len != 8 * self->n_segments
+            || b[2].len != 8 * self->n_segments) {
+        PyErr_SetString(PyExc_ValueError, "pieces: n x 6 floats; seg_sin, seg_cos: one per "
+                        "segment");
+        goto fail;
+    }
+    for (int i = 0; i < 3; i++) {
+        copy[i] = PyMem_Malloc(b[i].len);
+        if (!copy[i]) { PyErr_NoMemory(); goto fail; }
+        memcpy(copy[i], b[i].buf, b[i].len);
+    }
+    PyMem_Free(self->pieces); PyMem_Free(self->seg_sin); PyMem_Free(self->seg_cos);
+    self->pieces = copy[0]; self->seg_sin = copy[1]; self->seg_cos = copy[2];
+    self->n_pieces = (int)(b[0].len / (8 * NPIECE));
+    for (int i = 0; i < 3; i++) PyBuffer_Release(&b[i]);
+    Py_RETURN_NONE;
+fail:
+    for (int i = 0; i < 3; i++) PyMem_Free(copy[i]);
+    for (int i = 0; i < got; i++) PyBuffer_Release(&b[i]);
+    return NULL;
+}
+
+/* ground(x, y) -> (height, normal, segment): the lookup the step makes (for the tests) */
+static PyObject *Kernel_ground(Kernel *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    if (nargs != 2) {
+        PyErr_SetString(PyExc_TypeError, "ground(x, y)");
+        return NULL;
+    }
+    double x = PyFloat_AsDouble(args[0]), y = PyFloat_AsDouble(args[1]), h, n[3];
+    if (PyErr_Occurred()) return NULL;
+    int seg;
+    ground_at(self, x, y, &h, n, &seg);
+    return Py_BuildValue("d(ddd)i", h, n[0], n[1], n[2], seg);
+}
+
 static PyMethodDef Kernel_methods[] = {
+    {"set_centreline", (PyCFunction)(void (*)(void))Kernel_set_centreline, METH_FASTCALL,
+     "set_centreline(pieces, seg_sin, seg_cos): a bent ground (ground.Ground with a "
+     "centreline), looked up in the step"},
+    {"ground", (PyCFunction)(void (*)(void))Kernel_ground, METH_FASTCALL,
+     "ground(x, y) -> (height, normal, segment) as the step looks it up"},
     {"step", (PyCFunction)(void (*)(void))Kernel_step, METH_FASTCALL,
      "step(link_states, joint_states, dt, grounds=None) -> (forces, speeds)"},
     {"soil", (PyCFunction)(void (*)(void))Kernel_soil, METH_FASTCALL,

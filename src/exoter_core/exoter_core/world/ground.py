@@ -83,6 +83,11 @@ class Ground:
         x0, h0, tan, normal = self._seg_params[i]
         return h0 + (x - x0) * tan, normal, i
 
+    def slope_sin_cos(self) -> tuple[list[float], list[float]]:
+        """Per segment the sine and cosine of its slope, as :meth:`at` takes them on a bent
+        ground (for the compiled step)."""
+        return list(self._sin), list(self._cos)
+
     def segment_rows(self) -> list[tuple[float, ...]]:
         """Per segment (start_x, x0, h0, tan, nx, ny, nz): what :meth:`at` looks up on a
         straight ground, for the compiled physics step (exoter_core.world.physics_step)."""

@@ -3,8 +3,9 @@ one call (ROS-free).
 
 :class:`CompiledStep` wraps ``exoter_core.world._step_kernel`` (C, built by ``make setup``), the
 compiled form of :meth:`exoter_core.world.soil.WheelSoilModel.step_wheel` (the lumped Bekker /
-Janosi-Hanamoto model of soil.py), :meth:`exoter_core.world.ground.Ground.at` on a straight ground
-and :meth:`exoter_core.world.drives.DriveBank.update` (Eq. 1 of drives.py, the paper's Eqs. 7-8
+Janosi-Hanamoto model of soil.py), :meth:`exoter_core.world.ground.Ground.at` (on a bent ground
+with the centreline projection of :meth:`exoter_core.centreline.Centreline.project`) and
+:meth:`exoter_core.world.drives.DriveBank.update` (Eq. 1 of drives.py, the paper's Eqs. 7-8
 with the physical rotor and gear). It computes the same floating-point operations in the same
 order, so the simulation gives the same numbers to the last bit as the Python reference
 (tests/test_step_kernel.py). One physics step of the simulation through pybullet is::
@@ -25,9 +26,10 @@ the same commands with the same numbers, so the two give the same simulation to 
 pybullet sends them (Bullet 3.2.7 misplaces all but the first force of a batched command), and
 the joint states of step k come with the link states of step k + 1 (one state request;
 nothing changes the state between the two). A disconnected simulation's handle is cleared
-(the plugin's exitPlugin), so a run after it fails with a clear error. Only a straight ground and a
-DIRECT connection use it (a bent course looks its ground up in Python; pybullet's GUI runs
-its physics server in another thread).
+(the plugin's exitPlugin), so a run after it fails with a clear error. A DIRECT connection
+uses it, on a straight ground or a bent one (its centreline's pieces are handed to the kernel:
+:meth:`StepKernel.set_centreline`; ``ground_in_kernel`` False keeps the lookup in Python, the
+reference the tests compare with); pybullet's GUI runs its physics server in another thread.
 
 The drive state lives in the :class:`~exoter_core.world.drives.DriveBank`'s arrays (updated in
 place), the soil state in this object's.
@@ -83,12 +85,14 @@ class CompiledStep:
 
     def __init__(self, n_wheels: int, radius: float, width: float, model: SoilModelConfig,
                  segment_soil: list[SoilParams], ground: Ground, drives: DriveBank,
-                 rcm_walk: Sequence[int] | np.ndarray) -> None:
+                 rcm_walk: Sequence[int] | np.ndarray, ground_in_kernel: bool = True) -> None:
         self.shear = np.zeros((n_wheels, 2))  # the shear displacement j per wheel
         self.resistance = np.zeros(n_wheels)  # the compaction travel state s per wheel
         self.contacts = np.zeros((n_wheels, CONTACT_ROW))
         self.ground = ground
-        self.straight = ground.centreline is None  # else the ground is looked up in Python
+        # the kernel looks the ground up itself (a straight one, or a bent one whose
+        # centreline it is given below); else Python does, per wheel and step
+        self.straight = ground.centreline is None or ground_in_kernel
         soil = np.array([(p.bekker_modulus, p.shear_coeff, p.creep) for p in segment_soil],
                         dtype=float)
         rows = ground.segment_rows()
@@ -110,6 +114,12 @@ class CompiledStep:
             drives.kp, drives.ki, drives.max_motor_torque, drives.inertia,
             drives.bare_rotor_inertia, drives.friction_driving, drives.friction_backdriven,
             drives.current_per_torque)
+        if ground.centreline is not None and ground_in_kernel:
+            pieces = np.array([(p.s0, p.length, p.x0, p.y0, p.heading0, p.turn)
+                               for p in ground.centreline.pieces], dtype=float)
+            sin, cos = ground.slope_sin_cos()
+            self._centreline = (pieces, np.array(sin, dtype=float), np.array(cos, dtype=float))
+            self._kernel.set_centreline(*self._centreline)
 
     # -- the whole step in C ------------------------------------------------------------------
     def attach_bullet(self, client: int, body: int, wheel_links: Sequence[int],

@@ -164,7 +164,8 @@ class ExoterSim:
         # a step observer's post-step joint states
         self._observed_joints: tuple[Any, ...] | None = None
         # the pybullet I/O in C (physics_step.CompiledStep.run) where it applies: a DIRECT
-        # connection on a straight ground; else pybullet's functions from Python
+        # connection (the ground, straight or bent, looked up in C); else pybullet's functions
+        # from Python
         if not self.settings.gui:
             self._physics.attach_bullet(c, self._body, self._wheel_links, self._act_idx,
                                         self.drives.gear_limit)

@@ -26,6 +26,7 @@ this ignores (a 6 % error in the front and rear angles at full stroke).
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -49,10 +50,11 @@ class WheelBase:
                      else -rover.wheel_y) for leg in LEGS}
         return cls(pos, rover.steering_limit, frozenset(rover.steering_legs))
 
-    @property
+    @functools.cached_property
     def min_turning_radius(self) -> float:
         """R_min: the tightest turn (about a centre outside the rover) the steering range
-        allows while moving."""
+        allows while moving (computed once: the base is frozen; the planner asks for it
+        several times a tick)."""
         tan_max = math.tan(min(self.steering_limit, math.pi / 2 - 1e-9))
         return max(abs(y) + abs(x) / tan_max for leg, (x, y) in self.positions.items()
                    if leg in self.steered)
