@@ -35,7 +35,7 @@ from exoter_msgs.msg import SlipEstimate as SlipEstimateMsg
 from exoter_ros_common.conversions.mode_decision import decision_of
 from exoter_ros_common.conversions.slip_estimate import slip_estimate_msg
 from exoter_ros_common.conversions.visual_odometry import visual_odometry_msg
-from exoter_ros_common.qos import LATCHED_QOS, LOCKSTEP_QOS, reliable
+from exoter_ros_common.qos import LATCHED_QOS, LOCKSTEP_QOS, latched, reliable
 from exoter_ros_common.stamps import ns_to_stamp, stamp_ns, stamp_seconds
 
 pytestmark = [pytest.mark.graph, pytest.mark.timeout(90)]
@@ -307,6 +307,11 @@ def test_in_lockstep_every_estimator_tick_is_answered_as_in_process(
     commands: list[ModeCommand] = []
     n.create_subscription(ModeCommand, "/exoter_mode_selector/command", commands.append,
                           LOCKSTEP_QOS)
+    # the decisions as the recorder takes them (transient local: those published before the
+    # match come with it; the fixture's volatile reader could miss them)
+    decisions: list[Decision] = []
+    n.create_subscription(ModeDecision, "/exoter_mode_selector/decision",
+                          lambda m: decisions.append(decision_of(m)), latched(1000))
     planner.spin_until(lambda: tick_pub.get_subscription_count() > 0, DISCOVERY_S,
                        "the selector on the estimator's ticks")
     assert planner.estimate_pub.get_subscription_count() == 0  # not read in lockstep
@@ -348,13 +353,13 @@ def test_in_lockstep_every_estimator_tick_is_answered_as_in_process(
     assert any(c.switched for c in commands)  # the stuck estimates made it switch
     planner.spin_until(lambda: planner.modes and planner.modes[-1] == WHEEL_WALKING, 10.0,
                        "the switch on /locomotion_mode")
-    made = [d for _, d in planner.decisions if d.code is not DecisionCode.INITIAL]
     want = [d for e in expected for d in e]
-    planner.spin_until(lambda: len([d for _, d in planner.decisions
-                                    if d.code is not DecisionCode.INITIAL]) >= len(want),
-                       10.0, "the decisions")
-    made = [d for _, d in planner.decisions if d.code is not DecisionCode.INITIAL]
-    assert made == want  # field for field, the lookups included
+
+    def made() -> list[Decision]:
+        return [d for d in decisions if d.code is not DecisionCode.INITIAL]
+
+    planner.spin_until(lambda: len(made()) >= len(want), 10.0, "the decisions")
+    assert made() == want  # field for field, the lookups included
 
     # walking: the first tick asks for an accelerated step, on the command, not the service
     walk = EstimatorTick(active_mode=WHEEL_WALKING)

@@ -364,7 +364,22 @@ def test_with_wait_for_mode_command_the_next_state_waits_for_the_selectors_answe
         msg.header.stamp = stamp(t_ns)
         command_pub.publish(msg)
 
-    first, second, third = 1_000_000_000, 1_020_000_000, 1_040_000_000
+    # Until the planner's answers and gait states reach the operator (its writers may match
+    # the operator's volatile readers after the planner answered): new states, each after the
+    # selector's answer to the one before, until one's gait state has arrived.
+    t_ns, before = 500_000_000, None
+    deadline = time.monotonic() + 20.0
+    while t_ns not in dict(operator.gait):
+        assert time.monotonic() < deadline, "no gait state reached the operator"
+        if answered(t_ns):  # answered but its gait state lost: the next state
+            before, t_ns = t_ns, t_ns + 20_000_000
+        if before is not None:
+            command(before, "normal_driving")
+        operator.joint_states_pub.publish(_joint_state(t_ns, ALL_JOINTS, zeros))
+        for _ in range(5):
+            operator.node.spin_once(0.02)
+    command(t_ns, "normal_driving")  # the selector's answer to it: the next state goes
+    first, second, third = t_ns + 20_000_000, t_ns + 40_000_000, t_ns + 60_000_000
     operator.joint_states_pub.publish(_joint_state(first, ALL_JOINTS, zeros))
     operator.node.spin_until(lambda: answered(first), 10.0, "the answer to the first state")
     operator.joint_states_pub.publish(_joint_state(second, ALL_JOINTS, zeros))
@@ -373,7 +388,6 @@ def test_with_wait_for_mode_command_the_next_state_waits_for_the_selectors_answe
     assert not answered(second)
     command(first, "wheel_walking", switched=True)
     operator.node.spin_until(lambda: answered(second), 10.0, "the answer to the second state")
-    gait = dict(operator.gait)
     operator.node.spin_until(lambda: second in dict(operator.gait), 10.0, "its gait state")
     gait = dict(operator.gait)
     assert gait[first].requested_mode == "normal_driving"
@@ -382,7 +396,7 @@ def test_with_wait_for_mode_command_the_next_state_waits_for_the_selectors_answe
     operator.joint_states_pub.publish(_joint_state(third, ALL_JOINTS, zeros))
     operator.node.spin_until(lambda: answered(third), 10.0, "the answer to the third state")
     planner.wait_for_output(r"accelerated step requested by /exoter_mode_selector/command at "
-                            r"t = 1\.020 s", 10.0)
+                            rf"t = {second / 1e9:.3f} s", 10.0)
     assert "answered without" not in planner.output()  # no state went without its answer
     assert planner.stop() == 0, planner.output()
 

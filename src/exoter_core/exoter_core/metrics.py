@@ -29,11 +29,14 @@ class RunSamples:
     wheel_effort: np.ndarray  # (T,6) N m
     total_current: np.ndarray  # (T,) A
     charge: np.ndarray  # (T,) A s, cumulative
+    base_orientation: np.ndarray | None = None  # (T,4) xyzw, where the source keeps it
 
     def window(self, t_start: float) -> RunSamples:
         m = self.t >= t_start - 1e-9
+        q = self.base_orientation
         return RunSamples(self.t[m], self.base_position[m], self.wheel_position[m],
-                          self.wheel_effort[m], self.total_current[m], self.charge[m])
+                          self.wheel_effort[m], self.total_current[m], self.charge[m],
+                          q[m] if q is not None else None)
 
 
 @dataclass(frozen=True)

@@ -73,7 +73,7 @@ MAX_WAIT_WALL_S = 1.0  # for the previous tick's gait state, as the planner's IM
 
 
 class PathFollowerNode(Node):
-    """Publishes a /cmd_vel for every new IMU tick from the pose estimated so far."""
+    """Publishes a /cmd_vel for every control tick from the pose estimated so far."""
 
     def __init__(self) -> None:
         super().__init__(NODE_NAME)
@@ -155,6 +155,7 @@ class PathFollowerNode(Node):
         self.get_logger().warning(f"{why}: restarting the filter")
         self._reset_localizer()
         self._last_imu_ns = None
+        self._last_sent = None  # the new run's first tick goes straight on again
 
     def _on_filter_vo(self, sample: VoSample) -> None:
         assert self.localizer is not None

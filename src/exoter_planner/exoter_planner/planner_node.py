@@ -22,7 +22,9 @@ Subscribes (names relative, :mod:`exoter_ros_common.topics`; the root namespace 
                                            in-process loop passes decisions on; the answer to
                                            that next state waits for it, as the IMU gate waits,
                                            released and counted likewise (RELIABLE,
-                                           TRANSIENT_LOCAL, KEEP_LAST 100)
+                                           TRANSIENT_LOCAL, KEEP_LAST 100); /locomotion_mode is
+                                           then not taken (one source of the mode, whose
+                                           arrival time would not repeat)
   /joint_states     sensor_msgs/JointState the simulation's joint angles (RELIABLE, depth 100)
   /imu              sensor_msgs/Imu        the gyro and accelerometer, for the onboard heading
   /visual_odometry  nav_msgs/Odometry      VO updates: the heading re-based on each (the
@@ -191,10 +193,12 @@ class PlannerNode(Node):
             String, topics.private(topics.ACTIVE_MODE), LATCHED_QOS)
         self._gait_pub = self.create_publisher(
             GaitState, topics.private(topics.GAIT_STATE), STATE_QOS)
-        self.create_subscription(String, topics.LOCOMOTION_MODE, self._on_mode, LATCHED_QOS)
-        if settings.wait_for_mode_command:
+        if settings.wait_for_mode_command:  # the selector's answers are the one source
             self.create_subscription(ModeCommand, topics.MODE_COMMAND, self._on_mode_command,
                                      LOCKSTEP_QOS)
+        else:
+            self.create_subscription(String, topics.LOCOMOTION_MODE, self._on_mode,
+                                     LATCHED_QOS)
         if settings.enable_stamped_cmd_vel:
             self.create_subscription(TwistStamped, topics.CMD_VEL, self._on_cmd_vel_stamped,
                                      CMD_VEL_QOS)

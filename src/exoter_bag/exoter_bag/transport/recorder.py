@@ -254,11 +254,11 @@ class RecorderNode(Node):
                 decided = self.clock.on_clock(clock_ns, recv_ns)
             except ValueError:
                 clock_ns, decided = None, False
-            if clock_ns is not None and self.clock.mode == SIM:
-                self.diagnostics.at(clock_ns * 1e-9)
             if decided:
                 self.get_logger().info("simulation time from /clock: log times are sim time")
                 self._write_held()
+            if clock_ns is not None and self.clock.mode == SIM:
+                self.diagnostics.at(clock_ns * 1e-9)
         stamp = self.clock.stamp(recv_ns)
         if stamp is None:
             self._held.append((topic, data, recv_ns))

@@ -17,6 +17,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
     config = load_config(args)
     config.terrain(args.terrain)
+    if args.duration is not None and args.what != "traverse" and args.duration > 600.0:
+        raise UsageError(f"--duration {args.duration:g}: at most 600 s for bench {args.what} "
+                         "(up to 3600 s for bench traverse)")
     if args.duration is None and args.what in ("sim", "graph"):
         args.duration = BENCH_DURATION_S
     if args.drive_model is not None and args.what != "sim":
@@ -55,7 +58,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--duration", type=finite(float, 1.0, 3600.0), default=None,
                    help=f"simulated seconds (default {BENCH_DURATION_S:g}; record: wall "
                         f"seconds, default {BENCH_RECORD_DURATION_S:g}; traverse: at most, "
-                        f"default {BENCH_TRAVERSE_DURATION_S:g})")
+                        f"default {BENCH_TRAVERSE_DURATION_S:g}; at most 600, traverse 3600)")
     p.add_argument("--terrain", type=finite(int, 1), default=4)
     p.add_argument("--course", default="demo",
                    help="traverse: a course name in config/courses or a file (default demo)")

@@ -5,8 +5,6 @@ from __future__ import annotations
 import argparse
 import time
 
-import numpy as np
-
 from exoter_cli.args import UsageError, add_common, finite, load_config, require_ros_environment
 
 
@@ -36,23 +34,21 @@ def cmd_sim(args: argparse.Namespace) -> int:
     settings = SimSettings(physics_rate_hz=args.physics_rate, seed=args.seed)
     t0 = time.perf_counter()
     try:
+        # the samples only (no state, no planner output kept): flat memory however long
         run = run_planned(config, args.terrain, args.slope, args.mode, args.duration, settings,
-                          speed=speed, keep_states=True)
+                          speed=speed, keep_outputs=False)
     except PlannerInputError as exc:
         raise UsageError(str(exc)) from exc
     wall = time.perf_counter() - t0
     print(f"ExoTeR in-process (planner + simulation, no DDS): {args.mode} at {speed} m/s on "
           f"terrain {args.terrain}, slope {args.slope} deg; {args.duration} s simulated in "
           f"{wall:.2f} s (real-time factor {args.duration / wall:.1f})")
-    states = run.states
-    wheels = [states[0].joint_names.index(n) for n in states[0].joint_names
-              if n.endswith("_wheel_joint")]
+    samples = run.samples
+    assert samples.base_orientation is not None  # sample_run keeps it
     print_run_report(run_report(
-        config, run.samples.t, run.samples.base_position,
-        np.array([s.base_orientation_xyzw for s in states]),
-        np.array([s.position[wheels] for s in states]),
-        np.array([s.effort[wheels] for s in states]),
-        run.samples.total_current, float(run.samples.charge[-1])))
+        config, samples.t, samples.base_position, samples.base_orientation,
+        samples.wheel_position, samples.wheel_effort, samples.total_current,
+        float(samples.charge[-1])))
     return 0
 
 

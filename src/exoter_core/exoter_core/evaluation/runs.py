@@ -48,13 +48,14 @@ def sample_run(sim: ExoterSim, duration_s: float, rate_hz: float,
     n = int(round(duration_s * rate_hz))
     period = 1.0 / rate_hz
     idx = [sim.joint_names.index(w) for w in sim.joints.wheels]
-    t, pos, wpos, weff, cur, charge, states = [], [], [], [], [], [], []
+    t, pos, orn, wpos, weff, cur, charge, states = [], [], [], [], [], [], [], []
     for k in range(n + 1):
         if k:
             sim.advance(period)
         s = sim.state()
         t.append(s.t)
         pos.append(s.base_position)
+        orn.append(s.base_orientation_xyzw)
         wpos.append(s.position[idx])
         weff.append(s.effort[idx])
         cur.append(float(np.sum(s.drive_current)))
@@ -64,7 +65,7 @@ def sample_run(sim: ExoterSim, duration_s: float, rate_hz: float,
         if on_tick is not None:
             on_tick(s)
     samples = RunSamples(np.array(t), np.array(pos), np.array(wpos), np.array(weff),
-                         np.array(cur), np.array(charge))
+                         np.array(cur), np.array(charge), np.array(orn))
     return samples, states
 
 
@@ -79,6 +80,7 @@ class PlannedRun:
 def run_planned(config: ProjectConfig, terrain_id: int, slope_deg: float, mode: str,
                 duration_s: float, settings: SimSettings | None = None,
                 speed: float | None = None, keep_states: bool = False,
+                keep_outputs: bool = True,
                 sensors: SensorProfile | None = None,
                 faults: Sequence[SensorFault] = (),
                 on_sim: Callable[[ExoterSim], None] | None = None,
@@ -93,7 +95,8 @@ def run_planned(config: ProjectConfig, terrain_id: int, slope_deg: float, mode: 
     ``on_output`` and ``on_end`` let an observer (the current audit) see the simulation when
     it is made, each tick's planner output, and the simulation at the end. ``mode_changes``
     ((t_s, mode), ...): each mode requested from the first control tick at or after its
-    t_s (the switch-cost campaign)."""
+    t_s (the switch-cost campaign). ``keep_outputs`` False: the planner's outputs are not kept
+    (``exoter sim``, whose report needs the samples only: a long run in flat memory)."""
     planner = GaitPlanner(config)
     if speed is not None:
         planner.set_speed(speed)
@@ -116,7 +119,8 @@ def run_planned(config: ProjectConfig, terrain_id: int, slope_deg: float, mode: 
             joints = read.joint_positions
         out = planner.update(state.t, joints)
         sim.set_velocity_targets(out.targets)
-        outputs.append(out)
+        if keep_outputs:
+            outputs.append(out)
         if on_output is not None:
             on_output(out)
 

@@ -990,6 +990,10 @@ static PyObject *Kernel_set_centreline(Kernel *self, PyObject *const *args, Py_s
         PyErr_SetString(PyExc_TypeError, "set_centreline(pieces, seg_sin, seg_cos)");
         return NULL;
     }
+    if (!self->rcm_walk) {
+        PyErr_SetString(PyExc_RuntimeError, "the StepKernel is not initialised");
+        return NULL;
+    }
     Py_buffer b[3];
     int got = 0;
     double *copy[3] = {NULL, NULL, NULL};
@@ -1024,8 +1028,14 @@ static PyObject *Kernel_ground(Kernel *self, PyObject *const *args, Py_ssize_t n
         PyErr_SetString(PyExc_TypeError, "ground(x, y)");
         return NULL;
     }
-    double x = PyFloat_AsDouble(args[0]), y = PyFloat_AsDouble(args[1]), h, n[3];
-    if (PyErr_Occurred()) return NULL;
+    if (!self->rcm_walk) {
+        PyErr_SetString(PyExc_RuntimeError, "the StepKernel is not initialised");
+        return NULL;
+    }
+    double x = PyFloat_AsDouble(args[0]);
+    if (x == -1.0 && PyErr_Occurred()) return NULL;
+    double y = PyFloat_AsDouble(args[1]), h, n[3];
+    if (y == -1.0 && PyErr_Occurred()) return NULL;
     int seg;
     ground_at(self, x, y, &h, n, &seg);
     return Py_BuildValue("d(ddd)i", h, n[0], n[1], n[2], seg);
