@@ -259,6 +259,28 @@ def test_a_centreline_with_bends() -> None:
     assert straight.project(1.3, -0.2)[:2] == (1.3, -0.2)
 
 
+def test_a_point_is_on_the_first_piece_whose_end_is_beyond_it() -> None:
+    """piece_at's search (bisect over the pieces' ends) is the linear rule it replaced: the
+    first piece whose end s0 + length is beyond s, the last one past the course's end; at
+    every join and on random points of a course of 242 pieces."""
+    import random
+
+    from exoter_core.config import load_project_config
+    from exoter_core.world.course import load_course
+
+    cl = load_course("long", load_project_config()).centreline()
+
+    def linear(s: float) -> int:
+        return next((i for i, p in enumerate(cl.pieces) if s < p.s0 + p.length),
+                    len(cl.pieces) - 1)
+
+    rnd = random.Random(11)
+    points = [rnd.uniform(cl.start_x - 5.0, cl.end_s + 5.0) for _ in range(20_000)]
+    points += [p.s0 for p in cl.pieces] + [p.s0 + p.length for p in cl.pieces]
+    assert len(cl.pieces) == 242
+    assert [cl.piece_at(s) for s in points] == [linear(s) for s in points]
+
+
 def test_the_ground_follows_a_bend(tmp_path) -> None:
     path = tmp_path / "bend.yaml"
     path.write_text("start_x_m: -1.0\nsegments:\n"

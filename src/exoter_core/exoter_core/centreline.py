@@ -12,6 +12,7 @@ ground bends with the course.
 
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass
 
@@ -81,6 +82,7 @@ class Centreline:
         self.pieces = pieces
         self.start_x = start_x
         self.bends = any(p.turn != 0.0 for p in pieces)
+        self._ends = [p.s0 + p.length for p in pieces]  # for piece_at's search
 
     @property
     def end_s(self) -> float:
@@ -98,10 +100,8 @@ class Centreline:
         return p.point(u)
 
     def piece_at(self, s: float) -> int:
-        for i, p in enumerate(self.pieces):
-            if s < p.s0 + p.length:
-                return i
-        return len(self.pieces) - 1
+        """The first piece whose end is beyond ``s`` (the last beyond the course's end)."""
+        return min(bisect.bisect_right(self._ends, s), len(self.pieces) - 1)
 
     def project(self, x: float, y: float) -> tuple[float, float, float, int]:
         """(s, lateral, tangent heading, piece index) of the centreline point nearest to
