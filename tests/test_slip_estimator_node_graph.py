@@ -223,7 +223,10 @@ def test_estimates_in_the_graph_equal_the_in_process_run(start_node, observer: O
     ticks = {ns(m.header.stamp): m for m in observer.ticks}
     assert len(ticks) == len(observer.ticks)  # one each
     gait = dict(observer.gait)
-    assert set(range(first_ns, last_ns := observer.estimates[-1][0], 20_000_000)) <= set(ticks)
+    # every tick from the first the estimator processed (the last ones may still have been in
+    # flight when it stopped: its topic comes after the estimates of each tick)
+    assert min(ticks) <= first_ns and max(ticks) > first_ns + 8_000_000_000
+    assert set(ticks) == set(range(min(ticks), max(ticks) + 1, 20_000_000))
     heard = [t_ns for t_ns in ticks if t_ns in gait]  # the observer may have missed the first
     assert len(heard) > len(ticks) - 50
     for t_ns in heard:
@@ -231,9 +234,11 @@ def test_estimates_in_the_graph_equal_the_in_process_run(start_node, observer: O
     for t_ns, m in ticks.items():
         assert [ns(vo.header.stamp) for vo in m.visual_odometry] == [t_ns]
     in_ticks = [key(slip_estimate_of(e)) for _, m in sorted(ticks.items()) for e in m.estimates]
-    assert in_ticks == [key(v) for t, v in observer.estimates if t <= max(ticks)]
+    assert len(in_ticks) > 200  # the ticks hold the estimates in the order published
+    assert in_ticks == [key(v) for _, v in observer.estimates[:len(in_ticks)]]
 
     # The DDS numbers are the in-process numbers, every key of every estimate.
+    last_ns = observer.estimates[-1][0]
     assert [(t, key(v)) for t, v in observer.estimates] == [
         (t, key(v)) for t, v in in_process_estimates(first_ns, last_ns, switch_ns)]
 
