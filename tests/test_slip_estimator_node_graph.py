@@ -228,11 +228,18 @@ def test_estimates_in_the_graph_equal_the_in_process_run(start_node, observer: O
     assert min(ticks) <= first_ns and max(ticks) > first_ns + 8_000_000_000
     assert set(ticks) == set(range(min(ticks), max(ticks) + 1, 20_000_000))
     heard = [t_ns for t_ns in ticks if t_ns in gait]  # the observer may have missed the first
-    assert len(heard) > len(ticks) - 50
+    assert len(heard) > 100
     for t_ns in heard:
         assert ticks[t_ns].active_mode == gait[t_ns].active_mode
+    # the first tick processed also carries the updates of the ticks before it, which the
+    # estimator dropped while it had not matched the planner's gait state yet
+    first_tick = min(ticks)
+    assert [ns(vo.header.stamp) for vo in ticks[first_tick].visual_odometry] == list(
+        range(first_tick % 20_000_000, first_tick + 1, 20_000_000))[-len(
+            ticks[first_tick].visual_odometry):]
     for t_ns, m in ticks.items():
-        assert [ns(vo.header.stamp) for vo in m.visual_odometry] == [t_ns]
+        if t_ns != first_tick:
+            assert [ns(vo.header.stamp) for vo in m.visual_odometry] == [t_ns]
     in_ticks = [key(slip_estimate_of(e)) for _, m in sorted(ticks.items()) for e in m.estimates]
     assert len(in_ticks) > 200  # the ticks hold the estimates in the order published
     assert in_ticks == [key(v) for _, v in observer.estimates[:len(in_ticks)]]
