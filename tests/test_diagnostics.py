@@ -66,7 +66,7 @@ def test_every_node_reports_and_a_vo_outage_shows(tmp_path: Path) -> None:
     nodes = {name.split(":")[0] for name in by_name}
     assert nodes == {"exoter_sim_node", "exoter_planner", "exoter_slip_estimator",
                      "exoter_mode_selector", "exoter_localization", "exoter_state_publisher",
-                     "exoter_path_marker", "exoter_recorder"}
+                     "exoter_path_marker"}
     duration = FAULT_AT + FAULT_FOR + 3.0
     for name, reports in by_name.items():
         times = sorted(t for t, *_ in reports)
@@ -92,6 +92,3 @@ def test_every_node_reports_and_a_vo_outage_shows(tmp_path: Path) -> None:
     assert by_name[loc][-1][3]["status"] == "tracking"
     (planner,) = [n for n in by_name if n.startswith("exoter_planner")]
     assert all(level == OK for _t, level, _m, _v in by_name[planner])
-    (rec,) = [n for n in by_name if n.startswith("exoter_recorder")]
-    last = by_name[rec][-1]
-    assert last[1] == OK and last[3]["time_source"] == "sim" and int(last[3]["received"]) > 0

@@ -241,4 +241,4 @@ def test_the_diagnostics_panel_shows_every_node(recorded) -> None:
     cfg = _layout()["configById"]["DiagnosticSummary!health"]
     names = {st.name.split(":")[0] for msg in recorded[cfg["topicToRender"]]
              for st in msg.status}
-    assert names == set(SCENARIO["nodes"]) | {"exoter_recorder"}  # the recorder's own too
+    assert names == set(SCENARIO["nodes"])

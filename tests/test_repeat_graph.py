@@ -57,12 +57,12 @@ def _stamp_ns(msg: Any) -> int | None:
     return int(header.stamp.sec) * 1_000_000_000 + int(header.stamp.nanosec)
 
 
-def _messages(bag: Path) -> dict[str, list[tuple[int, bytes]]]:
+def _messages(bag: Path) -> tuple[dict[str, list[tuple[int, bytes]]], set[str]]:
     """Per topic, its distinct messages as (own stamp, its fields serialized again), in stamp
     order. A message without a stamp of its own (a std_msgs/String: the planner's active mode,
     the commanded mode) is keyed by its place among its topic's changes instead (one publisher
     each, whose order DDS keeps; a republished value is the same change), up to the log time
-    of a second before the end."""
+    of a second before the end; and the topics so keyed."""
     from rosbags.rosbag2 import Reader
 
     out: dict[str, set[tuple[int, bytes]]] = {}
@@ -83,7 +83,7 @@ def _messages(bag: Path) -> dict[str, list[tuple[int, bytes]]]:
                     out.setdefault(conn.topic, set()).add((len(seen), fields))
             elif stamp is not None and stamp <= until_ns:
                 out.setdefault(conn.topic, set()).add((stamp, fields))
-    return {topic: sorted(messages) for topic, messages in out.items()}
+    return {topic: sorted(messages) for topic, messages in out.items()}, set(changes)
 
 
 def _decoded(bag: Path, topic: str) -> list[Any]:
@@ -105,11 +105,13 @@ def test_a_scenario_run_twice_records_the_same_messages(tmp_path: Path, pose_sou
         scenario["nodes"][node]["pose_source"] = pose_source  # type: ignore[index]
     path = tmp_path / "repeat.yaml"
     path.write_text(yaml.safe_dump(scenario, sort_keys=False))
-    runs = []
+    runs, changes_only = [], []
     for name in ("first", "second"):
         result = run_scenario(load_scenario(path), tmp_path / name)
         assert result.ok, result
-        runs.append(_messages(tmp_path / name / "bag"))
+        messages, headerless = _messages(tmp_path / name / "bag")
+        runs.append(messages)
+        changes_only.append(headerless)
     first, second = runs
     assert set(first) == set(second)
     assert {"/cmd_vel", "/joint_commands", "/joint_states", "/imu", "/visual_odometry",
@@ -123,5 +125,10 @@ def test_a_scenario_run_twice_records_the_same_messages(tmp_path: Path, pose_sou
     for topic in sorted(first):
         a, b = first[topic], second[topic]
         differ = next((i for i, (x, y) in enumerate(zip(a, b, strict=False)) if x != y), None)
-        assert differ is None and len(a) == len(b), (
-            f"{topic}: {len(a)} and {len(b)} messages, the first difference at {differ}")
+        if topic in changes_only[0] | changes_only[1]:
+            # cut by the log time: the last change may fall on either side of the cut in one
+            # run, so the runs agree on every change but that one
+            same = differ is None and abs(len(a) - len(b)) <= 1
+        else:
+            same = differ is None and len(a) == len(b)
+        assert same, f"{topic}: {len(a)} and {len(b)} messages, the first difference at {differ}"

@@ -84,9 +84,12 @@ class DiagnosticsPublisher:
         now = self._node.get_clock().now().nanoseconds * 1e-9
         self._publish(now, self._health())
 
-    def at(self, t: float) -> None:
-        """The simulation's tick at ``t`` (s): publishes when a period has passed or the
-        level changed."""
+    def at(self, t: float, on_level_change: bool = True) -> None:
+        """The simulation's tick at ``t`` (s): publishes when a period has passed or (with
+        ``on_level_change``) the level changed. Without it the health is not even looked at
+        between two periods (a recorder's hot path: each /clock)."""
+        if not on_level_change and self._next is not None and t + 1e-9 < self._next:
+            return
         health = self._health()
         if self._next is None or t + 1e-9 >= self._next or health.level != self._level:
             self._publish(t, health)

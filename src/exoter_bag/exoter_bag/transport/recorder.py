@@ -18,10 +18,6 @@
 * Output: ``DIR/metadata.yaml`` and ``DIR/<DIR name>_0.mcap``; chunks are written every
   ``chunk_size`` bytes and every ``chunk_interval_s``, so a SIGKILL loses at most that much
   (``exoter bag recover DIR`` finalizes what is on disk).
-* Health: ``/diagnostics`` (exoter_ros_common.diagnostics) every second of the bag's time
-  (each /clock in simulation time; each scan in wall time): the bag, the time source, the
-  topics recorded and the messages received and written; WARN while messages wait for the
-  time source or when /clock came after the bag was set to wall time. It records its own.
 * Stop: SIGINT or SIGTERM: stop scanning, take what DDS still holds, finalize the MCAP file,
   write metadata.yaml, exit 0. A second signal skips the draining.
 
@@ -46,7 +42,7 @@ from rclpy.subscription import Subscription
 from exoter_bag.info import TIME_SOURCE_KEY
 from exoter_bag.storage import qos as qos_mod
 from exoter_bag.storage.errors import BagError
-from exoter_bag.storage.logclock import SIM, WALL, LogClock, clock_ns_from_cdr
+from exoter_bag.storage.logclock import LogClock, clock_ns_from_cdr
 from exoter_bag.storage.writer import BagWriter
 from exoter_bag.transport.recorder_settings import RecorderSettings, SettingsError, declare_and_read
 from exoter_bag.transport.ros_io import (
@@ -58,7 +54,6 @@ from exoter_bag.transport.ros_io import (
     request_qos,
     take_raw,
 )
-from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.executors import SINGLE
 from exoter_ros_common.node_main import StopSignals, run_node
 
@@ -100,9 +95,6 @@ class RecorderNode(Node):
         self.clock_topic = self.resolve_topic_name(CLOCK_TOPIC)
         ns = self.get_namespace().rstrip("/")
         self.prefix = f"{ns}/" if ns else "/"
-        self._late_clock = False  # /clock came after the bag was set to wall time
-        # on the bag's time: each /clock (simulation time) or each scan (wall time)
-        self.diagnostics = DiagnosticsPublisher(self, "recorder", self._health, timer=False)
         self.get_logger().info(
             f"recording to {s.bag_dir.resolve()} ({s.compression}, time source {s.time_source}, "
             f"topics {', '.join(s.topics) if s.topics else 'all'})")
@@ -250,15 +242,12 @@ class RecorderNode(Node):
             self._register(topic, self._topics[topic], self.get_publishers_info_by_topic(topic))
         if topic == self.clock_topic:
             try:
-                clock_ns = clock_ns_from_cdr(data)
-                decided = self.clock.on_clock(clock_ns, recv_ns)
+                decided = self.clock.on_clock(clock_ns_from_cdr(data), recv_ns)
             except ValueError:
-                clock_ns, decided = None, False
+                decided = False
             if decided:
                 self.get_logger().info("simulation time from /clock: log times are sim time")
                 self._write_held()
-            if clock_ns is not None and self.clock.mode == SIM:
-                self.diagnostics.at(clock_ns * 1e-9)
         stamp = self.clock.stamp(recv_ns)
         if stamp is None:
             self._held.append((topic, data, recv_ns))
@@ -278,26 +267,8 @@ class RecorderNode(Node):
             self._write_held()
         if self.clock.late_clock:
             self.clock.late_clock = False
-            self._late_clock = True
             self.get_logger().warning("/clock appeared after the bag was set to wall time; "
                                       "log times stay wall time")
-        if self.clock.mode == WALL:
-            self.diagnostics.at(time.time_ns() * 1e-9)
-
-    def _health(self) -> Health:
-        """The recorder's health: its bag and time source, the topics and messages; WARN while
-        messages wait for the time source, or when the clock came too late."""
-        values = {"bag_dir": str(self.settings.bag_dir), "time_source": self.clock.mode or
-                  "undecided", "topics": len(self._topics), "received": self.received,
-                  "held_for_time_source": len(self._held)}
-        line = (f"{len(self._topics)} topics, {self.received} messages "
-                f"({values['time_source']} time)")
-        if self._late_clock:
-            return Health(WARN, f"{line}; /clock came after the bag was set to wall time",
-                          values)
-        if self._held:
-            return Health(WARN, f"{line}; {len(self._held)} waiting for the time source", values)
-        return Health(OK, line, values)
 
     # -- run and stop -----------------------------------------------------------------------
     def run(self, executor: Executor, stop: Callable[[], bool]) -> None:

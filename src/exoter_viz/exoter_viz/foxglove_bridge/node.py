@@ -213,7 +213,7 @@ class FoxgloveBridgeNode(Node):
             decided = self.clock.on_clock(clock_ns, received_ns(info))
         except ValueError:
             return
-        self.diagnostics.at(clock_ns * 1e-9)
+        self.diagnostics.at(clock_ns * 1e-9, on_level_change=False)
         if decided:
             self.get_logger().info("simulation time from /clock: log times are sim time")
             while self._held:
