@@ -42,7 +42,7 @@ from exoter_msgs.msg import SlipEstimate as SlipEstimateMsg
 from exoter_ros_common.conversions.gait_state import gait_state_msg
 from exoter_ros_common.conversions.slip_estimate import slip_estimate_of
 from exoter_ros_common.conversions.visual_odometry import visual_odometry_msg, vo_sample_of
-from exoter_ros_common.qos import LATCHED_QOS, LOCKSTEP_QOS, reliable
+from exoter_ros_common.qos import LATCHED_QOS, latched, reliable
 from exoter_ros_common.stamps import ns_to_seconds, ns_to_stamp, stamp_ns
 
 pytestmark = [pytest.mark.graph, pytest.mark.timeout(90)]
@@ -87,8 +87,11 @@ class Observer:
         n.create_subscription(Odometry, "/ground_truth/odom", self._on_odom, READER_QOS)
         self.mode_pub = n.create_publisher(String, "/locomotion_mode", LATCHED)
         self.ticks: list[EstimatorTick] = []
+        # transient local as the estimator's LOCKSTEP_QOS offers, but deep: unlike the selector,
+        # the observer is not in the loop (nothing waits for it), and between its spins a keep-last
+        # 100 reader cache dropped ticks (a clean-clone CI run)
         n.create_subscription(EstimatorTick, "/exoter_slip_estimator/tick", self.ticks.append,
-                              LOCKSTEP_QOS)
+                              latched(5000))
 
     def _on_estimate(self, msg: SlipEstimateMsg) -> None:
         self.messages.append(msg)
