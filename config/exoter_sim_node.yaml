@@ -9,6 +9,7 @@
     publish_rate_hz: 50.0      # state publish rate; the control period in lockstep
     real_time_factor: 1.0      # 1.0 = wall-clock pace, 0.0 = as fast as possible
     lockstep: false            # advance a period only after /joint_commands stamped t
+    start_paused: false        # hold before t = 0 until ~/unpause (std_srvs/Trigger)
     course: ""                 # a course file or a name in config/courses ("" = terrain + slope_deg)
     seed: 0                    # initial heading and the sensor models' noise
     sensor_profile: ""         # a profile of config/sensors.yaml (ideal, realistic); "" = its default

@@ -45,9 +45,10 @@ EXPECTED = {
     "traverse.launch.py": set(NODES) | {RECORDER.name},
 }
 REQUIRED_ARGUMENTS = {
-    "sim.launch.py": {"course", "sensor_profile", "drive_model", "namespace", "use_sim_time"},
+    "sim.launch.py": {"course", "sensor_profile", "drive_model", "namespace", "use_sim_time",
+                      "share_process"},
     "traverse.launch.py": {"course", "sensor_profile", "drive_model", "namespace",
-                           "use_sim_time", "record", "bag_dir"},
+                           "use_sim_time", "record", "bag_dir", "share_process"},
 }
 
 
@@ -61,14 +62,32 @@ def call_name(node: ast.AST) -> str | None:
     return None
 
 
+CONTAINER = ("exoter_bringup", "exoter_node_container")
+SHARE = "share_process"  # the argument that puts the sim and the planner in one process
+
+
 @dataclass
 class LaunchNode:
+    """A node a launch file starts: a ``Node(...)``, or one of the nodes an
+    exoter_node_container ``Node(...)`` hosts (``container``: that Node's keywords; ``kwargs``
+    then gives the hosted node's package, executable and name from the registry)."""
+
     line: int
     kwargs: dict[str, ast.expr]
+    container: dict[str, ast.expr] | None = None
 
     def text(self, key: str) -> str | None:
         value = self.kwargs.get(key)
         return value.value if isinstance(value, ast.Constant) else None
+
+    def shared(self) -> bool | None:
+        """True: started when share_process is true, False: when it is false, None: either."""
+        condition = self.kwargs.get("condition")
+        if call_name(condition) in ("IfCondition", "UnlessCondition"):
+            assert isinstance(condition, ast.Call)
+            if configuration_of(condition.args[0]) == SHARE:
+                return call_name(condition) == "IfCondition"
+        return None
 
 
 @dataclass
@@ -103,20 +122,34 @@ class LaunchFile:
                                            else None)
             elif name == "Node":
                 assert isinstance(node, ast.Call)
-                lf.nodes.append(LaunchNode(
-                    node.lineno, {k.arg: lf.resolve(k.value) for k in node.keywords if k.arg}))
+                kwargs = {k.arg: lf.resolve(k.value) for k in node.keywords if k.arg}
+                launched = LaunchNode(node.lineno, kwargs)
+                if (launched.text("package"), launched.text("executable")) != CONTAINER:
+                    lf.nodes.append(launched)
+                    continue
+                hosted = kwargs.get("arguments")
+                assert isinstance(hosted, ast.List) and all(
+                    isinstance(e, ast.Constant) for e in hosted.elts), \
+                    f"{path.name}:{node.lineno}: the container's nodes, arguments=[names]"
+                for e in hosted.elts:
+                    spec = {s.name: s for s in SPECS.values()}[e.value]  # type: ignore[attr-defined]
+                    own = {"package": spec.package, "executable": spec.executable,
+                           "name": spec.name}
+                    lf.nodes.append(LaunchNode(node.lineno, {
+                        **kwargs, **{k: ast.Constant(v) for k, v in own.items()}}, kwargs))
             elif name == "IncludeLaunchDescription":
                 assert isinstance(node, ast.Call)
                 lf.includes[_included_file(path, node)] = _launch_arguments(path, node)
         return lf
 
-    def started(self) -> list[LaunchNode]:
-        """Its nodes and those of the files it includes (one level: the project's)."""
+    def started(self, share: bool) -> list[LaunchNode]:
+        """Its nodes and those of the files it includes (one level: the project's), with
+        share_process ``share``."""
         out = list(self.nodes)
         for package, name in self.includes:
             assert package == "exoter_bringup", f"{self.path.name}: includes {package}"
             out += LaunchFile.read(LAUNCH_DIR / name).nodes
-        return out
+        return [n for n in out if n.shared() in (None, share)]
 
     def resolve(self, expr: ast.expr) -> ast.expr:
         """``expr`` with a name bound by a simple assignment in the file replaced by its value
@@ -126,7 +159,18 @@ class LaunchFile:
         if isinstance(expr, ast.List | ast.Tuple):
             return type(expr)(elts=[self.resolve(e) for e in expr.elts], ctx=expr.ctx)
         if isinstance(expr, ast.Dict):
-            return ast.Dict(keys=expr.keys, values=[self.resolve(v) for v in expr.values])
+            keys: list[ast.expr | None] = []
+            values: list[ast.expr] = []
+            for key, value in zip(expr.keys, expr.values, strict=True):
+                value = self.resolve(value)
+                if key is None:  # {**other}: its items, in place
+                    assert isinstance(value, ast.Dict), f"{self.path.name}: **{ast.dump(value)}"
+                    keys += value.keys
+                    values += value.values
+                else:
+                    keys.append(key)
+                    values.append(value)
+            return ast.Dict(keys=keys, values=values)
         return expr
 
     def used_configurations(self) -> list[tuple[int, str]]:
@@ -245,14 +289,34 @@ def test_the_launch_files_are_those_expected() -> None:
                    for n in tree.body), f"{path.name}: no generate_launch_description()"
 
 
-def test_nodes_are_registry_nodes_with_their_names(launch_file: LaunchFile) -> None:
+@pytest.mark.parametrize("share", [True, False])
+def test_nodes_are_registry_nodes_with_their_names(launch_file: LaunchFile, share: bool) -> None:
     started = []
-    for node in launch_file.started():
+    for node in launch_file.started(share):
         spec = spec_of(node, launch_file)
         assert node.text("name") == spec.name, f"{launch_file.path.name}:{node.line}"
+        if node.container is not None:  # a name there would rename every node it hosts
+            assert "name" not in node.container, f"{launch_file.path.name}:{node.line}"
         started.append(spec.name)
     assert len(started) == len(set(started)), f"{launch_file.path.name}: a node twice"
     assert set(started) == EXPECTED[launch_file.path.name]
+
+
+def test_the_sim_and_the_planner_share_a_process_by_default_as_the_runner_starts_them(
+) -> None:
+    from exoter_bringup.orchestration.registry import DEFAULT_PROCESSES
+
+    lf = LaunchFile.read(LAUNCH_DIR / "sim.launch.py")
+    assert yaml.safe_load(lf.arguments[SHARE]) is True
+    hosted = [spec_of(n, lf).name for n in lf.nodes if n.container is not None]
+    # the runner's default group, of the nodes this file starts (the path follower, which
+    # the runner adds to the group, is traverse.launch.py's and runs apart there)
+    (default,) = DEFAULT_PROCESSES
+    assert hosted == [n for n in default if n in EXPECTED["sim.launch.py"]]
+    assert all(n.shared() is True for n in lf.nodes if n.container is not None)
+    assert all(n.shared() is False for n in lf.nodes if n.container is None)
+    traverse = LaunchFile.read(LAUNCH_DIR / "traverse.launch.py")
+    assert traverse.arguments[SHARE] == lf.arguments[SHARE]
 
 
 def test_each_node_reads_its_own_parameter_file(launch_file: LaunchFile) -> None:
@@ -262,6 +326,11 @@ def test_each_node_reads_its_own_parameter_file(launch_file: LaunchFile) -> None
         where = f"{launch_file.path.name}:{node.line} ({spec.name})"
         if spec.params_file is None:
             assert files == [], f"{where}: has no parameter file in the registry"
+            continue
+        if node.container is not None:  # each hosted node's file (its sections), in order
+            hosted = [spec_of(n, launch_file) for n in launch_file.nodes
+                      if n.container is node.container]
+            assert files == [(s.package, "config", s.params_file) for s in hosted], where
             continue
         assert files == [(spec.package, "config", spec.params_file)], (
             f"{where}: one parameter file, os.path.join(get_package_share_directory("
@@ -290,7 +359,10 @@ def test_the_runner_defaults_are_the_overrides(launch_file: LaunchFile) -> None:
                     f"{where}: {name} from argument {arg} (default {default!r}), the runner "
                     f"gives {value!r}")
         if spec.name == SIM_NODE:
-            assert "use_sim_time" not in given, f"{where}: the sim is the clock"
+            # the sim is the clock; in a shared process it gets the planner's use_sim_time
+            # too (a parameter dict reaches every node of the process), which it ignores
+            assert node.container is not None or "use_sim_time" not in given, \
+                f"{where}: the sim is the clock"
             assert configuration_of(given["course"]) == "course", where
             assert configuration_of(given["sensor_profile"]) == "sensor_profile", where
             assert configuration_of(given["drive_model"]) == "drive_model", where

@@ -88,7 +88,17 @@ def test_short_scenario_leaves_logs_summary_and_bag(smoke_run) -> None:
     for name in nodes:
         log = result.out_dir / "logs" / f"{name}.log"
         assert log.is_file() and summary["nodes"][name]["log"] == f"logs/{name}.log"
-    assert "lockstep True" in (result.out_dir / "logs" / "exoter_sim_node.log").read_text()
+    sim_log = (result.out_dir / "logs" / "exoter_sim_node.log").read_text()
+    assert "lockstep True" in sim_log and "[exoter_planner]" not in sim_log
+    # by default the sim and the planner share a process: one pid, its log beside theirs
+    shared = "exoter_planner+exoter_sim_node"
+    assert summary["scenario"]["processes"] == [["exoter_planner", "exoter_sim_node"]]
+    for name in ("exoter_planner", "exoter_sim_node"):
+        assert summary["nodes"][name]["process"] == shared
+        assert summary["nodes"][name]["process_log"] == f"logs/{shared}.log"
+    assert summary["nodes"]["exoter_planner"]["pid"] == summary["nodes"]["exoter_sim_node"]["pid"]
+    assert "[exoter_planner]: timing summary" in (result.out_dir / "logs" /
+                                                  f"{shared}.log").read_text()
     if RECORD:
         assert summary["bag"] == "bag"
         stamps = _check_bag(result.out_dir / "bag", {
@@ -140,9 +150,15 @@ def _scenario_file(tmp_path: Path, **changes: Any) -> Path:
     return path
 
 
-def test_killed_node_stops_the_run_and_is_reported(tmp_path: Path) -> None:
-    path = _scenario_file(tmp_path, name="long", duration_s=600.0)
+SHARED = "exoter_planner+exoter_sim_node"  # the default: the sim and the planner in one
+
+
+@pytest.mark.parametrize("shared", [False, True], ids=["a process each", "one process"])
+def test_killed_node_stops_the_run_and_is_reported(tmp_path: Path, shared: bool) -> None:
+    path = _scenario_file(tmp_path, name="long", duration_s=600.0,
+                          **({} if shared else {"processes": []}))
     out = tmp_path / "run"
+    killed = SHARED if shared else "exoter_planner"
     proc = subprocess.Popen(
         [sys.executable, "-m", "exoter_cli.main", "run", str(path), "--out", str(out)],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=dict(os.environ))
@@ -151,7 +167,7 @@ def test_killed_node_stops_the_run_and_is_reported(tmp_path: Path) -> None:
         planner_pid = None
         deadline = time.monotonic() + 60
         for line in proc.stdout:  # progress lines, flushed one by one
-            if m := re.search(r"started exoter_planner \(pid (\d+)\)", line):
+            if m := re.search(rf"started {re.escape(killed)} \(pid (\d+)\)", line):
                 planner_pid = int(m.group(1))
             if "processes up" in line or time.monotonic() > deadline:
                 break
@@ -165,37 +181,55 @@ def test_killed_node_stops_the_run_and_is_reported(tmp_path: Path) -> None:
             proc.communicate(timeout=30)
     assert proc.returncode == 1, stderr
     assert "Traceback" not in stderr
-    assert "error: exoter_planner killed by SIGKILL (exit code -9) at simulation time" in stderr
+    # killed, the shared process has no node to blame: it is named
+    assert f"error: {killed} killed by SIGKILL (exit code -9) at simulation time" in stderr
     assert "exoter_planner.log" in stderr  # the last log lines follow
     summary = json.loads((out / "summary.json").read_text())
     assert summary["ok"] is False and summary["failed_node"] == "exoter_planner"
-    assert "exoter_planner killed by SIGKILL" in summary["error"]
+    assert f"{killed} killed by SIGKILL" in summary["error"]
     assert summary["exit_codes"]["exoter_planner"] == -9
-    assert summary["exit_codes"]["exoter_sim_node"] == 0  # stopped cleanly afterwards
     assert summary["nodes"]["exoter_planner"]["died"] is True
     assert summary["nodes"]["exoter_planner"]["last_log_lines"]
+    if shared:  # the sim died with it
+        assert summary["exit_codes"]["exoter_sim_node"] == -9
+        assert summary["nodes"]["exoter_sim_node"]["died"] is True
+        for name in ("exoter_planner", "exoter_sim_node"):
+            assert summary["nodes"][name]["process"] == SHARED
+            assert summary["nodes"][name]["process_log"] == f"logs/{SHARED}.log"
+            assert (out / "logs" / f"{name}.log").is_file()  # its lines of the process's log
+    else:
+        assert summary["exit_codes"]["exoter_sim_node"] == 0  # stopped cleanly afterwards
     assert 0.0 < summary["duration_s"] < 600.0
     if RECORD:
         assert summary["exit_codes"]["exoter_recorder"] == 0
         _check_bag(out / "bag", {"/ground_truth/odom", "/joint_commands"})
 
 
-def test_node_that_cannot_start_is_named_with_its_log(tmp_path: Path) -> None:
+@pytest.mark.parametrize("shared", [False, True], ids=["a process each", "one process"])
+def test_node_that_cannot_start_is_named_with_its_log(tmp_path: Path, shared: bool) -> None:
     scenario = load_scenario(_scenario_file(tmp_path, nodes={
-        "exoter_sim_node": {"terrain": 99}, "exoter_planner": {}}))
+        "exoter_sim_node": {"terrain": 99}, "exoter_planner": {}},
+        **({} if shared else {"processes": []})))
     result = run_scenario(scenario, tmp_path / "run")
     assert not result.ok
     assert result.failed_node == "exoter_sim_node"
-    assert result.error == ("exoter_sim_node exited with code 2 before the simulation "
-                            "started")
+    summary = json.loads(result.summary_path.read_text())
+    if shared:  # the sim named by its own error line, in the process it shared
+        assert result.error == ("exoter_sim_node exited with code 2 before the simulation "
+                                "started (in the process it shared with exoter_planner)")
+        assert result.exit_codes["exoter_planner"] == 2
+        assert result.nodes["exoter_planner"].pid == result.nodes["exoter_sim_node"].pid
+    else:  # started with the sim (the run starts when the sim is unpaused), then stopped
+        assert result.error == ("exoter_sim_node exited with code 2 before the simulation "
+                                "started")
+        assert result.nodes["exoter_planner"].pid not in (None, result.nodes[
+            "exoter_sim_node"].pid)
     assert result.exit_codes["exoter_sim_node"] == 2
-    assert result.exit_codes["exoter_planner"] is None  # started after the sim: never
-    assert result.nodes["exoter_planner"].pid is None
     assert any("unknown terrain id 99" in line
                for line in result.nodes["exoter_sim_node"].last_log_lines)
-    summary = json.loads(result.summary_path.read_text())
+    assert not any("[exoter_planner]" in line
+                   for line in result.nodes["exoter_sim_node"].last_log_lines)
     assert summary["failed_node"] == "exoter_sim_node" and summary["ok"] is False
-    assert summary["nodes"]["exoter_planner"]["exit"] == "not started"
     if RECORD:
         assert summary["exit_codes"]["exoter_recorder"] == 0
         _check_bag(tmp_path / "run" / "bag", set())  # finalized, readable

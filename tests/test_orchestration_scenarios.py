@@ -22,7 +22,7 @@ from exoter_bringup.orchestration import (
     load_scenario,
     parse_scenario,
 )
-from exoter_bringup.orchestration.registry import NODES, known_parameters
+from exoter_bringup.orchestration.registry import DEFAULT_PROCESSES, NODES, known_parameters
 from exoter_bringup.orchestration.runner import StopCheck
 from exoter_bringup.orchestration.scenario import ScenarioError, StopWhen
 from exoter_bringup.orchestration.summary import (
@@ -211,6 +211,30 @@ BAD_CASES = [
      "baselines[1]: 'wheel_walking' is listed twice"),
     ("baseline not a string", _selector(baselines=[1]),
      "baselines[0]: must be a string, got an integer 1"),
+    # processes
+    ("processes not a list of lists", _with(processes={"a": 1}),
+     "processes: must be a list of lists of node names, like [[exoter_sim_node, "
+     "exoter_planner]] ([] = one process per node), got a mapping"),
+    ("a shared process of one node", _with(processes=[["exoter_planner"]]),
+     "processes[0]: a shared process needs 2 or more nodes, got ['exoter_planner']"),
+    ("a node the scenario does not run",
+     _with(processes=[["exoter_planner", "exoter_slip_estimator"]]),
+     "processes[0]: 'exoter_slip_estimator' is not one of the scenario's nodes "
+     "(exoter_planner, exoter_sim_node)"),
+    ("a node in two processes",
+     _with(nodes=_nodes(exoter_path_marker={}),
+           processes=[["exoter_sim_node", "exoter_planner"],
+                      ["exoter_planner", "exoter_path_marker"]]),
+     "processes[1]: exoter_planner is in more than one process"),
+    ("the bridge in a shared process",
+     _with(nodes=_nodes(exoter_foxglove_bridge={}),
+           processes=[["exoter_planner", "exoter_foxglove_bridge"]]),
+     "processes[0]: exoter_foxglove_bridge cannot share a process: it needs the "
+     "single-threaded executor"),
+    ("a free-running sim in a shared process",
+     _with(nodes=_nodes(sim={"lockstep": False}),
+           processes=[["exoter_sim_node", "exoter_planner"]]),
+     "processes[0]: exoter_sim_node shares a process only in lockstep"),
     ("YAML syntax", "duration_s: [3\nnodes: {}\n", "not valid YAML"),
 ]
 
@@ -410,6 +434,33 @@ def test_selector_scenario_and_its_baselines() -> None:
     assert sc.nodes["exoter_mode_selector"] == {"hysteresis": 0.3, "lockstep": True}
     with pytest.raises(ScenarioError, match="baselines: 'stop' is not one of"):
         baseline_scenario(sc, "stop")
+
+
+def test_processes_default_override_and_baselines() -> None:
+    """By default the lockstep loop's nodes share a process (DEFAULT_PROCESSES: the sim, the
+    planner and the path follower, those of them the scenario has); ``processes: []`` runs
+    every node alone; a free-running sim keeps its own; a baseline keeps the groups of the
+    nodes it still runs, each in registry order."""
+    assert DEFAULT_PROCESSES == (("exoter_sim_node", "exoter_planner", "exoter_path_follower"),)
+    sc = parse_scenario(_valid(), "inline")
+    assert sc.processes == (("exoter_planner", "exoter_sim_node"),)  # registry order
+    follower = parse_scenario(_with(events=None, nodes=_nodes(
+        sim={"course": "demo"}, exoter_path_follower={}, exoter_path_marker={})), "inline")
+    assert follower.processes == (("exoter_path_follower", "exoter_planner", "exoter_sim_node"),)
+    assert parse_scenario(_with(processes=[]), "inline").processes == ()
+    assert parse_scenario(_with(nodes=_nodes(sim={"lockstep": False})),
+                          "inline").processes == ()
+    assert parse_scenario(_with(nodes=_nodes(sim={"lockstep": False}, planner=None),
+                                events=None),
+                          "inline").processes == ()  # one node of the group: alone
+    sel = parse_scenario(_selector(
+        baselines=["normal_driving"],
+        processes=[["exoter_mode_selector", "exoter_slip_estimator"],
+                   ["exoter_sim_node", "exoter_planner"]]), "inline")
+    assert sel.processes == (("exoter_slip_estimator", "exoter_mode_selector"),
+                             ("exoter_planner", "exoter_sim_node"))
+    base = baseline_scenario(sel, "normal_driving")
+    assert base.processes == (("exoter_planner", "exoter_sim_node"),)  # no selector: no pair
 
 
 def test_a_relative_table_file_is_made_absolute(tmp_path: Path,

@@ -95,19 +95,33 @@ def _decoded(bag: Path, topic: str) -> list[Any]:
                 for conn, _, raw in reader.messages() if conn.topic == topic]
 
 
-@pytest.mark.parametrize("pose_source", ["onboard_pose", "filter"])
-def test_a_scenario_run_twice_records_the_same_messages(tmp_path: Path, pose_source: str
-                                                        ) -> None:
+# the second run's layout: every node in a process of its own, or every onboard node in the
+# simulation's process (the first run: the runner's default, DEFAULT_PROCESSES)
+ALL_IN_ONE = [["exoter_sim_node", "exoter_planner", "exoter_path_follower",
+               "exoter_slip_estimator", "exoter_localization", "exoter_mode_selector"]]
+
+
+@pytest.mark.parametrize(("pose_source", "second_layout"),
+                         [("onboard_pose", []), ("filter", ALL_IN_ONE)],
+                         ids=["onboard_pose, a process each", "filter, all in one process"])
+def test_a_scenario_run_twice_records_the_same_messages(tmp_path: Path, pose_source: str,
+                                                        second_layout: list[list[str]]) -> None:
     """Both pose sources of the heading hold and the follower: their onboard pose, or their
-    copies of the localization filter."""
+    copies of the localization filter; the second run with the nodes in other processes,
+    which must change no message either."""
     scenario = copy.deepcopy(SCENARIO)
     for node in ("exoter_planner", "exoter_path_follower"):
         scenario["nodes"][node]["pose_source"] = pose_source  # type: ignore[index]
-    path = tmp_path / "repeat.yaml"
-    path.write_text(yaml.safe_dump(scenario, sort_keys=False))
     runs, changes_only = [], []
-    for name in ("first", "second"):
+    for name, layout in (("first", None), ("second", second_layout)):
+        path = tmp_path / f"{name}.yaml"
+        path.write_text(yaml.safe_dump(
+            scenario if layout is None else {**scenario, "processes": layout}, sort_keys=False))
         result = run_scenario(load_scenario(path), tmp_path / name)
+        # the recorder and the 6 nodes: the default shares one process among 3 of them
+        processes = {None: 5, "[]": 7, str(ALL_IN_ONE): 2}[None if layout is None
+                                                           else str(layout)]
+        assert len({r.pid for r in result.nodes.values()}) == processes, result.nodes
         assert result.ok, result
         messages, headerless = _messages(tmp_path / name / "bag")
         runs.append(messages)

@@ -89,6 +89,11 @@ def test_breakdown_reports_each_node_per_tick() -> None:
     assert "runner's observer: over the run's 100 ticks, 5.000 ms/tick wall" in text
     assert "of which callbacks: 0.030 ms/tick (300 calls)" in text
     assert "spin_once(0)" not in text  # a phase a node did not report is left out
+    # the sim and the planner in one process: the planner's CPU is the process's
+    shared = "\n".join(breakdown_lines(sim, planner, observer, run_ticks=100, shared=True))
+    assert "CPU (all threads): 1.000 ms/tick, 25 % of a core (the process's, shared with " \
+        "the sim)" in shared
+    assert "CPU outside its callbacks" not in shared
 
 
 def test_breakdown_says_what_is_missing() -> None:

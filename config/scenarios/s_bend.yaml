@@ -39,6 +39,10 @@
 #   baselines: [normal_driving, wheel_walking]   optional, needs exoter_mode_selector: then
 #                          the same scenario once per mode without the selector (planner
 #                          initial_mode = the mode), into DIR/baseline_<mode>/
+#   processes: [[exoter_sim_node, exoter_planner]]   optional: nodes that share a process
+#                          (exoter_node_container), each list 2 or more of the nodes; default
+#                          the sim, the planner and the path follower (those present); [] =
+#                          every node in a process of its own
 
 name: s_bend
 description: >-

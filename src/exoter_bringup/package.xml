@@ -16,6 +16,8 @@
   <exec_depend>exoter_planner</exec_depend>
   <exec_depend>exoter_slip_estimator</exec_depend>
   <exec_depend>exoter_mode_selector</exec_depend>
+  <exec_depend>exoter_localization</exec_depend>
+  <exec_depend>exoter_viz</exec_depend>
   <!-- the recorder (exoter_recorder), started as a process -->
   <exec_depend>exoter_bag</exec_depend>
   <exec_depend>rclpy</exec_depend>
@@ -23,6 +25,7 @@
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <!-- the launch files (launch/*.launch.py) -->
   <exec_depend>launch</exec_depend>

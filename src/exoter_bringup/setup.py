@@ -19,6 +19,12 @@ setup(
         (f"share/{PACKAGE}/launch", LAUNCH_FILES),
     ],
     install_requires=["setuptools"],
+    entry_points={
+        "console_scripts": [
+            # several nodes in one process (exoter_bringup.node_container)
+            "exoter_node_container = exoter_bringup.node_container:main",
+        ],
+    },
     zip_safe=True,
     maintainer="ExoTeR emulator developers",
     maintainer_email="exoter-emulator@example.com",

@@ -9,6 +9,7 @@
   <license>Apache-2.0</license>
 
   <exec_depend>exoter_msgs</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
   <exec_depend>exoter_core</exec_depend>
   <exec_depend>exoter_ros_common</exec_depend>
   <exec_depend>rclpy</exec_depend>

@@ -143,17 +143,22 @@ def format_param_value(value: ParamValue) -> str:
     return "[" + ", ".join(format_param_value(v) for v in value) + "]"
 
 
+ParamsFiles = str | Path | Sequence[str | Path] | None
+
+
 def ros_args(
-    params: Mapping[str, ParamValue] | None = None, params_file: str | Path | None = None,
+    params: Mapping[str, ParamValue] | None = None, params_file: ParamsFiles = None,
     remaps: Mapping[str, str] | None = None,
 ) -> list[str]:
-    """The `--ros-args [-r from:=to ...] [--params-file F] -p name:=value ...` part of a
-    node's command line (``remaps`` may hold ``__ns`` and ``__node``)."""
+    """The `--ros-args [-r from:=to ...] [--params-file F ...] -p name:=value ...` part of a
+    node's command line (``remaps`` may hold ``__ns`` and ``__node``; ``params_file``: one
+    file or several, a later one over an earlier one)."""
     args = ["--ros-args"]
     for source, target in (remaps or {}).items():
         args += ["-r", f"{source}:={target}"]
-    if params_file is not None:
-        args += ["--params-file", str(params_file)]
+    files = [params_file] if isinstance(params_file, str | Path) else list(params_file or [])
+    for path in files:
+        args += ["--params-file", str(path)]
     for name, value in (params or {}).items():
         args += ["-p", f"{name}:={format_param_value(value)}"]
     return args
@@ -221,11 +226,13 @@ def start_ros2_run(
     params: Mapping[str, ParamValue] | None,
     domain_id: int,
     log_path: str | Path,
-    params_file: str | Path | None = None,
+    params_file: ParamsFiles = None,
     extra_env: Mapping[str, str] | None = None,
     remaps: Mapping[str, str] | None = None,
+    arguments: Sequence[str] = (),
 ) -> NodeProcess:
-    """Start ``ros2 run <package> <executable> --ros-args ...`` without the ros2 CLI.
+    """Start ``ros2 run <package> <executable> [arguments] --ros-args ...`` without the ros2
+    CLI.
 
     The executable is resolved by :func:`executable_path`; the environment is
     :func:`ros_env` plus ``ROS_DOMAIN_ID`` (and ``extra_env``); ``remaps`` become ``-r``
@@ -238,5 +245,5 @@ def start_ros2_run(
     # log lines reach the log at once: the orchestration waits for some of them
     env.setdefault("RCUTILS_LOGGING_BUFFERED_STREAM", "0")
     env.update(extra_env or {})
-    return NodeProcess([str(exe), *ros_args(params, params_file, remaps)], env,
+    return NodeProcess([str(exe), *arguments, *ros_args(params, params_file, remaps)], env,
                        Path(log_path))

@@ -41,10 +41,12 @@ def recording_topics(proc: NodeProcess) -> set[str]:
     return set(re.findall(r"recording (\S+) \[", proc.output()))
 
 
-def matched_topics(proc: NodeProcess) -> set[str]:
+def matched_topics(proc: NodeProcess, node: str | None = None) -> set[str]:
     """The topics on which a node (the recorder, a listener) has been matched with a publisher
-    (its ``matched TOPIC: N publisher(s)`` log lines)."""
-    return set(re.findall(r"matched (\S+): \d+ publisher", proc.output()))
+    (its ``matched TOPIC: N publisher(s)`` log lines; with ``node``, only the lines of that
+    node's logger: a process may run several nodes)."""
+    who = rf"\[{re.escape(node)}\]: " if node else ""
+    return set(re.findall(who + r"matched (\S+): \d+ publisher", proc.output()))
 
 
 def _wait(proc: NodeProcess, topics: Iterable[str], seen: Callable[[NodeProcess], set[str]],

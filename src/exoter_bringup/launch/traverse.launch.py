@@ -8,7 +8,7 @@ viewers) when ``markers`` is true, the Foxglove bridge (ws://127.0.0.1:8765) whe
     ros2 launch exoter_bringup traverse.launch.py [course:=demo] [sensor_profile:=ideal]
         [drive_model:=paper_eq8] [follow_path:=false] [markers:=false] [foxglove:=true]
         [namespace:=rover1]
-        [use_sim_time:=true] [record:=true] [bag_dir:=out/bags/run1]
+        [use_sim_time:=true] [record:=true] [bag_dir:=out/bags/run1] [share_process:=false]
 
 Each node reads its installed parameter file (share/<package>/config/<package>.yaml, keyed
 ``/**/<node>`` so it applies in any namespace) and, on top, the scenario runner's defaults
@@ -16,9 +16,10 @@ Each node reads its installed parameter file (share/<package>/config/<package>.y
 (real_time_factor 0), the other nodes on the simulation's clock (the simulation is the clock,
 so it gets no use_sim_time). The recorder gets only ``bag_dir``, as from the runner ('' = a
 rosbag2_<date> folder in the working directory). /clock is remapped into the namespace, so two
-rovers can share a ROS domain. Unlike `exoter run`, the processes start together: the lockstep
-simulation holds t = 0 until the planner answers, but nothing waits for DDS discovery, so
-the bag and the listeners may miss the first messages.
+rovers can share a ROS domain. The sim and the planner share a process unless
+``share_process`` is false (sim.launch.py). Unlike `exoter run`, the processes start
+together: the lockstep simulation holds t = 0 until the planner answers, but nothing waits
+for DDS discovery, so the bag and the listeners may miss the first messages.
 """
 
 import os
@@ -78,6 +79,10 @@ def generate_launch_description() -> LaunchDescription:
                                           "(exoter_foxglove_bridge, ws://127.0.0.1:8765)"),
         DeclareLaunchArgument("record", default_value="false",
                               description="also start the recorder (exoter_bag)"),
+        DeclareLaunchArgument("share_process", default_value="true",
+                              description="the sim and the planner in one process "
+                                          "(exoter_node_container), as `exoter run` starts "
+                                          "them by default; false: a process each"),
         DeclareLaunchArgument("bag_dir", default_value="",
                               description="the recorder's bag folder ('' = rosbag2_<date>)"),
         Node(
@@ -159,6 +164,7 @@ def generate_launch_description() -> LaunchDescription:
                 "wait_for_cmd_vel": LaunchConfiguration("follow_path"),
                 # and for the mode selector's answer to the tick before
                 "wait_for_mode_command": "true",
+                "share_process": LaunchConfiguration("share_process"),
             }.items(),
         ),
     ])

@@ -52,7 +52,7 @@ from exoter_ros_common import topics
 from exoter_ros_common.conversions.filtered_odometry import filtered_odometry_msg
 from exoter_ros_common.conversions.transforms import transform_msg
 from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
-from exoter_ros_common.node_main import run_node
+from exoter_ros_common.node_main import NodeEntry, run_nodes
 from exoter_ros_common.parameters import BOOL, DOUBLE, STRING, declare
 from exoter_ros_common.qos import TF_QOS, reliable
 from exoter_ros_common.stamps import to_stamp
@@ -168,9 +168,14 @@ class LocalizationNode(Node):
                 (pose.position.x, pose.position.y, pose.position.z), (q.x, q.y, q.z, q.w))]))
 
 
+# how a process runs this node, alone (main) or beside others (exoter_node_container)
+ENTRY = NodeEntry(NODE_NAME, LocalizationNode)
+
+
 def main(args: list[str] | None = None) -> int:
     """Run until SIGINT or SIGTERM; 0 on a normal stop, 2 on a bad parameter."""
-    return run_node(NODE_NAME, LocalizationNode, args)
+    # the events executor unless EXOTER_EXECUTOR=single (exoter_ros_common.executors)
+    return run_nodes([ENTRY], args)
 
 
 if __name__ == "__main__":

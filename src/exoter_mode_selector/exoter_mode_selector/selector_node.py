@@ -115,7 +115,7 @@ from exoter_ros_common.conversions.mode_decision import mode_decision_msg
 from exoter_ros_common.conversions.slip_estimate import EstimateMessageError
 from exoter_ros_common.diagnostics import ERROR, OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.matching import MatchLog
-from exoter_ros_common.node_main import run_node
+from exoter_ros_common.node_main import NodeEntry, run_nodes
 from exoter_ros_common.qos import LATCHED_QOS, LOCKSTEP_QOS, latched, reliable, sensor_qos
 from exoter_ros_common.stamps import stamp_ns, stamp_seconds
 
@@ -342,10 +342,15 @@ class ModeSelectorNode(Node):
                 throttle_duration_sec=LOG_THROTTLE_S)
 
 
+# how a process runs this node, alone (main) or beside others (exoter_node_container)
+ENTRY = NodeEntry(NODE_NAME, ModeSelectorNode,
+                  startup_errors=(ConfigError, SelectorSettingsError))
+
+
 def main(args: list[str] | None = None) -> int:
     """Run until SIGINT or SIGTERM; 0 on a normal stop, 2 on a bad parameter or table."""
-    return run_node(NODE_NAME, ModeSelectorNode, args,
-                    startup_errors=(ConfigError, SelectorSettingsError))
+    # the events executor unless EXOTER_EXECUTOR=single (exoter_ros_common.executors)
+    return run_nodes([ENTRY], args)
 
 
 if __name__ == "__main__":

@@ -59,7 +59,7 @@ from exoter_ros_common import topics
 from exoter_ros_common.conversions.visual_odometry import BASE_FRAME
 from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.matching import MatchLog
-from exoter_ros_common.node_main import run_node
+from exoter_ros_common.node_main import NodeEntry, run_nodes
 from exoter_ros_common.onboard_pose_feed import OnboardPoseFeed
 from exoter_ros_common.parameters import BOOL, DOUBLE, STRING, declare
 from exoter_ros_common.qos import reliable, sensor_qos
@@ -277,9 +277,14 @@ class PathFollowerNode(Node):
         self._publish(t_ns, pose.pose() if pose.anchored else None)
 
 
+# how a process runs this node, alone (main) or beside others (exoter_node_container)
+ENTRY = NodeEntry(NODE_NAME, PathFollowerNode)
+
+
 def main(args: list[str] | None = None) -> int:
     """Run until SIGINT or SIGTERM; 0 on a normal stop, 2 on a bad parameter."""
-    return run_node(NODE_NAME, PathFollowerNode, args)
+    # the events executor unless EXOTER_EXECUTOR=single (exoter_ros_common.executors)
+    return run_nodes([ENTRY], args)
 
 
 if __name__ == "__main__":

@@ -125,7 +125,7 @@ from exoter_ros_common.conversions.gait_state import gait_state_msg
 from exoter_ros_common.conversions.imu import angular_velocity_of, specific_force_of
 from exoter_ros_common.conversions.tick_input import tick_input, vo_sample_of
 from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
-from exoter_ros_common.node_main import run_node
+from exoter_ros_common.node_main import NodeEntry, run_nodes
 from exoter_ros_common.onboard_pose_feed import OnboardPoseFeed
 from exoter_ros_common.qos import LATCHED_QOS, LOCKSTEP_QOS, reliable, sensor_qos
 
@@ -538,10 +538,14 @@ class PlannerNode(Node):
         self._published_mode = mode
 
 
+# how a process runs this node, alone (main) or beside others (exoter_node_container)
+ENTRY = NodeEntry(NODE_NAME, PlannerNode)
+
+
 def main(args: list[str] | None = None) -> int:
     """Run until SIGINT or SIGTERM; 0 on a normal stop, 2 on a bad parameter."""
     # the events executor unless EXOTER_EXECUTOR=single (exoter_ros_common.executors)
-    return run_node(NODE_NAME, PlannerNode, args, executor_kind=None)
+    return run_nodes([ENTRY], args)
 
 
 if __name__ == "__main__":

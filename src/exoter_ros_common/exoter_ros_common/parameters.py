@@ -58,12 +58,14 @@ def declare(node: Node, name: str, default: Any, ptype: int, description: str,
 RCLPY_INTERNAL = ("start_type_description_service",)  # declared by rclpy on every node
 
 
-def unknown_overrides(node: Node) -> str | None:
+def unknown_overrides(node: Node, siblings: tuple[Node, ...] = ()) -> str | None:
     """A warning naming the parameter overrides (``-p``, ``--params-file``) that ``node`` did
     not declare, which rclpy ignores silently (a misspelt ``-p hysterisis:=0.9`` would leave
-    the default in force); None if there are none."""
+    the default in force); None if there are none. ``siblings``: the other nodes of its
+    process, whose parameters a process-wide ``-p`` also carries (not unknown, then)."""
     overrides = getattr(node, "_parameter_overrides", {})  # rclpy has no public view of them
-    unknown = sorted(name for name in overrides if not node.has_parameter(name))
+    unknown = sorted(name for name in overrides if not node.has_parameter(name)
+                     and not any(other.has_parameter(name) for other in siblings))
     if not unknown:
         return None
     known = sorted(n for n in node.get_parameters_by_prefix("") if n not in RCLPY_INTERNAL)

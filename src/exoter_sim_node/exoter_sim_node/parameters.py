@@ -46,6 +46,14 @@ PARAMETERS: dict[str, tuple[Any, int, str, tuple[float, float] | None]] = {
         "/joint_commands message stamped t arrives (deterministic runs over DDS)",
         None,
     ),
+    "start_paused": (
+        False,
+        BOOL,
+        "hold before the state at t = 0 (publish nothing, advance nothing) until ~/unpause "
+        "(std_srvs/Trigger) is called, as Gazebo starts paused: an orchestrator brings the "
+        "whole graph up, matched, before the run's first message",
+        None,
+    ),
     "course": (
         "",
         STRING,
@@ -100,6 +108,7 @@ class SimNodeSettings:
     publish_rate_hz: float
     real_time_factor: float
     lockstep: bool
+    start_paused: bool
     course: str
     seed: int
     sensor_profile: str

@@ -37,6 +37,13 @@ And:
   /clock           rosgraph_msgs/Clock        simulation time (remap it into a namespace)
 Subscribes:
   joint_commands sensor_msgs/JointState     velocity targets (rad/s) by joint name
+Serves:
+  ~/unpause      std_srvs/Trigger           with start_paused, start the run: until then the
+                                            node holds before its state at t = 0 and
+                                            publishes nothing of it (as Gazebo starts
+                                            paused); the scenario runner brings the graph up
+                                            and matched first, so every node has the run
+                                            from its first message
 
 A state topic is built and published only while a subscription is matched to it: they are all
 volatile, so a message nobody is matched to reaches nobody (the same messages, in the same order,
@@ -84,6 +91,7 @@ from rclpy.publisher import Publisher
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import String
+from std_srvs.srv import Trigger
 from visualization_msgs.msg import MarkerArray
 
 from exoter_core.config import ConfigError, load_project_config, with_drive_model
@@ -107,7 +115,7 @@ from exoter_ros_common.conversions.motor_currents import (
 )
 from exoter_ros_common.conversions.visual_odometry import visual_odometry_msg
 from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
-from exoter_ros_common.node_main import run_node
+from exoter_ros_common.node_main import NodeEntry, run_nodes
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_sim_node import conversions
 from exoter_sim_node.matches import MatchCounts
@@ -191,13 +199,17 @@ class SimNode(Node):
         self._profile_name = profile.name
         self._waiting_since: float | None = None  # lockstep: wall time the state went out
         self.diagnostics = DiagnosticsPublisher(self, "simulation", self._health, timer=False)
+        # start_paused: held before t = 0 until ~/unpause (Gazebo's paused start)
+        self._paused = s.start_paused
+        self._unpause_srv = self.create_service(Trigger, "~/unpause", self._on_unpause)
         self._command_sub = self.create_subscription(JointState, topics.JOINT_COMMANDS,
                                                      self._on_command,
                                  COMMAND_QOS)
         self.get_logger().info(
             f"terrain {s.terrain}, slope {s.slope_deg} deg, physics {s.physics_rate_hz} Hz, "
             f"publish {s.publish_rate_hz} Hz, real_time_factor {s.real_time_factor}, "
-            f"lockstep {s.lockstep}, {len(self.sim.joint_names)} joints; sensors: profile "
+            f"lockstep {s.lockstep}, start_paused {s.start_paused}, "
+            f"{len(self.sim.joint_names)} joints; sensors: profile "
             f"{profile.name!r}, {len(faults)} fault(s), seed {s.seed}"
         )
 
@@ -211,6 +223,17 @@ class SimNode(Node):
             return None
 
     # -- commands -------------------------------------------------------------------------
+    def _on_unpause(self, _request: Trigger.Request,
+                    response: Trigger.Response) -> Trigger.Response:
+        """~/unpause: start the run from the state at t = 0 (success false once running)."""
+        response.success = self._paused
+        response.message = ("starting from t = 0" if self._paused
+                            else f"not paused: running at t = {self._state.t:.3f} s")
+        if self._paused:
+            self.get_logger().info("unpaused: starting from t = 0")
+        self._paused = False
+        return response
+
     def _on_command(self, msg: JointState) -> None:
         t0 = time.perf_counter()
         self._take_command(msg)
@@ -326,6 +349,10 @@ class SimNode(Node):
         on a blow-up."""
         stop = stop or threading.Event()
         rtf = self.settings.real_time_factor
+        while self._paused and self.context.ok() and not stop.is_set():
+            executor.spin_once(timeout_sec=GRAPH_POLL_S)
+        if stop.is_set() or not self.context.ok():
+            return
         self._publish_state()
         wall_anchor, sim_anchor = time.monotonic(), self._state.t
         last_publish = time.monotonic()
@@ -369,13 +396,15 @@ def _spin(node: SimNode, executor: Executor, stop: threading.Event) -> int:
     return 0
 
 
+# how a process runs this node, alone (main) or beside others (exoter_node_container)
+ENTRY = NodeEntry(NODE_NAME, SimNode, spin=_spin, startup_errors=(ConfigError, RuntimeError))
+
+
 def main(args: list[str] | None = None) -> int:
     """Run until SIGINT or SIGTERM; 0 on a normal stop, 1 on a physics blow-up, 2 on a bad
     parameter or when pybullet cannot start (e.g. gui without a display)."""
     # the events executor unless EXOTER_EXECUTOR=single (exoter_ros_common.executors)
-    return run_node(NODE_NAME, SimNode, args, spin=_spin,
-                    startup_errors=(ConfigError, RuntimeError),
-                    executor_kind=None)
+    return run_nodes([ENTRY], args)
 
 
 if __name__ == "__main__":

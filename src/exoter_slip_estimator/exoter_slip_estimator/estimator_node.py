@@ -101,7 +101,7 @@ from exoter_ros_common import topics
 from exoter_ros_common.conversions.slip_estimate import slip_estimate_msg
 from exoter_ros_common.conversions.visual_odometry import visual_odometry_msg
 from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
-from exoter_ros_common.node_main import run_node
+from exoter_ros_common.node_main import NodeEntry, run_nodes
 from exoter_ros_common.qos import LATCHED_QOS, LOCKSTEP_QOS, reliable
 from exoter_ros_common.stamps import to_stamp
 from exoter_ros_common.tick_inputs import TickInputs
@@ -233,9 +233,14 @@ class SlipEstimatorNode(Node):
                     f"{est.reason}{sigma}")
 
 
+# how a process runs this node, alone (main) or beside others (exoter_node_container)
+ENTRY = NodeEntry(NODE_NAME, SlipEstimatorNode)
+
+
 def main(args: list[str] | None = None) -> int:
     """Run until SIGINT or SIGTERM; 0 on a normal stop, 2 on a bad parameter."""
-    return run_node(NODE_NAME, SlipEstimatorNode, args)
+    # the events executor unless EXOTER_EXECUTOR=single (exoter_ros_common.executors)
+    return run_nodes([ENTRY], args)
 
 
 if __name__ == "__main__":

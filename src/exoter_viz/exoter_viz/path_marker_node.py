@@ -31,7 +31,7 @@ from exoter_ros_common import topics
 from exoter_ros_common.conversions.markers import path_msg
 from exoter_ros_common.diagnostics import OK, DiagnosticsPublisher, Health
 from exoter_ros_common.matching import MatchLog
-from exoter_ros_common.node_main import run_node
+from exoter_ros_common.node_main import NodeEntry, run_nodes
 from exoter_ros_common.parameters import DOUBLE, declare
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_ros_common.stamps import stamp_seconds
@@ -92,9 +92,14 @@ class PathMarkerNode(Node):
             self._last_publish = t
 
 
+# how a process runs this node, alone (main) or beside others (exoter_node_container)
+ENTRY = NodeEntry(NODE_NAME, PathMarkerNode)
+
+
 def main(args: list[str] | None = None) -> int:
     """Run until SIGINT or SIGTERM; 2 on a bad parameter."""
-    return run_node(NODE_NAME, PathMarkerNode, args)
+    # the events executor unless EXOTER_EXECUTOR=single (exoter_ros_common.executors)
+    return run_nodes([ENTRY], args)
 
 
 if __name__ == "__main__":

@@ -39,7 +39,7 @@ from exoter_ros_common import topics
 from exoter_ros_common.conversions.transforms import joint_transforms_msg
 from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.matching import MatchLog
-from exoter_ros_common.node_main import run_node
+from exoter_ros_common.node_main import NodeEntry, run_nodes
 from exoter_ros_common.parameters import STRING, declare
 from exoter_ros_common.qos import LATCHED_QOS, TF_QOS, reliable, sensor_qos
 from tf2_msgs.msg import TFMessage
@@ -113,9 +113,14 @@ class StatePublisherNode(Node):
         return Health(OK, f"{self._states} joint state(s) on tf", values)
 
 
+# how a process runs this node, alone (main) or beside others (exoter_node_container)
+ENTRY = NodeEntry(NODE_NAME, StatePublisherNode)
+
+
 def main(args: list[str] | None = None) -> int:
     """Run until SIGINT or SIGTERM; 0 on a normal stop, 2 on a bad parameter."""
-    return run_node(NODE_NAME, StatePublisherNode, args)
+    # the events executor unless EXOTER_EXECUTOR=single (exoter_ros_common.executors)
+    return run_nodes([ENTRY], args)
 
 
 if __name__ == "__main__":

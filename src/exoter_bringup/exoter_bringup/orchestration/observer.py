@@ -17,7 +17,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from exoter_bringup.orchestration.registry import NodeSpec
+from exoter_bringup.orchestration.registry import SIM_NODE, NodeSpec
 from exoter_bringup.orchestration.scenario import Event
 from exoter_core.tick_timing import PhaseTimer
 
@@ -114,9 +114,13 @@ class Observer:
         # period of a lockstep run went from 2.0 to 0.6 ms (exoter bench graph)
         self.client = GraphClient(self.name, self.domain_id, executor_kind=None)
         self.node = n = self.client.node
-        n.create_subscription(Odometry, topics.GROUND_TRUTH_ODOM, self._timed(self._on_odom),
-                              reliable(ODOM_DEPTH))
+        self._truth_sub = n.create_subscription(
+            Odometry, topics.GROUND_TRUTH_ODOM, self._timed(self._on_odom), reliable(ODOM_DEPTH))
         self._mode_pub = n.create_publisher(String, topics.LOCOMOTION_MODE, LATCHED_QOS)
+        from std_srvs.srv import Trigger
+
+        self._trigger = Trigger
+        self._unpause = n.create_client(Trigger, f"/{SIM_NODE}/unpause")
         self._cmd_vel_pub = n.create_publisher(TwistStamped, topics.CMD_VEL, reliable(10))
         n.create_subscription(String, topics.PLANNER_ACTIVE_MODE,
                               self._timed(self._on_active_mode), LATCHED_QOS)
@@ -155,6 +159,19 @@ class Observer:
         return timed
 
     # -- the graph -----------------------------------------------------------------------
+    def hears_the_sim(self) -> bool:
+        """Whether this process's /ground_truth/odom subscription has matched a publisher."""
+        return bool(self._truth_sub.get_publisher_count())
+
+    def unpause_ready(self) -> bool:
+        """Whether the paused sim's ~/unpause service is there."""
+        return bool(self._unpause.service_is_ready())
+
+    def request_unpause(self) -> None:
+        """Ask the paused sim to start (the answer is not waited for: the run's first state
+        is)."""
+        self._unpause.call_async(self._trigger.Request())
+
     def missing(self, spec: NodeSpec) -> list[str]:
         """What keeps ``spec`` from being up: [] once it is on the graph with its topics."""
         names = {name for name, ns in self.node.get_node_names_and_namespaces() if ns == "/"}

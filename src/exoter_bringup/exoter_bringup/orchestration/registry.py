@@ -69,6 +69,10 @@ class NodeSpec:
     # a parameter that changes what the node subscribes to: (its name, value -> the topics
     # it then matches instead of ``matches``)
     matches_by_parameter: tuple[str, dict[str, tuple[str, ...]]] | None = None
+    # the module whose ``ENTRY`` (exoter_ros_common.node_main.NodeEntry) runs the node, alone
+    # or beside others in one process (exoter_node_container); None: it keeps a process of
+    # its own (it needs the single-threaded executor)
+    module: str | None = None
 
     def matches_with(self, params: dict[str, ParamValue]) -> tuple[str, ...]:
         """The topics the node matches with these (effective) parameters."""
@@ -90,6 +94,7 @@ NODES: dict[str, NodeSpec] = {
         NodeSpec(
             SLIP_ESTIMATOR_NODE, "exoter_slip_estimator", "exoter_slip_estimator",
             "exoter_slip_estimator.yaml",
+            module="exoter_slip_estimator.estimator_node",
             up_topics=_root(topics.SLIP_ESTIMATE, topics.SLIP_LAST_VALID,
                             topics.SLIP_ESTIMATOR_TICK),
             defaults={"use_sim_time": True},
@@ -101,6 +106,7 @@ NODES: dict[str, NodeSpec] = {
         NodeSpec(
             LOCALIZATION_NODE, "exoter_localization", "exoter_localization",
             "exoter_localization.yaml",
+            module="exoter_localization.localization_node",
             up_topics=_root(topics.FILTERED_ODOMETRY),
             defaults={"use_sim_time": True},
             matches=_root(topics.JOINT_STATES, topics.VISUAL_ODOMETRY, topics.IMU,
@@ -111,6 +117,7 @@ NODES: dict[str, NodeSpec] = {
         NodeSpec(
             MODE_SELECTOR_NODE, "exoter_mode_selector", "exoter_mode_selector",
             "exoter_mode_selector.yaml",
+            module="exoter_mode_selector.selector_node",
             up_topics=_root(topics.LOCOMOTION_MODE, topics.MODE_DECISION),
             defaults={"use_sim_time": True},
             matches=_root(topics.SLIP_ESTIMATE, topics.PLANNER_ACTIVE_MODE,
@@ -122,6 +129,7 @@ NODES: dict[str, NodeSpec] = {
         NodeSpec(
             PATH_FOLLOWER_NODE, "exoter_planner", "exoter_path_follower",
             "exoter_path_follower.yaml",
+            module="exoter_planner.path_follower_node",
             up_topics=_root(topics.CMD_VEL),
             defaults={"use_sim_time": True},
             matches=_root(topics.IMU, topics.VISUAL_ODOMETRY),
@@ -135,6 +143,7 @@ NODES: dict[str, NodeSpec] = {
         # before the sim, so its path starts at t = 0
         NodeSpec(
             PATH_MARKER_NODE, "exoter_viz", "exoter_path_marker", "exoter_path_marker.yaml",
+            module="exoter_viz.path_marker_node",
             up_topics=_root(topics.GROUND_TRUTH_PATH_MARKERS),
             defaults={"use_sim_time": True},
             matches=_root(topics.GROUND_TRUTH_ODOM, topics.PLANNER_ACTIVE_MODE),
@@ -144,6 +153,7 @@ NODES: dict[str, NodeSpec] = {
         NodeSpec(
             STATE_PUBLISHER_NODE, "exoter_viz", "exoter_state_publisher",
             "exoter_state_publisher.yaml",
+            module="exoter_viz.state_publisher_node",
             up_topics=_root(topics.TF),
             defaults={"use_sim_time": True},
             matches=_root(topics.JOINT_STATES),
@@ -157,6 +167,7 @@ NODES: dict[str, NodeSpec] = {
         ),
         NodeSpec(
             PLANNER_NODE, "exoter_planner", "exoter_planner", "exoter_planner.yaml",
+            module="exoter_planner.planner_node",
             up_topics=_root(topics.JOINT_COMMANDS, topics.PLANNER_ACTIVE_MODE,
                             topics.PLANNER_GAIT_STATE),
             defaults={"use_sim_time": True},
@@ -165,6 +176,7 @@ NODES: dict[str, NodeSpec] = {
         ),
         NodeSpec(
             SIM_NODE, "exoter_sim_node", "exoter_sim_node", "exoter_sim_node.yaml",
+            module="exoter_sim_node.sim_node",
             # the sensors and the ground truth (the observer's clock and figures)
             up_topics=_root(topics.CLOCK, topics.JOINT_STATES, topics.IMU,
                             topics.MOTOR_CURRENTS, topics.VISUAL_ODOMETRY,
@@ -174,6 +186,12 @@ NODES: dict[str, NodeSpec] = {
         ),
     )
 }
+
+# The nodes a scenario runs in one process unless it says otherwise (``processes``), each
+# group where the scenario has 2 or more of its nodes: the lockstep loop's own, the sim and
+# the nodes it waits for each tick (measured: docs/RESULTS.md section 19.4)
+DEFAULT_PROCESSES: tuple[tuple[str, ...], ...] = (
+    (SIM_NODE, PLANNER_NODE, PATH_FOLLOWER_NODE),)
 
 RECORDER = NodeSpec("exoter_recorder", "exoter_bag", "exoter_recorder", None,
                     stop_signal=signal.SIGINT)

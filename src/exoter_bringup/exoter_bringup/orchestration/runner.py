@@ -43,6 +43,15 @@ from exoter_bringup.orchestration.scenario import (
     baseline_scenario,
     load_scenario,
 )
+from exoter_bringup.orchestration.shared_process import (
+    CONTAINER_EXECUTABLE,
+    CONTAINER_PACKAGE,
+    blamed_node,
+    node_lines,
+    process_label,
+    split_process_log,
+    write_parameter_file,
+)
 from exoter_bringup.orchestration.summary import (
     NodeRecord,
     RunResult,
@@ -53,7 +62,6 @@ from exoter_bringup.orchestration.summary import (
 )
 from exoter_bringup.orchestration.support import (
     OrchestrationError,
-    frozen,
     join_empty_domain,
     log_tail,
     prepare_out_dir,
@@ -74,6 +82,7 @@ LISTENER_TIMEOUT_S = 10.0  # wall seconds for the planner to match the event pub
 DRAIN_S = 0.2  # wall seconds to take in what is still in flight at the end
 RECORDER_MATCH_TIMEOUT_S = 15.0  # wall seconds for the recorder to match a node's topics
 DISCOVERY_SETTLE_S = 0.2  # wall seconds of idle graph after the checks, before the start
+UNPAUSE_RETRY_S = 2.0  # wall seconds before asking the paused sim again
 INTRUDER_CHECK_S = 1.0  # wall seconds between checks for a second ground-truth publisher
 TRUTH_ODOM = "/" + topics.GROUND_TRUTH_ODOM  # a scenario runs one rover, in the root namespace
 
@@ -166,6 +175,14 @@ def _run_one(scenario: Scenario, out_dir: Path, domain_id: int | None, log: Log,
             raise OrchestrationError(
                 f"{spec.name} is not installed (executable {spec.executable} of package "
                 f"{spec.package}): run 'make setup'{hint}") from None
+    if scenario.processes:
+        try:
+            executable_path(CONTAINER_PACKAGE, CONTAINER_EXECUTABLE)
+        except FileNotFoundError:
+            raise OrchestrationError(
+                f"{CONTAINER_EXECUTABLE} of package {CONTAINER_PACKAGE} is not installed (the "
+                "scenario's processes share it): run 'make setup', or set 'processes: []' in "
+                "the scenario") from None
     out = prepare_out_dir(Path(out_dir), create=False)
     for folder in also_free or []:
         prepare_out_dir(folder, create=False)
@@ -260,51 +277,66 @@ class _Run:
     # -- starting ------------------------------------------------------------------------
     def _start_all(self, obs: Observer) -> None:
         sc = self.scenario
-        sim = NODES[SIM_NODE]
         listeners = [NODES[n] for n in sc.nodes if n != SIM_NODE and not NODES[n].drives_sim]
         drivers = [NODES[n] for n in sc.nodes if NODES[n].drives_sim]
+        at_zero = [e for e in sc.events if e.at_s == 0.0]
+        params: dict[str, dict[str, ParamValue]] = {
+            name: {**NODES[name].defaults, **overrides} for name, overrides in sc.nodes.items()}
+        # held before t = 0 until this process unpauses it, with the whole graph up and matched
+        params[SIM_NODE]["start_paused"] = True
+        for spec in drivers:  # events at 0 s are their start-up values
+            params[spec.name].update({spec.event_params[e.kind]: e.value for e in at_zero
+                                      if e.kind in spec.event_params})
         if sc.record:
             self.result.bag_dir = self.out / "bag"
-            self._start(RECORDER, {"bag_dir": str(self.result.bag_dir)})
-        for spec in listeners:
-            self._start(spec, {**spec.defaults, **sc.nodes[spec.name]})
-        # started together (they take seconds to start): the sim, in lockstep, publishes its
-        # state at t = 0 and holds it until a driver answers, so nobody misses the start
-        self._start(sim, {**sim.defaults, **sc.nodes[SIM_NODE]})
-        self._wait_up(obs, ([RECORDER] if sc.record else []) + listeners + [sim])
+            self._start([RECORDER], {RECORDER.name: {"bag_dir": str(self.result.bag_dir)}})
+        # all at once (they take seconds to start): the paused sim publishes nothing of the
+        # run until everyone has met everyone on an idle graph (DDS discovery takes up to
+        # seconds here, 0.1-2.5 s measured, longer into a busy graph)
+        shared = {name: group for group in sc.processes for name in group}
+        for spec in [*listeners, NODES[SIM_NODE], *drivers]:
+            if spec.name not in self.procs:
+                group = shared.get(spec.name, (spec.name,))
+                self._start([NODES[n] for n in group], params)
+        everyone = [NODES[n] for n in sc.nodes]
+        self._wait_up(obs, ([RECORDER] if sc.record else []) + everyone)
         if sc.record:
-            self._wait_for_recorder(obs, [*listeners, sim])
-        self._wait_for(obs, SIM_NODE, lambda: bool(obs.poses),
-                       f"no {TRUTH_ODOM} from {SIM_NODE} reached this process")
-        # a frozen sim cannot answer discovery: the listeners match it before it is frozen
-        self._wait_for_matches(obs, [*listeners, sim])
-        at_zero = [e for e in sc.events if e.at_s == 0.0]
-        with frozen(self.procs[SIM_NODE], hold=bool(drivers)):
-            # DDS discovery takes up to seconds here (0.1-2.5 s measured, longer into a busy
-            # graph), so the drivers meet everyone while the sim is frozen and the graph idle;
-            # the run starts when the sim continues and the drivers answer its held state.
-            for spec in drivers:  # events at 0 s are their start-up values
-                initial = {spec.event_params[e.kind]: e.value for e in at_zero
-                           if e.kind in spec.event_params}
-                self._start(spec, {**spec.defaults, **sc.nodes[spec.name], **initial})
-            self._wait_up(obs, drivers)
-            if sc.record:
-                self._wait_for_recorder(obs, drivers)
-            self._wait_for_matches(obs, [NODES[n] for n in sc.nodes])
-            if any(spec.name == PLANNER_NODE for spec in drivers):
-                self._wait_for(obs, PLANNER_NODE, lambda: bool(obs.active_modes),
-                               f"no /exoter_planner/active_mode from {PLANNER_NODE} reached this "
-                               "process")
-            for event in at_zero:
-                self._send(obs, event, wait_for_listener=bool(drivers or listeners))
-            if drivers:
-                self._spin_until(obs, lambda: False, DISCOVERY_SETTLE_S, check_alive=False)
+            self._wait_for_recorder(obs, everyone)
+        self._wait_for_matches(obs, everyone)
+        self._wait_for(obs, SIM_NODE, obs.hears_the_sim,
+                       f"this process did not match {SIM_NODE}'s {TRUTH_ODOM}")
+        if PLANNER_NODE in sc.nodes:
+            self._wait_for(obs, PLANNER_NODE, lambda: bool(obs.active_modes),
+                           f"no /exoter_planner/active_mode from {PLANNER_NODE} reached this "
+                           "process")
+        for event in at_zero:
+            self._send(obs, event, wait_for_listener=bool(drivers or listeners))
+        self._spin_until(obs, lambda: False, DISCOVERY_SETTLE_S, check_alive=False)
+        self._unpause(obs)
         self.run_start_wall = time.monotonic()
         stops = [c for c, on in (("the end of the course", sc.stop_when.course_end),
                                  (f"no progress over {sc.stop_when.no_progress_s} s",
                                   sc.stop_when.no_progress_s is not None)) if on]
-        self.log(f"all {len(self.procs)} processes up; running {sc.duration_s} s of "
+        processes = len({id(p) for p in self.procs.values()})
+        self.log(f"all {processes} processes up; running {sc.duration_s} s of "
                  "simulated time" + (f" at most, until {' or '.join(stops)}" if stops else ""))
+
+    def _unpause(self, obs: Observer) -> None:
+        """Start the run: the sim's ~/unpause, until its state at t = 0 reaches this process
+        (a request is sent again every UNPAUSE_RETRY_S: a request or its answer can go to an
+        endpoint not matched yet; a second one is answered "not paused")."""
+        if not self._spin_until(obs, obs.unpause_ready, UP_TIMEOUT_S):
+            self._fail_withlog_tail(SIM_NODE, f"{SIM_NODE}'s ~/unpause service did not appear "
+                                    f"within {UP_TIMEOUT_S:.0f} s")
+        deadline = time.monotonic() + UP_TIMEOUT_S
+        while not obs.poses:
+            obs.request_unpause()
+            self._spin_until(obs, lambda: bool(obs.poses), UNPAUSE_RETRY_S)
+            if not obs.poses and time.monotonic() > deadline:
+                self._fail_withlog_tail(SIM_NODE, f"no {TRUTH_ODOM} from {SIM_NODE} reached "
+                                        f"this process within {UP_TIMEOUT_S:.0f} s of "
+                                        "unpausing it")
+        self.log(f"unpaused {SIM_NODE}: the run starts at t = 0")
 
     def _wait_for_recorder(self, obs: Observer, specs: list[NodeSpec]) -> None:
         """Until the recorder says it is matched with the publishers of ``specs``' topics
@@ -312,9 +344,9 @@ class _Run:
         their first messages), the run goes on."""
         wanted = {topic for spec in specs for topic in spec.up_topics}
         recorder = self.procs[RECORDER.name]
-        self._spin_until(obs, lambda: wanted <= matched_topics(recorder),
+        self._spin_until(obs, lambda: wanted <= matched_topics(recorder, RECORDER.name),
                          RECORDER_MATCH_TIMEOUT_S)
-        missing = sorted(wanted - matched_topics(recorder))
+        missing = sorted(wanted - matched_topics(recorder, RECORDER.name))
         if missing:
             self.log(f"warning: {RECORDER.name} is not matched on {', '.join(missing)} after "
                      f"{RECORDER_MATCH_TIMEOUT_S:.0f} s; the bag may miss their first messages")
@@ -330,7 +362,7 @@ class _Run:
             & published for spec in specs if spec.matches}
 
         def missing() -> dict[str, list[str]]:
-            gaps = {name: sorted(topics - matched_topics(self.procs[name]))
+            gaps = {name: sorted(topics - matched_topics(self.procs[name], name))
                     for name, topics in wanted.items()}
             return {name: topics for name, topics in gaps.items() if topics}
 
@@ -366,15 +398,33 @@ class _Run:
                 self._check_alive(obs)
         return True
 
-    def _start(self, spec: NodeSpec, params: dict[str, ParamValue]) -> None:
-        params_file = parameter_file(spec, self.scenario.config_dir)
-        rec = self.result.nodes[spec.name]
-        rec.params, log_path = dict(params), rec.log
-        proc = start_ros2_run(spec.package, spec.executable, params, self.domain_id,
-                              log_path, params_file=params_file)
-        self.procs[spec.name], self.specs[spec.name] = proc, spec
-        rec.pid = proc.pid
-        self.log(f"started {spec.name} (pid {proc.pid}), log {log_path}")
+    def _start(self, specs: list[NodeSpec], params: dict[str, dict[str, ParamValue]]) -> None:
+        """Start ``specs`` in one process: a node alone as `ros2 run` would, several in an
+        exoter_node_container (each node's parameter file, then one with the run's
+        overrides, a section per node)."""
+        label = process_label([s.name for s in specs])
+        log_path = self.out / "logs" / f"{label}.log"
+        files = [f for spec in specs
+                 if (f := parameter_file(spec, self.scenario.config_dir)) is not None]
+        for spec in specs:
+            rec = self.result.nodes[spec.name]
+            rec.params = dict(params.get(spec.name, {}))
+            if len(specs) > 1:
+                rec.process, rec.process_log = label, log_path
+        if len(specs) == 1:
+            spec = specs[0]
+            proc = start_ros2_run(spec.package, spec.executable, params.get(spec.name, {}),
+                                  self.domain_id, log_path, params_file=files[0] if files else None)
+        else:
+            overrides = self.out / "logs" / f"{label}.params.yaml"
+            write_parameter_file(overrides, {s.name: params.get(s.name, {}) for s in specs})
+            proc = start_ros2_run(CONTAINER_PACKAGE, CONTAINER_EXECUTABLE, None, self.domain_id,
+                                  log_path, params_file=[*files, overrides],
+                                  arguments=[s.name for s in specs])
+        for spec in specs:
+            self.procs[spec.name], self.specs[spec.name] = proc, spec
+            self.result.nodes[spec.name].pid = proc.pid
+        self.log(f"started {label} (pid {proc.pid}), log {log_path}")
 
     def _wait_up(self, obs: Observer, specs: list[NodeSpec]) -> None:
         waiting = list(specs)
@@ -447,33 +497,64 @@ class _Run:
         self.log(f"t = {sent_at:.3f} s: sent {event.describe()} (scheduled at {event.at_s} s)")
 
     def _check_alive(self, obs: Observer) -> None:
-        for name, proc in self.procs.items():
+        for proc, names in self._processes().items():
             code = proc.poll()
             if code is not None:
-                self.result.nodes[name].died = True
+                for member in names:
+                    self.result.nodes[member].died = True
                 when = (f"at simulation time {obs.sim_ns * 1e-9:.3f} s" if obs.sim_ns >= 0
                         else "before the simulation started")
-                self._fail_withlog_tail(name, f"{name} {describe_exit(code)} {when}")
+                name = blamed_node(proc.output(), names) if len(names) > 1 else names[0]
+                if name is None:  # nothing in the log says which: the process is named
+                    self._fail_withlog_tail(names[0], f"{process_label(names)} "
+                                            f"{describe_exit(code)} {when}")
+                others = ", ".join(n for n in names if n != name)
+                shared = f" (in the process it shared with {others})" if others else ""
+                self._fail_withlog_tail(name, f"{name} {describe_exit(code)} {when}{shared}")
+
+    def _processes(self) -> dict[NodeProcess, list[str]]:
+        """Each process of the run and the nodes it runs, in start order."""
+        out: dict[NodeProcess, list[str]] = {}
+        for name, proc in self.procs.items():
+            out.setdefault(proc, []).append(name)
+        return out
 
     def _fail_withlog_tail(self, name: str, message: str) -> None:
-        tail = log_tail(self.procs[name].output())
+        tail = log_tail(node_lines(self.procs[name].output(), name,
+                                   len(self._processes()[self.procs[name]]) > 1))
         self.result.nodes[name].last_log_lines = tail
         raise RunFailure(message, node=name)
 
     # -- stopping ------------------------------------------------------------------------
     def _stop_all(self) -> None:
-        """Consumers first (in reverse start order), then the sim, the recorder last."""
+        """Consumers first (in reverse start order), then the sim, the recorder last; a
+        process once, by the last of its nodes in that order."""
         order = [n for n in reversed(self.procs) if n not in (SIM_NODE, RECORDER.name)]
         order += [n for n in (SIM_NODE, RECORDER.name) if n in self.procs]
+        processes = self._processes()
+        stopped: set[NodeProcess] = set()
         for name in order:
-            proc, rec = self.procs[name], self.result.nodes[name]
-            rec.exit_code = stop_process(proc, self.specs[name].stop_signal)
-            how = "had died" if rec.died else "stopped"
-            self.log(f"{name} {how}: {describe_exit(rec.exit_code)}")
-            if rec.exit_code != 0 and not rec.died and self.result.error is None:
-                rec.last_log_lines = log_tail(proc.output())
-                self.result.error = f"{name} {describe_exit(rec.exit_code)} when stopped"
-                self.result.failed_node = name
+            proc = self.procs[name]
+            if proc in stopped:
+                continue
+            names = processes[proc]
+            if name != SIM_NODE and SIM_NODE in names:
+                continue  # the sim's process stops with the sim, after the consumers
+            stopped.add(proc)
+            code = stop_process(proc, self.specs[name].stop_signal)
+            label = process_label(names)
+            self.log(f"{label} {'had died' if self.result.nodes[name].died else 'stopped'}: "
+                     f"{describe_exit(code)}")
+            for member in names:
+                rec = self.result.nodes[member]
+                rec.exit_code = code
+                if code != 0 and not rec.died and self.result.error is None:
+                    blamed = blamed_node(proc.output(), names) or names[0]
+                    self.result.nodes[blamed].last_log_lines = log_tail(proc.output())
+                    self.result.error = f"{blamed} {describe_exit(code)} when stopped"
+                    self.result.failed_node = blamed
+            if len(names) > 1:
+                split_process_log(proc.log_path, {n: self.result.nodes[n].log for n in names})
 
     def _collect(self, obs: Observer) -> None:
         res = self.result

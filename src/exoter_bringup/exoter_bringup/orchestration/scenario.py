@@ -23,6 +23,12 @@ Schema (every scenario file repeats it in its header comment)::
                               # after the run, the same scenario once per mode without the
                               # selector (exoter_planner's initial_mode = that mode), in
                               # DIR/baseline_<mode>/
+    processes:                # optional: nodes that share one process (exoter_node_container),
+      - [exoter_sim_node, exoter_planner]   # each list one process of 2 or more of the nodes;
+                              # the others run one per process. Default: DEFAULT_PROCESSES
+                              # of the registry (those of its groups in the scenario); [] =
+                              # every node in a process of its own. The sim shares one only
+                              # in lockstep; the recorder and the Foxglove bridge never do
 
 The parameters a node takes are those of its file ``config/<node>.yaml``; a value must have
 the type of the value there (an integer is fine for a float). With ``exoter_mode_selector``
@@ -53,6 +59,7 @@ from typing import Any, NoReturn
 import yaml
 
 from exoter_bringup.orchestration.registry import (
+    DEFAULT_PROCESSES,
     MODE_SELECTOR_NODE,
     NODES,
     PATH_FOLLOWER_NODE,
@@ -75,7 +82,7 @@ from exoter_core.onboard.selection.switch_costs import load_switch_costs, switch
 from exoter_core.world.course import Course, load_course
 
 TOP_KEYS = ("name", "description", "duration_s", "record", "nodes", "events", "stop_when",
-            "baselines")
+            "baselines", "processes")
 EVENT_KINDS = ("mode", "speed_mps")  # exactly one per event, besides at_s
 STOP_WHEN_KEYS = ("course_end", "no_progress_s")
 BASELINE_MODES = tuple(m for m in MODES if m != STOP)
@@ -137,6 +144,8 @@ class Scenario:
     # the sim's course (None: none): progress along it, the course end, the cross-track error
     course: Course | None = field(default=None, compare=False)
     baseline_of: str | None = None  # the mode, when this is a baseline of another scenario
+    # the nodes that share a process, each group in registry order (the others: one each)
+    processes: tuple[tuple[str, ...], ...] = ()
 
     @property
     def has_selector(self) -> bool:
@@ -156,8 +165,10 @@ def baseline_scenario(scenario: Scenario, mode: str) -> Scenario:
     nodes[PLANNER_NODE].pop("wait_for_mode_command", None)  # no selector to answer
     nodes = {name: nodes[name] for name in NODES if name in nodes}  # registry order
     events = tuple(e for e in scenario.events if e.kind != "mode")
+    processes = tuple(kept for group in scenario.processes
+                      if len(kept := tuple(n for n in group if n in nodes)) > 1)
     return replace(scenario, name=f"{scenario.name}-baseline_{mode}", nodes=nodes,
-                   events=events, baselines=(), baseline_of=mode,
+                   events=events, baselines=(), baseline_of=mode, processes=processes,
                    description=f"baseline {mode} of {scenario.name}"
                    + (f": {scenario.description}" if scenario.description else ""))
 
@@ -210,9 +221,53 @@ def parse_scenario(data: Any, source: str = "<scenario>", default_name: str = "s
     _check_drive_model(v, nodes, files)
     stop_when = _parse_stop_when(v, data.get("stop_when"), duration, course_end_x)
     baselines = _parse_baselines(v, data.get("baselines"), nodes)
+    processes = _parse_processes(v, data["processes"] if "processes" in data else None, nodes)
     return Scenario(name=name, duration_s=duration, nodes=nodes, record=record,
                     events=events, description=description, source=source, config_dir=cdir,
-                    stop_when=stop_when, baselines=baselines, course=course)
+                    stop_when=stop_when, baselines=baselines, course=course,
+                    processes=processes)
+
+
+def _parse_processes(v: _Validator, raw: Any, nodes: dict[str, dict[str, ParamValue]]
+                     ) -> tuple[tuple[str, ...], ...]:
+    """The groups of nodes that share a process, each in registry order; None (no key): the
+    registry's DEFAULT_PROCESSES restricted to the scenario's nodes."""
+    if raw is None:
+        groups = [[n for n in NODES if n in group and n in nodes] for group in DEFAULT_PROCESSES]
+        if not _sim_lockstep(nodes):
+            groups = [g for g in groups if SIM_NODE not in g]
+        return tuple(tuple(g) for g in groups if len(g) > 1)
+    if not isinstance(raw, list) or not all(isinstance(g, list) for g in raw):
+        v.fail("processes", "must be a list of lists of node names, like "
+               f"[[{SIM_NODE}, {PLANNER_NODE}]] ([] = one process per node), got "
+               f"{_type_name(raw)}")
+    seen: set[str] = set()
+    out = []
+    for i, group in enumerate(raw):
+        key = f"processes[{i}]"
+        if len(group) < 2:
+            v.fail(key, f"a shared process needs 2 or more nodes, got {group}")
+        for name in group:
+            if not isinstance(name, str) or name not in nodes:
+                v.fail(key, f"{name!r} is not one of the scenario's nodes "
+                       f"({', '.join(nodes)}){_did_you_mean(str(name), nodes)}")
+            if NODES[name].module is None:
+                v.fail(key, f"{name} cannot share a process: it needs the single-threaded "
+                       "executor")
+            if name in seen:
+                v.fail(key, f"{name} is in more than one process")
+            seen.add(name)
+        if SIM_NODE in group and not _sim_lockstep(nodes):
+            v.fail(key, f"{SIM_NODE} shares a process only in lockstep (its free-running "
+                   "loop would starve the others): drop it from the group or set its "
+                   "lockstep: true")
+        out.append(tuple(n for n in NODES if n in group))
+    return tuple(out)
+
+
+def _sim_lockstep(nodes: dict[str, dict[str, ParamValue]]) -> bool:
+    """Whether the scenario's sim runs in lockstep (the runner's default)."""
+    return bool(nodes.get(SIM_NODE, {}).get("lockstep", NODES[SIM_NODE].defaults["lockstep"]))
 
 
 def _parse_nodes(v: _Validator, raw: Any, cdir: Path

@@ -38,7 +38,7 @@ ENDED_BY = ("duration", "course_end", "no_progress")  # why a run ended (None: i
 
 @dataclass
 class NodeRecord:
-    """One process of the run."""
+    """One node of the run (a process of its own, or one it shares)."""
 
     name: str
     package: str
@@ -49,9 +49,16 @@ class NodeRecord:
     exit_code: int | None = None  # None: never started, or still unknown
     died: bool = False  # exited on its own during the run (not stopped by the run)
     last_log_lines: list[str] = field(default_factory=list)
+    # when it shared a process (exoter_node_container): that process's name ('a+b') and its
+    # whole log (``log`` then holds this node's lines of it)
+    process: str | None = None
+    process_log: Path | None = None
 
     def as_json(self, out_dir: Path) -> dict[str, Any]:
         return {"package": self.package, "executable": self.executable, "params": self.params,
+                "process": self.process,
+                "process_log": None if self.process_log is None
+                else _relative(self.process_log, out_dir),
                 "pid": self.pid,
                 "exit_code": self.exit_code, "exit": describe_exit(self.exit_code),
                 "died": self.died, "log": _relative(self.log, out_dir),
@@ -191,7 +198,8 @@ class RunResult:
                          "duration_s": sc.duration_s, "record": sc.record,
                          "nodes": sc.nodes, "events": [e.as_json() for e in sc.events],
                          "stop_when": sc.stop_when.as_json(), "baselines": list(sc.baselines),
-                         "baseline_of": sc.baseline_of},
+                         "baseline_of": sc.baseline_of,
+                         "processes": [list(g) for g in sc.processes]},
             "ok": self.ok,
             "error": self.error,
             "failed_node": self.failed_node,

@@ -57,8 +57,10 @@ def _cpu_line(s: TimingSummary, ticks: int, wall_s: float | None = None) -> str:
 
 
 def breakdown_lines(sim: TimingSummary | None, planner: TimingSummary | None,
-                    observer: TimingSummary | None, run_ticks: int) -> list[str]:
-    """The report: per node, ms per control period by phase, and CPU per period.
+                    observer: TimingSummary | None, run_ticks: int,
+                    shared: bool = False) -> list[str]:
+    """The report: per node, ms per control period by phase, and CPU per period
+    (``shared``: the sim and the planner in one process, whose CPU both report).
 
     The sim's and the planner's figures are over their own ticks (the sim's control periods,
     the planner's answers: a few more than the run's, as the nodes go on until stopped); the
@@ -80,9 +82,11 @@ def breakdown_lines(sim: TimingSummary | None, planner: TimingSummary | None,
         lines.append(f"  {planner.node}: {planner.ticks} answers, "
                      f"{_ms(planner.wall_s, planner.ticks)} ms/tick wall")
         lines += _phase_lines(planner, PLANNER_PHASES, planner.ticks)
-        lines.append(_cpu_line(planner, planner.ticks))
-        lines.append(f"    CPU outside its callbacks (executor, /clock, DDS): "
-                     f"{_ms(max(planner.cpu_s - callbacks, 0.0), planner.ticks)} ms/tick")
+        lines.append(_cpu_line(planner, planner.ticks)
+                     + (" (the process's, shared with the sim)" if shared else ""))
+        if not shared:
+            lines.append(f"    CPU outside its callbacks (executor, /clock, DDS): "
+                         f"{_ms(max(planner.cpu_s - callbacks, 0.0), planner.ticks)} ms/tick")
     if observer is None:
         lines.append("  observer: no timing")
     else:

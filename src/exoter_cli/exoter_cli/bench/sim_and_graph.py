@@ -85,10 +85,11 @@ RUNNER_OBSERVER = ("the runner's observer follows /ground_truth/odom, "
 
 
 def bench_graph(config: ProjectConfig, duration: float, physics_rate: float, terrain: int,
-                domain_id: int | None = None) -> int:
+                domain_id: int | None = None, separate: bool = False) -> int:
     """Real-time factor of the whole loop over DDS: sim node (lockstep, as fast as possible)
-    and planner node (wheel walking from its start) as separate processes, started by the
-    scenario runner (no recording) for ``duration`` s of simulated time.
+    and planner node (wheel walking from its start), in one process (the runner's default,
+    DEFAULT_PROCESSES) or, with ``separate``, one process each, started by the scenario runner
+    (no recording) for ``duration`` s of simulated time.
 
     The real-time factor is the runner's (RunResult.real_time_factor): simulated time over the wall
     time from the release of the held sim to the last /ground_truth/odom of the run, so start-up and
@@ -113,6 +114,7 @@ def bench_graph(config: ProjectConfig, duration: float, physics_rate: float, ter
                        "publish_rate_hz": float(control), "config_dir": cdir},
             PLANNER_NODE: {"initial_mode": WHEEL_WALKING, "config_dir": cdir},
         },
+        **({"processes": []} if separate else {}),
     }, source="exoter bench graph", config_dir=config.config_dir)
     res = run_scenario(scenario, out, domain_id=domain_id)
     if not res.ok or not res.real_time_factor:
@@ -129,8 +131,10 @@ def bench_graph(config: ProjectConfig, duration: float, physics_rate: float, ter
     mode = timeline[-1][1] if timeline else "?"
     per_tick = SIM_TOPICS_PER_TICK + PLANNER_TOPICS_PER_TICK
     print(f"machine: {machine_description()}")
+    layout = ("one process each" if not scenario.processes else
+              "one process: " + ", ".join("+".join(g) for g in scenario.processes))
     print(f"node graph over DDS, started by the scenario runner (exoter_sim_node in lockstep, "
-          f"real_time_factor 0, and exoter_planner as processes, domain {res.domain_id}), "
+          f"real_time_factor 0, and exoter_planner, {layout}; domain {res.domain_id}), "
           f"terrain {terrain}, {WHEEL_WALKING} (planner reports {mode}), physics "
           f"{physics_rate:.0f} Hz, control {control:.0f} Hz:")
     print(f"  {simulated:.1f} s simulated in {wall:.2f} s wall: real-time factor {rtf:.1f} "
@@ -149,7 +153,7 @@ def bench_graph(config: ProjectConfig, duration: float, physics_rate: float, ter
               f"{skipped / sim_timing.ticks:.2f} skipped (no subscriber)")
     print(f"  observer: {RUNNER_OBSERVER}")
     for line in breakdown_lines(sim_timing, _node_timing(res, PLANNER_NODE),
-                                res.observer_timing, n_ticks):
+                                res.observer_timing, n_ticks, shared=bool(scenario.processes)):
         print(f"  {line}")
     print(f"  node logs in {out / 'logs'}")
     return 0

@@ -36,7 +36,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
         require_ros_environment()
     if args.what == "graph":
         return bench_graph(config, args.duration, args.physics_rate, args.terrain,
-                           args.domain_id)
+                           args.domain_id, separate=args.separate_processes)
     if args.what == "record":
         from exoter_cli.bench.record import bench_record
 
@@ -68,4 +68,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
                    help="traverse: a profile of config/sensors.yaml (default realistic)")
     p.add_argument("--domain-id", type=finite(int, 0, 232), default=None,
                    help="graph: ROS_DOMAIN_ID (default: a free one)")
+    p.add_argument("--separate-processes", action="store_true",
+                   help="graph: the sim and the planner in a process each (default: one "
+                        "process, as exoter run does)")
     p.set_defaults(func=cmd_bench)

@@ -41,6 +41,9 @@ def add_commands(sub: Any) -> None:
                    help="also start exoter_foxglove_bridge: the graph's topics on a Foxglove "
                    "WebSocket server (default ws://127.0.0.1:8765, "
                    "config/exoter_foxglove_bridge.yaml) to watch the run in the Foxglove app")
+    p.add_argument("--separate-processes", action="store_true",
+                   help="every node in a process of its own (overrides the scenario's "
+                   "'processes'; by default the sim and the planner share one)")
     p.set_defaults(func=cmd_run)
 
 
@@ -70,6 +73,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     from exoter_bringup.orchestration import load_scenario, run_scenario
 
     scenario = load_scenario(args.scenario)
+    if args.separate_processes:
+        scenario = replace(scenario, processes=())
     foxglove_url = None
     if args.foxglove:
         scenario, foxglove_url = with_foxglove_bridge(scenario)
@@ -82,6 +87,7 @@ def cmd_run(args: argparse.Namespace) -> int:
           f"simulated time{' at most, until ' + ' or '.join(stops) if stops else ''}, "
           f"nodes {', '.join(scenario.nodes)}"
           f"{', recorded' if scenario.record else ''}"
+          f"{''.join('; ' + '+'.join(g) + ' in one process' for g in scenario.processes)}"
           f"{'; baselines ' + ', '.join(scenario.baselines) if scenario.baselines else ''}; "
           f"out {out}", flush=True)
     if foxglove_url:

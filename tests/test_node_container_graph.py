@@ -1,0 +1,134 @@
+"""exoter_node_container over DDS: the sim and the planner in one process, held paused until
+~/unpause, then in lockstep; a crash in a process of several nodes named by its node."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from nav_msgs.msg import Odometry
+from ros_helpers import REPO_ROOT, TestNode, ros_env, start_ros2_run
+from std_msgs.msg import String
+from std_srvs.srv import Trigger
+
+from exoter_bringup.orchestration.shared_process import write_parameter_file
+from exoter_ros_common.qos import LATCHED_QOS, reliable
+from exoter_ros_common.stamps import stamp_ns
+
+pytestmark = [pytest.mark.graph, pytest.mark.timeout(120)]
+
+SIM, PLANNER = "exoter_sim_node", "exoter_planner"
+PERIOD_NS = 20_000_000
+
+
+def _unpause(t: TestNode, client: object, odom: list[int]) -> list[Trigger.Response]:
+    """Ask until the run's first state arrives (a request or its answer may meet an endpoint
+    not matched yet); the answers received."""
+    answers: list[Trigger.Response] = []
+    deadline = time.monotonic() + 30.0
+    while not odom:
+        assert time.monotonic() < deadline, "the sim did not start on ~/unpause"
+        future = client.call_async(Trigger.Request())  # type: ignore[attr-defined]
+        end = time.monotonic() + 2.0
+        while time.monotonic() < end and not future.done():
+            t.spin_once(0.05)
+        if future.done():
+            answers.append(future.result())
+        end = time.monotonic() + 2.0
+        while time.monotonic() < end and not odom:
+            t.spin_once(0.05)
+    return answers
+
+
+def test_sim_and_planner_share_a_process_paused_then_in_lockstep(
+        tmp_path: Path, ros_domain_id: int) -> None:
+    overrides = tmp_path / "shared.params.yaml"
+    write_parameter_file(overrides, {
+        SIM: {"terrain": 4, "lockstep": True, "real_time_factor": 0.0, "start_paused": True},
+        PLANNER: {"initial_mode": "wheel_walking", "use_sim_time": True}})
+    config = REPO_ROOT / "config"
+    log = tmp_path / "container.log"
+    proc = start_ros2_run("exoter_bringup", "exoter_node_container", None, ros_domain_id, log,
+                          params_file=[config / f"{SIM}.yaml", config / f"{PLANNER}.yaml",
+                                       overrides],
+                          arguments=[SIM, PLANNER])
+    try:
+        with TestNode("container_test", ros_domain_id) as t:
+            odom: list[int] = []
+            modes: list[str] = []
+            sub = t.node.create_subscription(
+                Odometry, "/ground_truth/odom", lambda m: odom.append(stamp_ns(m.header.stamp)),
+                reliable(1000))
+            t.node.create_subscription(String, "/exoter_planner/active_mode",
+                                       lambda m: modes.append(m.data), LATCHED_QOS)
+            # each node took its own section of the parameter files
+            proc.wait_for_output(rf"\[{PLANNER}\]: initial mode wheel_walking,", 60.0)
+            proc.wait_for_output(rf"\[{SIM}\]: terrain 4, .* start_paused True,", 60.0)
+            client = t.node.create_client(Trigger, f"/{SIM}/unpause")
+            t.spin_until(client.service_is_ready, 60.0, "the sim's ~/unpause service")
+            t.spin_until(lambda: {SIM, PLANNER} <= set(t.node.get_node_names()), 20.0,
+                         "both nodes on the graph, each under its own name")
+            t.spin_until(lambda: modes, 20.0, "the planner's latched active mode")
+            t.spin_until(lambda: sub.get_publisher_count() > 0, 20.0, "the ground truth")
+            # paused: the sim is matched and publishes nothing of the run
+            t.spin_for(0.5)
+            assert odom == [], odom[:3]
+            answers = _unpause(t, client, odom)
+            t.spin_until(lambda: odom[-1] >= 1_000_000_000, 30.0, "1 s of simulated time")
+            # in lockstep, the planner answering from the same process: every period from 0
+            assert odom[0] == 0
+            assert sorted(set(odom)) == list(range(0, odom[-1] + 1, PERIOD_NS))
+            assert answers[0].success and answers[0].message == "starting from t = 0" \
+                or not answers[0].success and "not paused" in answers[0].message  # a lost one
+            again = client.call_async(Trigger.Request())
+            t.spin_until(again.done, 10.0, "the answer to a second ~/unpause")
+            assert not again.result().success
+            assert again.result().message.startswith("not paused: running at t = ")
+        assert proc.stop() == 0, proc.output()
+        text = proc.output()
+        assert f"[{SIM}]: unpaused: starting from t = 0" in text
+        for name in (SIM, PLANNER):  # each closed on the stop: its own timing summary
+            assert f"[{name}]: timing summary: node={name}" in text
+    finally:
+        proc.stop()
+
+
+CRASHING = """
+import sys
+from rclpy.node import Node
+from exoter_ros_common.node_main import NodeEntry, run_nodes
+
+class Calm(Node):
+    def __init__(self):
+        super().__init__("calm")
+        self.create_timer(0.02, self.tick)
+    def tick(self):
+        pass
+
+class Faulty(Node):
+    def __init__(self):
+        super().__init__("faulty")
+        self.ticks = 0
+        self.create_timer(0.02, self.tick)
+    def tick(self):
+        self.ticks += 1
+        if self.ticks == 5:
+            raise RuntimeError("boom at tick 5")
+
+sys.exit(run_nodes([NodeEntry("calm", Calm), NodeEntry("faulty", Faulty)], sys.argv))
+"""
+
+
+@pytest.mark.parametrize("executor", ["events", "single"])
+def test_a_crash_in_a_shared_process_names_its_node(ros_domain_id: int, executor: str) -> None:
+    env = {**ros_env(), "ROS_DOMAIN_ID": str(ros_domain_id), "EXOTER_EXECUTOR": executor}
+    done = subprocess.run([sys.executable, "-c", CRASHING], env=env, capture_output=True,
+                          text=True, timeout=60)
+    assert done.returncode == 1, done.stderr
+    lines = done.stderr.splitlines()
+    assert "[faulty] error: crashed: RuntimeError: boom at tick 5" in lines, done.stderr
+    assert "Traceback (most recent call last):" in lines  # then where
+    assert not any(line.startswith("[calm] error") for line in lines)
