@@ -7,12 +7,17 @@ The process launcher is the product's (:mod:`exoter_bringup.processes`, re-expor
 * :class:`TestNode` is a test-side rclpy node in its own context on a given domain (the
   product's graph client);
 * :func:`bag_typestore`: a `rosbags` type store that decodes a bag from the ``ros2msg``
-  schemas the bag itself carries (as Foxglove and ``ros2 bag`` read our own types).
+  schemas the bag itself carries (as Foxglove and ``ros2 bag`` read our own types);
+* :func:`frozen`: a process stopped (SIGSTOP) for a while (the product starts its runs with the
+  sim's ``start_paused`` instead).
 """
 
 from __future__ import annotations
 
+import contextlib
 import re
+import signal
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -38,11 +43,26 @@ __all__ = [
     "bag_typestore",
     "executable_path",
     "format_param_value",
+    "frozen",
     "lease_domain_id",
     "ros_args",
     "ros_env",
     "start_ros2_run",
 ]
+
+
+@contextlib.contextmanager
+def frozen(proc: NodeProcess, hold: bool) -> Iterator[None]:
+    """The process stopped (SIGSTOP) meanwhile, continued (SIGCONT) however this ends."""
+    if not hold:
+        yield
+        return
+    proc.send_signal(signal.SIGSTOP)
+    try:
+        yield
+    finally:
+        if proc.poll() is None:
+            proc.send_signal(signal.SIGCONT)
 
 
 class TestNode(GraphClient):

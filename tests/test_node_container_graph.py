@@ -37,7 +37,7 @@ def _unpause(t: TestNode, client: object, odom: list[int]) -> list[Trigger.Respo
             t.spin_once(0.05)
         if future.done():
             answers.append(future.result())
-        end = time.monotonic() + 2.0
+        end = time.monotonic() + 0.25
         while time.monotonic() < end and not odom:
             t.spin_once(0.05)
     return answers
@@ -81,8 +81,15 @@ def test_sim_and_planner_share_a_process_paused_then_in_lockstep(
             # in lockstep, the planner answering from the same process: every period from 0
             assert odom[0] == 0
             assert sorted(set(odom)) == list(range(0, odom[-1] + 1, PERIOD_NS))
-            assert answers[0].success and answers[0].message == "starting from t = 0" \
-                or not answers[0].success and "not paused" in answers[0].message  # a lost one
+            # first, while a publisher of the sim has not matched every subscription on the
+            # graph, "waiting for matches"; then the start (whose answer may be lost: a later
+            # request is answered "not paused")
+            waits = [a for a in answers if a.message.startswith("waiting for matches: ")]
+            assert all(not a.success for a in waits)
+            rest = answers[len(waits):]
+            assert answers[:len(waits)] == waits, [a.message for a in answers]
+            assert not rest or rest[0].success and rest[0].message == "starting from t = 0" \
+                or not rest[0].success and "not paused" in rest[0].message, rest[0].message
             again = client.call_async(Trigger.Request())
             t.spin_until(again.done, 10.0, "the answer to a second ~/unpause")
             assert not again.result().success
@@ -101,6 +108,13 @@ import sys
 from rclpy.node import Node
 from exoter_ros_common.node_main import NodeEntry, run_nodes
 
+FAULT = sys.argv.pop(1)
+
+def count(node):  # a plain function: no frame of the crash says which node it was
+    node.ticks += 1
+    if node.ticks == 5 and FAULT == "callback":
+        raise RuntimeError("boom at tick 5")
+
 class Calm(Node):
     def __init__(self):
         super().__init__("calm")
@@ -111,24 +125,46 @@ class Calm(Node):
 class Faulty(Node):
     def __init__(self):
         super().__init__("faulty")
+        if FAULT == "start-up":
+            raise KeyError("no such gait")
         self.ticks = 0
-        self.create_timer(0.02, self.tick)
-    def tick(self):
-        self.ticks += 1
-        if self.ticks == 5:
-            raise RuntimeError("boom at tick 5")
+        self.create_timer(0.02, lambda: count(self))
 
-sys.exit(run_nodes([NodeEntry("calm", Calm), NodeEntry("faulty", Faulty)], sys.argv))
+def loop(node, executor, stop):  # the calm node drives the process, as the sim does
+    while not stop.is_set():
+        executor.spin_once(timeout_sec=0.05)
+        if FAULT == "loop" and node.get_clock().now().nanoseconds > START + 1e8:
+            raise ValueError("physics diverged")
+    return 0
+
+START = 0
+if FAULT == "loop":
+    import time
+    START = time.time_ns()
+sys.exit(run_nodes([NodeEntry("calm", Calm, spin=loop), NodeEntry("faulty", Faulty)],
+                   sys.argv))
 """
+
+FAULTS = {  # where the fault is: the line that names it, the exit code
+    "callback": ("[faulty] error: crashed: RuntimeError: boom at tick 5", 1),
+    "start-up": ("[faulty] error: crashed at start-up: KeyError: 'no such gait'", 1),
+    "loop": ("[calm] error: crashed: ValueError: physics diverged", 1),
+}
 
 
 @pytest.mark.parametrize("executor", ["events", "single"])
-def test_a_crash_in_a_shared_process_names_its_node(ros_domain_id: int, executor: str) -> None:
+@pytest.mark.parametrize("fault", sorted(FAULTS))
+def test_a_crash_in_a_shared_process_names_its_node(ros_domain_id: int, executor: str,
+                                                    fault: str) -> None:
+    """Named by the node whose callback raised (a plain function's too), whose constructor
+    raised, or that drives the process when its own loop raised."""
     env = {**ros_env(), "ROS_DOMAIN_ID": str(ros_domain_id), "EXOTER_EXECUTOR": executor}
-    done = subprocess.run([sys.executable, "-c", CRASHING], env=env, capture_output=True,
-                          text=True, timeout=60)
-    assert done.returncode == 1, done.stderr
+    done = subprocess.run([sys.executable, "-c", CRASHING, fault], env=env,
+                          capture_output=True, text=True, timeout=60)
+    line, code = FAULTS[fault]
+    assert done.returncode == code, done.stderr
     lines = done.stderr.splitlines()
-    assert "[faulty] error: crashed: RuntimeError: boom at tick 5" in lines, done.stderr
+    assert line in lines, done.stderr
     assert "Traceback (most recent call last):" in lines  # then where
-    assert not any(line.startswith("[calm] error") for line in lines)
+    named = [x for x in lines if x.startswith("[") and " error:" in x]
+    assert named == [line], done.stderr  # no other node is named

@@ -183,13 +183,17 @@ def test_killed_node_stops_the_run_and_is_reported(tmp_path: Path, shared: bool)
     assert "Traceback" not in stderr
     # killed, the shared process has no node to blame: it is named
     assert f"error: {killed} killed by SIGKILL (exit code -9) at simulation time" in stderr
-    assert "exoter_planner.log" in stderr  # the last log lines follow
+    # the last log lines follow: the shared process's whole log (no node is to blame), the
+    # record on the node that drives the process (the sim)
+    assert f"last lines of {out / 'logs' / (killed + '.log')}:" in stderr, stderr
+    holder = "exoter_sim_node" if shared else "exoter_planner"
     summary = json.loads((out / "summary.json").read_text())
-    assert summary["ok"] is False and summary["failed_node"] == "exoter_planner"
+    assert summary["ok"] is False and summary["failed_node"] == holder
     assert f"{killed} killed by SIGKILL" in summary["error"]
     assert summary["exit_codes"]["exoter_planner"] == -9
     assert summary["nodes"]["exoter_planner"]["died"] is True
-    assert summary["nodes"]["exoter_planner"]["last_log_lines"]
+    assert summary["nodes"][holder]["last_log_lines"]
+    assert summary["nodes"][holder]["last_log_of"] == f"logs/{killed}.log"
     if shared:  # the sim died with it
         assert summary["exit_codes"]["exoter_sim_node"] == -9
         assert summary["nodes"]["exoter_sim_node"]["died"] is True

@@ -30,6 +30,7 @@ from exoter_bringup.orchestration.summary import (
     annotate_switches,
     describe_exit,
     mode_switches,
+    steady_real_time_factor,
 )
 from exoter_cli.commands.run import baseline_table
 from exoter_cli.demo_report import aim_check
@@ -215,6 +216,9 @@ BAD_CASES = [
     ("processes not a list of lists", _with(processes={"a": 1}),
      "processes: must be a list of lists of node names, like [[exoter_sim_node, "
      "exoter_planner]] ([] = one process per node), got a mapping"),
+    ("processes empty", {**_valid(), "processes": None},
+     "processes: must be a list of lists of node names, like [[exoter_sim_node, "
+     "exoter_planner]] ([] = one process per node), got nothing"),
     ("a shared process of one node", _with(processes=[["exoter_planner"]]),
      "processes[0]: a shared process needs 2 or more nodes, got ['exoter_planner']"),
     ("a node the scenario does not run",
@@ -806,3 +810,13 @@ def test_the_checks_read_the_nodes_and_change_nothing(tmp_path: Path,
     sc_mod._check_course(v, nodes, default_config_dir())
     sc_mod._check_selector(v, nodes, files, default_config_dir())
     assert json.dumps(nodes, sort_keys=True) == before
+
+
+def test_the_steady_real_time_factor_is_over_the_second_half() -> None:
+    # 10 s simulated: a slow start (4 s wall for the first 2 s), then 4x real time
+    t_ns = [int(t * 1e9) for t in (0, 1, 2, 4, 5, 6, 8, 10)]
+    wall = [0.0, 2.0, 4.0, 4.5, 4.75, 5.0, 5.5, 6.0]
+    assert steady_real_time_factor(t_ns, wall) == pytest.approx(4.0)  # from t = 5 s on
+    assert steady_real_time_factor(t_ns[:1], wall[:1]) is None  # one pose
+    assert steady_real_time_factor([0, 10], [1.0, 1.0]) is None  # no wall time between
+    assert steady_real_time_factor(t_ns, wall[:-1]) is None  # not one arrival per pose

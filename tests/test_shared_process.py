@@ -1,8 +1,12 @@
 """Nodes sharing a process, without DDS: which nodes may share one, which node a crash is
-blamed on, a shared log split node by node, the parameter file with a section per node."""
+named by (its callbacks note it), a shared log split node by node, the parameter file with a
+section per node."""
 
 from __future__ import annotations
 
+import asyncio
+import dataclasses
+import inspect
 from pathlib import Path
 
 import pytest
@@ -19,7 +23,14 @@ from exoter_bringup.orchestration.shared_process import (
     write_parameter_file,
 )
 from exoter_ros_common.executors import SINGLE
-from exoter_ros_common.node_main import NodeEntry, SharingError, check_shareable, culprit
+from exoter_ros_common.node_main import (
+    NodeEntry,
+    SharingError,
+    check_shareable,
+    name_callbacks,
+    owner_of,
+    run_nodes,
+)
 
 SIM, PLANNER = SIM_NODE, "exoter_planner"
 
@@ -51,11 +62,14 @@ def test_a_line_is_its_nodes_and_untagged_lines_are_everyones() -> None:
 
 
 def test_a_crash_is_blamed_on_the_node_that_said_so() -> None:
-    assert blamed_node(SHARED_LOG, [SIM, PLANNER]) == PLANNER
-    # no "[node] error:" line: the last node that logged an error
+    assert blamed_node(SHARED_LOG, [SIM, PLANNER], 1) == PLANNER
+    assert blamed_node(SHARED_LOG, [SIM, PLANNER], -11) == PLANNER  # said so, then died
+    # no "[node] error:" line: the last node that logged an error, if the process exited so
     text = "[INFO] [1.0] [exoter_planner]: ok\n[ERROR] [2.0] [exoter_sim_node]: physics diverged\n"
-    assert blamed_node(text, [PLANNER, SIM]) == SIM
-    assert blamed_node("Segmentation fault\n", [SIM, PLANNER]) is None  # no node says
+    assert blamed_node(text, [PLANNER, SIM], 1) == SIM
+    # killed by a signal: an earlier error line says nothing of which node was at fault
+    assert blamed_node(text, [PLANNER, SIM], -9) is None
+    assert blamed_node("Segmentation fault\n", [SIM, PLANNER], -11) is None  # no node says
 
 
 def test_the_shared_log_is_split_into_the_nodes_logs(tmp_path: Path) -> None:
@@ -89,26 +103,71 @@ def test_the_parameter_file_has_a_section_per_node(tmp_path: Path) -> None:
     assert params["terrain"] == 4 and "initial_mode" not in params
 
 
-class _Fake:
-    """Stands for a node: what culprit() looks for is the frame's ``self``."""
+class _Entity:
+    """Stands for a subscription, timer, service or guard condition: its ``callback``."""
 
-    def __init__(self, fail: bool) -> None:
-        self.fail = fail
-
-    def callback(self, other: _Fake | None = None) -> None:
-        if other is not None:
-            other.callback()
-        if self.fail:
-            raise ValueError("boom")
+    def __init__(self, callback: object) -> None:
+        self.callback = callback
 
 
-def test_a_crash_is_named_by_the_innermost_node_in_its_traceback() -> None:
-    driver, planner, bystander = _Fake(False), _Fake(True), _Fake(False)
+class _FakeNode:
+    """Stands for a node: the entities name_callbacks() wraps and its name."""
+
+    def __init__(self, name: str, *callbacks: object) -> None:
+        self.name = name
+        self.subscriptions = [_Entity(c) for c in callbacks]
+        self.timers: list[_Entity] = []
+        self.services: list[_Entity] = []
+        self.guards = [_Entity(None)]  # a guard condition without a callback stays so
+
+    def get_name(self) -> str:
+        return self.name
+
+
+def _boom(msg: object) -> None:  # a plain function: no frame of it says which node
+    raise ValueError(f"boom on {msg}")
+
+
+def test_a_callback_that_raises_names_its_node() -> None:
+    planner = _FakeNode("exoter_planner", _boom)
+    sim = _FakeNode("exoter_sim_node", lambda msg: None)
+    assert name_callbacks(planner) == 1 and name_callbacks(sim) == 1  # type: ignore[arg-type]
+    assert name_callbacks(planner) == 0  # type: ignore[arg-type]  # wrapped once only
+    assert planner.guards[0].callback is None
+    sim.subscriptions[0].callback("state")  # no exception: nothing to note
+    wrapped = planner.subscriptions[0].callback
+    with pytest.raises(ValueError, match="boom on gait") as info:
+        wrapped("gait")
+    assert owner_of(info.value) == "exoter_planner"
+    # rclpy binds a subscription's callback by its signature: still one argument
+    inspect.signature(wrapped).bind(object())
+    with pytest.raises(TypeError):
+        inspect.signature(wrapped).bind(object(), object(), object())
+    assert owner_of(ValueError("from the sim's own loop")) is None
+
+
+def test_a_node_called_from_another_nodes_callback_is_the_one_named() -> None:
+    inner = _FakeNode("inner", _boom)
+    name_callbacks(inner)  # type: ignore[arg-type]
+    outer = _FakeNode("outer", lambda msg: inner.subscriptions[0].callback(msg))
+    name_callbacks(outer)  # type: ignore[arg-type]
     with pytest.raises(ValueError) as info:
-        driver.callback(planner)  # the sim's loop running the planner's callback
-    nodes = [driver, planner, bystander]
-    assert culprit(info.value, nodes) is planner  # type: ignore[arg-type]
-    assert culprit(info.value, [bystander]) is None  # type: ignore[list-item]
+        outer.subscriptions[0].callback("x")
+    assert owner_of(info.value) == "inner"
+    assert info.value.__notes__ == ["exoter node: inner"]
+
+
+def test_a_coroutine_callback_stays_one() -> None:
+    async def on_request(request: object) -> None:
+        raise RuntimeError(f"cannot serve {request}")
+
+    node = _FakeNode("server", on_request)
+    name_callbacks(node)  # type: ignore[arg-type]
+    wrapped = node.subscriptions[0].callback
+    assert inspect.iscoroutinefunction(wrapped)  # rclpy's executors await it
+    with pytest.raises(RuntimeError) as info:
+        asyncio.run(wrapped("r"))
+    assert owner_of(info.value) == "server"
 
 
 def _entry(name: str, **kw: object) -> NodeEntry:
@@ -161,3 +220,32 @@ def test_the_container_without_nodes_prints_its_usage(capsys: pytest.CaptureFixt
     assert main(["exoter_node_container", "--help"]) == 0
     err = capsys.readouterr().err
     assert err.count("usage: exoter_node_container NODE [NODE ...]") == 2
+
+
+def test_the_container_refuses_malformed_ros_args_in_one_line(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["exoter_node_container", PLANNER, "--ros-args", "-p", "initial_mode"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["[exoter_node_container] error: Failed to parse ROS arguments: Couldn't "
+                   "parse parameter override rule: '-p initial_mode'"], err
+
+
+def test_a_node_that_cannot_be_loaded_is_named_in_one_line(
+        monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
+    spec = dataclasses.replace(NODES[PLANNER], module="exoter_planner.no_such_module")
+    monkeypatch.setitem(NODES, PLANNER, spec)
+    assert main(["exoter_node_container", SIM, PLANNER]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(
+        "[exoter_node_container] error: exoter_planner cannot be loaded: No module named "
+        "'exoter_planner.no_such_module' (is the workspace built and sourced?)"), err
+
+
+def test_a_node_refuses_malformed_ros_args_in_one_line(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    never = NodeEntry(PLANNER, lambda: pytest.fail("made a node"))  # type: ignore[arg-type]
+    assert run_nodes([never], [PLANNER, "--ros-args", "-r"]) == 2
+    err = [line for line in capsys.readouterr().err.strip().splitlines()
+           if not line.startswith("[ERROR] [")]  # rcl's own log line
+    assert err == [f"[{PLANNER}] error: failed to initialize rcl: Couldn't parse trailing -r "
+                   "flag. No remap rule found."], err

@@ -1,8 +1,9 @@
-"""The lockstep sim's record of whom its held state went out to (exoter_sim_node.matches)."""
+"""The sim's record of whom its held state went out to, and its start gate
+(exoter_sim_node.matches)."""
 
 from __future__ import annotations
 
-from exoter_sim_node.matches import MatchCounts
+from exoter_sim_node.matches import MatchCounts, StartGate, match_gaps
 
 
 def test_a_new_match_after_the_state_went_out_is_seen() -> None:
@@ -43,3 +44,21 @@ def test_a_topic_not_sent_this_time_is_not_a_reason_to_republish() -> None:
     m.clear()  # the republication, this tick without a VO update
     m.sent("imu", 1, lambda: counts["imu"])
     assert not m.grown()
+
+
+def test_a_publisher_short_of_the_graphs_subscriptions_is_a_gap() -> None:
+    gaps = match_gaps([("/clock", 3, 3), ("/imu", 1, 2), ("/tf", 0, 1), ("/joint_states", 2, 1)])
+    assert gaps == ["/imu 1 of 2", "/tf 0 of 1"]  # more matched than known: the graph lags
+
+
+def test_the_paused_sim_waits_for_its_matches_then_starts_anyway() -> None:
+    gate = StartGate(wait_s=5.0)
+    assert gate.answer(["/imu 1 of 2"], now=100.0) == (False, "waiting for matches: /imu 1 of 2")
+    assert gate.answer(["/imu 1 of 2"], now=104.9)[0] is False  # from the first request on
+    ok, message = gate.answer(["/imu 1 of 2"], now=105.0)
+    assert ok and message == ("starting from t = 0 after 5.0 s without every match: "
+                              "/imu 1 of 2")
+    assert StartGate().answer([], now=0.0) == (True, "starting from t = 0")
+    late = StartGate(wait_s=5.0)
+    late.answer(["/tf 0 of 1"], now=0.0)
+    assert late.answer([], now=1.0) == (True, "starting from t = 0")  # matched meanwhile

@@ -14,12 +14,11 @@ from collections.abc import Callable, Iterator
 
 import pytest
 from nav_msgs.msg import Odometry
-from ros_helpers import TestNode
+from ros_helpers import TestNode, frozen
 from sensor_msgs.msg import Imu, JointState
 from slip_estimator_synthetic import SyntheticTick, accelerated_step, nd_ticks
 from std_msgs.msg import String
 
-from exoter_bringup.orchestration.support import frozen
 from exoter_core.config import load_project_config, with_accelerated_steps
 from exoter_core.evaluation.slip_campaign import run_slip_estimation
 from exoter_core.onboard.estimation.estimator_inputs import (

@@ -16,9 +16,10 @@ them, drives the executor with its own loop (in lockstep: the others' callbacks 
 waits for its command). Not every node can join: the recorder and the Foxglove bridge take
 their messages themselves and need the single-threaded executor.
 
-Exit codes: 0 on a normal stop; 2 for a node name that is unknown or cannot share a process,
-or a node's start-up error (named ``[node] error: ...``); 1 when a node's callback raised
-(``[node] error: crashed: ...`` names it, then the traceback) or the physics diverged.
+Exit codes: 0 on a normal stop; 2 for a node name that is unknown, cannot share a process or
+cannot be loaded, malformed ``--ros-args``, or a node's start-up error (named
+``[node] error: ...``); 1 when a node crashed (``[node] error: crashed: ...`` names it, then
+the traceback: in its constructor, a callback or the sim's loop) or the physics diverged.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ import importlib
 import sys
 
 from exoter_bringup.orchestration.registry import NODES, RECORDER
-from exoter_ros_common.node_main import NodeEntry, fail, run_nodes
+from exoter_ros_common.node_main import NodeEntry, bad_ros_args, fail, run_nodes
 
 EXECUTABLE = "exoter_node_container"
 
@@ -47,17 +48,25 @@ def entries_of(names: list[str]) -> list[NodeEntry]:
             why = "is not a node of this project" if spec is None else \
                 "cannot share a process (it needs the single-threaded executor)"
             raise ValueError(f"{name!r} {why}; nodes that can: {', '.join(shareable_nodes())}")
-        entries.append(importlib.import_module(spec.module).ENTRY)
+        try:
+            entries.append(importlib.import_module(spec.module).ENTRY)
+        except ImportError as exc:  # a package of the workspace not built or not sourced
+            raise ValueError(f"{name} cannot be loaded: {exc} (is the workspace built and "
+                             "sourced?)") from exc
     return entries
 
 
 def main(args: list[str] | None = None) -> int:
     """Run the nodes named on the command line (before ``--ros-args``) until SIGINT or
     SIGTERM."""
+    from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
     from rclpy.utilities import remove_ros_args
 
     argv = list(sys.argv if args is None else args)
-    names = remove_ros_args(argv)[1:]
+    try:
+        names = remove_ros_args(argv)[1:]
+    except _rclpy.RCLInvalidROSArgsError as exc:
+        return fail(EXECUTABLE, bad_ros_args(exc), 2)
     if not names or names[0] in ("-h", "--help"):
         print(f"usage: {EXECUTABLE} NODE [NODE ...] [--ros-args ...]\n"
               f"nodes: {', '.join(shareable_nodes())}", file=sys.stderr)

@@ -49,6 +49,16 @@ def matched_topics(proc: NodeProcess, node: str | None = None) -> set[str]:
     return set(re.findall(who + r"matched (\S+): \d+ publisher", proc.output()))
 
 
+def matched_counts(proc: NodeProcess, node: str) -> dict[str, int]:
+    """Per topic, the most publishers ``node`` has said it matched (its ``matched TOPIC: N
+    publisher(s)`` lines, those of its logger only)."""
+    counts: dict[str, int] = {}
+    for topic, n in re.findall(rf"\[{re.escape(node)}\]: matched (\S+): (\d+) publisher",
+                               proc.output()):
+        counts[topic] = max(counts.get(topic, 0), int(n))
+    return counts
+
+
 def _wait(proc: NodeProcess, topics: Iterable[str], seen: Callable[[NodeProcess], set[str]],
           what: str, timeout: float) -> None:
     wanted = set(topics)

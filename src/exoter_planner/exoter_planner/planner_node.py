@@ -125,6 +125,7 @@ from exoter_ros_common.conversions.gait_state import gait_state_msg
 from exoter_ros_common.conversions.imu import angular_velocity_of, specific_force_of
 from exoter_ros_common.conversions.tick_input import tick_input, vo_sample_of
 from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
+from exoter_ros_common.matching import MatchLog
 from exoter_ros_common.node_main import NodeEntry, run_nodes
 from exoter_ros_common.onboard_pose_feed import OnboardPoseFeed
 from exoter_ros_common.qos import LATCHED_QOS, LOCKSTEP_QOS, reliable, sensor_qos
@@ -193,17 +194,21 @@ class PlannerNode(Node):
             String, topics.private(topics.ACTIVE_MODE), LATCHED_QOS)
         self._gait_pub = self.create_publisher(
             GaitState, topics.private(topics.GAIT_STATE), STATE_QOS)
+        # the commands' matches are logged (``matched TOPIC: N publisher(s)``): the scenario
+        # runner starts a run once they have matched their publishers
+        matches = MatchLog(self)
         if settings.wait_for_mode_command:  # the selector's answers are the one source
-            self.create_subscription(ModeCommand, topics.MODE_COMMAND, self._on_mode_command,
-                                     LOCKSTEP_QOS)
+            matches.watch(self.create_subscription(
+                ModeCommand, topics.MODE_COMMAND, self._on_mode_command, LOCKSTEP_QOS))
         else:
-            self.create_subscription(String, topics.LOCOMOTION_MODE, self._on_mode,
-                                     LATCHED_QOS)
+            matches.watch(self.create_subscription(
+                String, topics.LOCOMOTION_MODE, self._on_mode, LATCHED_QOS))
         if settings.enable_stamped_cmd_vel:
-            self.create_subscription(TwistStamped, topics.CMD_VEL, self._on_cmd_vel_stamped,
-                                     CMD_VEL_QOS)
+            matches.watch(self.create_subscription(
+                TwistStamped, topics.CMD_VEL, self._on_cmd_vel_stamped, CMD_VEL_QOS))
         else:
-            self.create_subscription(Twist, topics.CMD_VEL, self._on_cmd_vel, CMD_VEL_QOS)
+            matches.watch(self.create_subscription(Twist, topics.CMD_VEL, self._on_cmd_vel,
+                                                   CMD_VEL_QOS))
         sensors = sensor_qos(self, STATE_QOS.depth)  # parameter sensor_qos
         self.create_subscription(JointState, topics.JOINT_STATES, self._on_joint_states,
                                  sensors)

@@ -7,15 +7,19 @@ handler a signal landing inside a callback can surface as a RuntimeError out of 
 
 from __future__ import annotations
 
+import functools
+import inspect
 import signal
 import sys
 import threading
 import traceback
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import rclpy
 from rclpy.executors import Executor, ExternalShutdownException
+from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
@@ -94,18 +98,61 @@ def check_shareable(entries: list[NodeEntry]) -> None:
                            "own loop")
 
 
-def culprit(exc: BaseException, nodes: list[Node]) -> Node | None:
-    """The node whose code raised ``exc``: the innermost frame of its traceback that is a
-    method of one of ``nodes`` (a callback the shared executor called); None if none is."""
-    found: Node | None = None
-    tb = exc.__traceback__
-    while tb is not None:
-        owner = tb.tb_frame.f_locals.get("self")
-        for node in nodes:
-            if owner is node:
-                found = node
-        tb = tb.tb_next
-    return found
+NODE_NOTE = "exoter node: "  # the note an exception out of a shared node's callback carries
+
+
+def _note(exc: BaseException, name: str) -> None:
+    if owner_of(exc) is None:  # the innermost node's: a callback may call another's
+        exc.add_note(NODE_NOTE + name)
+
+
+def _noted(callback: Callable[..., Any], name: str) -> Callable[..., Any]:
+    """``callback`` as one that notes ``name`` on an exception out of it (a coroutine
+    function stays one: rclpy's executors await those)."""
+    if inspect.iscoroutinefunction(callback):
+        @functools.wraps(callback)
+        async def awaited(*args: Any, **kwargs: Any) -> Any:
+            try:
+                return await callback(*args, **kwargs)
+            except Exception as exc:
+                _note(exc, name)
+                raise
+        wrapped: Callable[..., Any] = awaited
+    else:
+        @functools.wraps(callback)
+        def called(*args: Any, **kwargs: Any) -> Any:
+            try:
+                return callback(*args, **kwargs)
+            except Exception as exc:
+                _note(exc, name)
+                raise
+        wrapped = called
+    wrapped.__dict__[NODE_NOTE] = name  # type: ignore[attr-defined]
+    return wrapped
+
+
+def name_callbacks(node: Node) -> int:
+    """Make every callback ``node`` has now (its subscriptions', timers', services' and guard
+    conditions') note the node's name on an exception out of it, :func:`owner_of` then
+    names it; how many were wrapped. Both executors read an entity's ``callback`` when they
+    call it, and rclpy inspects the wrapped callback's signature (functools.wraps)."""
+    name, count = node.get_name(), 0
+    for entity in (*node.subscriptions, *node.timers, *node.services, *node.guards):
+        callback = entity.callback
+        if callback is None or NODE_NOTE in getattr(callback, "__dict__", {}):
+            continue
+        entity.callback = _noted(callback, name)
+        count += 1
+    return count
+
+
+def owner_of(exc: BaseException) -> str | None:
+    """The node whose callback raised ``exc`` (see :func:`name_callbacks`); None if no
+    callback of a node did (the loop of the node that drives the process, or rclpy)."""
+    for note in getattr(exc, "__notes__", ()):
+        if isinstance(note, str) and note.startswith(NODE_NOTE):
+            return note[len(NODE_NOTE):]
+    return None
 
 
 def run_node(node_name: str, make_node: Callable[[], Node], args: list[str] | None = None,
@@ -117,65 +164,110 @@ def run_node(node_name: str, make_node: Callable[[], Node], args: list[str] | No
                      args)
 
 
+def bad_ros_args(exc: Exception) -> str:
+    """rcl's complaint about the command line's ``--ros-args``, in one line (without the C
+    source locations rcl appends)."""
+    text = " ".join(str(exc).split())
+    return text.split(". Error:")[0].split(", at /")[0]
+
+
+def crashed(name: str, exc: BaseException, when: str = "") -> int:
+    """Say that ``name`` crashed (one line naming it, then the traceback); exit code 1."""
+    print(f"[{name}] error: crashed{when}: {type(exc).__name__}: {exc}", file=sys.stderr,
+          flush=True)
+    traceback.print_exception(exc)
+    return 1
+
+
 def run_nodes(entries: list[NodeEntry], args: list[str] | None = None) -> int:
     """Run ``entries``' nodes in this process on one executor until SIGINT/SIGTERM, as
     rclcpp's component containers do: each a ROS node of its own, talking to the others only
     through its topics (a ``-p`` on the command line reaches each of them; a parameter file
-    each node its sections). 0 on a normal stop, 2 on a start-up error (one line naming the node,
-    no traceback) or nodes that cannot share a process (:func:`check_shareable`), else what
-    the spin returns: the one of the node that runs its own loop, if there is one. An
-    exception out of a callback is named by its node (``[name] error: crashed: ...``, then
-    the traceback), exit 1. The executor: the events executor unless an entry or
-    ``EXOTER_EXECUTOR=single`` asks for the single-threaded one. Nodes are made in order and
-    closed and destroyed in reverse."""
+    each node its sections). 0 on a normal stop, 2 on a start-up error (one line naming the
+    node, no traceback) or nodes that cannot share a process (:func:`check_shareable`), else
+    what the spin returns: the one of the node that runs its own loop, if there is one.
+    A crash is named by its node (``[name] error: crashed: ...``, then the traceback), exit 1:
+    an exception out of a node's constructor (``crashed at start-up``), out of one of its
+    callbacks (:func:`name_callbacks`, in a process of several), or out of the loop of the node
+    that drives the process; one from neither (rclpy) names the process's nodes. The
+    executor: the events executor unless an entry or ``EXOTER_EXECUTOR=single`` asks for the
+    single-threaded one. Nodes are made in order and closed and destroyed in reverse, each
+    even if another one's close fails."""
     label = "+".join(e.name for e in entries) or "exoter"
     try:
         check_shareable(entries)
     except SharingError as exc:
         return fail(label, str(exc), 2)
+    try:
+        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    except (_rclpy.RCLInvalidROSArgsError, _rclpy.RCLError) as exc:  # a user's --ros-args, named
+        return fail(label, bad_ros_args(exc), 2)
     stop = StopSignals()
     previous = {sig: signal.signal(sig, stop.arrived)
                 for sig in (signal.SIGINT, signal.SIGTERM)}
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     nodes: list[Node] = []
+    code = 0
     try:
-        for entry in entries:
-            try:
-                nodes.append(entry.make())
-            except entry.startup_errors as exc:
-                return fail(entry.name, str(exc), 2)
-        for node in nodes:  # a process-wide -p reaches every node: a sibling's is known
-            warning = unknown_overrides(node, tuple(n for n in nodes if n is not node))
-            if warning:
-                node.get_logger().warning(warning)
-        kinds = {e.executor_kind for e in entries} - {None}
-        try:
-            executor = new_executor(nodes[0].context, kinds.pop() if kinds else None)
-        except ValueError as exc:  # a bad EXOTER_EXECUTOR
-            return fail(label, str(exc), 2)
-        for node in nodes:
-            executor.add_node(node)
-        driver = next((i for i, e in enumerate(entries) if e.spin is not None), None)
-        spin = spin_until_stopped if driver is None else entries[driver].spin
-        assert spin is not None
-        try:
-            return spin(nodes[driver or 0], executor, stop)
-        except ExternalShutdownException:
-            return 0
-        except Exception as exc:  # noqa: BLE001 - named by its node, then the traceback
-            blamed = culprit(exc, nodes)
-            name = blamed.get_name() if blamed is not None else label
-            print(f"[{name}] error: crashed: {type(exc).__name__}: {exc}", file=sys.stderr,
-                  flush=True)
-            traceback.print_exc()
-            return 1
+        code = _spin_nodes(entries, nodes, stop, label)
     finally:
-        for node in reversed(nodes):
-            close = getattr(node, "close", None)
-            if callable(close):
-                close()
-            node.destroy_node()
+        code = _close_nodes(nodes, code)
         if rclpy.ok():
             rclpy.shutdown()
         for sig, handler in previous.items():
             signal.signal(sig, handler)
+    return code
+
+
+def _spin_nodes(entries: list[NodeEntry], nodes: list[Node], stop: StopSignals,
+                label: str) -> int:
+    for entry in entries:
+        try:
+            nodes.append(entry.make())
+        except entry.startup_errors as exc:
+            return fail(entry.name, str(exc), 2)
+        except Exception as exc:  # noqa: BLE001 - named by its node, then the traceback
+            return crashed(entry.name, exc, " at start-up")
+    for node in nodes:  # a process-wide -p reaches every node: a sibling's is known
+        warning = unknown_overrides(node, tuple(n for n in nodes if n is not node))
+        if warning:
+            node.get_logger().warning(warning)
+    kinds = {e.executor_kind for e in entries} - {None}
+    try:
+        executor = new_executor(nodes[0].context, kinds.pop() if kinds else None)
+    except ValueError as exc:  # a bad EXOTER_EXECUTOR
+        return fail(label, str(exc), 2)
+    if len(nodes) > 1:
+        for node in nodes:
+            name_callbacks(node)
+    for node in nodes:
+        executor.add_node(node)
+    driver = next((i for i, e in enumerate(entries) if e.spin is not None), None)
+    spin = spin_until_stopped if driver is None else entries[driver].spin
+    assert spin is not None
+    try:
+        return spin(nodes[driver or 0], executor, stop)
+    except ExternalShutdownException:
+        return 0
+    except Exception as exc:  # noqa: BLE001 - named by its node, then the traceback
+        owner = owner_of(exc) or (entries[driver].name if driver is not None else label)
+        return crashed(owner, exc)
+
+
+def _close_nodes(nodes: list[Node], code: int) -> int:
+    """Close (if it can) and destroy each node, the last made first; a node whose close or
+    destroy fails is named, the others are still closed; the exit code becomes 1 unless it
+    already says what went wrong."""
+    for node in reversed(nodes):
+        name = node.get_name()
+        for step in (getattr(node, "close", None), node.destroy_node):
+            if not callable(step):
+                continue
+            try:
+                step()
+            except Exception as exc:  # noqa: BLE001 - the others are still closed
+                if code == 0:
+                    code = crashed(name, exc, " while stopping")
+                else:
+                    print(f"[{name}] error: also failed while stopping: "
+                          f"{type(exc).__name__}: {exc}", file=sys.stderr, flush=True)
+    return code

@@ -41,9 +41,11 @@ Serves:
   ~/unpause      std_srvs/Trigger           with start_paused, start the run: until then the
                                             node holds before its state at t = 0 and
                                             publishes nothing of it (as Gazebo starts
-                                            paused); the scenario runner brings the graph up
-                                            and matched first, so every node has the run
-                                            from its first message
+                                            paused); it answers success false ("waiting for
+                                            matches: /imu 1 of 2") while a state publisher
+                                            has not matched every subscription on the graph,
+                                            for at most 5 s from the first request, so every
+                                            node has the run from its first message
 
 A state topic is built and published only while a subscription is matched to it: they are all
 volatile, so a message nobody is matched to reaches nobody (the same messages, in the same order,
@@ -69,11 +71,11 @@ as possible). In lockstep it publishes the state at t, then waits for a /joint_c
 message stamped t before advancing; while it waits it republishes the state at t every
 REPUBLISH_PERIOD_S of wall time, so a late subscriber cannot deadlock it, and at once when a
 state topic's subscription or a /joint_commands publisher has matched since the state went
-out (exoter_sim_node.matches: at a run's start the sim matches the planner only after the
-runner lets it continue). The sensors are read once per tick: a republication repeats the
-same messages, VO updates included; readers drop repeated stamps. Commands with
-other stamps are ignored in lockstep; an invalid command is rejected and does not count
-as the tick.
+out (exoter_sim_node.matches: discovery is not symmetric, the planner may have matched the
+sim's publishers before the sim matched the planner). The sensors are read once per tick: a
+republication repeats the same messages, VO updates included; readers drop repeated stamps.
+Commands with other stamps are ignored in lockstep; an invalid command is rejected and does not
+count as the tick.
 """
 
 from __future__ import annotations
@@ -118,7 +120,7 @@ from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
 from exoter_ros_common.node_main import NodeEntry, run_nodes
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_sim_node import conversions
-from exoter_sim_node.matches import MatchCounts
+from exoter_sim_node.matches import MatchCounts, StartGate, match_gaps
 from exoter_sim_node.parameters import SimNodeSettings, declare_and_read
 from tf2_msgs.msg import TFMessage
 
@@ -201,6 +203,7 @@ class SimNode(Node):
         self.diagnostics = DiagnosticsPublisher(self, "simulation", self._health, timer=False)
         # start_paused: held before t = 0 until ~/unpause (Gazebo's paused start)
         self._paused = s.start_paused
+        self._start_gate = StartGate()
         self._unpause_srv = self.create_service(Trigger, "~/unpause", self._on_unpause)
         self._command_sub = self.create_subscription(JointState, topics.JOINT_COMMANDS,
                                                      self._on_command,
@@ -225,14 +228,28 @@ class SimNode(Node):
     # -- commands -------------------------------------------------------------------------
     def _on_unpause(self, _request: Trigger.Request,
                     response: Trigger.Response) -> Trigger.Response:
-        """~/unpause: start the run from the state at t = 0 (success false once running)."""
-        response.success = self._paused
-        response.message = ("starting from t = 0" if self._paused
-                            else f"not paused: running at t = {self._state.t:.3f} s")
-        if self._paused:
-            self.get_logger().info("unpaused: starting from t = 0")
-        self._paused = False
+        """~/unpause: start the run from the state at t = 0 once every state publisher has
+        matched every subscription on the graph (matches.StartGate: success false, "waiting
+        for matches: ...", until then, at most UNPAUSE_MATCH_WAIT_S); false once running."""
+        if not self._paused:
+            response.success = False
+            response.message = f"not paused: running at t = {self._state.t:.3f} s"
+            return response
+        gaps = match_gaps((pub.topic_name, pub.get_subscription_count(),
+                           self.count_subscribers(pub.topic_name))
+                          for pub in self._state_publishers())
+        response.success, response.message = self._start_gate.answer(gaps, time.monotonic())
+        if response.success:
+            log = self.get_logger()
+            (log.warning if gaps else log.info)(f"unpaused: {response.message}")
+            self._paused = False
         return response
+
+    def _state_publishers(self) -> list[Publisher]:
+        pubs = [self._clock_pub, self._joint_pub, self._vo_pub, self._imu_pub,
+                self._current_pub, self._truth_odom_pub, self._truth_current_pub,
+                self._truth_slip_pub, self._truth_tf_pub]
+        return pubs + ([self._rover_markers_pub] if self._rover_markers_pub else [])
 
     def _on_command(self, msg: JointState) -> None:
         t0 = time.perf_counter()

@@ -1,4 +1,4 @@
-"""Scenario orchestration: the whole node graph as separate processes, one run per scenario.
+"""Scenario orchestration: the whole node graph as processes over DDS, one run per scenario.
 
 * :mod:`.scenario`: scenario files (``config/scenarios/*.yaml``), loaded and validated.
 * :mod:`.registry`: the nodes a scenario can start (package, executable, parameter file,
@@ -8,7 +8,9 @@
   /ground_truth/odom and /ground_truth/motor_currents, the estimates and the selector's
   decisions; sends events).
 * :mod:`.summary`: :class:`RunResult` and ``summary.json``.
-* :mod:`.support`: an empty ROS domain, the out folder, stopping and freezing processes.
+* :mod:`.support`: an empty ROS domain, the out folder, stopping processes.
+* :mod:`.shared_process`: nodes that share a process: its name, its parameter file, its log
+  split by node, the node a crash is blamed on.
 
 After a run, for plots, a :class:`RunResult` holds ``poses`` (:class:`Pose`), ``currents``
 (:class:`CurrentSample`), ``estimates`` (:class:`EstimateSample`) and ``decisions``

@@ -22,6 +22,8 @@ from exoter_bringup.orchestration.scenario import Event
 from exoter_core.tick_timing import PhaseTimer
 
 if TYPE_CHECKING:
+    from rclpy.task import Future
+
     from exoter_core.onboard.estimation.slip_estimate import SlipEstimate
     from exoter_core.onboard.selection.mode_selection import Decision
 
@@ -78,6 +80,7 @@ class Observer:
     def __init__(self, domain_id: int, name: str = "exoter_run_orchestrator") -> None:
         self.domain_id, self.name = domain_id, name
         self.poses: list[Pose] = []
+        self.pose_wall: list[float] = []  # when each pose arrived (time.monotonic)
         self.active_modes: list[str] = []  # /exoter_planner/active_mode messages, in order
         self.gait_switches: list[tuple[int, str]] = []  # (stamp, mode) where gait_state changed
         self.currents: list[CurrentSample] = []  # ground truth, increasing stamps
@@ -116,12 +119,14 @@ class Observer:
         self.node = n = self.client.node
         self._truth_sub = n.create_subscription(
             Odometry, topics.GROUND_TRUTH_ODOM, self._timed(self._on_odom), reliable(ODOM_DEPTH))
-        self._mode_pub = n.create_publisher(String, topics.LOCOMOTION_MODE, LATCHED_QOS)
         from std_srvs.srv import Trigger
 
         self._trigger = Trigger
         self._unpause = n.create_client(Trigger, f"/{SIM_NODE}/unpause")
-        self._cmd_vel_pub = n.create_publisher(TwistStamped, topics.CMD_VEL, reliable(10))
+        # the events' publishers, made for the kinds of event the run has (events_of)
+        self._event_pubs: dict[str, Any] = {}
+        self._event_topics = {"mode": (String, topics.LOCOMOTION_MODE, LATCHED_QOS),
+                              "speed_mps": (TwistStamped, topics.CMD_VEL, reliable(10))}
         n.create_subscription(String, topics.PLANNER_ACTIVE_MODE,
                               self._timed(self._on_active_mode), LATCHED_QOS)
         n.create_subscription(GaitState, topics.PLANNER_GAIT_STATE, self._timed(self._on_gait),
@@ -167,10 +172,10 @@ class Observer:
         """Whether the paused sim's ~/unpause service is there."""
         return bool(self._unpause.service_is_ready())
 
-    def request_unpause(self) -> None:
-        """Ask the paused sim to start (the answer is not waited for: the run's first state
-        is)."""
-        self._unpause.call_async(self._trigger.Request())
+    def request_unpause(self) -> Future:
+        """Ask the paused sim to start; the future of its answer (std_srvs/Trigger: success
+        false while it waits for its publishers' matches, or once it runs)."""
+        return self._unpause.call_async(self._trigger.Request())
 
     def missing(self, spec: NodeSpec) -> list[str]:
         """What keeps ``spec`` from being up: [] once it is on the graph with its topics."""
@@ -193,21 +198,36 @@ class Observer:
     def publishers(self, topic: str) -> int:
         return self.node.count_publishers(topic)
 
+    def events_of(self, kinds: set[str]) -> None:
+        """Make the publishers of these kinds of event now, before the run's nodes start (a
+        publisher made mid-run could lose its first message while it matches); only those:
+        a node counts this process among the publishers it must match."""
+        for kind in sorted(kinds - set(self._event_pubs)):
+            msg_type, topic, qos = self._event_topics[kind]
+            self._event_pubs[kind] = self.node.create_publisher(msg_type, topic, qos)
+
+    def published_topics(self) -> list[str]:
+        """The topics this process publishes events on (absolute names)."""
+        return [pub.topic_name for pub in self._event_pubs.values()]
+
+    def _event_pub(self, event: Event) -> Any:
+        self.events_of({event.kind})
+        return self._event_pubs[event.kind]
+
     def listeners(self, event: Event) -> int:
         """Subscriptions matched to the topic ``event`` goes to."""
-        pub = self._mode_pub if event.kind == "mode" else self._cmd_vel_pub
-        return pub.get_subscription_count()
+        return int(self._event_pub(event).get_subscription_count())
 
     def send(self, event: Event) -> None:
         if event.kind == "mode":
-            self._mode_pub.publish(self._string(data=str(event.value)))
+            self._event_pub(event).publish(self._string(data=str(event.value)))
         else:
             from exoter_ros_common.stamps import ns_to_stamp
 
             msg = self._twist()  # stamped: the planner applies it at the tick of at_s
             msg.header.stamp = ns_to_stamp(int(round(event.at_s * 1e9)))
             msg.twist.linear.x = float(event.value)
-            self._cmd_vel_pub.publish(msg)
+            self._event_pub(event).publish(msg)
 
     # -- callbacks -----------------------------------------------------------------------
     def _on_odom(self, msg: Any) -> None:  # nav_msgs/Odometry
@@ -216,6 +236,7 @@ class Observer:
             return  # the lockstep sim republishes while it waits
         p, q = msg.pose.pose.position, msg.pose.pose.orientation
         self.poses.append(Pose(t_ns, (p.x, p.y, p.z), (q.x, q.y, q.z, q.w)))
+        self.pose_wall.append(time.monotonic())
 
     def _on_active_mode(self, msg: Any) -> None:  # std_msgs/String
         if not self.active_modes or self.active_modes[-1] != msg.data:

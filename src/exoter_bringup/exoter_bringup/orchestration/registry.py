@@ -69,10 +69,20 @@ class NodeSpec:
     # a parameter that changes what the node subscribes to: (its name, value -> the topics
     # it then matches instead of ``matches``)
     matches_by_parameter: tuple[str, dict[str, tuple[str, ...]]] | None = None
+    # topics the node publishes only with a parameter's value: (its name, value -> topics),
+    # beside ``up_topics`` (the selector's lockstep answers)
+    publishes_by_parameter: tuple[str, dict[str, tuple[str, ...]]] | None = None
     # the module whose ``ENTRY`` (exoter_ros_common.node_main.NodeEntry) runs the node, alone
     # or beside others in one process (exoter_node_container); None: it keeps a process of
     # its own (it needs the single-threaded executor)
     module: str | None = None
+
+    def publishes_with(self, params: dict[str, ParamValue]) -> tuple[str, ...]:
+        """The topics the node publishes with these (effective) parameters."""
+        if self.publishes_by_parameter is None:
+            return self.up_topics
+        name, by_value = self.publishes_by_parameter
+        return self.up_topics + by_value.get(str(params.get(name)), ())
 
     def matches_with(self, params: dict[str, ParamValue]) -> tuple[str, ...]:
         """The topics the node matches with these (effective) parameters."""
@@ -122,8 +132,9 @@ NODES: dict[str, NodeSpec] = {
             defaults={"use_sim_time": True},
             matches=_root(topics.SLIP_ESTIMATE, topics.PLANNER_ACTIVE_MODE,
                           topics.VISUAL_ODOMETRY),
-            # in lockstep it takes the estimator's ticks instead
+            # in lockstep it takes the estimator's ticks instead, and answers each
             matches_by_parameter=("lockstep", {"True": _root(topics.SLIP_ESTIMATOR_TICK)}),
+            publishes_by_parameter=("lockstep", {"True": _root(topics.MODE_COMMAND)}),
         ),
         # a listener (it commands /cmd_vel): up before the sim, so it hears the IMU from t = 0
         NodeSpec(
@@ -173,6 +184,11 @@ NODES: dict[str, NodeSpec] = {
             defaults={"use_sim_time": True},
             drives_sim=True,
             event_params={"mode": "initial_mode", "speed_mps": "planned_speed_mps"},
+            # what the lockstep answer waits for (the selector's answers, the follower's
+            # commands) must reach it from t = 0, or the first ticks go without them
+            matches=_root(topics.LOCOMOTION_MODE, topics.CMD_VEL),
+            matches_by_parameter=("wait_for_mode_command",
+                                  {"True": _root(topics.MODE_COMMAND, topics.CMD_VEL)}),
         ),
         NodeSpec(
             SIM_NODE, "exoter_sim_node", "exoter_sim_node", "exoter_sim_node.yaml",

@@ -1,28 +1,33 @@
-"""Running a scenario: the node graph as separate processes over DDS, then a summary.
+"""Running a scenario: the node graph over DDS, a process per node or several nodes in one
+(the scenario's ``processes``: an exoter_node_container), then a summary.
 
-Start: the recorder, the nodes that only listen and the simulation together; the sim, in lockstep,
-publishes its state at t = 0 and holds it until a driver (the planner) answers. Once they are up
-(their topics on the graph, the recorder and the listeners matched with them, this process hearing
-/ground_truth/odom: a frozen process cannot answer DDS discovery), the sim is frozen (SIGSTOP) while
-the drivers start and meet everyone on an idle graph (DDS discovery takes up to seconds on a loaded
-machine, longer into a busy graph); then the sim continues and the drivers' first answer starts the
-run, so every process has the run from t = 0. Events at 0 s are the drivers' start-up values. The
-run lasts ``duration_s`` of simulated time (the /ground_truth/odom stamps), or less when a
-``stop_when`` condition holds on a true pose first (the run then ends at that pose's stamp: the
-figures stop there); the other events are sent when this process sees the simulation time reach
-them. A scenario with ``baselines`` is then run once per baseline mode, without the selector, into
-``OUT/baseline_<mode>/``, one after the other, each on its own domain like the main run. Stop: the
-drivers and listeners first (reverse start order), the sim next, the recorder last, so the bag gets
-every message; each with its registry ``stop_signal`` (SIGTERM for the nodes, SIGINT for the
-recorder, which finalizes the bag on it), then SIGINT, SIGTERM, SIGKILL. If a node dies the rest are
-stopped the same way and the run reports the node, its exit code and its last log lines.
+Start: every process at once (the recorder first): the sim starts paused (``start_paused``)
+and publishes nothing of the run until it is unpaused. Once all are up (their nodes and
+topics on the graph), the recorder and the nodes that must hear the run from its first
+message say they are matched (their ``matched TOPIC`` log lines), this process hears
+/ground_truth/odom and the planner's active mode, and the events at 0 s are sent (for the
+drivers they are also start-up parameters), the runner calls the sim's ~/unpause until the
+state at t = 0 reaches it; the sim itself waits until its publishers have matched every
+subscription on the graph (DDS discovery is not symmetric). So every node has the run from
+t = 0. The run lasts ``duration_s`` of simulated time (the /ground_truth/odom stamps), or
+less when a ``stop_when`` condition holds on a true pose first (the run then ends at that
+pose's stamp: the figures stop there); the other events are sent when this process sees the
+simulation time reach them. A scenario with ``baselines`` is then run once per baseline
+mode, without the selector, into ``OUT/baseline_<mode>/``, one after the other, each on its
+own domain like the main run. Stop: the drivers and listeners first (reverse start order),
+the sim's process next (with the nodes that share it), the recorder last, so the bag gets
+every message; a process once, with its registry ``stop_signal`` (SIGTERM for the nodes,
+SIGINT for the recorder, which finalizes the bag on it), then SIGINT, SIGTERM, SIGKILL. If a
+process dies the rest are stopped the same way and the run reports the node (in a shared
+process the one its log names: ``[node] error: ...``; else the process's nodes), its exit
+code and its last log lines.
 """
 
 from __future__ import annotations
 
 import contextlib
 import time
-from collections import deque
+from collections import Counter, deque
 from collections.abc import Callable
 from pathlib import Path
 
@@ -59,6 +64,7 @@ from exoter_bringup.orchestration.summary import (
     annotate_switches,
     describe_exit,
     mode_switches,
+    steady_real_time_factor,
 )
 from exoter_bringup.orchestration.support import (
     OrchestrationError,
@@ -69,7 +75,7 @@ from exoter_bringup.orchestration.support import (
     stop_process,
 )
 from exoter_bringup.processes import NodeProcess, ParamValue, executable_path, start_ros2_run
-from exoter_bringup.recorder_process import matched_topics
+from exoter_bringup.recorder_process import matched_counts, matched_topics
 from exoter_core.onboard.selection.progress import ProgressWindow
 from exoter_core.protocols import STUCK_SPEED_MPS
 from exoter_core.tick_timing import PhaseTimer
@@ -82,7 +88,8 @@ LISTENER_TIMEOUT_S = 10.0  # wall seconds for the planner to match the event pub
 DRAIN_S = 0.2  # wall seconds to take in what is still in flight at the end
 RECORDER_MATCH_TIMEOUT_S = 15.0  # wall seconds for the recorder to match a node's topics
 DISCOVERY_SETTLE_S = 0.2  # wall seconds of idle graph after the checks, before the start
-UNPAUSE_RETRY_S = 2.0  # wall seconds before asking the paused sim again
+UNPAUSE_ANSWER_S = 1.0  # wall seconds an answer of the paused sim is waited for
+UNPAUSE_RETRY_S = 0.25  # wall seconds after it before asking the paused sim again
 INTRUDER_CHECK_S = 1.0  # wall seconds between checks for a second ground-truth publisher
 TRUTH_ODOM = "/" + topics.GROUND_TRUTH_ODOM  # a scenario runs one rover, in the root namespace
 
@@ -287,6 +294,7 @@ class _Run:
         for spec in drivers:  # events at 0 s are their start-up values
             params[spec.name].update({spec.event_params[e.kind]: e.value for e in at_zero
                                       if e.kind in spec.event_params})
+        obs.events_of({e.kind for e in sc.events})  # before the nodes: they match it
         if sc.record:
             self.result.bag_dir = self.out / "bag"
             self._start([RECORDER], {RECORDER.name: {"bag_dir": str(self.result.bag_dir)}})
@@ -322,20 +330,34 @@ class _Run:
                  "simulated time" + (f" at most, until {' or '.join(stops)}" if stops else ""))
 
     def _unpause(self, obs: Observer) -> None:
-        """Start the run: the sim's ~/unpause, until its state at t = 0 reaches this process
-        (a request is sent again every UNPAUSE_RETRY_S: a request or its answer can go to an
-        endpoint not matched yet; a second one is answered "not paused")."""
+        """Start the run: the sim's ~/unpause, asked every UNPAUSE_RETRY_S until its state at
+        t = 0 reaches this process (a request or its answer can go to an endpoint not matched
+        yet; the sim answers "waiting for matches" while its publishers have not matched every
+        subscription on the graph, and "not paused" to a request after the one that started
+        it). A first state later than t = 0 is a warning: the run's figures start there."""
         if not self._spin_until(obs, obs.unpause_ready, UP_TIMEOUT_S):
             self._fail_withlog_tail(SIM_NODE, f"{SIM_NODE}'s ~/unpause service did not appear "
                                     f"within {UP_TIMEOUT_S:.0f} s")
         deadline = time.monotonic() + UP_TIMEOUT_S
+        said = ""
         while not obs.poses:
-            obs.request_unpause()
+            answer = obs.request_unpause()
+            self._spin_until(obs, lambda a=answer: a.done() or bool(obs.poses),  # type: ignore[misc]
+                             UNPAUSE_ANSWER_S)
+            if answer.done() and not obs.poses:
+                reply = answer.result()
+                if not reply.success and reply.message != said:
+                    said = reply.message
+                    self.log(f"{SIM_NODE}: {said}")
             self._spin_until(obs, lambda: bool(obs.poses), UNPAUSE_RETRY_S)
             if not obs.poses and time.monotonic() > deadline:
                 self._fail_withlog_tail(SIM_NODE, f"no {TRUTH_ODOM} from {SIM_NODE} reached "
                                         f"this process within {UP_TIMEOUT_S:.0f} s of "
                                         "unpausing it")
+        first_ns = obs.poses[0].t_ns
+        if first_ns != 0:
+            self.log(f"warning: this process's first {TRUTH_ODOM} is at t = "
+                     f"{first_ns * 1e-9:.3f} s, not 0: the run's figures start there")
         self.log(f"unpaused {SIM_NODE}: the run starts at t = 0")
 
     def _wait_for_recorder(self, obs: Observer, specs: list[NodeSpec]) -> None:
@@ -352,18 +374,27 @@ class _Run:
                      f"{RECORDER_MATCH_TIMEOUT_S:.0f} s; the bag may miss their first messages")
 
     def _wait_for_matches(self, obs: Observer, specs: list[NodeSpec]) -> None:
-        """Until every node with ``matches`` has matched the publishers of those topics that
-        the run's nodes publish (its ``matched TOPIC`` log lines); a node that does not
-        within RECORDER_MATCH_TIMEOUT_S fails the run (it would miss the run's start)."""
-        published = {topic for spec in specs for topic in spec.up_topics}
+        """Until every node with ``matches`` has matched every publisher of those topics that
+        the run's nodes publish: as many as publish it (the run's nodes, and this process for
+        its events), by the node's ``matched TOPIC: N publisher(s)`` log lines (one publisher
+        matched of two would not do: this process's /cmd_vel is not the follower's). A node
+        that does not within RECORDER_MATCH_TIMEOUT_S fails the run (it would miss the run's
+        start)."""
         cdir = self.scenario.config_dir
-        wanted = {spec.name: set(spec.matches_with(
-            {**known_parameters(spec, cdir), **self.scenario.nodes.get(spec.name, {})}))
-            & published for spec in specs if spec.matches}
+        params = {spec.name: {**known_parameters(spec, cdir),
+                              **self.scenario.nodes.get(spec.name, {})} for spec in specs}
+        by_nodes = Counter(t for spec in specs for t in spec.publishes_with(params[spec.name]))
+        publishers = by_nodes + Counter(obs.published_topics())
+        wanted = {spec.name: {t: publishers[t] for t in spec.matches_with(params[spec.name])
+                              if by_nodes[t]}
+                  for spec in specs if spec.matches or spec.matches_by_parameter}
 
         def missing() -> dict[str, list[str]]:
-            gaps = {name: sorted(topics - matched_topics(self.procs[name], name))
-                    for name, topics in wanted.items()}
+            gaps = {}
+            for name, needed in wanted.items():
+                have = matched_counts(self.procs[name], name)
+                gaps[name] = [f"{t} ({have.get(t, 0)} of {n})" for t, n in sorted(needed.items())
+                              if have.get(t, 0) < n]
             return {name: topics for name, topics in gaps.items() if topics}
 
         gaps: dict[str, list[str]] = {}
@@ -504,10 +535,15 @@ class _Run:
                     self.result.nodes[member].died = True
                 when = (f"at simulation time {obs.sim_ns * 1e-9:.3f} s" if obs.sim_ns >= 0
                         else "before the simulation started")
-                name = blamed_node(proc.output(), names) if len(names) > 1 else names[0]
-                if name is None:  # nothing in the log says which: the process is named
-                    self._fail_withlog_tail(names[0], f"{process_label(names)} "
-                                            f"{describe_exit(code)} {when}")
+                name = blamed_node(proc.output(), names, code) if len(names) > 1 else names[0]
+                if name is None:  # nothing in the log says which: the process is named, the
+                    # record goes to its driver (the sim), with the whole process's log tail
+                    holder = SIM_NODE if SIM_NODE in names else names[0]
+                    rec = self.result.nodes[holder]
+                    rec.last_log_lines = log_tail(proc.output())
+                    rec.last_log_of = proc.log_path
+                    raise RunFailure(f"{process_label(names)} {describe_exit(code)} {when}",
+                                     node=holder)
                 others = ", ".join(n for n in names if n != name)
                 shared = f" (in the process it shared with {others})" if others else ""
                 self._fail_withlog_tail(name, f"{name} {describe_exit(code)} {when}{shared}")
@@ -523,12 +559,13 @@ class _Run:
         tail = log_tail(node_lines(self.procs[name].output(), name,
                                    len(self._processes()[self.procs[name]]) > 1))
         self.result.nodes[name].last_log_lines = tail
+        self.result.nodes[name].last_log_of = self.result.nodes[name].log
         raise RunFailure(message, node=name)
 
     # -- stopping ------------------------------------------------------------------------
     def _stop_all(self) -> None:
-        """Consumers first (in reverse start order), then the sim, the recorder last; a
-        process once, by the last of its nodes in that order."""
+        """The consumers' processes first (in reverse start order), then the sim's (with the
+        nodes that share it), the recorder's last; each process once."""
         order = [n for n in reversed(self.procs) if n not in (SIM_NODE, RECORDER.name)]
         order += [n for n in (SIM_NODE, RECORDER.name) if n in self.procs]
         processes = self._processes()
@@ -549,8 +586,10 @@ class _Run:
                 rec = self.result.nodes[member]
                 rec.exit_code = code
                 if code != 0 and not rec.died and self.result.error is None:
-                    blamed = blamed_node(proc.output(), names) or names[0]
+                    blamed = (blamed_node(proc.output(), names, code)
+                              or (SIM_NODE if SIM_NODE in names else names[0]))
                     self.result.nodes[blamed].last_log_lines = log_tail(proc.output())
+                    self.result.nodes[blamed].last_log_of = proc.log_path
                     self.result.error = f"{blamed} {describe_exit(code)} when stopped"
                     self.result.failed_node = blamed
             if len(names) > 1:
@@ -565,6 +604,9 @@ class _Run:
             if self.run_start_wall is not None and self.sim_end_wall is not None:
                 wall = self.sim_end_wall - self.run_start_wall
                 res.real_time_factor = res.simulated_s / wall if wall > 0 else None
+            kept = len(poses)  # the observer's poses up to the run's end, and their arrival
+            res.steady_real_time_factor = steady_real_time_factor(
+                [p.t_ns for p in poses], obs.pose_wall[:kept])
         res.poses = poses
         res.currents = [c for c in obs.currents if c.t_ns <= self.end_ns]
         res.estimates = [e for e in obs.estimates if e.t_ns <= self.end_ns]

@@ -221,18 +221,22 @@ def parse_scenario(data: Any, source: str = "<scenario>", default_name: str = "s
     _check_drive_model(v, nodes, files)
     stop_when = _parse_stop_when(v, data.get("stop_when"), duration, course_end_x)
     baselines = _parse_baselines(v, data.get("baselines"), nodes)
-    processes = _parse_processes(v, data["processes"] if "processes" in data else None, nodes)
+    processes = _parse_processes(v, data.get("processes", _NOT_GIVEN), nodes)
     return Scenario(name=name, duration_s=duration, nodes=nodes, record=record,
                     events=events, description=description, source=source, config_dir=cdir,
                     stop_when=stop_when, baselines=baselines, course=course,
                     processes=processes)
 
 
+_NOT_GIVEN = object()  # a key the scenario does not have (None is a key given empty)
+
+
 def _parse_processes(v: _Validator, raw: Any, nodes: dict[str, dict[str, ParamValue]]
                      ) -> tuple[tuple[str, ...], ...]:
-    """The groups of nodes that share a process, each in registry order; None (no key): the
-    registry's DEFAULT_PROCESSES restricted to the scenario's nodes."""
-    if raw is None:
+    """The groups of nodes that share a process, each in registry order; no key: the
+    registry's DEFAULT_PROCESSES restricted to the scenario's nodes (an empty key is an error:
+    ``[]`` says one process per node)."""
+    if raw is _NOT_GIVEN:
         groups = [[n for n in NODES if n in group and n in nodes] for group in DEFAULT_PROCESSES]
         if not _sim_lockstep(nodes):
             groups = [g for g in groups if SIM_NODE not in g]

@@ -56,10 +56,15 @@ def node_lines(text: str, name: str, shared: bool = True) -> str:
     return "".join(keep)
 
 
-def blamed_node(text: str, names: list[str]) -> str | None:
-    """The node a dead process's log blames: the last one that said ``[node] error:``, else
-    the last that logged an error or fatal line; None if none did (e.g. killed)."""
-    for pattern in (r"^\[({})\] error:", r"^\[(?:ERROR|FATAL)\] \[[0-9.]+\] \[({})\]:"):
+def blamed_node(text: str, names: list[str], exit_code: int) -> str | None:
+    """The node a dead process's log blames: the last one that said ``[node] error:``;
+    else, if the process exited with an error code (not a signal: a node's earlier error line
+    says nothing of who was killed), the last that logged an error or fatal line; None if
+    none did."""
+    patterns = [r"^\[({})\] error:"]
+    if exit_code > 0:
+        patterns.append(r"^\[(?:ERROR|FATAL)\] \[[0-9.]+\] \[({})\]:")
+    for pattern in patterns:
         regex = re.compile(pattern.format("|".join(re.escape(n) for n in names)), re.M)
         hits = regex.findall(text)
         if hits:

@@ -36,6 +36,19 @@ SUMMARY_FILE = "summary.json"
 ENDED_BY = ("duration", "course_end", "no_progress")  # why a run ended (None: it failed)
 
 
+def steady_real_time_factor(t_ns: list[int], wall_s: list[float]) -> float | None:
+    """The real-time factor over the second half of a run in simulated time: from the first
+    pose at or after half its last stamp to its last pose, by their arrival (wall) times, so
+    the start (discovery settling, the gait engaging, the caches filling) is out; None with
+    fewer than two poses there or no wall time between them."""
+    if len(t_ns) < 2 or len(t_ns) != len(wall_s):
+        return None
+    half = t_ns[-1] / 2
+    first = next(i for i, t in enumerate(t_ns) if t >= half)
+    simulated, wall = (t_ns[-1] - t_ns[first]) * 1e-9, wall_s[-1] - wall_s[first]
+    return simulated / wall if simulated > 0 and wall > 0 else None
+
+
 @dataclass
 class NodeRecord:
     """One node of the run (a process of its own, or one it shares)."""
@@ -49,6 +62,7 @@ class NodeRecord:
     exit_code: int | None = None  # None: never started, or still unknown
     died: bool = False  # exited on its own during the run (not stopped by the run)
     last_log_lines: list[str] = field(default_factory=list)
+    last_log_of: Path | None = None  # the log they are the last lines of
     # when it shared a process (exoter_node_container): that process's name ('a+b') and its
     # whole log (``log`` then holds this node's lines of it)
     process: str | None = None
@@ -62,7 +76,9 @@ class NodeRecord:
                 "pid": self.pid,
                 "exit_code": self.exit_code, "exit": describe_exit(self.exit_code),
                 "died": self.died, "log": _relative(self.log, out_dir),
-                "last_log_lines": self.last_log_lines}
+                "last_log_lines": self.last_log_lines,
+                "last_log_of": None if self.last_log_of is None
+                else _relative(self.last_log_of, out_dir)}
 
 
 @dataclass(frozen=True)
@@ -103,6 +119,8 @@ class RunResult:
     simulated_s: float = 0.0
     wall_time_s: float = 0.0
     real_time_factor: float | None = None
+    # the same over the run's second half in simulated time (steady_real_time_factor)
+    steady_real_time_factor: float | None = None
     start_pose: Pose | None = None
     final_pose: Pose | None = None
     initial_mode: str | None = None
@@ -207,6 +225,7 @@ class RunResult:
             "duration_s": round(self.simulated_s, 9),
             "wall_time_s": round(self.wall_time_s, 3),
             "real_time_factor": _rounded(self.real_time_factor, 3),
+            "steady_real_time_factor": _rounded(self.steady_real_time_factor, 3),
             "ended_by": self.ended_by,
             "completed": self.completed,
             "distance_m": _rounded(self.distance_m, 6),

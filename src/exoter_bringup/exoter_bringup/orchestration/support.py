@@ -71,20 +71,6 @@ def stop_process(proc: NodeProcess, sig: signal.Signals) -> int:
     return proc.stop(STOP_TIMEOUT_S / 3)
 
 
-@contextlib.contextmanager
-def frozen(proc: NodeProcess, hold: bool) -> Iterator[None]:
-    """The process stopped (SIGSTOP) meanwhile, continued (SIGCONT) however this ends."""
-    if not hold:
-        yield
-        return
-    proc.send_signal(signal.SIGSTOP)
-    try:
-        yield
-    finally:
-        if proc.poll() is None:
-            proc.send_signal(signal.SIGCONT)
-
-
 def log_tail(text: str, lines: int = LOG_TAIL_LINES) -> list[str]:
     """The last non-blank lines of a log."""
     return [line for line in text.strip().splitlines() if line.strip()][-lines:]

@@ -140,6 +140,10 @@ def bench_graph(config: ProjectConfig, duration: float, physics_rate: float, ter
     print(f"  {simulated:.1f} s simulated in {wall:.2f} s wall: real-time factor {rtf:.1f} "
           f"(the runner's, from t = 0 while the simulation ran; start-up and stop excluded: "
           f"{res.wall_time_s - wall:.1f} s wall)")
+    steady = res.steady_real_time_factor
+    print(f"  steady state: real-time factor {steady:.1f} over the second half of the "
+          f"simulated time ({simulated / 2:.1f} s)" if steady else
+          "  steady state: not measured (too few poses)")
     print(f"  loop: {ticks:.0f} control ticks/s, {1e3 / ticks:.2f} ms per tick (physics "
           f"period + state out + planner update + command back)")
     print(f"  messages: {ticks * per_tick:.0f} /s on the graph ({SIM_TOPICS_PER_TICK} sim + "

@@ -23,9 +23,10 @@ def add_commands(sub: Any) -> None:
     """Register ``exoter run`` on the ``exoter`` subparsers."""
     p = sub.add_parser(
         "run",
-        help="run a scenario: every node as its own process over DDS, recorded into a bag",
+        help="run a scenario: the node graph as processes over DDS, recorded into a bag",
         description="Run a scenario (config/scenarios/*.yaml): the recorder and every node "
-        "as separate processes on their own ROS_DOMAIN_ID, for duration_s of simulated time, "
+        "as processes over DDS on their own ROS_DOMAIN_ID (the scenario's 'processes' say "
+        "which nodes share one), for duration_s of simulated time, "
         "with the scenario's events, until a stop_when condition if any; leaves DIR/bag, "
         "DIR/logs/<node>.log, DIR/summary.json, and with baselines DIR/baseline_<mode>/ (the "
         "same scenario in one fixed mode, without the mode selector). Exit code 1 if the run "
@@ -43,7 +44,8 @@ def add_commands(sub: Any) -> None:
                    "config/exoter_foxglove_bridge.yaml) to watch the run in the Foxglove app")
     p.add_argument("--separate-processes", action="store_true",
                    help="every node in a process of its own (overrides the scenario's "
-                   "'processes'; by default the sim and the planner share one)")
+                   "'processes'; by default the sim, the planner and the path follower "
+                   "share one)")
     p.set_defaults(func=cmd_run)
 
 
@@ -103,7 +105,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(f"error: {result.error}", file=sys.stderr)
         node = result.nodes.get(result.failed_node or "")
         if node is not None and node.last_log_lines:
-            print(f"last lines of {node.log}:", file=sys.stderr)
+            print(f"last lines of {node.last_log_of or node.log}:", file=sys.stderr)
             for line in node.last_log_lines:
                 print(f"  {line}", file=sys.stderr)
         print(f"wrote {result.summary_path}", file=sys.stderr)
@@ -112,8 +114,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     switches = ", ".join(f"{s.to_mode} at {s.t_s:.2f} s" if s.t_s is not None else s.to_mode
                          for s in result.mode_switches) or "none"
     rtf = f"{result.real_time_factor:.1f}" if result.real_time_factor else "?"
+    steady = result.steady_real_time_factor
     print(f"{result.simulated_s:.2f} s simulated in {result.wall_time_s:.1f} s wall "
-          f"(real-time factor {rtf} while running), domain {result.domain_id}")
+          f"(real-time factor {rtf} while running"
+          f"{f', {steady:.1f} over its second half' if steady else ''}), "
+          f"domain {result.domain_id}")
     if pose is not None:
         print(f"distance {result.distance_m:.3f} m; final pose x {pose.position[0]:.3f} "
               f"y {pose.position[1]:.3f} z {pose.position[2]:.3f} m")
