@@ -14,9 +14,10 @@ less when a ``stop_when`` condition holds on a true pose first (the run then end
 pose's stamp: the figures stop there); the other events are sent when this process sees the
 simulation time reach them. A scenario with ``baselines`` is then run once per baseline
 mode, without the selector, into ``OUT/baseline_<mode>/``, one after the other, each on its
-own domain like the main run. Stop: the drivers and listeners first (reverse start order),
-the sim's process next (with the nodes that share it), the recorder last, so the bag gets
-every message; a process once, with its registry ``stop_signal`` (SIGTERM for the nodes,
+own domain like the main run. Stop: the drivers first, the listeners next (reverse start
+order), the sim, the recorder last, a process at the turn of the first of its nodes (the
+sim's with the drivers it shares): the lockstep loop stops first, and the bag gets every
+message; a process once, with its registry ``stop_signal`` (SIGTERM for the nodes,
 SIGINT for the recorder, which finalizes the bag on it), then SIGINT, SIGTERM, SIGKILL. If a
 process dies the rest are stopped the same way and the run reports the node (in a shared
 process the one its log names: ``[node] error: ...``; else the process's nodes), its exit
@@ -564,8 +565,10 @@ class _Run:
 
     # -- stopping ------------------------------------------------------------------------
     def _stop_all(self) -> None:
-        """The consumers' processes first (in reverse start order), then the sim's (with the
-        nodes that share it), the recorder's last; each process once."""
+        """The drivers first, then the listeners (reverse start order), the sim, the recorder
+        last; a process at the turn of the first of its nodes. So the lockstep loop stops
+        first (the drivers' answers end, or the sim's process stops with the drivers it
+        shares), and every node still running has every state of the run until then."""
         order = [n for n in reversed(self.procs) if n not in (SIM_NODE, RECORDER.name)]
         order += [n for n in (SIM_NODE, RECORDER.name) if n in self.procs]
         processes = self._processes()
@@ -575,8 +578,6 @@ class _Run:
             if proc in stopped:
                 continue
             names = processes[proc]
-            if name != SIM_NODE and SIM_NODE in names:
-                continue  # the sim's process stops with the sim, after the consumers
             stopped.add(proc)
             code = stop_process(proc, self.specs[name].stop_signal)
             label = process_label(names)
