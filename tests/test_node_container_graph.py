@@ -106,6 +106,7 @@ def test_sim_and_planner_share_a_process_paused_then_in_lockstep(
 CRASHING = """
 import sys
 from rclpy.node import Node
+from std_msgs.msg import String
 from exoter_ros_common.node_main import NodeEntry, run_nodes
 
 FAULT = sys.argv.pop(1)
@@ -115,20 +116,27 @@ def count(node):  # a plain function: no frame of the crash says which node it w
     if node.ticks == 5 and FAULT == "callback":
         raise RuntimeError("boom at tick 5")
 
+def heard(node, msg):  # a subscription's callback, a plain function too
+    node.heard += 1
+    if node.heard == 5 and FAULT == "subscription":
+        raise RuntimeError(f"boom on {msg.data}")
+
 class Calm(Node):
     def __init__(self):
         super().__init__("calm")
+        self.pub = self.create_publisher(String, "chatter", 10)
         self.create_timer(0.02, self.tick)
     def tick(self):
-        pass
+        self.pub.publish(String(data="news"))
 
 class Faulty(Node):
     def __init__(self):
         super().__init__("faulty")
         if FAULT == "start-up":
             raise KeyError("no such gait")
-        self.ticks = 0
+        self.ticks = self.heard = 0
         self.create_timer(0.02, lambda: count(self))
+        self.create_subscription(String, "chatter", lambda msg: heard(self, msg), 10)
 
 def loop(node, executor, stop):  # the calm node drives the process, as the sim does
     while not stop.is_set():
@@ -147,6 +155,7 @@ sys.exit(run_nodes([NodeEntry("calm", Calm, spin=loop), NodeEntry("faulty", Faul
 
 FAULTS = {  # where the fault is: the line that names it, the exit code
     "callback": ("[faulty] error: crashed: RuntimeError: boom at tick 5", 1),
+    "subscription": ("[faulty] error: crashed: RuntimeError: boom on news", 1),
     "start-up": ("[faulty] error: crashed at start-up: KeyError: 'no such gait'", 1),
     "loop": ("[calm] error: crashed: ValueError: physics diverged", 1),
 }

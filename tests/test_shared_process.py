@@ -8,12 +8,20 @@ import asyncio
 import dataclasses
 import inspect
 from pathlib import Path
+from typing import Any
 
 import pytest
 import yaml
 
 from exoter_bringup.node_container import entries_of, main, shareable_nodes
-from exoter_bringup.orchestration.registry import NODES, SIM_NODE, known_parameters
+from exoter_bringup.orchestration.registry import (
+    NODES,
+    SIM_NODE,
+    NodeSpec,
+    known_parameters,
+    match_targets,
+    stop_order,
+)
 from exoter_bringup.orchestration.shared_process import (
     blamed_node,
     node_lines,
@@ -22,6 +30,7 @@ from exoter_bringup.orchestration.shared_process import (
     split_process_log,
     write_parameter_file,
 )
+from exoter_bringup.recorder_process import matched_counts
 from exoter_ros_common.executors import SINGLE
 from exoter_ros_common.node_main import (
     NodeEntry,
@@ -247,5 +256,59 @@ def test_a_node_refuses_malformed_ros_args_in_one_line(
     assert run_nodes([never], [PLANNER, "--ros-args", "-r"]) == 2
     err = [line for line in capsys.readouterr().err.strip().splitlines()
            if not line.startswith("[ERROR] [")]  # rcl's own log line
-    assert err == [f"[{PLANNER}] error: failed to initialize rcl: Couldn't parse trailing -r "
-                   "flag. No remap rule found."], err
+    assert err == [f"[{PLANNER}] error: cannot start ROS: failed to initialize rcl: Couldn't "
+                   "parse trailing -r flag. No remap rule found."], err
+
+
+def _spec(name: str, **kw: Any) -> NodeSpec:
+    return NodeSpec(name, "pkg", name, None, **kw)
+
+
+def test_a_listener_waits_for_every_publisher_of_its_topics() -> None:
+    """registry.match_targets: how many publishers each listener must have matched."""
+    sim = _spec("sim", up_topics=("/imu", "/joint_states"))
+    selector = _spec("selector", up_topics=("/locomotion_mode",), matches=("/imu",),
+                     publishes_by_parameter=("lockstep", {"True": ("/command",)}))
+    planner = _spec("planner", matches=("/locomotion_mode", "/cmd_vel"),
+                    matches_by_parameter=("wait", {"True": ("/command", "/cmd_vel")}))
+    follower = _spec("follower", up_topics=("/cmd_vel",), matches=("/imu", "/odom"))
+    specs = [sim, selector, planner, follower]
+    params: dict[str, dict[str, Any]] = {
+        "sim": {}, "selector": {"lockstep": True}, "planner": {"wait": True}, "follower": {}}
+    assert match_targets(specs, params) == {
+        "selector": {"/imu": 1},
+        "planner": {"/command": 1, "/cmd_vel": 1},  # the selector's lockstep answers
+        "follower": {"/imu": 1},  # /odom: nobody in the run publishes it
+    }
+    # the runner's own publisher on a topic a node publishes counts too; alone, it does not
+    wanted = match_targets(specs, params, runner_publishes=["/cmd_vel", "/other"])
+    assert wanted["planner"] == {"/command": 1, "/cmd_vel": 2}
+    params.update(selector={"lockstep": False}, planner={"wait": False})
+    assert match_targets(specs, params)["planner"] == {"/locomotion_mode": 1, "/cmd_vel": 1}
+    assert "/command" not in selector.publishes_with(params["selector"])
+
+
+def test_the_loop_stops_before_any_listener() -> None:
+    """registry.stop_order on the demo's start order: the planner first, whose process is the
+    sim's in the default layout; the recorder last."""
+    started = ["exoter_recorder", "exoter_slip_estimator", "exoter_mode_selector",
+               "exoter_path_follower", "exoter_planner", SIM, "exoter_path_marker"]
+    assert stop_order(started, {"exoter_planner"}) == [
+        "exoter_planner", "exoter_path_marker", "exoter_path_follower",
+        "exoter_mode_selector", "exoter_slip_estimator", SIM, "exoter_recorder"]
+    assert stop_order(["exoter_recorder", SIM], set()) == [SIM, "exoter_recorder"]
+
+
+def test_the_match_counts_are_the_most_a_node_said(tmp_path: Path) -> None:
+    log = tmp_path / "shared.log"
+    log.write_text("[INFO] [1.0] [exoter_planner]: matched /cmd_vel: 1 publisher(s)\n"
+                   "[INFO] [1.1] [exoter_sim_node]: matched /cmd_vel: 3 publisher(s)\n"
+                   "[INFO] [1.2] [exoter_planner]: matched /cmd_vel: 2 publisher(s)\n"
+                   "[INFO] [1.3] [exoter_planner]: matched /cmd_vel: 1 publisher(s)\n")
+
+    class _Proc:
+        def output(self) -> str:
+            return log.read_text()
+
+    counts = matched_counts(_Proc(), PLANNER)  # type: ignore[arg-type]
+    assert counts == {"/cmd_vel": 2}  # its own lines only; a lost one and found again: 2

@@ -3,7 +3,9 @@
 DDS discovery is not symmetric: that a publisher is seen on the graph does not mean every
 subscriber has matched it yet. A node that must hear a run from its start logs its matches
 with a :class:`MatchLog`, and the orchestration waits for those lines (the recorder writes
-the same lines; ``exoter_bringup.recorder_process.matched_topics`` reads them).
+the same lines; ``exoter_bringup.recorder_process.matched_topics`` and ``matched_counts``
+read them: a run starts once each node has matched as many publishers of a topic as publish
+it).
 
 The matches are polled (each subscription's matched publisher count, on a wall-clock timer)
 rather than taken from rmw's matched events: with rclpy's events executor a node missed the

@@ -189,7 +189,8 @@ def run_nodes(entries: list[NodeEntry], args: list[str] | None = None) -> int:
     A crash is named by its node (``[name] error: crashed: ...``, then the traceback), exit 1:
     an exception out of a node's constructor (``crashed at start-up``), out of one of its
     callbacks (:func:`name_callbacks`, in a process of several), or out of the loop of the node
-    that drives the process; one from neither (rclpy) names the process's nodes. The
+    that drives the process; one from neither (rclpy, an entity it did not wrap) names the
+    driving node if there is one, else the process's nodes. The
     executor: the events executor unless an entry or ``EXOTER_EXECUTOR=single`` asks for the
     single-threaded one. Nodes are made in order and closed and destroyed in reverse, each
     even if another one's close fails."""
@@ -198,16 +199,17 @@ def run_nodes(entries: list[NodeEntry], args: list[str] | None = None) -> int:
         check_shareable(entries)
     except SharingError as exc:
         return fail(label, str(exc), 2)
-    try:
-        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    except (_rclpy.RCLInvalidROSArgsError, _rclpy.RCLError) as exc:  # a user's --ros-args, named
-        return fail(label, bad_ros_args(exc), 2)
     stop = StopSignals()
     previous = {sig: signal.signal(sig, stop.arrived)
                 for sig in (signal.SIGINT, signal.SIGTERM)}
     nodes: list[Node] = []
     code = 0
     try:
+        try:  # rcl parses the command line's --ros-args here (and starts the middleware)
+            rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+        except (_rclpy.RCLInvalidROSArgsError, _rclpy.RCLError) as exc:
+            code = fail(label, f"cannot start ROS: {bad_ros_args(exc)}", 2)
+            return code
         code = _spin_nodes(entries, nodes, stop, label)
     finally:
         code = _close_nodes(nodes, code)

@@ -8,14 +8,16 @@ parameters a scenario may override are exactly those of the node's parameter fil
 has.
 
 To add a node: one :class:`NodeSpec` in :data:`NODES` and its parameter file in
-``config/``. A run starts the recorder, the nodes that only listen and the sim, then the
-nodes with ``drives_sim`` (those the lockstep sim waits for), each group in registry order;
-it stops them in reverse, the sim after all other nodes and the recorder last.
+``config/``. A run starts every process at once (the recorder first), the sim paused until
+all have matched (:func:`match_targets`), and stops them in :func:`stop_order`: the nodes
+with ``drives_sim`` (those the lockstep sim waits for) first, the recorder last.
 """
 
 from __future__ import annotations
 
 import signal
+from collections import Counter
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -27,6 +29,7 @@ from exoter_core.config import POSE_FILTER, ConfigError
 from exoter_ros_common import topics
 
 SIM_NODE = "exoter_sim_node"
+RECORDER_NAME = "exoter_recorder"
 PLANNER_NODE = topics.PLANNER_NODE
 SLIP_ESTIMATOR_NODE = topics.SLIP_ESTIMATOR_NODE
 MODE_SELECTOR_NODE = topics.MODE_SELECTOR_NODE
@@ -55,8 +58,8 @@ class NodeSpec:
     # a message makes rclpy raise RuntimeError out of spin() (exit code 1), about once in 15
     # stops here. The recorder finalizes its bag on either.
     stop_signal: signal.Signals = signal.SIGTERM
-    # The lockstep sim waits for this node's answers: it is started after the sim, which
-    # holds t = 0 until then, so every other process hears the run from its first state.
+    # The lockstep sim waits for this node's answers: its events at 0 s are start-up
+    # parameters, and it is stopped first (the loop stops before any listener does).
     drives_sim: bool = False
     # events at 0 s become these start-up parameters (event kind -> parameter)
     event_params: dict[str, str] = field(default_factory=dict)
@@ -209,7 +212,7 @@ NODES: dict[str, NodeSpec] = {
 DEFAULT_PROCESSES: tuple[tuple[str, ...], ...] = (
     (SIM_NODE, PLANNER_NODE, PATH_FOLLOWER_NODE),)
 
-RECORDER = NodeSpec("exoter_recorder", "exoter_bag", "exoter_recorder", None,
+RECORDER = NodeSpec(RECORDER_NAME, "exoter_bag", "exoter_recorder", None,
                     stop_signal=signal.SIGINT)
 
 
@@ -266,3 +269,28 @@ def known_parameters(spec: NodeSpec, config_dir: Path) -> dict[str, ParamValue]:
     for values in found:
         params.update(values)
     return params
+
+
+def match_targets(specs: list[NodeSpec], params: Mapping[str, dict[str, ParamValue]],
+                  runner_publishes: Iterable[str] = ()) -> dict[str, dict[str, int]]:
+    """Per node that logs its matches, the publishers it must have matched before a run
+    starts: for each topic of its ``matches_with`` (with its effective ``params``) that a
+    node of the run publishes (``publishes_with``), how many publish it, the runner's own
+    event publishers on it (``runner_publishes``) included."""
+    by_nodes = Counter(t for spec in specs for t in spec.publishes_with(params[spec.name]))
+    publishers = by_nodes + Counter(runner_publishes)
+    return {spec.name: {t: publishers[t] for t in spec.matches_with(params[spec.name])
+                        if by_nodes[t]}
+            for spec in specs if spec.matches or spec.matches_by_parameter}
+
+
+def stop_order(started: list[str], drivers: set[str], sim: str = SIM_NODE,
+               recorder: str = RECORDER_NAME) -> list[str]:
+    """The order a run stops its nodes (``started``: in the order they started): the
+    drivers, then the other nodes in reverse start order, the sim, the recorder last. A
+    process stops at the turn of the first of its nodes in it, so the lockstep loop stops
+    first (a driver's answers end, or the sim's process stops with the drivers it shares)
+    and every node still running has had every state until then."""
+    rest = [n for n in reversed(started) if n not in (sim, recorder)]
+    order = [n for n in rest if n in drivers] + [n for n in rest if n not in drivers]
+    return order + [n for n in (sim, recorder) if n in started]

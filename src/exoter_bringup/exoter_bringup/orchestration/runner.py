@@ -16,8 +16,8 @@ simulation time reach them. A scenario with ``baselines`` is then run once per b
 mode, without the selector, into ``OUT/baseline_<mode>/``, one after the other, each on its
 own domain like the main run. Stop: the drivers first, the listeners next (reverse start
 order), the sim, the recorder last, a process at the turn of the first of its nodes (the
-sim's with the drivers it shares): the lockstep loop stops first, and the bag gets every
-message; a process once, with its registry ``stop_signal`` (SIGTERM for the nodes,
+sim's with the drivers it shares: registry.stop_order): the lockstep loop stops first, and the
+bag gets every message; a process once, with its registry ``stop_signal`` (SIGTERM for the nodes,
 SIGINT for the recorder, which finalizes the bag on it), then SIGINT, SIGTERM, SIGKILL. If a
 process dies the rest are stopped the same way and the run reports the node (in a shared
 process the one its log names: ``[node] error: ...``; else the process's nodes), its exit
@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import contextlib
 import time
-from collections import Counter, deque
+from collections import deque
 from collections.abc import Callable
 from pathlib import Path
 
@@ -40,7 +40,9 @@ from exoter_bringup.orchestration.registry import (
     SIM_NODE,
     NodeSpec,
     known_parameters,
+    match_targets,
     parameter_file,
+    stop_order,
 )
 from exoter_bringup.orchestration.scenario import (
     Event,
@@ -347,7 +349,8 @@ class _Run:
                              UNPAUSE_ANSWER_S)
             if answer.done() and not obs.poses:
                 reply = answer.result()
-                if not reply.success and reply.message != said:
+                if not reply.success and reply.message != said \
+                        and not reply.message.startswith("not paused"):  # started meanwhile
                     said = reply.message
                     self.log(f"{SIM_NODE}: {said}")
             self._spin_until(obs, lambda: bool(obs.poses), UNPAUSE_RETRY_S)
@@ -376,19 +379,13 @@ class _Run:
 
     def _wait_for_matches(self, obs: Observer, specs: list[NodeSpec]) -> None:
         """Until every node with ``matches`` has matched every publisher of those topics that
-        the run's nodes publish: as many as publish it (the run's nodes, and this process for
-        its events), by the node's ``matched TOPIC: N publisher(s)`` log lines (one publisher
-        matched of two would not do: this process's /cmd_vel is not the follower's). A node
-        that does not within RECORDER_MATCH_TIMEOUT_S fails the run (it would miss the run's
-        start)."""
+        the run's nodes publish (registry.match_targets: as many as publish it), by the
+        node's ``matched TOPIC: N publisher(s)`` log lines. A node that does not within
+        RECORDER_MATCH_TIMEOUT_S fails the run (it would miss the run's start)."""
         cdir = self.scenario.config_dir
         params = {spec.name: {**known_parameters(spec, cdir),
                               **self.scenario.nodes.get(spec.name, {})} for spec in specs}
-        by_nodes = Counter(t for spec in specs for t in spec.publishes_with(params[spec.name]))
-        publishers = by_nodes + Counter(obs.published_topics())
-        wanted = {spec.name: {t: publishers[t] for t in spec.matches_with(params[spec.name])
-                              if by_nodes[t]}
-                  for spec in specs if spec.matches or spec.matches_by_parameter}
+        wanted = match_targets(specs, params, obs.published_topics())
 
         def missing() -> dict[str, list[str]]:
             gaps = {}
@@ -565,12 +562,11 @@ class _Run:
 
     # -- stopping ------------------------------------------------------------------------
     def _stop_all(self) -> None:
-        """The drivers first, then the listeners (reverse start order), the sim, the recorder
-        last; a process at the turn of the first of its nodes. So the lockstep loop stops
-        first (the drivers' answers end, or the sim's process stops with the drivers it
-        shares), and every node still running has every state of the run until then."""
-        order = [n for n in reversed(self.procs) if n not in (SIM_NODE, RECORDER.name)]
-        order += [n for n in (SIM_NODE, RECORDER.name) if n in self.procs]
+        """In registry.stop_order: the drivers' processes first (the sim's, when they share
+        it), then the listeners' in reverse start order, the sim's, the recorder's last; each
+        process once."""
+        order = stop_order(list(self.procs), {n for n, spec in self.specs.items()
+                                              if spec.drives_sim})
         processes = self._processes()
         stopped: set[NodeProcess] = set()
         for name in order:
