@@ -216,6 +216,12 @@ BAD_CASES = [
     ("processes not a list of lists", _with(processes={"a": 1}),
      "processes: must be a list of lists of node names, like [[exoter_sim_node, "
      "exoter_planner]] ([] = one process per node), got a mapping"),
+    ("a speed event to a planner on plain Twist",
+     _with(nodes=_nodes(exoter_planner={"enable_stamped_cmd_vel": False}),
+           events=[{"at_s": 1.0, "speed_mps": 0.05}]),
+     "events: a speed event is a stamped /cmd_vel (geometry_msgs/TwistStamped), and "
+     "exoter_planner takes plain Twist: set nodes.exoter_planner.enable_stamped_cmd_vel: "
+     "true, or drop the speed events"),
     ("processes empty", {**_valid(), "processes": None},
      "processes: must be a list of lists of node names, like [[exoter_sim_node, "
      "exoter_planner]] ([] = one process per node), got nothing"),

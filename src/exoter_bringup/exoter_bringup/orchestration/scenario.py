@@ -217,6 +217,7 @@ def parse_scenario(data: Any, source: str = "<scenario>", default_name: str = "s
     course = _check_course(v, nodes, cdir)
     course_end_x = course.end_x if course is not None else None
     _check_follower(v, nodes, files, events, cdir)
+    _check_speed_events(v, nodes, files, events)
     _check_sensors(v, nodes, files, cdir)
     _check_drive_model(v, nodes, files)
     stop_when = _parse_stop_when(v, data.get("stop_when"), duration, course_end_x)
@@ -504,6 +505,19 @@ def _check_follower(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
         load_course(course, load_project_config(str(config_dir)))
     except ConfigError as exc:
         v.fail(f"nodes.{PATH_FOLLOWER_NODE}.course", f"not a valid course: {_one_line(exc)}")
+
+
+def _check_speed_events(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
+                        files: dict[str, dict[str, ParamValue]],
+                        events: tuple[Event, ...]) -> None:
+    """A speed event goes out as a geometry_msgs/TwistStamped /cmd_vel (applied at its tick):
+    a planner that takes plain Twist would never match it."""
+    if PLANNER_NODE not in nodes or not any(e.kind == "speed_mps" for e in events):
+        return
+    if not {**files[PLANNER_NODE], **nodes[PLANNER_NODE]}.get("enable_stamped_cmd_vel", True):
+        v.fail("events", "a speed event is a stamped /cmd_vel (geometry_msgs/TwistStamped), and "
+               f"{PLANNER_NODE} takes plain Twist: set nodes.{PLANNER_NODE}."
+               "enable_stamped_cmd_vel: true, or drop the speed events")
 
 
 def _check_drive_model(v: _Validator, nodes: dict[str, dict[str, ParamValue]],
