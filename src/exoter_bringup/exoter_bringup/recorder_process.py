@@ -49,11 +49,12 @@ def matched_topics(proc: NodeProcess, node: str | None = None) -> set[str]:
     return set(re.findall(who + r"matched (\S+): \d+ publisher", proc.output()))
 
 
-def matched_counts(proc: NodeProcess, node: str) -> dict[str, int]:
-    """Per topic, the most publishers ``node`` has said it matched (its ``matched TOPIC: N
-    publisher(s)`` lines, those of its logger only)."""
+def matched_counts(proc: NodeProcess, node: str, of: str = "publisher") -> dict[str, int]:
+    """Per topic, the most publishers (``of="subscription"``: subscriptions) ``node`` has
+    said it matched (its ``matched TOPIC: N publisher(s)`` lines, those of its logger
+    only)."""
     counts: dict[str, int] = {}
-    for topic, n in re.findall(rf"\[{re.escape(node)}\]: matched (\S+): (\d+) publisher",
+    for topic, n in re.findall(rf"\[{re.escape(node)}\]: matched (\S+): (\d+) {of}",
                                proc.output()):
         counts[topic] = max(counts.get(topic, 0), int(n))
     return counts

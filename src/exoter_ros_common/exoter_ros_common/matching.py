@@ -17,18 +17,21 @@ from __future__ import annotations
 
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
+from rclpy.publisher import Publisher
 from rclpy.subscription import Subscription
 
 POLL_S = 0.02  # wall seconds between looks at the watched subscriptions
 
 
 class MatchLog:
-    """Logs each new match of the subscriptions it watches, with the topic's resolved name
-    (namespace and remappings applied: ``/rover1/joint_states``)."""
+    """Logs each new match of the subscriptions it watches (``matched TOPIC: N
+    publisher(s)``) and of the publishers it watches (``matched TOPIC: N subscription(s)``),
+    with the topic's resolved name (namespace and remappings applied: ``/rover1/imu``)."""
 
     def __init__(self, node: Node) -> None:
         self._node = node
         self._watched: list[tuple[Subscription, str, list[int]]] = []
+        self._publishers: list[tuple[Publisher, str, list[int]]] = []
         # wall time (steady): the ROS clock may be a held simulation's
         self._timer = node.create_timer(POLL_S, self.poll,
                                         clock=Clock(clock_type=ClockType.STEADY_TIME))
@@ -38,11 +41,22 @@ class MatchLog:
         self._watched.append((subscription, subscription.topic_name, [0]))
         return subscription
 
+    def watch_publisher(self, publisher: Publisher) -> Publisher:
+        """Log ``publisher``'s matched subscriptions from now on; returns it."""
+        self._publishers.append((publisher, publisher.topic_name, [0]))
+        return publisher
+
     def poll(self) -> None:
         """Log every watched subscription whose matched publishers grew since the last look
-        (a publisher lost and matched again is logged again)."""
+        (a publisher lost and matched again is logged again), and every watched publisher
+        whose matched subscriptions did."""
         for sub, topic, last in self._watched:
             count = sub.get_publisher_count()
             if count > last[0]:
                 self._node.get_logger().info(f"matched {topic}: {count} publisher(s)")
+            last[0] = count
+        for pub, topic, last in self._publishers:
+            count = pub.get_subscription_count()
+            if count > last[0]:
+                self._node.get_logger().info(f"matched {topic}: {count} subscription(s)")
             last[0] = count

@@ -117,6 +117,7 @@ from exoter_ros_common.conversions.motor_currents import (
 )
 from exoter_ros_common.conversions.visual_odometry import visual_odometry_msg
 from exoter_ros_common.diagnostics import OK, WARN, DiagnosticsPublisher, Health
+from exoter_ros_common.matching import MatchLog
 from exoter_ros_common.node_main import NodeEntry, run_nodes
 from exoter_ros_common.qos import LATCHED_QOS, reliable
 from exoter_sim_node import conversions
@@ -204,6 +205,11 @@ class SimNode(Node):
         # start_paused: held before t = 0 until ~/unpause (Gazebo's paused start)
         self._paused = s.start_paused
         self._start_gate = StartGate()
+        # each state publisher's matches logged (``matched TOPIC: N subscription(s)``): the
+        # scenario runner unpauses once they reach the subscriptions it sees on the graph
+        self._match_log = MatchLog(self)
+        for pub in self._state_publishers():
+            self._match_log.watch_publisher(pub)
         self._unpause_srv = self.create_service(Trigger, "~/unpause", self._on_unpause)
         self._command_sub = self.create_subscription(JointState, topics.JOINT_COMMANDS,
                                                      self._on_command,

@@ -198,6 +198,10 @@ class Observer:
     def publishers(self, topic: str) -> int:
         return self.node.count_publishers(topic)
 
+    def subscribers(self, topic: str) -> int:
+        """The subscriptions to ``topic`` this process sees on the graph (its own among them)."""
+        return int(self.node.count_subscribers(topic))
+
     def events_of(self, kinds: set[str]) -> None:
         """Make the publishers of these kinds of event now, before the run's nodes start (a
         publisher made mid-run could lose its first message while it matches); only those:

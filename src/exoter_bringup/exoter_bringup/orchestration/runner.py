@@ -91,6 +91,7 @@ LISTENER_TIMEOUT_S = 10.0  # wall seconds for the planner to match the event pub
 DRAIN_S = 0.2  # wall seconds to take in what is still in flight at the end
 RECORDER_MATCH_TIMEOUT_S = 15.0  # wall seconds for the recorder to match a node's topics
 DISCOVERY_SETTLE_S = 0.2  # wall seconds of idle graph after the checks, before the start
+SIM_MATCH_TIMEOUT_S = 10.0  # wall s the sim's publishers get to match what this process sees
 UNPAUSE_ANSWER_S = 1.0  # wall seconds an answer of the paused sim is waited for
 UNPAUSE_RETRY_S = 0.25  # wall seconds after it before asking the paused sim again
 INTRUDER_CHECK_S = 1.0  # wall seconds between checks for a second ground-truth publisher
@@ -320,6 +321,7 @@ class _Run:
             self._wait_for(obs, PLANNER_NODE, lambda: bool(obs.active_modes),
                            f"no /exoter_planner/active_mode from {PLANNER_NODE} reached this "
                            "process")
+        self._wait_for_the_sims_matches(obs)
         for event in at_zero:
             self._send(obs, event, wait_for_listener=bool(drivers or listeners))
         self._spin_until(obs, lambda: False, DISCOVERY_SETTLE_S, check_alive=False)
@@ -363,6 +365,27 @@ class _Run:
             self.log(f"warning: this process's first {TRUTH_ODOM} is at t = "
                      f"{first_ns * 1e-9:.3f} s, not 0: the run's figures start there")
         self.log(f"unpaused {SIM_NODE}: the run starts at t = 0")
+
+    def _wait_for_the_sims_matches(self, obs: Observer) -> None:
+        """Until the sim has said (``matched TOPIC: N subscription(s)``) that each of its state
+        publishers has matched as many subscriptions as this process sees on the graph for
+        its topic, this process's own among them. The listeners' lines say that they matched
+        the sim; discovery is not symmetric, and a state the sim publishes before it has
+        matched a subscription does not reach it. A warning if it has not within
+        SIM_MATCH_TIMEOUT_S, the run goes on (the sim's own ~/unpause gate waits as well)."""
+        sim, topics_of_sim = self.procs[SIM_NODE], NODES[SIM_NODE].up_topics
+        gaps: list[str] = []
+
+        def matched() -> bool:
+            have = matched_counts(sim, SIM_NODE, of="subscription")
+            gaps[:] = [f"{t} {have.get(t, 0)} of {n}" for t in topics_of_sim
+                       if (n := obs.subscribers(t)) > have.get(t, 0)]
+            return not gaps
+
+        if not self._spin_until(obs, matched, SIM_MATCH_TIMEOUT_S):
+            self.log(f"warning: {SIM_NODE} has not matched every subscription this process "
+                     f"sees ({', '.join(gaps)}) after {SIM_MATCH_TIMEOUT_S:.0f} s; they may "
+                     "miss the run's first states")
 
     def _wait_for_recorder(self, obs: Observer, specs: list[NodeSpec]) -> None:
         """Until the recorder says it is matched with the publishers of ``specs``' topics
